@@ -1,0 +1,20 @@
+#pragma once
+// The `duo` tool is a set of subcommands, one file each (cmd_<name>.cpp). Each adds itself to
+// the top-level CLI::App and hands back what to run when it was the one chosen.
+
+#include <functional>
+
+#include <CLI/CLI.hpp>
+
+#include "duo/services/app.hpp"
+
+namespace duo::cli {
+
+struct Command {
+  CLI::App* app{nullptr};      // the subcommand (parsed when chosen)
+  std::function<int()> run;    // returns the exit code of cli.md
+};
+
+// One function per subcommand. `common` holds the options every program takes.
+
+}  // namespace duo::cli

@@ -1,0 +1,19 @@
+# Small helpers so every component's CMakeLists reads the same way.
+
+# duo_add_test(NAME name SOURCES a.cpp b.cpp LIBS lib1 lib2 [LABELS l] [TIMEOUT s])
+# One GoogleTest executable; each TEST is discovered as its own CTest test.
+function(duo_add_test)
+  cmake_parse_arguments(ARG "" "NAME;TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 120)
+  endif()
+  add_executable(${ARG_NAME} ${ARG_SOURCES})
+  target_link_libraries(${ARG_NAME} PRIVATE ${ARG_LIBS} GTest::gtest_main GTest::gmock)
+  set_target_properties(${ARG_NAME} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  target_compile_definitions(${ARG_NAME} PRIVATE
+    DUO_SOURCE_DIR="${DUO_SOURCE_DIR}" DUO_SHARED_DIR="${DUO_SHARED_DIR}"
+    DUO_BIN_DIR="${CMAKE_BINARY_DIR}/bin" DUO_TEST_BIN_DIR="${CMAKE_BINARY_DIR}/tests")
+  gtest_discover_tests(${ARG_NAME}
+    DISCOVERY_TIMEOUT 60
+    PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS "${ARG_LABELS}")
+endfunction()

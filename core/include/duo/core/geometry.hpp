@@ -1,0 +1,23 @@
+#pragma once
+// Small planar value types shared by every component. Units: metres, radians.
+
+#include <Eigen/Core>
+
+namespace duo::core {
+
+using Vec2 = Eigen::Vector2d;
+
+//! A planar pose in the map frame: x right, y up, phi counter-clockwise from +x [rad].
+struct Pose2 {
+  double x{0.0};
+  double y{0.0};
+  double phi{0.0};
+
+  Vec2 position() const { return {x, y}; }
+  bool operator==(const Pose2&) const = default;
+};
+
+//! Wraps an angle into (-pi, pi].
+double wrap_angle(double a);
+
+}  // namespace duo::core

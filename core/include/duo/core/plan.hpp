@@ -1,0 +1,83 @@
+#pragma once
+// A plan, as ../shared/spec/plan.md defines it.
+
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace duo::core {
+
+//! One point of a time-stamped trajectory [s, m, m, rad].
+struct TrajectoryPoint {
+  double t{0}, x{0}, y{0}, phi{0};
+  bool operator==(const TrajectoryPoint&) const = default;
+};
+using Trajectory = std::vector<TrajectoryPoint>;
+
+enum class PlanStatus { kOk, kInfeasible, kError };
+const char* to_string(PlanStatus s);  // "ok" | "infeasible" | "error"
+//! Exit status of `duo plan` for a status: 0, 1, 2.
+int exit_code(PlanStatus s);
+
+//! The terms of Eq. 10 for a plan, each summed over both robots, weighted.
+struct CostTerms {
+  double total{0}, smooth{0}, dist{0}, obs{0}, expansion{0};
+  bool operator==(const CostTerms&) const = default;
+};
+
+struct NetSearchEntry {
+  double net_length{0};
+  double total{0};
+  double dist{0};
+  bool feasible{false};  // an extension of plan.md: whether that length gave an ok plan
+  bool operator==(const NetSearchEntry&) const = default;
+};
+
+struct Timing {
+  double total{0}, centerline{0}, baseline{0}, optimize{0};
+  bool operator==(const Timing&) const = default;
+};
+
+//! One failed feasibility check (plan.md "What makes a plan feasible").
+struct Violation {
+  int check{0};              // 1..8
+  std::string name;          // "ends", "steps", "separation", "clearance", "objects",
+                             // "gathering", "enclosure", "heading"
+  std::optional<std::string> robot;  // "left" | "right" where it applies
+  int index{-1};             // point, step or object index; -1 when none applies
+  std::string detail;
+  bool operator==(const Violation&) const = default;
+};
+
+struct Plan {
+  std::string scenario;
+  PlanStatus status{PlanStatus::kError};
+  std::string message;
+  double net_length{0};
+  double d_min{0};
+  double d_rest{0};
+  double step_time{0.2};
+  Trajectory left, right;
+  CostTerms cost;
+  std::vector<NetSearchEntry> net_search;
+  Timing timing;
+  bool feasible{false};
+  std::vector<Violation> violations;
+  bool operator==(const Plan&) const = default;
+};
+
+//! A plan file that cannot be used: what() names the file, the key and the fault.
+class PlanFileError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+//! JSON of plan.md. Reading validates shapes, lengths and finiteness; throws PlanFileError.
+std::string plan_to_json(const Plan& plan);
+Plan plan_from_json(const std::string& text, const std::string& display_name);
+void save_plan(const Plan& plan, const std::filesystem::path& file);
+Plan load_plan(const std::filesystem::path& file);
+
+}  // namespace duo::core

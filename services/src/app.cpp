@@ -1,0 +1,135 @@
+#include "duo/services/app.hpp"
+
+#include <systemd/sd-daemon.h>
+
+#include <csignal>
+#include <condition_variable>
+#include <cstdlib>
+#include <iostream>
+#include <mutex>
+#include <stdexcept>
+
+#include "duo/services/config.hpp"
+#include "duo/services/log.hpp"
+
+#ifndef DUO_VERSION
+#define DUO_VERSION "0.0.0"
+#endif
+
+namespace duo::app {
+namespace {
+
+std::atomic<bool> g_shutdown{false};
+std::mutex g_mutex;
+std::condition_variable g_cv;
+// Only an atomic store is async-signal-safe here; waiters poll the flag (wait_for_shutdown).
+extern "C" void on_signal(int) { g_shutdown.store(true); }
+
+int parse_domain(const char* name, const char* text) {
+  try {
+    std::size_t used = 0;
+    const int v = std::stoi(text, &used);
+    if (used != std::string(text).size() || v < 0 || v > 232) throw std::out_of_range("");
+    return v;
+  } catch (const std::exception&) {
+    throw std::invalid_argument(std::string(name) + "='" + text +
+                                "' is not a DDS domain id (0-232)");
+  }
+}
+
+}  // namespace
+
+void add_common_options(CLI::App& app, CommonOptions& options) {
+  app.set_version_flag("--version", std::string("tetherduo ") + DUO_VERSION);
+  app.add_option("--domain", options.domain, "DDS domain id (else DUO_DOMAIN_ID, ROS_DOMAIN_ID, 0)")
+      ->check(CLI::Range(0, 232));
+  app.add_option("--log-level", options.log_level, "trace|debug|info|warn|error")
+      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
+  app.add_option("--config", options.config, "YAML config file")->check(CLI::ExistingFile);
+}
+
+int resolve_domain(const std::optional<int>& flag) {
+  if (flag) return *flag;
+  for (const char* name : {"DUO_DOMAIN_ID", "ROS_DOMAIN_ID"}) {
+    const char* v = std::getenv(name);
+    if (v != nullptr && *v != '\0') return parse_domain(name, v);
+  }
+  return 0;
+}
+
+int run(CLI::App& app, int argc, char** argv, CommonOptions& options,
+        const std::function<int()>& body) {
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "error: " << app.get_name() << ": " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  try {
+    log::set_level(options.log_level);
+    return body();
+  } catch (const config::ConfigError& e) {
+    std::cerr << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    log::get(app.get_name())->error("{}", e.what());
+    return kExitFailed;
+  }
+}
+
+void install_signal_handlers() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    struct sigaction sa {};
+    sa.sa_handler = on_signal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, nullptr);
+    sigaction(SIGTERM, &sa, nullptr);
+    std::signal(SIGPIPE, SIG_IGN);
+  });
+}
+
+bool shutdown_requested() { return g_shutdown.load(); }
+
+void request_shutdown() {
+  g_shutdown.store(true);
+  std::lock_guard lock(g_mutex);
+  g_cv.notify_all();
+}
+
+bool wait_for_shutdown(std::chrono::milliseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  std::unique_lock lock(g_mutex);
+  // Signals cannot touch the condition variable, so poll the flag in short slices as well.
+  while (!g_shutdown.load()) {
+    const auto now = std::chrono::steady_clock::now();
+    if (now >= deadline) return false;
+    g_cv.wait_for(lock, std::min<std::chrono::steady_clock::duration>(
+                            deadline - now, std::chrono::milliseconds(20)));
+  }
+  return true;
+}
+
+void notify_ready() { sd_notify(0, "READY=1"); }
+void notify_stopping() { sd_notify(0, "STOPPING=1"); }
+void notify_status(const std::string& status) { sd_notify(0, ("STATUS=" + status).c_str()); }
+void notify_watchdog() {
+  if (watchdog_interval()) sd_notify(0, "WATCHDOG=1");
+}
+
+std::optional<std::chrono::microseconds> watchdog_interval() {
+  uint64_t usec = 0;
+  if (sd_watchdog_enabled(0, &usec) > 0) return std::chrono::microseconds(usec);
+  return std::nullopt;
+}
+
+}  // namespace duo::app
