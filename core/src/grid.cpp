@@ -1,5 +1,6 @@
 #include "duo/core/grid.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -48,8 +49,19 @@ bool OccupancyGrid::contains(const Vec2& p) const {
 void OccupancyGrid::paint_box(const Vec2& center, const Vec2& size) {
   const Vec2 lo = center - 0.5 * size;
   const Vec2 hi = center + 0.5 * size;
-  for (int iy = 0; iy < height_; ++iy) {
-    for (int ix = 0; ix < width_; ++ix) {
+  if (!lo.allFinite() || !hi.allFinite()) return;
+  // Visit only the cells near the box (one cell of slack each side), then decide each one by
+  // the exact test on its centre, so rounding in the index range cannot change the result.
+  auto first = [&](double v, double o, int n) {
+    return static_cast<int>(std::clamp(std::floor((v - o) / resolution_) - 1.0, 0.0, double(n)));
+  };
+  auto last = [&](double v, double o, int n) {
+    return static_cast<int>(std::clamp(std::ceil((v - o) / resolution_) + 1.0, -1.0, n - 1.0));
+  };
+  const int x0 = first(lo.x(), origin_.x(), width_), x1 = last(hi.x(), origin_.x(), width_);
+  const int y0 = first(lo.y(), origin_.y(), height_), y1 = last(hi.y(), origin_.y(), height_);
+  for (int iy = y0; iy <= y1; ++iy) {
+    for (int ix = x0; ix <= x1; ++ix) {
       const Vec2 c = cell_center(ix, iy);
       if (c.x() >= lo.x() && c.x() <= hi.x() && c.y() >= lo.y() && c.y() <= hi.y()) {
         set_occupied(ix, iy, true);
