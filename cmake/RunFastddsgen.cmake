@@ -1,0 +1,21 @@
+# cmake -P helper: runs fastddsgen on one IDL file and keeps only that file's own outputs.
+# fastddsgen also regenerates every included IDL next to the output; we drop those so each
+# type is compiled exactly once, from its own package folder.
+# Inputs: FASTDDSGEN, IDL_ROOT, IDL (path relative to IDL_ROOT), OUT_ROOT.
+get_filename_component(rel_dir ${IDL} DIRECTORY)
+get_filename_component(stem ${IDL} NAME_WE)
+set(tmp ${OUT_ROOT}/.tmp/${rel_dir}/${stem})
+file(REMOVE_RECURSE ${tmp})
+file(MAKE_DIRECTORY ${tmp} ${OUT_ROOT}/${rel_dir})
+execute_process(
+  COMMAND ${FASTDDSGEN} -typeros2 -cs -replace -I ${IDL_ROOT} -d ${tmp} -t ${tmp}
+          ${IDL_ROOT}/${IDL}
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT EXISTS ${tmp}/${stem}.h)
+  message(FATAL_ERROR "fastddsgen failed on ${IDL}:\n${out}\n${err}")
+endif()
+foreach(suffix .h .cxx PubSubTypes.h PubSubTypes.cxx)
+  file(COPY_FILE ${tmp}/${stem}${suffix} ${OUT_ROOT}/${rel_dir}/${stem}${suffix}
+       ONLY_IF_DIFFERENT)
+endforeach()
+file(REMOVE_RECURSE ${tmp})
