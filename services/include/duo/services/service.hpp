@@ -1,0 +1,204 @@
+#pragma once
+// Request/reply services as rmw_fastrtps maps them: requests on rq/<name>Request, replies on
+// rr/<name>Reply, each reply carrying the request's sample identity as its
+// related_sample_identity. The client also puts its reply reader's GUID in the request's
+// related_sample_identity, so that a server can wait until its reply writer has matched that
+// very reader before it answers: the first call after start-up is never lost.
+
+#include <chrono>
+#include <condition_variable>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+
+#include "duo/services/endpoint.hpp"
+
+namespace duo::services {
+
+class Node;
+
+enum class CallError {
+  kNone,
+  kNoServer,    // no server matched within the timeout
+  kTimedOut,    // a server was there, but no reply within the timeout
+  kServerGone,  // the server left (died or shut down) while the call was pending
+  kSendFailed,  // DDS refused to write the request
+};
+const char* to_string(CallError e);
+
+template <typename Rep>
+struct CallResult {
+  std::optional<Rep> reply;
+  CallError error{CallError::kNone};
+  std::string message;  // human-readable, names the service
+  bool ok() const { return reply.has_value(); }
+};
+
+//! Identifies one request at the server, to reply to it later (from any thread).
+struct RequestHandle {
+  eprosima::fastrtps::rtps::SampleIdentity request;
+  eprosima::fastrtps::rtps::GUID_t client_reply_reader;
+};
+
+namespace detail {
+//! Bounded wait of a server for the client's reply reader before replying.
+inline constexpr std::chrono::milliseconds kReplyMatchWait{2000};
+}  // namespace detail
+
+template <typename Req, typename Rep>
+class ServiceServer {
+ public:
+  //! Runs on a DDS thread per request. Reply now (server.reply(handle, rep)) or later from a
+  //! worker thread: the handler need not block.
+  using Handler = std::function<void(const RequestHandle&, const Req&)>;
+
+  ~ServiceServer() {
+    if (requests_) requests_->close();
+  }
+
+  //! Sends the reply to the one client that asked. Thread-safe. False if it could not be sent.
+  bool reply(const RequestHandle& handle, const Rep& response) {
+    // The client saw our writer before it called, but discovery is not symmetric in time: our
+    // writer may not have matched its reader yet. Wait (bounded) so the reply is not lost.
+    replies_->matches().wait_for_peer(handle.client_reply_reader, detail::kReplyMatchWait);
+    eprosima::fastrtps::rtps::WriteParams params;
+    params.related_sample_identity(handle.request);
+    return replies_->write(const_cast<Rep*>(&response), params);
+  }
+
+  const std::string& name() const { return name_; }
+  std::size_t client_count() const { return requests_->matches().count(); }
+
+ private:
+  friend class Node;
+  ServiceServer(std::string name, Handler handler)
+      : name_(std::move(name)), handler_(std::move(handler)) {}
+
+  ReaderEndpoint::SampleHandler sample_handler() {
+    return [this](void* sample, const eprosima::fastdds::dds::SampleInfo& info) {
+      RequestHandle handle{info.sample_identity, info.related_sample_identity.writer_guid()};
+      handler_(handle, *static_cast<const Req*>(sample));
+    };
+  }
+  void attach(std::shared_ptr<WriterEndpoint> replies, std::shared_ptr<ReaderEndpoint> requests) {
+    replies_ = std::move(replies);
+    requests_ = std::move(requests);
+  }
+
+  std::string name_;
+  Handler handler_;
+  std::shared_ptr<WriterEndpoint> replies_;
+  std::shared_ptr<ReaderEndpoint> requests_;
+};
+
+template <typename Req, typename Rep>
+class ServiceClient {
+ public:
+  ~ServiceClient() {
+    if (replies_) replies_->close();
+  }
+
+  //! True once a server's request reader and reply writer are both matched with us.
+  bool wait_for_service(std::chrono::milliseconds timeout) const {
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    if (!requests_->matches().wait_for(1, timeout)) return false;
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+        deadline - std::chrono::steady_clock::now());
+    return replies_->matches().wait_for(1, std::max(left, std::chrono::milliseconds(0)));
+  }
+  bool service_available() const {
+    return requests_->matches().count() > 0 && replies_->matches().count() > 0;
+  }
+
+  //! Sends a request and blocks for its reply, up to `timeout` in all. Thread-safe: many
+  //! threads may call at once, each gets its own reply.
+  CallResult<Rep> call(const Req& request, std::chrono::milliseconds timeout) {
+    CallResult<Rep> result;
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    if (!wait_for_service(timeout)) {
+      result.error = CallError::kNoServer;
+      result.message = "no server for " + name_ + " answered within " +
+                       std::to_string(timeout.count()) + " ms";
+      return result;
+    }
+    auto pending = std::make_shared<Pending>();
+    std::int64_t key = 0;
+    {
+      // Write under the lock so the reply cannot be handled before the call is registered.
+      std::lock_guard lock(mutex_);
+      eprosima::fastrtps::rtps::WriteParams params;
+      params.related_sample_identity().writer_guid(replies_->guid());
+      if (!requests_->write(const_cast<Req*>(&request), params)) {
+        result.error = CallError::kSendFailed;
+        result.message = "could not send the request to " + name_;
+        return result;
+      }
+      key = params.sample_identity().sequence_number().to64long();
+      pending_[key] = pending;
+    }
+    std::unique_lock lock(mutex_);
+    const bool done = cv_.wait_until(lock, deadline, [&] { return pending->done || gone_; });
+    pending_.erase(key);
+    if (pending->reply) {
+      result.reply = std::move(pending->reply);
+    } else if (done && gone_) {
+      result.error = CallError::kServerGone;
+      result.message = "the server of " + name_ + " went away before it replied";
+    } else {
+      result.error = CallError::kTimedOut;
+      result.message = "no reply from " + name_ + " within " + std::to_string(timeout.count()) +
+                       " ms";
+    }
+    return result;
+  }
+
+  const std::string& name() const { return name_; }
+
+ private:
+  friend class Node;
+  struct Pending {
+    bool done{false};
+    std::optional<Rep> reply;
+  };
+
+  explicit ServiceClient(std::string name) : name_(std::move(name)) {}
+
+  ReaderEndpoint::SampleHandler sample_handler() {
+    return [this](void* sample, const eprosima::fastdds::dds::SampleInfo& info) {
+      std::lock_guard lock(mutex_);
+      // Replies to other clients share the topic: keep only those to our request writer.
+      if (!requests_ || info.related_sample_identity.writer_guid() != requests_->guid()) return;
+      const auto it = pending_.find(info.related_sample_identity.sequence_number().to64long());
+      if (it == pending_.end()) return;  // a late reply to a call that timed out
+      it->second->reply = *static_cast<const Rep*>(sample);
+      it->second->done = true;
+      cv_.notify_all();
+    };
+  }
+
+  void attach(std::shared_ptr<WriterEndpoint> requests, std::shared_ptr<ReaderEndpoint> replies) {
+    std::lock_guard lock(mutex_);
+    requests_ = std::move(requests);
+    replies_ = std::move(replies);
+    // A server that leaves (its reply writer unmatched) fails every pending call at once.
+    replies_->matches().set_on_change([this](std::size_t count) {
+      std::lock_guard l(mutex_);
+      gone_ = count == 0 && !pending_.empty();
+      if (count > 0) gone_ = false;
+      cv_.notify_all();
+    });
+  }
+
+  std::string name_;
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  std::map<std::int64_t, std::shared_ptr<Pending>> pending_;
+  bool gone_{false};
+  std::shared_ptr<WriterEndpoint> requests_;
+  std::shared_ptr<ReaderEndpoint> replies_;
+};
+
+}  // namespace duo::services

@@ -1,0 +1,189 @@
+#include "node_core.hpp"
+
+#include <sstream>
+#include <stdexcept>
+
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+
+#include "duo/services/log.hpp"
+
+namespace duo::services {
+
+namespace dds = eprosima::fastdds::dds;
+namespace rtps = eprosima::fastrtps::rtps;
+
+namespace {
+std::string guid_string(const rtps::GUID_t& guid) {
+  std::ostringstream os;
+  os << guid;
+  return os.str();
+}
+}  // namespace
+
+NodeCore::NodeCore(const NodeOptions& options)
+    : options_(options), log_(log::get("dds")) {
+  auto* factory = dds::DomainParticipantFactory::get_instance();
+  // Start from the default profile so a deployment's XML (FASTRTPS_DEFAULT_PROFILES_FILE,
+  // see deploy/dds/) can set transports and discovery servers.
+  dds::DomainParticipantQos qos = factory->get_default_participant_qos();
+  qos.name(fully_qualified_name());
+  // ROS 2 puts the enclave in user data; we also put the node's name and namespace there so
+  // any DDS tool can tell who a participant is.
+  const std::string user = "enclave=/;name=" + options_.name + ";namespace=" + options_.ns + ";";
+  qos.user_data().data_vec(std::vector<rtps::octet>(user.begin(), user.end()));
+  // A process that dies without saying goodbye is noticed within the lease.
+  const double lease = std::chrono::duration<double>(options_.lease_duration).count();
+  auto& discovery = qos.wire_protocol().builtin.discovery_config;
+  discovery.leaseDuration = eprosima::fastrtps::Duration_t(lease);
+  discovery.leaseDuration_announcementperiod = eprosima::fastrtps::Duration_t(lease / 4.0);
+
+  participant_ = factory->create_participant(options_.domain_id, qos, this,
+                                             dds::StatusMask::none());
+  if (participant_ == nullptr) {
+    throw std::runtime_error("could not create the DDS participant of " + fully_qualified_name() +
+                             " on domain " + std::to_string(options_.domain_id));
+  }
+  publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
+  subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
+  if (publisher_ == nullptr || subscriber_ == nullptr) {
+    throw std::runtime_error("could not create the DDS publisher/subscriber of " +
+                             fully_qualified_name());
+  }
+  log_->debug("node {} joined domain {}", fully_qualified_name(), options_.domain_id);
+}
+
+NodeCore::~NodeCore() {
+  if (participant_ == nullptr) return;
+  participant_->set_listener(nullptr);
+  participant_->delete_contained_entities();
+  dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+}
+
+std::string NodeCore::fully_qualified_name() const {
+  if (options_.ns.empty() || options_.ns == "/") return "/" + options_.name;
+  return options_.ns + "/" + options_.name;
+}
+
+dds::Topic* NodeCore::acquire_topic(const std::string& name, dds::TypeSupport type) {
+  std::lock_guard lock(topics_mutex_);
+  auto& entry = topics_[name];
+  if (entry.topic == nullptr) {
+    const std::string type_name = type.get_type_name();
+    if (participant_->find_type(type_name).empty() &&
+        type.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
+      throw std::runtime_error("could not register DDS type " + type_name);
+    }
+    entry.topic = participant_->create_topic(name, type_name, dds::TOPIC_QOS_DEFAULT);
+    if (entry.topic == nullptr) {
+      topics_.erase(name);
+      throw std::runtime_error("could not create DDS topic " + name + " of type " + type_name +
+                               " (is the name used with another type?)");
+    }
+  }
+  ++entry.users;
+  return entry.topic;
+}
+
+void NodeCore::release_topic(dds::Topic* topic) {
+  std::lock_guard lock(topics_mutex_);
+  for (auto it = topics_.begin(); it != topics_.end(); ++it) {
+    if (it->second.topic != topic) continue;
+    if (--it->second.users == 0) {
+      participant_->delete_topic(topic);
+      topics_.erase(it);
+    }
+    return;
+  }
+}
+
+std::string NodeCore::participant_name(const rtps::GuidPrefix_t& prefix) const {
+  const auto it = participants_.find(prefix);
+  if (it != participants_.end() && !it->second.empty()) return it->second;
+  std::ostringstream os;
+  os << prefix;
+  return "participant " + os.str();
+}
+
+void NodeCore::on_participant_discovery(dds::DomainParticipant*,
+                                        rtps::ParticipantDiscoveryInfo&& info) {
+  std::lock_guard lock(graph_mutex_);
+  const auto prefix = info.info.m_guid.guidPrefix;
+  using S = rtps::ParticipantDiscoveryInfo;
+  if (info.status == S::DISCOVERED_PARTICIPANT || info.status == S::CHANGED_QOS_PARTICIPANT) {
+    participants_[prefix] = info.info.m_participantName.to_string();
+  } else {
+    const std::string name = participant_name(prefix);
+    log_->debug("{} left the domain ({})", name,
+                info.status == S::DROPPED_PARTICIPANT ? "lease expired" : "said goodbye");
+    participants_.erase(prefix);
+    for (auto it = endpoints_.begin(); it != endpoints_.end();) {
+      it = it->second.participant == prefix ? endpoints_.erase(it) : std::next(it);
+    }
+  }
+}
+
+void NodeCore::on_subscriber_discovery(dds::DomainParticipant*, rtps::ReaderDiscoveryInfo&& info) {
+  std::lock_guard lock(graph_mutex_);
+  const auto& d = info.info;
+  if (info.status == rtps::ReaderDiscoveryInfo::REMOVED_READER) {
+    endpoints_.erase(d.guid());
+    return;
+  }
+  RemoteEndpoint e;
+  e.participant = d.guid().guidPrefix;
+  e.info.topic = d.topicName().to_string();
+  e.info.type = d.typeName().to_string();
+  e.info.writer = false;
+  e.info.reliable = d.m_qos.m_reliability.kind == dds::RELIABLE_RELIABILITY_QOS;
+  e.info.transient_local = d.m_qos.m_durability.kind != dds::VOLATILE_DURABILITY_QOS;
+  endpoints_[d.guid()] = std::move(e);
+}
+
+void NodeCore::on_publisher_discovery(dds::DomainParticipant*, rtps::WriterDiscoveryInfo&& info) {
+  std::lock_guard lock(graph_mutex_);
+  const auto& d = info.info;
+  if (info.status == rtps::WriterDiscoveryInfo::REMOVED_WRITER) {
+    endpoints_.erase(d.guid());
+    return;
+  }
+  RemoteEndpoint e;
+  e.participant = d.guid().guidPrefix;
+  e.info.topic = d.topicName().to_string();
+  e.info.type = d.typeName().to_string();
+  e.info.writer = true;
+  e.info.reliable = d.m_qos.m_reliability.kind == dds::RELIABLE_RELIABILITY_QOS;
+  e.info.transient_local = d.m_qos.m_durability.kind != dds::VOLATILE_DURABILITY_QOS;
+  endpoints_[d.guid()] = std::move(e);
+}
+
+GraphSnapshot NodeCore::graph() const {
+  std::lock_guard lock(graph_mutex_);
+  GraphSnapshot g;
+  for (const auto& [prefix, name] : participants_) {
+    std::ostringstream os;
+    os << prefix;
+    g.participants.push_back({name, os.str()});
+  }
+  for (const auto& [guid, e] : endpoints_) {
+    GraphEndpoint out = e.info;
+    out.participant = participant_name(e.participant);
+    g.endpoints.push_back(std::move(out));
+  }
+  return g;
+}
+
+std::string NodeCore::describe_peers(const std::string& dds_topic, bool want_writers) const {
+  std::lock_guard lock(graph_mutex_);
+  std::string out;
+  for (const auto& [guid, e] : endpoints_) {
+    if (e.info.topic != dds_topic || e.info.writer != want_writers) continue;
+    if (!out.empty()) out += ", ";
+    out += participant_name(e.participant) + " (" + (e.info.reliable ? "reliable" : "best effort") +
+           ", " + (e.info.transient_local ? "transient local" : "volatile") + ", " +
+           guid_string(guid) + ")";
+  }
+  return out.empty() ? "an undiscovered peer" : out;
+}
+
+}  // namespace duo::services

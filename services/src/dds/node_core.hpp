@@ -1,0 +1,74 @@
+#pragma once
+// The DDS entities one Node owns, shared by its endpoints (which keep it alive).
+
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+#include <spdlog/logger.h>
+
+#include "duo/services/graph.hpp"
+#include "duo/services/node.hpp"
+
+namespace duo::services {
+
+class NodeCore : public eprosima::fastdds::dds::DomainParticipantListener {
+ public:
+  explicit NodeCore(const NodeOptions& options);
+  ~NodeCore() override;
+
+  eprosima::fastdds::dds::DomainParticipant* participant() const { return participant_; }
+  eprosima::fastdds::dds::Publisher* publisher() const { return publisher_; }
+  eprosima::fastdds::dds::Subscriber* subscriber() const { return subscriber_; }
+  spdlog::logger& log() const { return *log_; }
+  const NodeOptions& options() const { return options_; }
+  std::string fully_qualified_name() const;
+
+  //! One Topic per name per participant, shared by the endpoints that use it.
+  eprosima::fastdds::dds::Topic* acquire_topic(const std::string& name,
+                                               eprosima::fastdds::dds::TypeSupport type);
+  void release_topic(eprosima::fastdds::dds::Topic* topic);
+
+  GraphSnapshot graph() const;
+  //! Names the remote endpoints on `dds_topic` (of the other kind: readers for a writer)
+  //! whose reliability differs from `reliable`: who a QoS event is about.
+  std::string describe_peers(const std::string& dds_topic, bool want_writers) const;
+
+  void on_participant_discovery(eprosima::fastdds::dds::DomainParticipant*,
+                                eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override;
+  void on_subscriber_discovery(eprosima::fastdds::dds::DomainParticipant*,
+                               eprosima::fastrtps::rtps::ReaderDiscoveryInfo&& info) override;
+  void on_publisher_discovery(eprosima::fastdds::dds::DomainParticipant*,
+                              eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override;
+
+ private:
+  struct TopicEntry {
+    eprosima::fastdds::dds::Topic* topic{nullptr};
+    int users{0};
+  };
+  struct RemoteEndpoint {
+    GraphEndpoint info;
+    eprosima::fastrtps::rtps::GuidPrefix_t participant;
+  };
+  std::string participant_name(const eprosima::fastrtps::rtps::GuidPrefix_t& prefix) const;
+
+  NodeOptions options_;
+  std::shared_ptr<spdlog::logger> log_;
+  eprosima::fastdds::dds::DomainParticipant* participant_{nullptr};
+  eprosima::fastdds::dds::Publisher* publisher_{nullptr};
+  eprosima::fastdds::dds::Subscriber* subscriber_{nullptr};
+  std::mutex topics_mutex_;
+  std::map<std::string, TopicEntry> topics_;
+  mutable std::mutex graph_mutex_;
+  std::map<eprosima::fastrtps::rtps::GuidPrefix_t, std::string> participants_;
+  std::map<eprosima::fastrtps::rtps::GUID_t, RemoteEndpoint> endpoints_;
+};
+
+}  // namespace duo::services

@@ -1,0 +1,96 @@
+#include "duo/services/node.hpp"
+
+#include <stdexcept>
+
+#include "dds/node_core.hpp"
+
+namespace duo::services {
+namespace {
+
+bool valid_token(const std::string& t) {
+  if (t.empty() || std::isdigit(static_cast<unsigned char>(t[0]))) return false;
+  for (char c : t) {
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') return false;
+  }
+  return true;
+}
+
+void check_name(const std::string& full) {
+  // A ROS name: "/" separated tokens of [A-Za-z0-9_], none starting with a digit.
+  if (full.empty() || full[0] != '/') throw std::invalid_argument("invalid ROS name '" + full + "'");
+  std::size_t start = 1;
+  while (start <= full.size()) {
+    const auto end = full.find('/', start);
+    const std::string token = full.substr(start, end == std::string::npos ? end : end - start);
+    if (!valid_token(token)) throw std::invalid_argument("invalid ROS name '" + full + "'");
+    if (end == std::string::npos) break;
+    start = end + 1;
+  }
+}
+
+}  // namespace
+
+Node::Node(const NodeOptions& options) {
+  if (!valid_token(options.name)) {
+    throw std::invalid_argument("invalid node name '" + options.name + "'");
+  }
+  if (options.ns != "/") check_name(options.ns);
+  core_ = std::make_shared<NodeCore>(options);
+}
+
+Node::Node(const std::string& name, const std::string& ns, int domain_id)
+    : Node(NodeOptions{name, ns, domain_id}) {}
+
+Node::~Node() = default;
+
+const std::string& Node::name() const { return core_->options().name; }
+const std::string& Node::ns() const { return core_->options().ns; }
+std::string Node::fully_qualified_name() const { return core_->fully_qualified_name(); }
+int Node::domain_id() const { return core_->options().domain_id; }
+
+std::string Node::resolve(const std::string& name) const {
+  std::string full;
+  if (name.rfind("~/", 0) == 0) {
+    full = fully_qualified_name() + name.substr(1);
+  } else if (!name.empty() && name[0] == '/') {
+    full = name;
+  } else {
+    full = (ns() == "/" ? "" : ns()) + "/" + name;
+  }
+  check_name(full);
+  return full;
+}
+
+GraphSnapshot Node::graph() const { return core_->graph(); }
+
+QosProfile Node::service_qos() {
+  QosProfile q = QosProfile::reliable();
+  q.history = QosProfile::History::kKeepAll;
+  return q;
+}
+
+std::shared_ptr<WriterEndpoint> Node::make_writer(const std::string& dds_topic,
+                                                  eprosima::fastdds::dds::TypeSupport type,
+                                                  const QosProfile& qos) {
+  return std::make_shared<WriterEndpoint>(core_, dds_topic, type, qos);
+}
+
+std::shared_ptr<ReaderEndpoint> Node::make_reader(const std::string& dds_topic,
+                                                  eprosima::fastdds::dds::TypeSupport type,
+                                                  const QosProfile& qos,
+                                                  ReaderEndpoint::SampleHandler handler) {
+  return std::make_shared<ReaderEndpoint>(core_, dds_topic, type, qos, std::move(handler));
+}
+
+const char* to_string(CallError e) {
+  switch (e) {
+    case CallError::kNone: return "none";
+    case CallError::kNoServer: return "no server";
+    case CallError::kTimedOut: return "timed out";
+    case CallError::kServerGone: return "server gone";
+    case CallError::kSendFailed: return "send failed";
+  }
+  return "unknown";
+}
+
+}  // namespace duo::services
