@@ -1,0 +1,275 @@
+// Reading a scenario file (../shared/spec/scenario.md) into a Scenario. This file checks the
+// shape and type of every value; validate_and_finish (scenario_rules.cpp) then applies the
+// rules that relate values to each other and to the map.
+#include <fstream>
+#include <sstream>
+
+#include "duo/core/map_image.hpp"
+#include "duo/core/scenario.hpp"
+#include "duo/services/log.hpp"
+#include "yaml_fields.hpp"
+
+namespace duo::core {
+namespace {
+
+using yaml::Field;
+using yaml::Mapping;
+
+constexpr std::size_t kMaxFileBytes = 4u * 1024u * 1024u;
+constexpr double kDefaultResolution = 0.05;  // [m] when a size-only map gives none
+
+std::string fmt(double v) {
+  std::ostringstream ss;
+  ss << v;
+  return ss.str();
+}
+
+double positive(const Field& f) {
+  const double v = f.number();
+  if (!(v > 0)) f.fail("must be positive, got " + f.render());
+  return v;
+}
+
+double fraction(const Field& f) {
+  const double v = f.number();
+  if (v < 0 || v > 1) f.fail("must be between 0 and 1, got " + f.render());
+  return v;
+}
+
+Vec2 point(const Field& f) {
+  const auto v = f.numbers(2, "[x, y]");
+  return {v[0], v[1]};
+}
+
+Pose2 pose(const Field& f) {
+  const auto v = f.numbers(3, "[x, y, heading]");
+  return {v[0], v[1], v[2]};
+}
+
+// Cells along one side of a size-only map: a whole number of cells, or refused.
+int cells_along(const Field& f, double metres, double resolution) {
+  const double cells = metres / resolution;
+  const double whole = std::round(cells);
+  if (std::abs(cells - whole) > 1e-6 * std::max(1.0, whole) || whole < 1) {
+    f.fail("must be a whole number of cells of map.resolution (" + fmt(resolution) + " m), got " +
+           fmt(metres) + " m = " + fmt(cells) + " cells");
+  }
+  if (whole > kMaxMapCells) f.fail("is too large: " + fmt(whole) + " cells");
+  return static_cast<int>(whole);
+}
+
+OccupancyGrid read_map(const Mapping& map, const std::filesystem::path& base_dir,
+                       std::vector<Box>& boxes) {
+  const auto image = map.optional("image");
+  const auto size = map.optional("size");
+  const auto resolution_field = map.optional("resolution");
+  if (!image && !size) map.self().fail("needs an image or a size");
+  if (image && !resolution_field) {
+    throw ScenarioError(map.self().file, "map.resolution", "is required with map.image");
+  }
+  const double resolution = resolution_field ? positive(*resolution_field) : kDefaultResolution;
+
+  Vec2 origin = Vec2::Zero();
+  if (const auto f = map.optional("origin")) {
+    const auto v = f->numbers(3, "[x, y, yaw]");
+    if (v[2] != 0) f->fail("yaw must be 0 (rotated maps are not supported), got " + fmt(v[2]));
+    origin = {v[0], v[1]};
+  }
+
+  OccupancyGrid grid;
+  if (image) {
+    ImageThresholds thresholds;
+    if (const auto f = map.optional("negate")) {
+      const int v = f->integer();
+      if (v != 0 && v != 1) f->fail("must be 0 or 1, got " + f->render());
+      thresholds.negate = v == 1;
+    }
+    if (const auto f = map.optional("occupied_thresh")) thresholds.occupied_thresh = fraction(*f);
+    if (const auto f = map.optional("free_thresh")) thresholds.free_thresh = fraction(*f);
+    if (!(thresholds.free_thresh < thresholds.occupied_thresh)) {
+      throw ScenarioError(map.self().file, "map.free_thresh",
+                          "must be below map.occupied_thresh (" +
+                              fmt(thresholds.occupied_thresh) + "), got " +
+                              fmt(thresholds.free_thresh));
+    }
+    const std::string name = image->text();
+    const std::filesystem::path path = base_dir / name;
+    GrayImage picture;
+    try {
+      picture = read_map_image(path);
+    } catch (const MapImageError& e) {
+      image->fail("image '" + path.string() + "' " + e.what());
+    }
+    grid = grid_from_image(picture, resolution, origin, thresholds);
+    if (size) {
+      const auto v = size->numbers(2, "[width, height]");
+      const Vec2 actual = grid.size_m();
+      if (std::abs(v[0] - actual.x()) > 0.5 * resolution ||
+          std::abs(v[1] - actual.y()) > 0.5 * resolution) {
+        size->fail("[" + fmt(v[0]) + ", " + fmt(v[1]) + "] does not match the image '" +
+                   path.string() + "' (" + std::to_string(grid.width()) + " x " +
+                   std::to_string(grid.height()) + " pixels = " + fmt(actual.x()) + " x " +
+                   fmt(actual.y()) + " m at " + fmt(resolution) + " m)");
+      }
+    }
+  } else {
+    for (const char* key : {"negate", "occupied_thresh", "free_thresh"}) {
+      if (const auto f = map.optional(key)) f->fail("only applies with map.image");
+    }
+    const auto v = size->numbers(2, "[width, height]");
+    if (!(v[0] > 0) || !(v[1] > 0)) size->fail("must be positive, got " + size->render());
+    const int w = cells_along(*size, v[0], resolution);
+    const int h = cells_along(*size, v[1], resolution);
+    if (static_cast<long>(w) * h > kMaxMapCells) {
+      size->fail("is too large: " + std::to_string(w) + " x " + std::to_string(h) +
+                 " cells, more than " + std::to_string(kMaxMapCells));
+    }
+    grid = OccupancyGrid(w, h, resolution, origin);
+  }
+
+  if (const auto f = map.optional("obstacles")) {
+    for (const Field& item : f->items()) {
+      const Mapping box(item, {"center", "size"});
+      Box b;
+      b.center = point(box.required("center"));
+      const Field size_field = box.required("size");
+      b.size = point(size_field);
+      if (!(b.size.x() > 0) || !(b.size.y() > 0)) {
+        size_field.fail("must be positive, got " + size_field.render());
+      }
+      grid.paint_box(b.center, b.size);
+      boxes.push_back(b);
+    }
+  }
+  return grid;
+}
+
+void read_planner(const Mapping& planner, PlannerOptions& options) {
+  if (const auto f = planner.optional("N")) {
+    if (f->is_auto()) {
+      options.N.reset();
+    } else {
+      options.N = f->integer();
+    }
+  }
+  if (const auto f = planner.optional("safety_margin")) options.safety_margin = f->number();
+  if (const auto f = planner.optional("step_length_max")) options.step_length_max = f->number();
+  if (const auto f = planner.optional("step_turn_max")) options.step_turn_max = f->number();
+  if (const auto f = planner.optional("step_time")) options.step_time = f->number();
+  if (const auto f = planner.optional("iterations")) options.iterations = f->integer();
+  if (const auto f = planner.optional("expansion_cost")) {
+    const auto e = expansion_from_string(f->text());
+    if (!e) f->fail("expected u_shape, none or fixed, got " + f->render());
+    options.expansion = *e;
+  }
+  if (const auto f = planner.optional("weights")) {
+    const Mapping w(*f, {"t1", "t2", "K1", "K2", "K3", "kd1", "kd2", "b1", "b2", "b3", "a1",
+                         "a2", "a3", "a4"});
+    Weights& out = options.weights;
+    const std::pair<const char*, double*> keys[] = {
+        {"t1", &out.t1},   {"t2", &out.t2},   {"K1", &out.K1}, {"K2", &out.K2},
+        {"K3", &out.K3},   {"kd1", &out.kd1}, {"kd2", &out.kd2}, {"b1", &out.b1},
+        {"b2", &out.b2},   {"b3", &out.b3},   {"a1", &out.a1}, {"a2", &out.a2},
+        {"a3", &out.a3},   {"a4", &out.a4}};
+    for (const auto& [key, value] : keys) {
+      if (const auto v = w.optional(key)) *value = v->number();
+    }
+  }
+}
+
+}  // namespace
+
+Scenario parse_scenario(const std::string& yaml_text, const std::string& display_name,
+                        const std::filesystem::path& base_dir) {
+  if (yaml_text.size() > kMaxFileBytes) {
+    throw ScenarioError(display_name, "", "the file is larger than 4 MiB");
+  }
+  const Field root = yaml::load(yaml_text, display_name);
+  if (!root.node || root.node.IsNull()) throw ScenarioError(display_name, "", "the file is empty");
+  const Mapping top(root, {"name", "map", "objects", "start", "goal", "robot", "net", "planner"});
+
+  Scenario s;
+  s.name = top.required("name").text();
+
+  if (const auto f = top.optional("robot")) {
+    const Mapping robot(*f, {"radius"});
+    if (const auto r = robot.optional("radius")) s.robot_radius = r->number();
+  }
+
+  s.grid = read_map(Mapping(top.required("map"),
+                            {"image", "resolution", "origin", "negate", "occupied_thresh",
+                             "free_thresh", "size", "obstacles"}),
+                    base_dir, s.obstacles);
+
+  const Field objects = top.required("objects");
+  for (const Field& item : objects.items()) {
+    const Mapping object(item, {"position", "size", "mass"});
+    ObjectSpec o;
+    o.position = point(object.required("position"));
+    if (const auto f = object.optional("size")) o.size = f->number();
+    if (const auto f = object.optional("mass")) o.mass = f->number();
+    s.objects.push_back(o);
+  }
+
+  for (const char* which : {"start", "goal"}) {
+    const Mapping poses(top.required(which), {"left", "right"});
+    const bool start = std::string(which) == "start";
+    (start ? s.start_left : s.goal_left) = pose(poses.required("left"));
+    (start ? s.start_right : s.goal_right) = pose(poses.required("right"));
+  }
+
+  bool search_given = false;
+  if (const auto f = top.optional("net")) {
+    const Mapping net(*f, {"length", "search"});
+    if (const auto length = net.optional("length")) {
+      if (!length->is_auto()) s.net.length = length->number();
+    }
+    if (const auto search = net.optional("search")) {
+      const auto v = search->numbers(2, "[shortest, longest]");
+      s.net.search_min = v[0];
+      s.net.search_max = v[1];
+      search_given = true;
+      if (s.net.length) {
+        log::get("core")->warn("{}: net.search is ignored: net.length is fixed at {} m",
+                               display_name, *s.net.length);
+      }
+    }
+  }
+  if (!search_given) {
+    // The default range, kept above the robots' own width (scenario.md: search > 2 r).
+    s.net.search_min = std::max(0.6, 2.0 * s.robot_radius + 0.05);
+    s.net.search_max = std::max(4.0, 2.0 * s.net.search_min);
+  }
+
+  s.planner.safety_margin = s.robot_radius;  // gamma defaults to robot.radius
+  if (const auto f = top.optional("planner")) {
+    read_planner(Mapping(*f, {"N", "safety_margin", "step_length_max", "step_turn_max",
+                              "step_time", "iterations", "expansion_cost", "weights"}),
+                 s.planner);
+  }
+
+  validate_and_finish(s, display_name);
+  return s;
+}
+
+Scenario load_scenario(const std::filesystem::path& file) {
+  const std::string display = file.string();
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec)) {
+    throw ScenarioError(display, "",
+                        std::filesystem::exists(file, ec) ? "is not a regular file"
+                                                          : "no such file");
+  }
+  if (std::filesystem::file_size(file, ec) > kMaxFileBytes) {
+    throw ScenarioError(display, "", "the file is larger than 4 MiB");
+  }
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw ScenarioError(display, "", "cannot be read");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  Scenario s = parse_scenario(ss.str(), display, file.parent_path());
+  s.source = file;
+  return s;
+}
+
+}  // namespace duo::core

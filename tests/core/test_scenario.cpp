@@ -1,0 +1,355 @@
+// The scenario reader: every rule of scenario.md, the shared good and bad files.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "duo/core/scenario.hpp"
+
+namespace duo::core {
+namespace {
+
+using ::testing::HasSubstr;
+namespace fs = std::filesystem;
+
+const fs::path kShared = DUO_SHARED_DIR;
+const fs::path kOwn = fs::path(DUO_SOURCE_DIR) / "scenarios";
+
+// A valid scenario; tests replace one line to break one rule.
+const std::string kBase = R"(name: base
+map:
+  resolution: 0.05
+  size: [5.0, 3.0]
+  obstacles:
+    - {center: [2.5, 2.7], size: [0.4, 0.2]}
+objects:
+  - {position: [1.6, 1.5]}
+  - {position: [2.5, 1.7], size: 0.08, mass: 0.03}
+start:
+  left:  [0.6, 1.8, 0.0]
+  right: [0.6, 1.2, 0.0]
+goal:
+  left:  [4.4, 1.8, 0.0]
+  right: [4.4, 1.2, 0.0]
+robot: {radius: 0.21}
+net: {length: 1.45}
+)";
+
+std::string replace(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+// The message of the refusal, or "" when the text was accepted.
+std::string refusal(const std::string& text, const fs::path& base_dir = {}) {
+  try {
+    parse_scenario(text, "t.yaml", base_dir);
+  } catch (const ScenarioError& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(what.find('\n'), std::string::npos) << "one line: " << what;
+    EXPECT_EQ(what.rfind("error: t.yaml: ", 0), 0u) << what;
+    return what;
+  }
+  return "";
+}
+
+TEST(ScenarioReader, AcceptsTheBaseScenario) {
+  const Scenario s = parse_scenario(kBase, "t.yaml");
+  EXPECT_EQ(s.name, "base");
+  EXPECT_EQ(s.grid.width(), 100);
+  EXPECT_EQ(s.grid.height(), 60);
+  EXPECT_TRUE(s.grid.occupied_at(Vec2(2.5, 2.7)));
+  EXPECT_FALSE(s.grid.occupied_at(Vec2(2.0, 2.7)));
+  ASSERT_EQ(s.objects.size(), 2u);
+  EXPECT_DOUBLE_EQ(s.objects[1].size, 0.08);
+  EXPECT_EQ(s.objects[1].mass, 0.03);
+  EXPECT_FALSE(s.objects[0].mass.has_value());
+  EXPECT_EQ(s.start_right, (Pose2{0.6, 1.2, 0.0}));
+  EXPECT_EQ(s.net.length, 1.45);
+  EXPECT_DOUBLE_EQ(s.planner.safety_margin, 0.21) << "gamma defaults to robot.radius";
+  EXPECT_EQ(s.circles.size(), 2u);
+}
+
+TEST(ScenarioReader, ReadsEveryPlannerOverride) {
+  const Scenario s = parse_scenario(kBase + R"(planner:
+  N: 150
+  safety_margin: 0.25
+  step_length_max: 0.04
+  step_turn_max: 0.2
+  step_time: 0.1
+  iterations: 3
+  expansion_cost: fixed
+  weights: {t1: 1, t2: 2, K1: 3, K2: 4, K3: 5, kd1: 6, kd2: 7, b1: 8, b2: 9, b3: 10, a1: 11,
+            a2: 12, a3: 13, a4: 14}
+)",
+                                    "t.yaml");
+  EXPECT_EQ(s.planner.N, 150);
+  EXPECT_DOUBLE_EQ(s.planner.safety_margin, 0.25);
+  EXPECT_DOUBLE_EQ(s.planner.step_length_max, 0.04);
+  EXPECT_DOUBLE_EQ(s.planner.step_turn_max, 0.2);
+  EXPECT_DOUBLE_EQ(s.planner.step_time, 0.1);
+  EXPECT_EQ(s.planner.iterations, 3);
+  EXPECT_EQ(s.planner.expansion, ExpansionCost::kFixed);
+  EXPECT_DOUBLE_EQ(s.planner.weights.t1, 1);
+  EXPECT_DOUBLE_EQ(s.planner.weights.K3, 5);
+  EXPECT_DOUBLE_EQ(s.planner.weights.a4, 14);
+}
+
+TEST(ScenarioReader, DefaultsNetToAutoOverTheDefaultRange) {
+  const Scenario s = parse_scenario(replace(kBase, "net: {length: 1.45}\n", ""), "t.yaml");
+  EXPECT_FALSE(s.net.length.has_value());
+  EXPECT_DOUBLE_EQ(s.net.search_min, 0.6);
+  EXPECT_DOUBLE_EQ(s.net.search_max, 4.0);
+  const Scenario a = parse_scenario(
+      replace(kBase, "net: {length: 1.45}", "net: {length: auto, search: [0.9, 2.5]}\nplanner: {N: auto}"),
+      "t.yaml");
+  EXPECT_FALSE(a.net.length.has_value());
+  EXPECT_FALSE(a.planner.N.has_value());
+  EXPECT_DOUBLE_EQ(a.net.search_min, 0.9);
+  EXPECT_DOUBLE_EQ(a.net.search_max, 2.5);
+}
+
+TEST(ScenarioReader, WrapsHeadings) {
+  const Scenario s =
+      parse_scenario(replace(kBase, "left:  [4.4, 1.8, 0.0]", "left:  [4.4, 1.8, 6.5]"), "t.yaml");
+  EXPECT_NEAR(s.goal_left.phi, 6.5 - 2 * M_PI, 1e-12);
+}
+
+struct Broken {
+  const char* from;
+  const char* to;
+  const char* expect;  // a substring of the refusal
+};
+
+class ScenarioRule : public ::testing::TestWithParam<Broken> {};
+
+TEST_P(ScenarioRule, IsEnforced) {
+  const Broken b = GetParam();
+  EXPECT_THAT(refusal(replace(kBase, b.from, b.to)), HasSubstr(b.expect));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    EveryRule, ScenarioRule,
+    ::testing::Values(
+        Broken{"name: base", "name: my lab", "name: must be letters"},
+        Broken{"name: base\n", "", "t.yaml: name: is required"},
+        Broken{"robot: {radius: 0.21}", "robot: {radius: 0.21, colour: red}",
+               "robot.colour: unknown key"},
+        Broken{"net: {length: 1.45}", "net: {length: 1.45}\nplan: {}",
+               "t.yaml: plan: unknown key (did you mean 'planner'?)"},
+        Broken{"robot: {radius: 0.21}", "robot: {radius: 0.21, radius: 0.3}",
+               "robot.radius: duplicate key"},
+        Broken{"{position: [1.6, 1.5]}", "{position: [1.0]}",
+               "objects[0].position: expected [x, y], got [1.0]"},
+        Broken{"{position: [1.6, 1.5]}", "{position: [1.6, abc]}", "objects[0].position: expected"},
+        Broken{"{position: [1.6, 1.5]}", "{position: [1.6, .inf]}",
+               "objects[0].position: must be finite"},
+        Broken{"size: 0.08", "size: -0.08", "objects[1].size: must be positive"},
+        Broken{"mass: 0.03", "mass: 0", "objects[1].mass: must be positive"},
+        Broken{"{position: [1.6, 1.5]}", "{position: [5.6, 1.5]}",
+               "objects[0].position: (5.6, 1.5) lies outside the map"},
+        Broken{"objects:\n  - {position: [1.6, 1.5]}\n  - {position: [2.5, 1.7], size: 0.08, mass: 0.03}",
+               "objects: []", "objects: needs at least one object"},
+        Broken{"resolution: 0.05", "resolution: 0", "map.resolution: must be positive"},
+        Broken{"size: [5.0, 3.0]", "size: [5.02, 3.0]", "map.size: must be a whole number of cells"},
+        Broken{"size: [5.0, 3.0]", "size: [5.0, -3.0]", "map.size: must be positive"},
+        Broken{"size: [5.0, 3.0]", "origin: [0, 0, 0]", "map: needs an image or a size"},
+        Broken{"size: [5.0, 3.0]", "size: [5.0, 3.0]\n  origin: [0, 0, 0.3]",
+               "map.origin: yaw must be 0"},
+        Broken{"size: [5.0, 3.0]", "size: [5.0, 3.0]\n  negate: 1",
+               "map.negate: only applies with map.image"},
+        Broken{"size: [0.4, 0.2]}", "size: [0.4, 0]}", "map.obstacles[0].size: must be positive"},
+        Broken{"right: [0.6, 1.2, 0.0]", "right: [0.6, 1.2]",
+               "start.right: expected [x, y, heading], got [0.6, 1.2]"},
+        Broken{"right: [4.4, 1.2, 0.0]", "right: [4.4, -0.2, 0.0]",
+               "goal.right: (4.4, -0.2) lies outside the map"},
+        Broken{"left:  [0.6, 1.8, 0.0]", "left:  [0.6, 2.85, 0.0]",
+               "start.left: (0.6, 2.85) lies 0.15 m from the edge of the map, closer than "
+               "planner.safety_margin (0.21 m)"},
+        Broken{"left:  [4.4, 1.8, 0.0]", "left:  [2.5, 2.4, 0.0]",
+               "goal.left: (2.5, 2.4) lies 0.2 m from the obstacle map.obstacles[0]"},
+        Broken{"left:  [4.4, 1.8, 0.0]", "left:  [2.5, 2.7, 0.0]",
+               "goal.left: (2.5, 2.7) lies inside the obstacle map.obstacles[0]"},
+        Broken{"robot: {radius: 0.21}", "robot: {radius: -1}", "robot.radius: must be positive"},
+        Broken{"net: {length: 1.45}", "net: {length: 0.42}",
+               "net.length: must exceed 2 * robot.radius = 0.42 m, got 0.42 m"},
+        Broken{"net: {length: 1.45}", "net: {length: auto, search: [0.3, 2.0]}",
+               "net.search: must exceed 2 * robot.radius"},
+        Broken{"net: {length: 1.45}", "net: {length: auto, search: [2.0, 1.0]}",
+               "net.search: must be increasing"},
+        Broken{"net: {length: 1.45}", "net: {length: auto, search: [0.45, 0.48]}",
+               "net.search: the net (0.48 m) cannot span the circle of objects[0]"},
+        Broken{"net: {length: 1.45}", "net: {length: 1.45}\nplanner: {N: 1}",
+               "planner.N: must be at least 2"},
+        Broken{"net: {length: 1.45}", "net: {length: 1.45}\nplanner: {N: 2.5}",
+               "planner.N: expected a whole number"},
+        Broken{"net: {length: 1.45}", "net: {length: 1.45}\nplanner: {step_time: 0}",
+               "planner.step_time: must be positive"},
+        Broken{"net: {length: 1.45}", "net: {length: 1.45}\nplanner: {iterations: 0}",
+               "planner.iterations: must be at least 1"},
+        Broken{"net: {length: 1.45}", "net: {length: 1.45}\nplanner: {expansion_cost: wide}",
+               "planner.expansion_cost: expected u_shape, none or fixed, got wide"},
+        Broken{"net: {length: 1.45}", "net: {length: 1.45}\nplanner: {weights: {K4: 1}}",
+               "planner.weights.K4: unknown key"},
+        Broken{"net: {length: 1.45}", "net: {length: 1.45}\nplanner: {weights: {K1: -1}}",
+               "planner.weights.K1: must not be negative"},
+        Broken{"net: {length: 1.45}", "net: {length: 1.45}\nplanner: {safety_margin: .nan}",
+               "planner.safety_margin: must be a finite number"},
+        Broken{"{position: [1.6, 1.5]}", "{position: [2.5, 2.4]}",
+               "objects[0]: its circle (centre (2.5, 2.4), radius 0.2454 m with the safety "
+               "margin) touches the obstacle map.obstacles[0]"},
+        Broken{"robot: {radius: 0.21}", "robot: 3", "robot: expected a mapping of keys, got 3"}));
+
+TEST(ScenarioReader, ChecksTheNetAgainstMergedCircles) {
+  // Objects 0.5 m apart: their circles (0.245 m and 0.267 m) merge into one 1.01 m across.
+  const std::string merged = replace(kBase, "{position: [1.6, 1.5]}", "{position: [2.5, 2.2]}");
+  EXPECT_EQ(refusal(merged), "");
+  EXPECT_THAT(refusal(replace(merged, "length: 1.45", "length: 0.9")),
+              HasSubstr("t.yaml: net.length: the net (0.9 m) cannot span the circle of objects[0] "
+                        "and objects[1] (1.012 m across)"));
+}
+
+TEST(ScenarioReader, RefusesWhatIsNotYaml) {
+  EXPECT_THAT(refusal("name: [unclosed\nmap: {"), HasSubstr("t.yaml: not valid YAML"));
+  EXPECT_THAT(refusal(""), HasSubstr("t.yaml: the file is empty"));
+  EXPECT_THAT(refusal("- a list"), HasSubstr("expected a mapping"));
+}
+
+TEST(ScenarioReader, MeasuresClearanceFromTheSafetyMarginNotTheRadius) {
+  // 0.23 m from the edge: fine with gamma = 0.21, refused with gamma = 0.25.
+  const std::string near_edge = replace(kBase, "left:  [0.6, 1.8, 0.0]", "left:  [0.6, 2.77, 0.0]");
+  EXPECT_EQ(refusal(near_edge), "");
+  EXPECT_THAT(refusal(near_edge + "planner: {safety_margin: 0.25}\n"),
+              HasSubstr("start.left: (0.6, 2.77) lies 0.23 m from the edge of the map"));
+}
+
+// --- the shared scenarios -------------------------------------------------------------------
+
+TEST(SharedScenarios, AreAllAccepted) {
+  int count = 0;
+  for (const auto& entry : fs::directory_iterator(kShared / "scenarios")) {
+    if (entry.path().extension() != ".yaml") continue;
+    EXPECT_NO_THROW(load_scenario(entry.path())) << entry.path();
+    ++count;
+  }
+  EXPECT_EQ(count, 5);
+}
+
+TEST(SharedScenarios, Lab8ReadsAsWritten) {
+  const Scenario s = load_scenario(kShared / "scenarios/lab-8.yaml");
+  EXPECT_EQ(s.name, "lab-8");
+  EXPECT_EQ(s.grid.width(), 100);
+  EXPECT_EQ(s.grid.height(), 70);
+  EXPECT_EQ(s.objects.size(), 8u);
+  EXPECT_EQ(s.circles.size(), 8u);
+  EXPECT_EQ(s.obstacles.size(), 2u);
+  EXPECT_FALSE(s.net.length.has_value());
+  EXPECT_DOUBLE_EQ(s.net.search_min, 0.6);
+  EXPECT_DOUBLE_EQ(s.net.search_max, 3.0);
+  EXPECT_EQ(s.planner.N, 200);
+  // The 0.5 x 0.7 box at (2.2, 0.35) covers exactly 10 x 14 cells.
+  int cells = 0;
+  for (auto c : s.grid.cells()) cells += c;
+  EXPECT_EQ(cells, 10 * 14 + 12 * 12);  // and 0.6 x 0.6 at (3.0, 3.2): 12 x 12
+}
+
+TEST(SharedScenarios, MappedFiveReadsTheImage) {
+  const Scenario s = load_scenario(kShared / "scenarios/mapped-5.yaml");
+  EXPECT_EQ(s.grid.width(), 90);
+  EXPECT_EQ(s.grid.height(), 64);
+  EXPECT_TRUE(s.grid.occupied(0, 0)) << "the walls of room.pgm";
+  EXPECT_FALSE(s.grid.occupied_at(Vec2(s.start_left.x, s.start_left.y)));
+}
+
+struct BadFile {
+  const char* file;
+  const char* key_path;
+  const char* fault;
+};
+
+class SharedBadScenario : public ::testing::TestWithParam<BadFile> {};
+
+TEST_P(SharedBadScenario, IsRefusedNamingItsFault) {
+  const BadFile b = GetParam();
+  const fs::path file = kShared / "scenarios/bad" / b.file;
+  try {
+    load_scenario(file);
+    FAIL() << file << " was accepted";
+  } catch (const ScenarioError& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(e.file(), file.string());
+    EXPECT_EQ(e.key_path(), b.key_path) << what;
+    EXPECT_THAT(what, HasSubstr(b.fault));
+    EXPECT_EQ(what.rfind("error: " + file.string() + ": ", 0), 0u) << what;
+    EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    EveryBadFile, SharedBadScenario,
+    ::testing::Values(
+        BadFile{"goal-outside.yaml", "goal.left", "(5.4, 1.8) lies outside the map"},
+        BadFile{"missing-goal.yaml", "goal", "is required"},
+        BadFile{"missing-image.yaml", "map.image", "nowhere.pgm' does not exist"},
+        BadFile{"misspelt-key.yaml", "robot.radious", "unknown key (did you mean 'radius'?)"},
+        BadFile{"nan-object.yaml", "objects[1].position", "must be finite numbers"},
+        BadFile{"negative-resolution.yaml", "map.resolution", "must be positive, got -0.05"},
+        BadFile{"net-too-short.yaml", "net.length", "cannot span the circle of objects[0]"},
+        BadFile{"not-yaml.yaml", "", "not valid YAML"},
+        BadFile{"object-by-obstacle.yaml", "objects[1]", "touches the obstacle map.obstacles[0]"},
+        BadFile{"start-in-obstacle.yaml", "start.right", "lies inside the obstacle map.obstacles[0]"}),
+    [](const auto& info) {
+      std::string name = info.param.file;
+      name = name.substr(0, name.find('.'));
+      for (auto& c : name) c = c == '-' ? '_' : c;
+      return name;
+    });
+
+TEST(SharedBadScenario, CoversEveryFileInTheFolder) {
+  int count = 0;
+  for (const auto& entry : fs::directory_iterator(kShared / "scenarios/bad")) {
+    EXPECT_THROW(load_scenario(entry.path()), ScenarioError) << entry.path();
+    ++count;
+  }
+  EXPECT_EQ(count, 10);
+}
+
+TEST(OwnScenarios, ShipTheSharedOnesAndTheirMap) {
+  for (const char* name : {"lab-8.yaml", "open-3.yaml", "corridor-6.yaml", "paper-sim.yaml",
+                           "mapped-5.yaml"}) {
+    EXPECT_NO_THROW(load_scenario(kOwn / name)) << name;
+  }
+  EXPECT_TRUE(fs::exists(kOwn / "maps/room.pgm"));
+}
+
+TEST(ScenarioReader, NamesAMissingFile) {
+  try {
+    load_scenario("/nonexistent/lab.yaml");
+    FAIL();
+  } catch (const ScenarioError& e) {
+    EXPECT_STREQ(e.what(), "error: /nonexistent/lab.yaml: no such file");
+  }
+}
+
+TEST(ValidateAndFinish, RunsTheRulesOnAScenarioBuiltInMemory) {
+  Scenario s = parse_scenario(kBase, "t.yaml");
+  s.circles.clear();
+  validate_and_finish(s, "request");
+  EXPECT_EQ(s.circles.size(), 2u);
+  s.objects[0].position.x() = std::nan("");
+  try {
+    validate_and_finish(s, "request");
+    FAIL();
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(e.key_path(), "objects[0].position");
+    EXPECT_THAT(e.what(), HasSubstr("error: request: objects[0].position: must be finite"));
+  }
+  Scenario empty;
+  EXPECT_THROW(validate_and_finish(empty, "request"), ScenarioError);
+}
+
+}  // namespace
+}  // namespace duo::core
