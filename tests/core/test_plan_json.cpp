@@ -1,0 +1,163 @@
+// The plan JSON of plan.md: round trip, and refusal of malformed files.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "duo/core/plan.hpp"
+
+namespace duo::core {
+namespace {
+
+using ::testing::HasSubstr;
+using nlohmann::json;
+
+Plan sample_plan() {
+  Plan p;
+  p.scenario = "lab-8";
+  p.status = PlanStatus::kInfeasible;
+  p.message = "best attempt";
+  p.net_length = 1.45;
+  p.d_min = 0.42;
+  p.d_rest = 0.923;
+  p.step_time = 0.2;
+  for (int i = 0; i < 3; ++i) {
+    p.left.push_back({0.2 * i, 0.5 + 0.05 * i, 2.05, 0.1 * i});
+    p.right.push_back({0.2 * i, 0.5 + 0.05 * i, 1.45, -0.1 * i});
+  }
+  p.cost = {10.5, 1.25, 3.0, 0.125, 6.125};
+  p.net_search = {{1.2, 20.0, 4.0, true}, {1.45, 10.5, 3.0, false}};
+  p.timing = {1.5, 0.25, 0.5, 0.75};
+  p.feasible = false;
+  p.violations = {{3, "separation", std::nullopt, 2, "too far"},
+                  {8, "heading", std::string("left"), 1, "off"}};
+  return p;
+}
+
+json sample_json() { return json::parse(plan_to_json(sample_plan())); }
+
+std::string refusal(const json& j) {
+  try {
+    plan_from_json(j.dump(), "p.json");
+  } catch (const PlanFileError& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(what.rfind("error: p.json: ", 0), 0u) << what;
+    EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+    return what;
+  }
+  return "";
+}
+
+TEST(PlanJson, RoundTripsEveryField) {
+  const Plan p = sample_plan();
+  EXPECT_EQ(plan_from_json(plan_to_json(p), "p.json"), p);
+}
+
+TEST(PlanJson, WritesTheKeysOfPlanMd) {
+  const json j = sample_json();
+  for (const char* key : {"scenario", "status", "message", "net_length", "d_min", "d_rest",
+                          "step_time", "left", "right", "cost", "net_search", "timing_s",
+                          "checks"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_EQ(j["status"], "infeasible");
+  EXPECT_EQ(j["left"][1], json({0.2, 0.55, 2.05, 0.1}));
+  EXPECT_EQ(j["checks"]["violations"][0]["check"], 3);
+  EXPECT_FALSE(j["checks"]["violations"][0].contains("robot"));
+  EXPECT_EQ(j["checks"]["violations"][1]["robot"], "left");
+  EXPECT_EQ(j["cost"]["expansion"], 6.125);
+}
+
+TEST(PlanJson, StatusMapsOntoExitCodes) {
+  EXPECT_EQ(exit_code(PlanStatus::kOk), 0);
+  EXPECT_EQ(exit_code(PlanStatus::kInfeasible), 1);
+  EXPECT_EQ(exit_code(PlanStatus::kError), 2);
+  EXPECT_STREQ(to_string(PlanStatus::kOk), "ok");
+}
+
+TEST(PlanJson, RefusesMissingAndUnknownKeys) {
+  json j = sample_json();
+  j.erase("d_rest");
+  EXPECT_THAT(refusal(j), HasSubstr("p.json: d_rest: is required"));
+  j = sample_json();
+  j["cost"].erase("obs");
+  EXPECT_THAT(refusal(j), HasSubstr("p.json: cost.obs: is required"));
+  j = sample_json();
+  j["extra"] = 1;
+  EXPECT_THAT(refusal(j), HasSubstr("p.json: extra: unknown key"));
+}
+
+TEST(PlanJson, RefusesWrongLengths) {
+  json j = sample_json();
+  j["left"][1] = json({0.2, 0.55, 2.05});
+  EXPECT_THAT(refusal(j), HasSubstr("left[1]: expected [t, x, y, phi], got [0.2,0.55,2.05]"));
+  j = sample_json();
+  j["right"].erase(2);
+  EXPECT_THAT(refusal(j), HasSubstr("right: has 2 points, left has 3: they must be equal"));
+  j = sample_json();
+  j["left"] = json::array();
+  j["right"] = json::array();
+  EXPECT_THAT(refusal(j), HasSubstr("left: has no points"));
+  j["status"] = "error";
+  EXPECT_EQ(refusal(j), "") << "an error plan carries no trajectories";
+}
+
+TEST(PlanJson, RefusesNanAndWrongTypes) {
+  // JSON has no NaN: a writer that emits one produces a file that is not JSON, or null.
+  std::string text = plan_to_json(sample_plan());
+  text.replace(text.find("1.45"), 4, "NaN");
+  EXPECT_THROW(plan_from_json(text, "p.json"), PlanFileError);
+  json j = sample_json();
+  j["left"][0][1] = nullptr;
+  EXPECT_THAT(refusal(j), HasSubstr("left[0]: expected a number, got null"));
+  j = sample_json();
+  j["net_length"] = "long";
+  EXPECT_THAT(refusal(j), HasSubstr("net_length: expected a number"));
+  j = sample_json();
+  j["status"] = "maybe";
+  EXPECT_THAT(refusal(j), HasSubstr("status: expected ok, infeasible or error"));
+  j = sample_json();
+  j["checks"]["violations"][0]["check"] = 9;
+  EXPECT_THAT(refusal(j), HasSubstr("checks.violations[0].check: expected a check number 1..8"));
+  EXPECT_THAT([] {
+    try { plan_from_json("{\"scenario\": ", "p.json"); } catch (const PlanFileError& e) { return std::string(e.what()); }
+    return std::string();
+  }(), HasSubstr("p.json: not valid JSON"));
+}
+
+TEST(PlanJson, RefusesTimesAndHeadingsOffTheFormat) {
+  json j = sample_json();
+  j["left"][2][0] = 0.5;
+  EXPECT_THAT(refusal(j), HasSubstr("left[2]: t must be 0.4 (index * step_time), got 0.5"));
+  j = sample_json();
+  j["right"][1][3] = 4.0;
+  EXPECT_THAT(refusal(j), HasSubstr("right[1]: phi must lie in (-pi, pi], got 4"));
+  j = sample_json();
+  j["step_time"] = 0;
+  EXPECT_THAT(refusal(j), HasSubstr("step_time: must be positive"));
+}
+
+TEST(PlanJson, WritingANonFiniteValueFailsLoudly) {
+  Plan p = sample_plan();
+  p.cost.total = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(plan_to_json(p), PlanFileError);
+}
+
+TEST(PlanJson, SavesAndLoadsFiles) {
+  const auto file = std::filesystem::temp_directory_path() / "duo_core_plan_test.json";
+  save_plan(sample_plan(), file);
+  EXPECT_EQ(load_plan(file), sample_plan());
+  std::filesystem::remove(file);
+  try {
+    load_plan(file);
+    FAIL();
+  } catch (const PlanFileError& e) {
+    EXPECT_EQ(std::string(e.what()), "error: " + file.string() + ": no such file");
+  }
+  EXPECT_THROW(save_plan(sample_plan(), "/nonexistent/dir/plan.json"), PlanFileError);
+}
+
+}  // namespace
+}  // namespace duo::core
