@@ -1,0 +1,44 @@
+#include "duo/hardware_bridge/motor_model.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace duo::hardware_bridge {
+
+InertiaMotorModel::InertiaMotorModel(double inertia, double damping, ShaftState start)
+    : inertia_(inertia), damping_(damping), state_(start) {
+  if (!(inertia > 0) || !std::isfinite(inertia)) {
+    throw std::invalid_argument("inertia must be > 0, got " + std::to_string(inertia));
+  }
+  if (!(damping >= 0) || !std::isfinite(damping)) {
+    throw std::invalid_argument("damping must be >= 0, got " + std::to_string(damping));
+  }
+}
+
+ShaftState InertiaMotorModel::advance(double torque, std::chrono::nanoseconds now) {
+  if (!started_) {
+    started_ = true;
+    last_ = now;
+    return state_;
+  }
+  const double dt = std::chrono::duration<double>(now - last_).count();
+  last_ = now;
+  if (dt <= 0) return state_;
+  const double w0 = state_.velocity;
+  if (damping_ > 0) {
+    // ω(t) = ω∞ + (ω0 - ω∞) e^{-t/T}, T = J/b, ω∞ = τ/b; θ is its integral.
+    const double w_inf = torque / damping_;
+    const double tau_c = inertia_ / damping_;
+    const double decay = std::exp(-dt / tau_c);
+    state_.velocity = w_inf + (w0 - w_inf) * decay;
+    state_.angle += w_inf * dt + (w0 - w_inf) * tau_c * (1 - decay);
+  } else {
+    const double a = torque / inertia_;
+    state_.angle += w0 * dt + 0.5 * a * dt * dt;
+    state_.velocity = w0 + a * dt;
+  }
+  return state_;
+}
+
+}  // namespace duo::hardware_bridge
