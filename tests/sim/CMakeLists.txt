@@ -1,0 +1,5 @@
+# Tests of tetherduo::sim and duo-sim. Physics first (no DDS), then the program.
+duo_add_test(NAME sim_world_test SOURCES test_world_motion.cpp test_world_net.cpp
+             test_world_contacts.cpp LIBS duo_sim LABELS sim TIMEOUT 120)
+duo_add_test(NAME sim_geometry_test SOURCES test_map_rectangles.cpp test_net_layout.cpp
+             test_polygon.cpp test_params.cpp LIBS duo_sim LABELS sim)
