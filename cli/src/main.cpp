@@ -13,6 +13,8 @@ int main(int argc, char** argv) {
 
   const std::vector<duo::cli::Command> commands = {
       // one line per subcommand (see command.hpp)
+      duo::cli::add_check_command(duo, common),
+      duo::cli::add_plot_command(duo, common),
   };
 
   return duo::app::run(duo, argc, argv, common, [&] {

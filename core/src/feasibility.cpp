@@ -184,12 +184,12 @@ class Checker {
           add(4, "clearance", name, static_cast<long>(i),
               (worst_f == 0 ? "point " + std::to_string(i)
                             : fmt(worst_f, 2) + " of the way from point " + std::to_string(i)) +
-                  " is " + fmt(worst) + " m from " +
+                  " is " + fmt(worst, 4) + " m from " +
                   (worst_hit.map_edge ? std::string("the edge of the map")
                                       : "the obstacle cell at " +
                                             fmt(s_.grid.cell_center(worst_hit.cell.x(),
                                                                     worst_hit.cell.y()))) +
-                  ", less than " + fmt(need) + " m (robot.radius - 0.02)");
+                  ", less than " + fmt(need, 4) + " m (robot.radius - 0.02)");
         }
       }
     }
@@ -205,8 +205,8 @@ class Checker {
           const double d = (pos((*traj)[i]) - o.position).norm();
           if (d < need) {
             add(5, "objects", name, static_cast<long>(i),
-                "point " + std::to_string(i) + " is " + fmt(d) + " m from the centre of objects[" +
-                    std::to_string(j) + "] at " + fmt(o.position) + ", less than " + fmt(need) +
+                "point " + std::to_string(i) + " is " + fmt(d, 4) + " m from the centre of objects[" +
+                    std::to_string(j) + "] at " + fmt(o.position) + ", less than " + fmt(need, 4) +
                     " m: the robot runs it over");
           }
         }

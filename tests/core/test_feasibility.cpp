@@ -156,7 +156,7 @@ TEST(Feasibility, Check4ClearanceToAnObstacle) {
   expect_only(r, 4, "clearance", "right");
   EXPECT_EQ(indices(r), range(9, 18));
   EXPECT_THAT(r.violations[0].detail, ::testing::HasSubstr("0.75 of the way from point 9"));
-  EXPECT_THAT(r.violations[5].detail, ::testing::HasSubstr("is 0.150 m from"));
+  EXPECT_THAT(r.violations[5].detail, ::testing::HasSubstr("is 0.1500 m from"));
 }
 
 TEST(Feasibility, Check4TheEdgeOfTheMapCounts) {

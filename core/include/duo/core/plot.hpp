@@ -1,0 +1,38 @@
+#pragma once
+// Pictures of a task and its plan, like the paper's Figs. 2, 4 and 7: the map and its
+// obstacles, the object circles and objects, both trajectories, the net chord every k steps,
+// start and goal poses, axes in metres and a legend. Drawn with cairo (SVG or PNG by the
+// file's extension).
+
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+
+#include "duo/core/plan.hpp"
+#include "duo/core/scenario.hpp"
+
+namespace duo::core {
+
+//! A plot that cannot be made (bad options, unknown extension, unwritable file).
+class PlotError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct PlotOptions {
+  int chord_every{10};            // draw the net chord left_i -- right_i every k points
+  double pixels_per_metre{120};   // scale of the map area [px/m] (SVG: points per metre)
+  bool show_circles{true};        // the merged object circles (with the safety margin)
+  bool show_robots{true};         // robot footprints at start and goal
+  std::string title;              // empty: "<scenario> - <status>, net <length> m"
+
+  //! Throws PlotError naming the bad option.
+  void validate() const;
+};
+
+//! Draws the scenario and, when `plan` is not null, its trajectories. The format follows the
+//! extension of `out`: ".svg" or ".png" (any case). Throws PlotError.
+void plot_plan(const Scenario& scenario, const Plan* plan, const std::filesystem::path& out,
+               const PlotOptions& options = {});
+
+}  // namespace duo::core

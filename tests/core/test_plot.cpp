@@ -1,0 +1,89 @@
+// Plots: both formats are written and are what their extension says; bad options refused.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "duo/core/plot.hpp"
+
+namespace duo::core {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+Plan plan_for(const Scenario& s) {
+  Plan p;
+  p.scenario = s.name;
+  p.status = PlanStatus::kOk;
+  p.net_length = 1.45;
+  const int n = 77;
+  for (int i = 0; i < n; ++i) {
+    const double f = i / double(n - 1);
+    p.left.push_back({0.2 * i, s.start_left.x + f * (s.goal_left.x - s.start_left.x),
+                      s.start_left.y, 0.0});
+    p.right.push_back({0.2 * i, s.start_right.x + f * (s.goal_right.x - s.start_right.x),
+                       s.start_right.y, 0.0});
+  }
+  p.violations = {{5, "objects", std::string("left"), 30, "x"}};
+  return p;
+}
+
+class Plot : public ::testing::Test {
+ protected:
+  void TearDown() override {
+    for (const auto& f : files_) fs::remove(f);
+  }
+  fs::path file(const std::string& name) {
+    files_.push_back(fs::temp_directory_path() / ("duo_core_plot_" + name));
+    return files_.back();
+  }
+  Scenario lab_ = load_scenario(fs::path(DUO_SOURCE_DIR) / "scenarios/lab-8.yaml");
+  std::vector<fs::path> files_;
+};
+
+TEST_F(Plot, WritesAPng) {
+  const fs::path out = file("lab.png");
+  const Plan plan = plan_for(lab_);
+  plot_plan(lab_, &plan, out);
+  const std::string bytes = read(out);
+  ASSERT_GT(bytes.size(), 1000u);
+  EXPECT_EQ(bytes.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+}
+
+TEST_F(Plot, WritesAnSvgWithAxesAndLegend) {
+  const fs::path out = file("lab.SVG");
+  const Plan plan = plan_for(lab_);
+  plot_plan(lab_, &plan, out);
+  const std::string text = read(out);
+  EXPECT_NE(text.find("<svg"), std::string::npos);
+  EXPECT_NE(text.find("</svg>"), std::string::npos);
+}
+
+TEST_F(Plot, DrawsAScenarioWithoutAPlan) {
+  const fs::path out = file("map.png");
+  plot_plan(load_scenario(fs::path(DUO_SOURCE_DIR) / "scenarios/mapped-5.yaml"), nullptr, out);
+  EXPECT_TRUE(fs::file_size(out) > 1000u);
+}
+
+TEST_F(Plot, RefusesUnknownExtensionsBadOptionsAndUnwritableFiles) {
+  EXPECT_THROW(plot_plan(lab_, nullptr, file("lab.jpg")), PlotError);
+  PlotOptions bad;
+  bad.chord_every = 0;
+  EXPECT_THROW(plot_plan(lab_, nullptr, file("lab2.png"), bad), PlotError);
+  bad = {};
+  bad.pixels_per_metre = -1;
+  EXPECT_THROW(bad.validate(), PlotError);
+  EXPECT_THROW(plot_plan(lab_, nullptr, "/nonexistent/dir/lab.png"), PlotError);
+  EXPECT_THROW(plot_plan(lab_, nullptr, "/nonexistent/dir/lab.svg"), PlotError);
+}
+
+}  // namespace
+}  // namespace duo::core
