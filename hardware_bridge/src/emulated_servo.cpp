@@ -156,6 +156,10 @@ bool EmulatedServo::responding() const {
 std::int32_t EmulatedServo::table_value(std::uint16_t address, std::uint8_t size) const {
   std::lock_guard lock(mutex_);
   if (address + size > x::kTableSize || size == 0 || size > 4) return 0;
+  const auto* f = x::field_at(address);
+  if (f && f->min >= 0 && f->size == size) {
+    return static_cast<std::int32_t>(le_value(std::span(table_.data() + address, size)));
+  }
   return static_cast<std::int32_t>(get_locked(address, size));
 }
 
@@ -254,6 +258,8 @@ ErrorCode EmulatedServo::write(std::uint16_t address, std::span<const std::uint8
     if (f.address == x::kOperatingMode) {
       put_locked(x::kGoalCurrent, 2, get_locked(x::kCurrentLimit, 2));
     }
+    // Arming the watchdog starts its interval now.
+    if (f.address == x::kBusWatchdog) last_instruction_ = now;
   }
   update_locked(now);
   return ErrorCode::kNone;

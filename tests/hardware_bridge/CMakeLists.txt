@@ -1,5 +1,11 @@
 # Tests of the hardware bridge: protocol, parser, emulator, serial port, driver, safety and
 # the duo-bridge program against the emulator.
 duo_add_test(NAME test_hardware_bridge_protocol
-  SOURCES test_golden_vectors.cpp
+  SOURCES test_golden_vectors.cpp test_packet_parser.cpp
+  LIBS duo_hardware_bridge)
+duo_add_test(NAME test_hardware_bridge_emulator
+  SOURCES test_emulated_servo.cpp
+  LIBS duo_hardware_bridge)
+duo_add_test(NAME test_hardware_bridge_driver
+  SOURCES test_wheel_driver.cpp
   LIBS duo_hardware_bridge)

@@ -62,7 +62,7 @@ class EmulatedServo {
   void set_responding(bool responding);
   bool responding() const;
 
-  //! Raw control-table access for tests (no access checks).
+  //! Raw control-table access for tests (no access checks); signed as the field is.
   std::int32_t table_value(std::uint16_t address, std::uint8_t size) const;
   bool watchdog_tripped() const;
   std::uint8_t baud_code() const;

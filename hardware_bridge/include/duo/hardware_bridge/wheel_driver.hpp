@@ -1,0 +1,124 @@
+#pragma once
+// The two XM430-W210-T wheels of one robot in current (torque) control: the start-up
+// sequence, torque <-> current, and the 500 Hz exchange (one Sync Write of Goal Current + one
+// Fast Sync Read of Present Current/Velocity/Position, or Sync Read where the firmware lacks
+// it), with the wheel angle unwrapped across the 32-bit position counter.
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include "duo/hardware_bridge/control_table.hpp"
+#include "duo/hardware_bridge/dynamixel_bus.hpp"
+
+namespace duo::hardware_bridge {
+
+struct WheelConfig {
+  std::uint8_t id{1};
+  std::string joint{"left_wheel"};
+  bool reverse{false};  // Drive Mode bit 0: the mirrored (right) wheel, so + drives forward
+};
+
+struct WheelDriverConfig {
+  std::array<WheelConfig, 2> wheels{WheelConfig{1, "left_wheel", false},
+                                    WheelConfig{2, "right_wheel", true}};
+  double torque_constant{xm430::kTorqueConstantNmPerA};  // [N·m/A]
+  //! The bridge never commands more than this [A]; also held to the servo's Current Limit.
+  double max_current{xm430::kStallCurrentA};
+  double bus_watchdog{0.1};  // [s], set in 20 ms units (1..127)
+  std::uint16_t model_number{xm430::kModelXm430W210};
+  int init_retries{2};       // retries of each start-up exchange on a timeout
+  //! Throws std::invalid_argument naming the field.
+  void validate() const;
+};
+
+//! A start-up or reinitialisation failure: what() names the port and the servo ID.
+class DriverError : public std::runtime_error {
+ public:
+  DriverError(const std::string& what, std::uint8_t id, std::uint8_t hardware_error = 0)
+      : std::runtime_error(what), id_(id), hardware_error_(hardware_error) {}
+  std::uint8_t id() const { return id_; }
+  //! Non-zero when the servo is in a hardware error (only a Reboot clears it).
+  std::uint8_t hardware_error() const { return hardware_error_; }
+
+ private:
+  std::uint8_t id_;
+  std::uint8_t hardware_error_;
+};
+
+struct WheelSample {
+  double angle{0};     // [rad], unwrapped, + forward
+  double velocity{0};  // [rad/s]
+  double torque{0};    // [N·m], from Present Current
+  double current{0};   // [A]
+  StatusError error;   // of its share of the reply
+};
+
+struct CycleResult {
+  bool ok{false};      // both wheels answered
+  std::array<WheelSample, 2> wheels;
+  bool alert{false};   // a servo's error byte had the alert bit
+  std::size_t bytes{0};  // on the wire, both directions
+};
+
+struct ServoHealth {
+  std::uint8_t hardware_error{0};  // address 70
+  bool watchdog_tripped{false};    // address 98 reads -1
+  double temperature{0};           // [°C]
+  double voltage{0};               // [V]
+  bool valid{false};
+};
+
+class WheelDriver {
+ public:
+  WheelDriver(DynamixelBus& bus, WheelDriverConfig config);
+
+  //! Ping both, torque off, Operating Mode 0, Drive Mode, Return Delay 0, Goal Current 0,
+  //! Bus Watchdog re-armed, torque on. Throws DriverError (SerialError when the port fails).
+  void initialize();
+  //! Torques [N·m] in, wheel states out: one Sync Write + one (Fast) Sync Read.
+  CycleResult cycle(double left_torque, double right_torque);
+  //! Goal Current 0 on both (one Sync Write, no reply).
+  void command_zero();
+  //! Reads Hardware Error Status and Bus Watchdog (phase 0) or voltage and temperature
+  //! (phase 1) of both servos: one Sync Read, so a cycle stays under 2 ms.
+  void read_health(int phase);
+  //! Re-arms a tripped Bus Watchdog (98 <- 0, then the period).
+  void rearm_watchdog(std::size_t wheel);
+  //! Reboots one servo (clears its Hardware Error Status); initialize() must follow.
+  void reboot(std::size_t wheel);
+
+  const std::array<ServoHealth, 2>& health() const { return health_; }
+  bool fast_sync_read() const { return fast_sync_; }
+  std::int16_t current_units(double torque) const;
+  double torque_of_units(std::int32_t units) const;
+  std::int16_t current_limit_units() const { return limit_units_; }
+  const WheelDriverConfig& config() const { return config_; }
+
+ private:
+  void ping(const WheelConfig& wheel);
+  void write_checked(const WheelConfig& wheel, std::uint16_t address, std::uint32_t value,
+                     std::size_t size, const char* what);
+  std::optional<Status> transact_retry(const Bytes& packet, const WheelConfig& wheel,
+                                       std::size_t reply_data);
+  std::int32_t read_checked(const WheelConfig& wheel, std::uint16_t address, std::size_t size,
+                            const char* what);
+  bool read_state(std::array<Bytes, 2>& data, std::array<StatusError, 2>& errors,
+                  std::size_t& bytes);
+  void sync_write_current(std::int16_t left, std::int16_t right, std::size_t& bytes);
+  std::string where(const WheelConfig& wheel) const;
+
+  DynamixelBus& bus_;
+  WheelDriverConfig config_;
+  bool fast_sync_{true};
+  std::int16_t limit_units_{0};
+  std::array<ServoHealth, 2> health_{};
+  // Unwrapping: the last raw 32-bit position and the accumulated ticks.
+  std::array<std::optional<std::uint32_t>, 2> last_raw_{};
+  std::array<std::int64_t, 2> ticks_{};
+  std::array<bool, 2> started_{false, false};
+};
+
+}  // namespace duo::hardware_bridge
