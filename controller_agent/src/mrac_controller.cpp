@@ -42,6 +42,9 @@ void MracConfig::validate() const {
   require_positive(bound_x, "bound_x");
   require_positive(bound_m, "bound_m");
   require_positive(bound_b, "bound_b");
+  if (!std::isfinite(sigma) || sigma < 0.0) {
+    throw std::invalid_argument("mrac.sigma must be >= 0, got " + std::to_string(sigma));
+  }
   if (bound_m > 1.0) {
     // Delta_m = -1 would cancel u_m entirely (a robot with no inertia): refuse it.
     throw std::invalid_argument("mrac.bound_m must be <= 1, got " + std::to_string(bound_m));
@@ -84,14 +87,18 @@ ControlOutput MracController::compute(const ControlInput& in) {
 
 void MracController::adapt(const Vec2& pe, const Vec2& x, const Vec2& u_m, double dt) {
   AdaptiveState& st = state_;
+  const double sigma = config_.sigma;
   for (int i = 0; i < 2; ++i) {
     for (int j = 0; j < 2; ++j) {
-      st.delta_x(i, j) =
-          project(st.delta_x(i, j), config_.gamma_x(i) * pe(i) * x(j), dt, config_.bound_x);
-      st.delta_m(i, j) =
-          project(st.delta_m(i, j), -config_.gamma_m(i) * pe(i) * u_m(j), dt, config_.bound_m);
+      st.delta_x(i, j) = project(st.delta_x(i, j),
+                                 config_.gamma_x(i) * pe(i) * x(j) - sigma * st.delta_x(i, j),
+                                 dt, config_.bound_x);
+      st.delta_m(i, j) = project(st.delta_m(i, j),
+                                 -config_.gamma_m(i) * pe(i) * u_m(j) - sigma * st.delta_m(i, j),
+                                 dt, config_.bound_m);
     }
-    st.delta_b(i) = project(st.delta_b(i), config_.gamma_b(i) * pe(i), dt, config_.bound_b);
+    st.delta_b(i) = project(st.delta_b(i), config_.gamma_b(i) * pe(i) - sigma * st.delta_b(i),
+                            dt, config_.bound_b);
   }
   // Delta_m* = Mbar_k^-1 Mbar - I and Delta_b* = -Mbar_k^-1 f (docs/control.md), so the
   // longitudinal entries read directly as an extra mass and a drag force (+ = backwards).

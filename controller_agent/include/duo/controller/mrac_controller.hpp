@@ -7,8 +7,8 @@
 //   torque            tau_bar = Mbar_k u + Cbar_k v,  tau = Bbar_k^-1 tau_bar       (23')
 //   adaptive laws     e = X - X_m,  with P = Q (2K)^-1 (A_m^T P + P A_m = -Q):
 //                     Delta_X' =  Gx  (P e) X^T,  Delta_m' = -Gm (P e) u_m^T,
-//                     Delta_b' =  Gb  (P e),      each projected onto a box, frozen while
-//                     the torque saturates.
+//                     Delta_b' =  Gb  (P e),      each with a sigma-modification leak
+//                     (- sigma Delta), projected onto a box, frozen while the torque saturates.
 
 #include "duo/controller/tracking_controller.hpp"
 
@@ -21,11 +21,14 @@ struct MracConfig {
   Vec2 k{8.0, 8.0};            // K = diag(k): the reference model's bandwidth [1/s]
   Vec2 q{1.0, 1.0};            // Q = diag(q) of the Lyapunov equation
   Vec2 gamma_x{200.0, 200.0};  // adaptation gains per channel (nu row, omega row)
-  Vec2 gamma_m{2.0, 2.0};
+  Vec2 gamma_m{50.0, 5.0};
   Vec2 gamma_b{400.0, 400.0};
   double bound_x{20.0};        // |Delta_X(i,j)| <= bound_x [1/s]
   double bound_m{1.0};         // |Delta_m(i,j)| <= bound_m (1: up to twice the known inertia)
   double bound_b{10.0};        // |Delta_b(i)| <= bound_b [m/s^2, rad/s^2]
+  //! Sigma-modification leak [1/s]: without it, noise on the measured velocity correlates
+  //! with itself in e X^T and drifts Delta_X and Delta_m to their bounds (docs/control.md).
+  double sigma{0.1};
   void validate() const;
 };
 

@@ -1,0 +1,102 @@
+// Closed-loop tracking on the full dynamics, without DDS (issue 7, "Closed-loop tests").
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "duo/controller/model_based_controller.hpp"
+#include "duo/controller/mrac_controller.hpp"
+#include "support/closed_loop.hpp"
+#include "support/figure_eight.hpp"
+
+namespace duo::controller {
+namespace {
+
+using testing::Disturbance;
+using testing::run_closed_loop;
+
+ModelBasedConfig model_config() { return {}; }
+MracConfig mrac_config() { return {}; }
+
+// The net of a duo: the payload grows to +0.3 kg (13 cubes of 25 g and the net's share), the
+// net drags backwards and towards the partner, more as it fills.
+Disturbance payload_and_drag() {
+  Disturbance d;
+  d.payload_max = 0.3;
+  d.drag_base = 0.2;
+  d.drag_backward = 0.8;
+  d.drag_sideways = 0.4;
+  return d;
+}
+
+TEST(ControllerClosedLoop, ModelBasedTracksWithTrueParameters) {
+  ModelBasedController c(model_config());
+  const Reference ref(testing::figure_eight({}));
+  const auto r = run_closed_loop(c, ref, RobotParams::table_one(), {});
+  std::printf("model, true parameters: rms %.2f mm, max %.2f mm\n", r.rms * 1e3, r.max * 1e3);
+  EXPECT_LT(r.rms, 0.005);
+  EXPECT_LT(r.max, 0.010);
+}
+
+TEST(ControllerClosedLoop, MracTracksWithTrueParameters) {
+  MracController c(mrac_config());
+  const Reference ref(testing::figure_eight({}));
+  const auto r = run_closed_loop(c, ref, RobotParams::table_one(), {});
+  std::printf("mrac, true parameters: rms %.2f mm, max %.2f mm\n", r.rms * 1e3, r.max * 1e3);
+  EXPECT_LT(r.rms, 0.005);
+  EXPECT_LT(r.max, 0.010);
+}
+
+TEST(ControllerClosedLoop, BothTrackAFigureEightDrivenBackwards) {
+  testing::FigureEight f;
+  f.backwards = true;
+  const Reference ref(testing::figure_eight(f));
+  ModelBasedController m(model_config());
+  MracController a(mrac_config());
+  const auto rm = run_closed_loop(m, ref, RobotParams::table_one(), {});
+  const auto ra = run_closed_loop(a, ref, RobotParams::table_one(), {});
+  EXPECT_LT(rm.rms, 0.005);
+  EXPECT_LT(ra.rms, 0.005);
+}
+
+TEST(ControllerClosedLoop, MracBeatsModelBasedUnderPayloadAndDrag) {
+  const Reference ref(testing::figure_eight({}));
+  ModelBasedController m(model_config());
+  MracController a(mrac_config());
+  const auto rm = run_closed_loop(m, ref, RobotParams::table_one(), payload_and_drag());
+  const auto ra = run_closed_loop(a, ref, RobotParams::table_one(), payload_and_drag());
+  std::printf("payload+drag: model rms %.1f mm (max %.1f), mrac rms %.1f mm (max %.1f); "
+              "mrac estimates: payload %.3f kg, drag %.3f N\n",
+              rm.rms * 1e3, rm.max * 1e3, ra.rms * 1e3, ra.max * 1e3,
+              ra.final_state->payload_mass, ra.final_state->drag_force);
+  EXPECT_LT(ra.rms, 0.5 * rm.rms);
+  EXPECT_LT(ra.rms, 0.03);
+  // What it learned points the right way: a backwards drag is a positive drag estimate.
+  EXPECT_GT(ra.final_state->drag_force, 0.0);
+}
+
+TEST(ControllerClosedLoop, AdaptedParametersStayBoundedOverTenMinutesWithPoseNoise) {
+  testing::FigureEight f;
+  f.laps = 11;  // just over 10 minutes
+  const Reference ref(testing::figure_eight(f));
+  ASSERT_GT(ref.end_time(), 600.0);
+  MracConfig cfg = mrac_config();
+  MracController a(cfg);
+  Disturbance d = payload_and_drag();
+  d.pose_noise = 0.002;
+  d.heading_noise = 0.01;
+  d.speed_noise = 0.005;  // per wheel, as the bridge's 500 Hz wheel speeds
+  const auto r = run_closed_loop(a, ref, RobotParams::table_one(), d);
+  std::printf("10 min, noisy: rms %.1f mm, max %.1f mm, max |Delta_X| %.3f |Delta_m| %.3f "
+              "|Delta_b| %.3f\n", r.rms * 1e3, r.max * 1e3, r.max_abs_delta_x, r.max_abs_delta_m,
+              r.max_abs_delta_b);
+  ASSERT_TRUE(r.finite);
+  // Bounded by the laws themselves (sigma-modification), not by running into the projection.
+  EXPECT_LT(r.max_abs_delta_x, 0.5 * cfg.bound_x);
+  EXPECT_LT(r.max_abs_delta_m, 0.5 * cfg.bound_m);
+  EXPECT_LT(r.max_abs_delta_b, 0.5 * cfg.bound_b);
+  EXPECT_LT(std::abs(r.final_state->drag_force - 1.0), 0.3);
+  EXPECT_LT(r.rms, 0.03);
+}
+
+}  // namespace
+}  // namespace duo::controller
