@@ -1,0 +1,56 @@
+#pragma once
+// One robot's wheels as an emulated XM430 pair on a pseudo-terminal (the hardware bridge's
+// emulator): Goal Current comes out as shaft torque (the emulator applies the torque constant
+// and the current limit), the simulated wheels go back in as Present Position/Velocity.
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "duo/hardware_bridge/emulated_bus.hpp"
+#include "duo/sim/sim_clock.hpp"
+#include "duo/sim/world.hpp"
+
+namespace duo::sim {
+
+//! How a wheel's servo is mounted: its ID and the sign from the wheel's forward rotation to the
+//! shaft's counter-clockwise rotation seen from the horn. On a TurtleBot3 both horns face
+//! outwards, so the left shaft turns CCW when rolling forward (+1), the right one CW (-1).
+struct WheelServo {
+  std::uint8_t id{1};
+  int mounting{1};  // +1 | -1
+};
+
+struct ServoLinkOptions {
+  WheelServo left{1, +1};
+  WheelServo right{2, -1};
+  std::filesystem::path link;  // a symlink to the pty (e.g. <pty-dir>/left); empty: none
+};
+
+class ServoLink {
+ public:
+  //! Opens the pty; throws std::runtime_error (openpty, the symlink) or std::invalid_argument
+  //! (a mounting sign other than +-1, the same ID twice).
+  ServoLink(Side side, std::shared_ptr<SimClock> clock, const ServoLinkOptions& options);
+
+  Side side() const { return side_; }
+  //! What `duo-bridge --port` opens: the symlink when there is one, else /dev/pts/N.
+  std::string port() const { return bus_->port(); }
+  std::string device() const { return bus_->slave_path(); }
+
+  //! Before a physics step: the torque each servo produces now becomes the wheel's torque.
+  void apply_torques(World& world);
+  //! After a physics step: the wheels' angle and velocity become the shafts' state.
+  void report_wheels(const World& world);
+
+  hardware_bridge::EmulatedBus& bus() { return *bus_; }
+
+ private:
+  Side side_;
+  std::shared_ptr<SimClock> clock_;
+  ServoLinkOptions options_;
+  std::unique_ptr<hardware_bridge::EmulatedBus> bus_;
+};
+
+}  // namespace duo::sim

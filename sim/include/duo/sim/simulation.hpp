@@ -1,0 +1,86 @@
+#pragma once
+// The whole simulator without DDS: the world built from a scenario, one emulated servo pair
+// per robot on a pseudo-terminal, the simulated clock, pacing, the trace, and callbacks for
+// what the program publishes (ground-truth poses, object states) at their rates.
+
+#include <array>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "duo/core/scenario.hpp"
+#include "duo/sim/pacer.hpp"
+#include "duo/sim/params.hpp"
+#include "duo/sim/world.hpp"
+
+namespace duo::sim {
+
+class ServoLink;
+class SimClock;
+class TraceWriter;
+
+struct SimulationOptions {
+  std::optional<double> speed{1.0};  // nullopt: --speed max
+  std::filesystem::path pty_dir;     // a symlink per robot (<dir>/left, <dir>/right); empty: none
+  std::filesystem::path trace;       // JSON lines at trace_rate; empty: none
+  bool servos{true};                 // emulated servos on ptys (off: torques set by the caller)
+  double pose_rate{100.0};           // [Hz of simulated time]
+  double objects_rate{10.0};
+  double trace_rate{50.0};
+  std::optional<double> duration;    // stop at this simulated time [s]
+  //! Throws std::invalid_argument naming the bad field.
+  void validate(double step) const;
+};
+
+//! What the program does with the simulation's output; each runs on the simulation's thread.
+struct SimulationOutputs {
+  std::function<void(Side, const RobotState&, double sim_time)> pose;
+  std::function<void(const std::vector<ObjectState>&, double sim_time)> objects;
+};
+
+struct RunStats {
+  std::uint64_t steps{0};
+  double sim_time{0.0};   // [s]
+  double wall_time{0.0};  // [s]
+  double real_time_factor() const { return wall_time > 0.0 ? sim_time / wall_time : 0.0; }
+  std::uint64_t pacing_resets{0};  // times it fell too far behind and re-anchored
+};
+
+class Simulation {
+ public:
+  //! Builds the world and opens the ptys. Throws std::invalid_argument (a setup the world
+  //! refuses, bad options) or std::runtime_error (a pty, a link or the trace cannot be made).
+  Simulation(const core::Scenario& scenario, double net_length, const SimParams& params,
+             const SimulationOptions& options);
+  //! Releases the servos' clock, then closes the ptys and removes their links.
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  //! What `duo-bridge --port` opens for a robot (the link when there is one); empty without
+  //! servos.
+  std::string port(Side side) const;
+  //! The pty's device (/dev/pts/N); empty without servos.
+  std::string device(Side side) const;
+
+  //! Steps until `keep_running` says no (checked every step) or `duration` is reached.
+  RunStats run(const std::function<bool()>& keep_running, const SimulationOutputs& outputs);
+
+  World& world() { return *world_; }
+  const World& world() const { return *world_; }
+  ServoLink* servo_link(Side side) { return links_[index(side)].get(); }
+
+ private:
+  SimParams params_;
+  SimulationOptions options_;
+  std::string scenario_name_;
+  std::unique_ptr<World> world_;
+  std::shared_ptr<SimClock> clock_;
+  std::array<std::unique_ptr<ServoLink>, 2> links_;
+  std::unique_ptr<TraceWriter> trace_;
+};
+
+}  // namespace duo::sim

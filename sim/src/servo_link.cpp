@@ -1,0 +1,39 @@
+#include "duo/sim/servo_link.hpp"
+
+#include <stdexcept>
+
+namespace duo::sim {
+
+ServoLink::ServoLink(Side side, std::shared_ptr<SimClock> clock, const ServoLinkOptions& options)
+    : side_(side), clock_(std::move(clock)), options_(options) {
+  for (const WheelServo& w : {options.left, options.right}) {
+    if (w.mounting != 1 && w.mounting != -1) {
+      throw std::invalid_argument("servo " + std::to_string(w.id) + ": mounting must be +1 or -1");
+    }
+  }
+  hardware_bridge::EmulatedBusOptions bus;
+  bus.servos = {hardware_bridge::EmulatedServoOptions{.id = options.left.id},
+                hardware_bridge::EmulatedServoOptions{.id = options.right.id}};
+  bus.link = options.link;
+  bus.clock = clock_;
+  bus_ = std::make_unique<hardware_bridge::EmulatedBus>(std::move(bus));
+}
+
+void ServoLink::apply_torques(World& world) {
+  const auto now = clock_->now();
+  const double left = options_.left.mounting * bus_->servo(options_.left.id).output_torque(now);
+  const double right =
+      options_.right.mounting * bus_->servo(options_.right.id).output_torque(now);
+  world.set_wheel_torques(side_, left, right);
+}
+
+void ServoLink::report_wheels(const World& world) {
+  const RobotState s = world.robot(side_);
+  const auto shaft = [](const WheelServo& w, const WheelState& wheel) {
+    return hardware_bridge::ShaftState{w.mounting * wheel.angle, w.mounting * wheel.velocity};
+  };
+  bus_->servo(options_.left.id).set_shaft_state(shaft(options_.left, s.wheels[0]));
+  bus_->servo(options_.right.id).set_shaft_state(shaft(options_.right, s.wheels[1]));
+}
+
+}  // namespace duo::sim
