@@ -3,3 +3,5 @@ duo_add_test(NAME sim_world_test SOURCES test_world_motion.cpp test_world_net.cp
              test_world_contacts.cpp LIBS duo_sim LABELS sim TIMEOUT 120)
 duo_add_test(NAME sim_geometry_test SOURCES test_map_rectangles.cpp test_net_layout.cpp
              test_polygon.cpp test_params.cpp LIBS duo_sim LABELS sim)
+duo_add_test(NAME sim_runtime_test SOURCES test_pacer_clock.cpp test_servo_link.cpp
+             LIBS duo_sim duo_test_support LABELS sim)
