@@ -184,6 +184,12 @@ void WheelDriver::command_zero() {
   sync_write_current(0, 0, bytes);
 }
 
+void WheelDriver::release() {
+  command_zero();
+  const SyncWriteItem items[] = {{config_.wheels[0].id, {0}}, {config_.wheels[1].id, {0}}};
+  bus_.send(make_sync_write(x::kTorqueEnable, 1, items));
+}
+
 bool WheelDriver::read_state(std::array<Bytes, 2>& data, std::array<StatusError, 2>& errors,
                              std::size_t& bytes) {
   const std::uint8_t ids[] = {config_.wheels[0].id, config_.wheels[1].id};

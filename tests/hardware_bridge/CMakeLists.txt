@@ -9,3 +9,6 @@ duo_add_test(NAME test_hardware_bridge_emulator
 duo_add_test(NAME test_hardware_bridge_driver
   SOURCES test_wheel_driver.cpp
   LIBS duo_hardware_bridge)
+duo_add_test(NAME test_hardware_bridge_safety
+  SOURCES test_bridge.cpp
+  LIBS duo_hardware_bridge duo_test_support)

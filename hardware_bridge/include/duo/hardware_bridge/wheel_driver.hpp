@@ -82,6 +82,8 @@ class WheelDriver {
   CycleResult cycle(double left_torque, double right_torque);
   //! Goal Current 0 on both (one Sync Write, no reply).
   void command_zero();
+  //! Goal Current 0 and Torque Enable 0 on both (Sync Writes, no reply): a clean shutdown.
+  void release();
   //! Reads Hardware Error Status and Bus Watchdog (phase 0) or voltage and temperature
   //! (phase 1) of both servos: one Sync Read, so a cycle stays under 2 ms.
   void read_health(int phase);
