@@ -10,7 +10,9 @@ add_library(duo_controller
   src/tracking_law.cpp
   src/tracking_controller.cpp
   src/model_based_controller.cpp
-  src/mrac_controller.cpp)
+  src/mrac_controller.cpp
+  src/agent_config.cpp
+  src/agent.cpp)
 target_include_directories(duo_controller PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(duo_controller PUBLIC Eigen3::Eigen duo_common)
 add_library(tetherduo::controller ALIAS duo_controller)

@@ -7,3 +7,6 @@ duo_add_test(NAME controller_closed_loop_test SOURCES test_closed_loop.cpp LIBS 
 target_include_directories(controller_closed_loop_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 duo_add_test(NAME controller_law_test SOURCES test_controllers.cpp LIBS duo_controller)
 target_include_directories(controller_law_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+duo_add_test(NAME controller_agent_test SOURCES test_agent.cpp test_agent_config.cpp
+             LIBS duo_controller)
+target_include_directories(controller_agent_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,0 +1,114 @@
+#pragma once
+// One robot's controller agent without DDS: it takes plans, pose, wheel velocity, stops and
+// the partner's status as they come, and each 100 Hz cycle gives the wheel torques and what
+// it is doing. All the safety behaviour of issue 7 lives here so it is tested without DDS;
+// duo-controller only converts messages. Not thread-safe: the program serialises calls.
+
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "duo/controller/agent_config.hpp"
+#include "duo/controller/reference.hpp"
+#include "duo/controller/tracking_controller.hpp"
+
+namespace duo::controller {
+
+//! idle: no plan; waiting: a plan whose start is ahead; tracking; holding: past the plan's end,
+//! holding the final pose at rest; done: zero torque after the hold; stopped: the safe state.
+enum class AgentState { kIdle, kWaiting, kTracking, kHolding, kDone, kStopped };
+const char* to_string(AgentState s);
+
+//! A plan as the agent needs it (DuoPlan without the DDS types).
+struct AgentPlan {
+  std::uint32_t plan_id{0};
+  std::string left_robot, right_robot;
+  double start_time{0};  // wall clock of point 0 [s since the epoch]
+  std::vector<PlanPoint> left, right;
+};
+
+struct PlanDecision {
+  bool accepted{false};
+  std::string reason;  // why refused, or what was accepted
+};
+
+//! What the agent reports (controller_status without the DDS types and loop stats).
+struct AgentStatus {
+  AgentState state{AgentState::kIdle};
+  std::string reason;
+  std::string controller;
+  std::uint32_t plan_id{0};
+  double plan_time{0};
+  double tracking_error{0}, tracking_error_rms{0}, tracking_error_max{0};
+  double heading_error{0};
+  WheelTorques torque;
+  bool saturated{false};
+  std::optional<AdaptiveState> adaptive;
+};
+
+struct AgentOutput {
+  WheelTorques torque;       // zero unless tracking or holding
+  bool from_pose{false};     // the torque was computed from a pose (else it is the zero command)
+  double pose_stamp{0};      // stamp [s] of the pose it was computed from
+};
+
+class Agent {
+ public:
+  using Clock = std::chrono::steady_clock;
+
+  //! Validates the config; throws std::invalid_argument naming the bad field.
+  explicit Agent(AgentConfig config);
+  ~Agent();
+
+  //! A plan from /duo/plan at wall time `wall_now` [s]. Refused when it is not for this robot
+  //! and its partner, starts in the past or too far ahead, or has a bad trajectory.
+  PlanDecision offer_plan(const AgentPlan& plan, double wall_now, Clock::time_point now);
+  //! Pose of P0 [m, m, rad] with its stamp [s], as received at `received`.
+  void on_pose(const Vec3& q, double stamp, Clock::time_point received);
+  //! (nu, omega) from wheel odometry.
+  void on_velocity(const Vec2& v, Clock::time_point received);
+  //! /duo/stop: engage -> safe state until a clear; a clear re-arms the current plan.
+  void on_stop(bool engage, const std::string& who, const std::string& why, Clock::time_point now);
+  //! The partner agent's controller_status.
+  void on_partner_status(const std::string& state, const std::string& reason,
+                         Clock::time_point received);
+
+  //! One control cycle.
+  AgentOutput step(Clock::time_point now, double wall_now);
+  const AgentStatus& status() const { return status_; }
+  const AgentConfig& config() const { return config_; }
+
+ private:
+  void enter(AgentState s, std::string reason);
+  void stop(std::string reason);
+  //! The first safety condition that fails now, if any.
+  std::optional<std::string> safety_fault(Clock::time_point now, double plan_time) const;
+  void rearm(Clock::time_point now, double wall_now);
+  double age(std::optional<Clock::time_point> t, Clock::time_point now) const;
+
+  AgentConfig config_;
+  std::unique_ptr<TrackingController> controller_;
+  std::optional<Reference> reference_;
+  std::optional<AgentPlan> plan_;
+  AgentStatus status_;
+
+  std::optional<Vec3> pose_;
+  double pose_stamp_{0};
+  std::optional<Clock::time_point> pose_time_, velocity_time_, partner_time_;
+  Vec2 velocity_{Vec2::Zero()};
+  std::string partner_state_, partner_reason_;
+  bool stop_engaged_{false};
+  std::string stop_reason_;
+  bool rearm_pending_{false};
+
+  std::optional<Clock::time_point> last_step_;
+  double last_plan_time_{0};
+  std::optional<Clock::time_point> hold_started_;
+  double error_sq_sum_{0};
+  long error_samples_{0};
+};
+
+}  // namespace duo::controller

@@ -1,0 +1,288 @@
+#include "duo/controller/agent.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "duo/controller/model_based_controller.hpp"
+#include "duo/controller/mrac_controller.hpp"
+#include "duo/services/log.hpp"
+
+namespace duo::controller {
+
+const char* to_string(AgentState s) {
+  switch (s) {
+    case AgentState::kIdle: return "idle";
+    case AgentState::kWaiting: return "waiting";
+    case AgentState::kTracking: return "tracking";
+    case AgentState::kHolding: return "holding";
+    case AgentState::kDone: return "done";
+    case AgentState::kStopped: return "stopped";
+  }
+  return "unknown";
+}
+
+namespace {
+std::string ms(double seconds) {
+  std::ostringstream os;
+  os.precision(0);
+  os << std::fixed << seconds * 1e3 << " ms";
+  return os.str();
+}
+bool active(AgentState s) {
+  return s == AgentState::kWaiting || s == AgentState::kTracking || s == AgentState::kHolding;
+}
+}  // namespace
+
+Agent::Agent(AgentConfig config) : config_(std::move(config)) {
+  config_.validate();
+  if (config_.controller == "mrac") {
+    controller_ = std::make_unique<MracController>(config_.mrac);
+  } else {
+    controller_ = std::make_unique<ModelBasedController>(config_.model_based);
+  }
+  status_.controller = controller_->name();
+  status_.reason = "no plan yet";
+}
+
+Agent::~Agent() = default;
+
+double Agent::age(std::optional<Clock::time_point> t, Clock::time_point now) const {
+  if (!t) return INFINITY;
+  return std::chrono::duration<double>(now - *t).count();
+}
+
+void Agent::enter(AgentState s, std::string reason) {
+  if (s != status_.state || reason != status_.reason) {
+    auto log = duo::log::get("controller");
+    if (s == AgentState::kStopped) {
+      log->warn("{}: {} -> stopped: {}", config_.robot, to_string(status_.state), reason);
+    } else {
+      log->info("{}: {} -> {}{}{}", config_.robot, to_string(status_.state), to_string(s),
+                reason.empty() ? "" : ": ", reason);
+    }
+  }
+  status_.state = s;
+  status_.reason = std::move(reason);
+}
+
+void Agent::stop(std::string reason) { enter(AgentState::kStopped, std::move(reason)); }
+
+PlanDecision Agent::offer_plan(const AgentPlan& plan, double wall_now, Clock::time_point now) {
+  auto log = duo::log::get("controller");
+  const auto refuse = [&](std::string why) {
+    why = "plan " + std::to_string(plan.plan_id) + " refused: " + why;
+    log->warn("{}: {}", config_.robot, why);
+    // A refusal is reported but does not disturb a plan being executed.
+    if (status_.state == AgentState::kIdle || status_.state == AgentState::kDone) {
+      enter(status_.state, why);
+    }
+    return PlanDecision{false, why};
+  };
+  if (plan_ && plan.plan_id == plan_->plan_id && plan.start_time == plan_->start_time) {
+    return {true, "plan " + std::to_string(plan.plan_id) + " already accepted"};
+  }
+  const std::string partner = config_.partner_name();
+  const std::vector<PlanPoint>* mine = nullptr;
+  if (plan.left_robot == config_.robot && plan.right_robot == partner) mine = &plan.left;
+  if (plan.right_robot == config_.robot && plan.left_robot == partner) mine = &plan.right;
+  if (mine == nullptr) {
+    return refuse("it is for robots '" + plan.left_robot + "' and '" + plan.right_robot +
+                  "', not '" + config_.robot + "' with '" + partner + "'");
+  }
+  if (!std::isfinite(plan.start_time) || plan.start_time < wall_now) {
+    return refuse("its start is " + std::to_string(wall_now - plan.start_time) +
+                  " s in the past");
+  }
+  if (plan.start_time - wall_now > config_.safety.max_start_delay) {
+    return refuse("its start is " + std::to_string(plan.start_time - wall_now) +
+                  " s ahead, more than safety.max_start_delay");
+  }
+  if (plan.left.size() != plan.right.size()) {
+    return refuse("left has " + std::to_string(plan.left.size()) + " points, right " +
+                  std::to_string(plan.right.size()));
+  }
+  try {
+    reference_.emplace(*mine);
+  } catch (const std::invalid_argument& e) {
+    return refuse(e.what());
+  }
+  plan_ = plan;
+  status_.plan_id = plan.plan_id;
+  status_.tracking_error_rms = status_.tracking_error_max = 0;
+  error_sq_sum_ = 0;
+  error_samples_ = 0;
+  hold_started_.reset();
+  last_step_.reset();
+  // A new plan clears a stop of our own making, not an operator's /duo/stop.
+  if (stop_engaged_) {
+    enter(AgentState::kStopped, stop_reason_);
+  } else {
+    enter(AgentState::kWaiting, "plan " + std::to_string(plan.plan_id) + " starts in " +
+                                    std::to_string(plan.start_time - wall_now) + " s");
+  }
+  (void)now;
+  return {true, "plan " + std::to_string(plan.plan_id) + " accepted"};
+}
+
+void Agent::on_pose(const Vec3& q, double stamp, Clock::time_point received) {
+  pose_ = q;
+  pose_stamp_ = stamp;
+  pose_time_ = received;
+}
+
+void Agent::on_velocity(const Vec2& v, Clock::time_point received) {
+  velocity_ = v;
+  velocity_time_ = received;
+}
+
+void Agent::on_stop(bool engage, const std::string& who, const std::string& why,
+                    Clock::time_point) {
+  if (engage) {
+    stop_engaged_ = true;
+    stop_reason_ = "stop from " + who + (why.empty() ? "" : ": " + why);
+    stop(stop_reason_);
+  } else if (stop_engaged_ || status_.state == AgentState::kStopped) {
+    stop_engaged_ = false;
+    rearm_pending_ = true;  // resolved in the next step, where the clocks are known
+  }
+}
+
+void Agent::on_partner_status(const std::string& state, const std::string& reason,
+                              Clock::time_point received) {
+  partner_state_ = state;
+  partner_reason_ = reason;
+  partner_time_ = received;
+}
+
+std::optional<std::string> Agent::safety_fault(Clock::time_point now, double plan_time) const {
+  const SafetyConfig& s = config_.safety;
+  if (stop_engaged_) return stop_reason_;
+  const double pose_age = age(pose_time_, now);
+  if (pose_age > s.pose_timeout) {
+    return pose_ ? "stale pose: none for " + ms(pose_age) : std::string("stale pose: none yet");
+  }
+  const double velocity_age = age(velocity_time_, now);
+  if (velocity_age > s.velocity_timeout) {
+    return velocity_time_ ? "stale velocity: no wheel odometry for " + ms(velocity_age)
+                          : std::string("stale velocity: no wheel odometry yet");
+  }
+  if (config_.require_partner) {
+    const std::string partner = config_.partner_name();
+    const double partner_age = age(partner_time_, now);
+    if (partner_age > s.partner_timeout) {
+      return partner_time_ ? "partner " + partner + " silent for " + ms(partner_age)
+                           : "partner " + partner + " not heard yet";
+    }
+    // A partner that stopped on its own account (its pose, its error) stops us too: the net
+    // joins the robots. A partner stopped by /duo/stop (we get the same stop) or by us
+    // (its reason names its partner) is not a new fault, and re-arming after a clear must
+    // not be blocked by an echo of the old state.
+    const bool echo = partner_reason_.rfind("stop from ", 0) == 0 ||
+                      partner_reason_.rfind("partner ", 0) == 0;
+    if (partner_state_ == "stopped" && !echo) {
+      return "partner " + partner + " stopped: " + partner_reason_;
+    }
+  }
+  if (last_step_) {
+    const double steady_dt = std::chrono::duration<double>(now - *last_step_).count();
+    const double jump = (plan_time - last_plan_time_) - steady_dt;
+    if (std::abs(jump) > s.clock_jump) {
+      return "stale plan: the wall clock jumped by " + std::to_string(jump) + " s";
+    }
+  }
+  return std::nullopt;
+}
+
+void Agent::rearm(Clock::time_point, double wall_now) {
+  rearm_pending_ = false;
+  last_step_.reset();
+  if (!plan_) {
+    enter(AgentState::kIdle, "stop cleared; no plan");
+    return;
+  }
+  const double t = wall_now - plan_->start_time;
+  if (t < 0) {
+    enter(AgentState::kWaiting, "stop cleared");
+  } else if (t <= reference_->end_time()) {
+    enter(AgentState::kTracking, "stop cleared");
+  } else {
+    enter(AgentState::kHolding, "stop cleared");
+  }
+}
+
+AgentOutput Agent::step(Clock::time_point now, double wall_now) {
+  AgentOutput out;
+  if (rearm_pending_ && !stop_engaged_) rearm(now, wall_now);
+  const double plan_time = plan_ ? wall_now - plan_->start_time : 0.0;
+  status_.plan_time = plan_time;
+
+  if (active(status_.state)) {
+    // Waiting is allowed to lack inputs; they are checked once the plan starts.
+    if (status_.state == AgentState::kWaiting && plan_time >= 0) {
+      enter(AgentState::kTracking, "");
+    }
+    if (status_.state != AgentState::kWaiting) {
+      if (const auto fault = safety_fault(now, plan_time)) stop(*fault);
+    } else if (stop_engaged_) {
+      stop(stop_reason_);
+    }
+  }
+  last_step_ = now;
+  last_plan_time_ = plan_time;
+
+  if (status_.state == AgentState::kTracking && plan_time > reference_->end_time()) {
+    hold_started_ = now;
+    enter(AgentState::kHolding, "plan ended; holding the final pose");
+  }
+  if (status_.state == AgentState::kHolding && hold_started_ &&
+      age(hold_started_, now) > config_.safety.hold_time) {
+    enter(AgentState::kDone, "plan " + std::to_string(plan_->plan_id) + " complete");
+  }
+  if (status_.state == AgentState::kHolding && !hold_started_) hold_started_ = now;
+
+  if (status_.state != AgentState::kTracking && status_.state != AgentState::kHolding) {
+    status_.torque = {};
+    status_.saturated = false;
+    status_.adaptive = controller_->adaptive_state();
+    return out;
+  }
+
+  // Pose extrapolated to now with the wheel velocity: the pose may be up to one pose
+  // period old (>= 30 Hz), the velocity is fresher (100-500 Hz).
+  const double dt_pose = std::min(age(pose_time_, now), config_.safety.pose_timeout);
+  const Vec3 q = *pose_ + pose_rate(config_.mrac.model, *pose_, velocity_) * dt_pose;
+
+  ControlInput in;
+  in.q = q;
+  in.v = velocity_;
+  in.ref = reference_->at(status_.state == AgentState::kHolding ? reference_->end_time() + 1.0
+                                                                : plan_time);
+  in.dt = 1.0 / config_.rate_hz;
+  in.adapt = status_.state == AgentState::kTracking;
+  const ControlOutput c = controller_->compute(in);
+
+  const TrackingErrors& e = c.desired.errors;
+  status_.tracking_error = e.position();
+  status_.heading_error = e.ephi;
+  error_sq_sum_ += e.position() * e.position();
+  ++error_samples_;
+  status_.tracking_error_rms = std::sqrt(error_sq_sum_ / static_cast<double>(error_samples_));
+  status_.tracking_error_max = std::max(status_.tracking_error_max, e.position());
+  status_.adaptive = controller_->adaptive_state();
+  if (e.position() > config_.safety.tracking_error_max) {
+    stop("tracking error " + std::to_string(e.position()) + " m exceeds " +
+         std::to_string(config_.safety.tracking_error_max) + " m");
+    status_.torque = {};
+    status_.saturated = false;
+    return out;
+  }
+  status_.torque = c.torque;
+  status_.saturated = c.saturated;
+  out.torque = c.torque;
+  out.from_pose = true;
+  out.pose_stamp = pose_stamp_;
+  return out;
+}
+
+}  // namespace duo::controller

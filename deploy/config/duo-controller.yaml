@@ -1,0 +1,52 @@
+# duo-controller defaults (installed as /etc/duo/duo-controller.yaml). Every key is listed
+# with its built-in default; unknown keys are refused. docs/control.md explains each gain.
+controller:
+  kind: mrac              # mrac | model (--controller overrides)
+  partner: ""             # the other agent; "" = the other of left/right
+  require_partner: true   # stop when the partner's controller_status goes silent
+  rate_hz: 100            # the control loop (wheel_torque)
+  status_rate_hz: 10      # controller_status
+
+robot:                    # paper Table I; P0 = pose point on the wheel axle, CoM ahead of it
+  mass: 1.43              # [kg]
+  inertia: 0.146          # [kg m^2] about P0
+  half_track: 0.144       # R [m]
+  wheel_radius: 0.033     # r [m]
+  com_offset: 0.02        # d [m], CoM ahead of P0
+  point_offset: 0.0       # P0 ahead of the axle midpoint [m]
+
+tracking:                 # Eq. 19
+  k1: 3.0                 # [1/s]
+  k2: 60.0                # [1/m^2]
+  k3: 5.0                 # [1/s]
+
+limits:
+  torque: 1.5             # [N m] per wheel (XM430 stall is 3 N m at 12 V)
+
+mrac:                     # Eqs. 21-26; [nu channel, omega channel]
+  k: [8.0, 8.0]           # reference model bandwidth K [1/s]
+  q: [1.0, 1.0]           # Q of the Lyapunov equation
+  gamma_x: [200.0, 200.0]
+  gamma_m: [50.0, 5.0]
+  gamma_b: [400.0, 400.0]
+  bound_x: 20.0
+  bound_m: 1.0
+  bound_b: 10.0
+  sigma: 0.1              # sigma-modification leak [1/s]
+
+model:
+  velocity_feedback: [0.0, 0.0]   # 0 = the paper's Eq. 18 exactly
+
+safety:
+  pose_timeout: 0.1       # [s]
+  velocity_timeout: 0.1   # [s]
+  partner_timeout: 0.3    # [s]
+  tracking_error_max: 0.2 # [m]
+  max_start_delay: 120.0  # [s] plans starting later than this are refused
+  clock_jump: 0.1         # [s] wall-clock step that invalidates the running plan
+  hold_time: 2.0          # [s] holding the final pose before zero torque
+
+velocity:
+  source: odom            # odom (twist) | joint_states (wheel speeds)
+  left_joint: left_wheel
+  right_joint: right_wheel
