@@ -22,3 +22,11 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/node.cpp)
   target_link_libraries(duo_services PUBLIC duo_common tetherduo::msgs fastrtps fastcdr)
   add_library(tetherduo::services ALIAS duo_services)
 endif()
+
+# Example programs: two processes (or machines) on one domain exchanging messages.
+if(TARGET duo_services)
+  add_executable(duo-example-talker examples/talker.cpp)
+  target_link_libraries(duo-example-talker PRIVATE duo_services)
+  add_executable(duo-example-listener examples/listener.cpp)
+  target_link_libraries(duo-example-listener PRIVATE duo_services)
+endif()

@@ -5,6 +5,7 @@
 // related_sample_identity, so that a server can wait until its reply writer has matched that
 // very reader before it answers: the first call after start-up is never lost.
 
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <functional>
@@ -125,10 +126,12 @@ class ServiceClient {
       return result;
     }
     auto pending = std::make_shared<Pending>();
-    std::int64_t key = 0;
+    std::uint64_t key = 0;
     {
-      // Write under the lock so the reply cannot be handled before the call is registered.
-      std::lock_guard lock(mutex_);
+      // Never hold mutex_ while calling into DDS: its threads take it in our handlers. Writes
+      // are serialised so sequence numbers register in order, and a reply that overtakes its
+      // registration waits in early_.
+      std::lock_guard write_lock(write_mutex_);
       eprosima::fastrtps::rtps::WriteParams params;
       params.related_sample_identity().writer_guid(replies_->guid());
       if (!requests_->write(const_cast<Req*>(&request), params)) {
@@ -137,6 +140,13 @@ class ServiceClient {
         return result;
       }
       key = params.sample_identity().sequence_number().to64long();
+      std::lock_guard lock(mutex_);
+      registered_up_to_ = key;
+      if (auto early = early_.find(key); early != early_.end()) {
+        pending->reply = std::move(early->second);
+        pending->done = true;
+        early_.erase(early);
+      }
       pending_[key] = pending;
     }
     std::unique_lock lock(mutex_);
@@ -170,9 +180,15 @@ class ServiceClient {
     return [this](void* sample, const eprosima::fastdds::dds::SampleInfo& info) {
       std::lock_guard lock(mutex_);
       // Replies to other clients share the topic: keep only those to our request writer.
-      if (!requests_ || info.related_sample_identity.writer_guid() != requests_->guid()) return;
-      const auto it = pending_.find(info.related_sample_identity.sequence_number().to64long());
-      if (it == pending_.end()) return;  // a late reply to a call that timed out
+      if (!requests_ready_.load() || info.related_sample_identity.writer_guid() != requests_->guid()) return;
+      const auto key = info.related_sample_identity.sequence_number().to64long();
+      const auto it = pending_.find(key);
+      if (it == pending_.end()) {
+        // Either the reply overtook the registration of its call, or it is a late reply to a
+        // call that already timed out (dropped).
+        if (key > registered_up_to_) early_[key] = *static_cast<const Rep*>(sample);
+        return;
+      }
       it->second->reply = *static_cast<const Rep*>(sample);
       it->second->done = true;
       cv_.notify_all();
@@ -180,9 +196,9 @@ class ServiceClient {
   }
 
   void attach(std::shared_ptr<WriterEndpoint> requests, std::shared_ptr<ReaderEndpoint> replies) {
-    std::lock_guard lock(mutex_);
     requests_ = std::move(requests);
     replies_ = std::move(replies);
+    requests_ready_.store(true);
     // A server that leaves (its reply writer unmatched) fails every pending call at once.
     replies_->matches().set_on_change([this](std::size_t count) {
       std::lock_guard l(mutex_);
@@ -193,10 +209,14 @@ class ServiceClient {
   }
 
   std::string name_;
-  std::mutex mutex_;
+  std::mutex write_mutex_;  // serialises request writes (taken before mutex_)
+  std::mutex mutex_;        // guards the maps below; never held across a DDS call
   std::condition_variable cv_;
-  std::map<std::int64_t, std::shared_ptr<Pending>> pending_;
+  std::map<std::uint64_t, std::shared_ptr<Pending>> pending_;
+  std::map<std::uint64_t, Rep> early_;
+  std::uint64_t registered_up_to_{0};
   bool gone_{false};
+  std::atomic<bool> requests_ready_{false};  // requests_ is set (replies may come before)
   std::shared_ptr<WriterEndpoint> requests_;
   std::shared_ptr<ReaderEndpoint> replies_;
 };

@@ -1,0 +1,124 @@
+// Every message type crosses DDS with all its fields intact, under the exact ROS 2 type name.
+#include <gtest/gtest.h>
+
+#include <fastdds/rtps/common/SerializedPayload.h>
+
+#include "duo/services/node.hpp"
+#include "duo/test/domain.hpp"
+#include "duo/test/wait.hpp"
+#include "message_fill.hpp"
+
+namespace {
+
+using namespace std::chrono_literals;
+using duo::services::Node;
+using duo::services::QosProfile;
+
+template <typename L>
+struct ToGTest;
+template <typename... T>
+struct ToGTest<duo::msgs::TypeList<T...>> {
+  using type = ::testing::Types<T...>;
+};
+
+template <typename T>
+class MessageRoundTrip : public ::testing::Test {};
+TYPED_TEST_SUITE(MessageRoundTrip, ToGTest<duo::msgs::AllTypes>::type);
+
+TYPED_TEST(MessageRoundTrip, SerialisesEveryField) {
+  using T = TypeParam;
+  typename duo::msgs::PubSubTypeOf<T>::type type;
+  T original;
+  duo::test::Filler(7).fill(original);
+  ASSERT_NE(original, T{}) << "the filler left the message at its defaults";
+
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(
+      type.getSerializedSizeProvider(&original)());
+  ASSERT_TRUE(type.serialize(&original, &payload));
+  T decoded;
+  ASSERT_TRUE(type.deserialize(&payload, &decoded));
+  EXPECT_EQ(decoded, original);
+}
+
+TYPED_TEST(MessageRoundTrip, CrossesDdsBetweenTwoParticipants) {
+  using T = TypeParam;
+  duo::test::DomainLease domain;
+  Node sender("sender", "/test", domain.id());
+  Node receiver("receiver", "/test", domain.id());
+  auto sub = receiver.template create_subscription<T>("roundtrip", QosProfile::reliable(5));
+  auto pub = sender.template create_publisher<T>("roundtrip", QosProfile::reliable(5));
+  ASSERT_TRUE(pub->wait_for_subscribers(1, 5s));
+  ASSERT_TRUE(sub->wait_for_publishers(1, 5s));
+
+  T original;
+  duo::test::Filler(11).fill(original);
+  ASSERT_TRUE(pub->publish(original));
+  ASSERT_TRUE(duo::test::wait_until([&] { return sub->received() > 0; }, 5s));
+  EXPECT_EQ(*sub->latest(), original);
+}
+
+// Type and topic names are what a ROS 2 node uses: a mismatch is silent in DDS, so pin them.
+TEST(RosNaming, TypeNamesAreRos2Names) {
+  using duo::msgs::PubSubTypeOf;
+  EXPECT_STREQ(PubSubTypeOf<sensor_msgs::msg::JointState>::type().getName(),
+               "sensor_msgs::msg::dds_::JointState_");
+  EXPECT_STREQ(PubSubTypeOf<nav_msgs::msg::Odometry>::type().getName(),
+               "nav_msgs::msg::dds_::Odometry_");
+  EXPECT_STREQ(PubSubTypeOf<nav_msgs::msg::Path>::type().getName(), "nav_msgs::msg::dds_::Path_");
+  EXPECT_STREQ(PubSubTypeOf<nav_msgs::msg::OccupancyGrid>::type().getName(),
+               "nav_msgs::msg::dds_::OccupancyGrid_");
+  EXPECT_STREQ(PubSubTypeOf<geometry_msgs::msg::PoseStamped>::type().getName(),
+               "geometry_msgs::msg::dds_::PoseStamped_");
+  EXPECT_STREQ(PubSubTypeOf<std_msgs::msg::Header>::type().getName(),
+               "std_msgs::msg::dds_::Header_");
+  EXPECT_STREQ(PubSubTypeOf<builtin_interfaces::msg::Time>::type().getName(),
+               "builtin_interfaces::msg::dds_::Time_");
+  EXPECT_STREQ(PubSubTypeOf<duo_msgs::msg::WheelTorque>::type().getName(),
+               "duo_msgs::msg::dds_::WheelTorque_");
+  EXPECT_STREQ(PubSubTypeOf<duo_msgs::srv::PlanTask_Request>::type().getName(),
+               "duo_msgs::srv::dds_::PlanTask_Request_");
+  EXPECT_STREQ(PubSubTypeOf<duo_msgs::srv::PlanTask_Response>::type().getName(),
+               "duo_msgs::srv::dds_::PlanTask_Response_");
+}
+
+TEST(RosNaming, TopicAndServiceNamesFollowTheRos2Mapping) {
+  EXPECT_EQ(duo::services::topic_to_dds("/duo/left/odom"), "rt/duo/left/odom");
+  EXPECT_EQ(duo::services::dds_to_topic("rt/duo/left/odom"), "/duo/left/odom");
+  EXPECT_EQ(duo::services::dds_to_topic("DCPSParticipant"), "");
+  EXPECT_EQ(duo::services::service_request_topic("/duo/plan"), "rq/duo/planRequest");
+  EXPECT_EQ(duo::services::service_reply_topic("/duo/plan"), "rr/duo/planReply");
+}
+
+TEST(RosNaming, NodeResolvesRelativeAbsoluteAndPrivateNames) {
+  duo::test::DomainLease domain;
+  Node node("bridge", "/duo/left", domain.id());
+  EXPECT_EQ(node.fully_qualified_name(), "/duo/left/bridge");
+  EXPECT_EQ(node.resolve("odom"), "/duo/left/odom");
+  EXPECT_EQ(node.resolve("/duo/stop"), "/duo/stop");
+  EXPECT_EQ(node.resolve("~/status"), "/duo/left/bridge/status");
+  EXPECT_THROW(node.resolve("bad name"), std::invalid_argument);
+  EXPECT_THROW(node.resolve("/duo//x"), std::invalid_argument);
+  EXPECT_THROW(Node("9lives", "/", domain.id()), std::invalid_argument);
+}
+
+TEST(Graph, NodesSeeEachOtherByName) {
+  duo::test::DomainLease domain;
+  Node a("controller", "/duo/left", domain.id());
+  Node b("bridge", "/duo/right", domain.id());
+  auto pub = b.create_publisher<nav_msgs::msg::Odometry>("odom", QosProfile::sensor());
+  ASSERT_TRUE(duo::test::wait_until(
+      [&] {
+        const auto g = a.graph();
+        bool node = false, topic = false;
+        for (const auto& p : g.participants) node = node || p.name == "/duo/right/bridge";
+        for (const auto& e : g.endpoints) {
+          topic = topic || (e.topic == "rt/duo/right/odom" && e.writer &&
+                            e.type == "nav_msgs::msg::dds_::Odometry_" &&
+                            e.participant == "/duo/right/bridge");
+        }
+        return node && topic;
+      },
+      10s));
+}
+
+}  // namespace
