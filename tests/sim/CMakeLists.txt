@@ -5,3 +5,6 @@ duo_add_test(NAME sim_geometry_test SOURCES test_map_rectangles.cpp test_net_lay
              test_polygon.cpp test_params.cpp LIBS duo_sim LABELS sim)
 duo_add_test(NAME sim_runtime_test SOURCES test_pacer_clock.cpp test_servo_link.cpp
              LIBS duo_sim duo_test_support LABELS sim)
+duo_add_test(NAME sim_program_test SOURCES test_duo_sim_program.cpp
+             LIBS duo_core duo_services duo_test_support LABELS sim TIMEOUT 120)
+add_dependencies(sim_program_test duo-sim)

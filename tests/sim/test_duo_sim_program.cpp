@@ -1,0 +1,196 @@
+// duo-sim as a program: bad input exits 2 with one line, SIGTERM stops it cleanly and removes
+// its pty links, and the ground truth appears on DDS under the names of topics.md.
+
+#include <gtest/gtest.h>
+
+#include <csignal>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <vector>
+
+#include "duo/core/scenario.hpp"
+#include "duo/services/node.hpp"
+#include "duo/services/time.hpp"
+#include "duo/test/domain.hpp"
+#include "duo/test/process.hpp"
+#include "duo/test/wait.hpp"
+
+namespace duo::sim {
+namespace {
+
+using namespace std::chrono_literals;
+namespace fs = std::filesystem;
+
+const fs::path kShared = DUO_SHARED_DIR;
+const fs::path kLab8 = fs::path(DUO_SOURCE_DIR) / "scenarios" / "lab-8.yaml";
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() /
+                       ("duo-sim-test-" + std::to_string(::getpid()) + "-" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+int count_lines(const std::string& text) {
+  return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
+}
+
+TEST(DuoSimProgramTest, EveryBadScenarioExitsTwoWithTheReadersOneLine) {
+  int seen = 0;
+  for (const auto& entry : fs::directory_iterator(kShared / "scenarios" / "bad")) {
+    if (entry.path().extension() != ".yaml") continue;
+    ++seen;
+    std::string expected;
+    try {
+      core::load_scenario(entry.path());
+      ADD_FAILURE() << entry.path() << " was accepted by the reader";
+      continue;
+    } catch (const core::ScenarioError& e) {
+      expected = std::string(e.what()) + "\n";
+    }
+    const auto r = test::run({test::bin("duo-sim"), entry.path().string(), "--net-length", "1.0",
+                              "--duration", "0.01", "--speed", "max"},
+                             20s);
+    EXPECT_EQ(r.exit_code, 2) << entry.path() << "\n" << r.err;
+    EXPECT_EQ(r.err, expected) << entry.path();
+  }
+  EXPECT_GE(seen, 5);
+}
+
+TEST(DuoSimProgramTest, AnAutoNetNeedsTheNetLength) {
+  const auto r = test::run({test::bin("duo-sim"), kLab8.string(), "--duration", "0.01"}, 20s);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(count_lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("--net-length"), std::string::npos) << r.err;
+}
+
+TEST(DuoSimProgramTest, RefusesBadOptionsWithExitTwo) {
+  for (const std::vector<std::string>& extra :
+       {std::vector<std::string>{"--speed", "fast"}, {"--speed", "0"}, {"--net-length", "0.1"},
+        {"--net-length", "-1"}, {"--duration", "nope"}, {"--no-such-option"}}) {
+    std::vector<std::string> argv{test::bin("duo-sim"), kLab8.string(), "--net-length", "1.45",
+                                  "--duration", "0.01"};
+    argv.insert(argv.end(), extra.begin(), extra.end());
+    const auto r = test::run(argv, 20s);
+    EXPECT_EQ(r.exit_code, 2) << extra[0] << " " << (extra.size() > 1 ? extra[1] : "") << "\n"
+                              << r.err;
+    EXPECT_EQ(count_lines(r.err), 1) << r.err;
+  }
+}
+
+TEST(DuoSimProgramTest, RefusesAConfigWithAnUnknownKey) {
+  const fs::path dir = scratch("config");
+  std::ofstream(dir / "bad.yaml") << "physics:\n  robot: {mass: 1.43, wheel_radus: 0.033}\n";
+  const auto r = test::run({test::bin("duo-sim"), kLab8.string(), "--net-length", "1.45",
+                            "--duration", "0.01", "--config", (dir / "bad.yaml").string()},
+                           20s);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("physics.robot.wheel_radus"), std::string::npos) << r.err;
+  fs::remove_all(dir);
+}
+
+TEST(DuoSimProgramTest, TheShippedConfigIsAccepted) {
+  const fs::path config = fs::path(DUO_SOURCE_DIR) / "deploy" / "config" / "duo-sim.yaml";
+  const auto r = test::run({test::bin("duo-sim"), kLab8.string(), "--net-length", "1.45",
+                            "--duration", "0.05", "--speed", "max", "--config", config.string()},
+                           20s);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+}
+
+TEST(DuoSimProgramTest, StopsCleanlyOnSigtermAndRemovesItsPtyLinks) {
+  test::DomainLease domain;
+  const fs::path dir = scratch("sigterm");
+  test::Process sim({test::bin("duo-sim"), kLab8.string(), "--net-length", "1.45", "--pty-dir",
+                     (dir / "pty").string(), "--domain", std::to_string(domain.id())});
+  ASSERT_TRUE(test::wait_until([&] { return sim.out().find("ready") != std::string::npos; }, 20s))
+      << sim.err();
+  // It printed both devices, and the links point at them.
+  for (const char* robot : {"left", "right"}) {
+    const fs::path link = dir / "pty" / robot;
+    ASSERT_TRUE(fs::is_symlink(link)) << link;
+    const std::string line = std::string("pty ") + robot + " " + fs::read_symlink(link).string() +
+                             " " + link.string() + "\n";
+    EXPECT_NE(sim.out().find(line), std::string::npos) << sim.out();
+  }
+  sim.signal(SIGTERM);
+  const auto code = sim.wait(10s);
+  ASSERT_TRUE(code.has_value()) << "duo-sim did not stop on SIGTERM";
+  EXPECT_EQ(*code, 0) << sim.err();
+  EXPECT_FALSE(fs::exists(dir / "pty" / "left"));
+  EXPECT_FALSE(fs::exists(dir / "pty" / "right"));
+  EXPECT_NE(sim.out().find("summary {"), std::string::npos) << sim.out();
+  fs::remove_all(dir);
+}
+
+TEST(DuoSimProgramTest, WritesTheTraceAtFiftyHertzOfSimulatedTime) {
+  const fs::path dir = scratch("trace");
+  const auto r = test::run({test::bin("duo-sim"), kLab8.string(), "--net-length", "1.45",
+                            "--duration", "1.0", "--speed", "max", "--trace",
+                            (dir / "trace.jsonl").string()},
+                           30s);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(dir / "trace.jsonl");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // The header, the state at t = 0, then one line per 20 ms.
+  EXPECT_EQ(count_lines(text), 1 + 1 + 50);
+  EXPECT_NE(text.find("\"format\":\"tetherduo-sim-trace/1\""), std::string::npos);
+  EXPECT_NE(text.find("\"t\":1.0"), std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST(DuoSimProgramTest, PublishesGroundTruthPosesAndObjects) {
+  test::DomainLease domain;
+  services::Node node("sim_test", "/duo", domain.id());
+  std::mutex mutex;
+  std::vector<double> stamps;
+  auto left = node.create_subscription<geometry_msgs::msg::PoseStamped>(
+      "/duo/left/pose", services::QosProfile::sensor(),
+      [&](const geometry_msgs::msg::PoseStamped& m) {
+        std::lock_guard lock(mutex);
+        stamps.push_back(services::to_seconds(m.header().stamp()));
+      });
+  auto right = node.create_subscription<geometry_msgs::msg::PoseStamped>(
+      "/duo/right/pose", services::QosProfile::sensor());
+  auto objects = node.create_subscription<duo_msgs::msg::ObjectStates>(
+      "/duo/sim/objects", services::QosProfile::sensor());
+
+  test::Process sim({test::bin("duo-sim"), kLab8.string(), "--net-length", "1.45", "--domain",
+                     std::to_string(domain.id())});
+  ASSERT_TRUE(test::wait_until(
+      [&] {
+        std::lock_guard lock(mutex);
+        return stamps.size() >= 50 && right->latest() && objects->latest();
+      },
+      30s))
+      << sim.err();
+  const auto l = *left->latest();
+  const auto r = *right->latest();
+  EXPECT_EQ(l.header().frame_id(), "map");
+  EXPECT_NEAR(l.pose().position().x(), 0.6, 1e-3);  // lab-8's start, nothing moves it
+  EXPECT_NEAR(l.pose().position().y(), 2.05, 1e-3);
+  EXPECT_NEAR(r.pose().position().y(), 1.45, 1e-3);
+  EXPECT_NEAR(l.pose().orientation().w(), 1.0, 1e-6);
+  const auto o = *objects->latest();
+  ASSERT_EQ(o.objects().size(), 8u);
+  EXPECT_EQ(o.objects()[3].id(), 3u);
+  EXPECT_NEAR(o.objects()[3].x(), 2.5, 1e-6);
+  EXPECT_NEAR(o.objects()[3].y(), 2.6, 1e-6);
+  EXPECT_FALSE(o.objects()[3].in_net());
+  {
+    // Stamps are on the simulated clock: multiples of the 10 ms pose period apart.
+    std::lock_guard lock(mutex);
+    for (std::size_t i = 1; i < stamps.size(); ++i) {
+      const double periods = (stamps[i] - stamps[i - 1]) / 0.01;
+      EXPECT_NEAR(periods, std::round(periods), 1e-3) << i;
+      EXPECT_GE(std::round(periods), 1.0) << i;
+    }
+  }
+  sim.signal(SIGTERM);
+  EXPECT_EQ(sim.wait(10s), std::optional<int>(0));
+}
+
+}  // namespace
+}  // namespace duo::sim
