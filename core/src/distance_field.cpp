@@ -133,13 +133,24 @@ double DistanceField::interpolate(double u, double v, Vec2* gradient) const {
   const int j = std::min(static_cast<int>(std::floor(v)), ny_ - 2);
   const CubicWeights wx = catmull_rom(u - i);
   const CubicWeights wy = catmull_rom(v - j);
+  // The 4 x 4 nodes around the point; away from the lattice border, read them in place.
+  double patch[4][4];
+  if (i >= 1 && j >= 1 && i + 2 < nx_ && j + 2 < ny_) {
+    const double* base = nodes_.data() + static_cast<std::size_t>(j - 1) * nx_ + (i - 1);
+    for (int m = 0; m < 4; ++m) {
+      for (int k = 0; k < 4; ++k) patch[m][k] = base[static_cast<std::size_t>(m) * nx_ + k];
+    }
+  } else {
+    for (int m = 0; m < 4; ++m) {
+      for (int k = 0; k < 4; ++k) patch[m][k] = sample(i - 1 + k, j - 1 + m);
+    }
+  }
   double value = 0, du = 0, dv = 0;
   for (int m = 0; m < 4; ++m) {
     double row = 0, row_du = 0;
     for (int k = 0; k < 4; ++k) {
-      const double s = sample(i - 1 + k, j - 1 + m);
-      row += wx.w[k] * s;
-      row_du += wx.dw[k] * s;
+      row += wx.w[k] * patch[m][k];
+      row_du += wx.dw[k] * patch[m][k];
     }
     value += wy.w[m] * row;
     du += wy.w[m] * row_du;

@@ -216,7 +216,7 @@ Plan plan_from_json(const std::string& text, const std::string& display_name) {
   json j;
   try {
     j = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // syntax errors, and numbers beyond a double
     fail(file, "", std::string("not valid JSON: ") + e.what());
   }
   const Object top(j, file, "",

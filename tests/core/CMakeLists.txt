@@ -10,3 +10,4 @@ duo_add_test(NAME core_plot_test SOURCES test_plot.cpp LIBS duo_core LABELS core
 duo_add_test(NAME core_cmd_check_test SOURCES test_cmd_check.cpp
              LIBS duo_core duo_test_support LABELS core)
 add_dependencies(core_cmd_check_test duo)
+add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../fuzz ${CMAKE_CURRENT_BINARY_DIR}/../fuzz)

@@ -125,6 +125,10 @@ TEST(PlanJson, RefusesNanAndWrongTypes) {
     try { plan_from_json("{\"scenario\": ", "p.json"); } catch (const PlanFileError& e) { return std::string(e.what()); }
     return std::string();
   }(), HasSubstr("p.json: not valid JSON"));
+  // Found by fuzz_plan: a number too large for a double is not a crash but a refusal.
+  std::string huge = plan_to_json(sample_plan());
+  huge.replace(huge.find("1.45"), 4, "1e400");
+  EXPECT_THROW(plan_from_json(huge, "p.json"), PlanFileError);
 }
 
 TEST(PlanJson, RefusesTimesAndHeadingsOffTheFormat) {
