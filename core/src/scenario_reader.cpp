@@ -149,6 +149,7 @@ void read_planner(const Mapping& planner, PlannerOptions& options) {
     if (f->is_auto()) {
       options.N.reset();
     } else {
+      if (!f->node.IsScalar()) f->fail("expected a whole number or auto, got " + f->render());
       options.N = f->integer();
     }
   }
@@ -222,7 +223,10 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& display
   if (const auto f = top.optional("net")) {
     const Mapping net(*f, {"length", "search"});
     if (const auto length = net.optional("length")) {
-      if (!length->is_auto()) s.net.length = length->number();
+      if (!length->is_auto()) {
+        if (!length->node.IsScalar()) length->fail("expected a number or auto, got " + length->render());
+        s.net.length = length->number();
+      }
     }
     if (const auto search = net.optional("search")) {
       const auto v = search->numbers(2, "[shortest, longest]");

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <unistd.h>
 
 #include "duo/core/scenario.hpp"
 
@@ -349,6 +350,82 @@ TEST(ValidateAndFinish, RunsTheRulesOnAScenarioBuiltInMemory) {
   }
   Scenario empty;
   EXPECT_THROW(validate_and_finish(empty, "request"), ScenarioError);
+}
+
+}  // namespace
+}  // namespace duo::core
+
+namespace duo::core {
+namespace {
+
+// Scenarios over a map image written into a temporary folder.
+class ImageScenario : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("duo_core_image_" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+    // 40 x 30 px at 0.1 m = 4 x 3 m: white, with a black 4 x 4 px block whose top-left pixel is
+    // (20, 5), i.e. cells x 20..23, rows 30-1-5-3 = 21..24 from the bottom: [2.0, 2.4] x [2.1, 2.5].
+    std::string pgm = "P5\n# test\n40 30\n255\n";
+    for (int y = 0; y < 30; ++y) {
+      for (int x = 0; x < 40; ++x) pgm += (x >= 20 && x < 24 && y >= 5 && y < 9) ? '\0' : '\xff';
+    }
+    std::ofstream(dir_ / "room.pgm", std::ios::binary) << pgm;
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  std::string yaml(const std::string& map_extra) const {
+    return "name: img\nmap:\n  image: room.pgm\n  resolution: 0.1\n" + map_extra +
+           "objects: [{position: [1.0, 1.5]}]\n"
+           "start: {left: [0.5, 1.8, 0], right: [0.5, 1.2, 0]}\n"
+           "goal: {left: [3.5, 1.8, 0], right: [3.5, 1.2, 0]}\nnet: {length: 1.0}\n";
+  }
+  std::string refusal_of(const std::string& text) const {
+    try {
+      parse_scenario(text, "t.yaml", dir_);
+    } catch (const ScenarioError& e) {
+      return e.what();
+    }
+    return "";
+  }
+  fs::path dir_;
+};
+
+TEST_F(ImageScenario, ReadsThePgmTheRightWayUp) {
+  const Scenario s = parse_scenario(yaml(""), "t.yaml", dir_);
+  EXPECT_EQ(s.grid.width(), 40);
+  EXPECT_EQ(s.grid.height(), 30);
+  EXPECT_TRUE(s.grid.occupied_at(Vec2(2.2, 2.3)));
+  EXPECT_FALSE(s.grid.occupied_at(Vec2(2.2, 0.7))) << "not flipped";
+  EXPECT_FALSE(s.grid.occupied_at(Vec2(1.95, 2.3)));
+}
+
+TEST_F(ImageScenario, NegateSwapsFreeAndOccupied) {
+  // Negated, the white room is all obstacle: the start is inside one.
+  EXPECT_THAT(refusal_of(yaml("  negate: 1\n")), HasSubstr("start.left: (0.5, 1.8) lies inside"));
+}
+
+TEST_F(ImageScenario, ChecksTheSizeAgainstTheImage) {
+  EXPECT_EQ(refusal_of(yaml("  size: [4.0, 3.0]\n")), "");
+  EXPECT_THAT(refusal_of(yaml("  size: [5.0, 3.0]\n")),
+              HasSubstr("map.size: [5, 3] does not match the image '" + (dir_ / "room.pgm").string() +
+                        "' (40 x 30 pixels = 4 x 3 m at 0.1 m)"));
+}
+
+TEST_F(ImageScenario, RefusesInconsistentThresholdsAndAMissingResolution) {
+  EXPECT_THAT(refusal_of(yaml("  free_thresh: 0.7\n")),
+              HasSubstr("map.free_thresh: must be below map.occupied_thresh"));
+  EXPECT_THAT(refusal_of(yaml("  occupied_thresh: 1.5\n")),
+              HasSubstr("map.occupied_thresh: must be between 0 and 1"));
+  std::string no_res = yaml("");
+  no_res.erase(no_res.find("  resolution: 0.1\n"), 18);
+  EXPECT_THAT(refusal_of(no_res), HasSubstr("map.resolution: is required with map.image"));
+}
+
+TEST_F(ImageScenario, RefusesAnUnreadableImageNamingIt) {
+  std::ofstream(dir_ / "room.pgm", std::ios::binary) << "P5\n40 30\n255\nshort";
+  EXPECT_THAT(refusal_of(yaml("")), HasSubstr("map.image: image '" + (dir_ / "room.pgm").string() +
+                                              "' PGM pixel data is truncated"));
 }
 
 }  // namespace
