@@ -171,6 +171,7 @@ ReaderEndpoint::~ReaderEndpoint() {
   close();
   core_->subscriber()->delete_datareader(reader_);
   core_->release_topic(dds_topic_);
+  if (sample_ != nullptr) type_.delete_data(sample_);
 }
 
 void ReaderEndpoint::close() {
@@ -184,18 +185,17 @@ rtps::GUID_t ReaderEndpoint::guid() const { return reader_->guid(); }
 void ReaderEndpoint::on_data_available(dds::DataReader* reader) {
   std::lock_guard lock(handler_mutex_);
   if (closed_) return;
-  void* sample = type_.create_data();
+  if (sample_ == nullptr) sample_ = type_.create_data();  // one buffer, reused for every take
   dds::SampleInfo info;
-  while (reader->take_next_sample(sample, &info) == ReturnCode_t::RETCODE_OK) {
+  while (reader->take_next_sample(sample_, &info) == ReturnCode_t::RETCODE_OK) {
     if (!info.valid_data) continue;
     try {
-      handler_(sample, info);
+      handler_(sample_, info);
     } catch (const std::exception& e) {
       // No exception may escape into the DDS thread.
       core_->log().error("handler of {} threw: {}", topic_, e.what());
     }
   }
-  type_.delete_data(sample);
 }
 
 void ReaderEndpoint::on_subscription_matched(dds::DataReader*,

@@ -119,6 +119,7 @@ class ReaderEndpoint : public eprosima::fastdds::dds::DataReaderListener {
   eprosima::fastdds::dds::Topic* dds_topic_{nullptr};
   eprosima::fastdds::dds::DataReader* reader_{nullptr};
   SampleHandler handler_;
+  void* sample_{nullptr};     // the take buffer, guarded by handler_mutex_
   std::mutex handler_mutex_;  // held while a handler runs, so close() waits for it
   bool closed_{false};
   MatchTracker matches_;
