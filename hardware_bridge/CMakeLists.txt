@@ -8,6 +8,6 @@ target_link_libraries(duo_hardware_bridge PUBLIC duo_common Threads::Threads PRI
 add_library(tetherduo::hardware_bridge ALIAS duo_hardware_bridge)
 
 if(TARGET duo_services AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/duo_bridge.cpp)
-  add_executable(duo-bridge app/duo_bridge.cpp)
+  add_executable(duo-bridge app/duo_bridge.cpp app/bridge_messages.cpp)
   target_link_libraries(duo-bridge PRIVATE duo_hardware_bridge duo_services)
 endif()

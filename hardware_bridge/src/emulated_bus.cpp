@@ -61,6 +61,10 @@ void EmulatedBus::open_pty() {
   cfsetospeed(&tio, B1000000);
   tcsetattr(slave, TCSANOW, &tio);
   fcntl(master, F_SETFL, fcntl(master, F_GETFL) | O_NONBLOCK);
+  // Not inherited by child processes: a child holding the master open would keep the pty
+  // alive after unplug(), and the program under test would never see the hang-up.
+  fcntl(master, F_SETFD, FD_CLOEXEC);
+  fcntl(slave, F_SETFD, FD_CLOEXEC);
   {
     std::lock_guard lock(pty_mutex_);
     master_ = master;

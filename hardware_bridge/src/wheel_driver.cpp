@@ -130,6 +130,8 @@ void WheelDriver::initialize() {
   }
   std::int32_t servo_limit = 1193;
   for (const auto& w : config_.wheels) {
+    // A tripped Bus Watchdog refuses goal writes until cleared: clear it first.
+    write_checked(w, x::kBusWatchdog, 0, 1, "Bus Watchdog = 0 (clear a trip)");
     // EEPROM (torque off): current control, the mounting direction, no reply delay.
     write_checked(w, x::kOperatingMode, x::kCurrentControlMode, 1, "Operating Mode = 0 (current)");
     write_checked(w, x::kDriveMode, w.reverse ? 1 : 0, 1, "Drive Mode");
@@ -143,7 +145,6 @@ void WheelDriver::initialize() {
   for (const auto& w : config_.wheels) {
     // The mode change set Goal Current to Current Limit: zero it before torque on.
     write_checked(w, x::kGoalCurrent, 0, 2, "Goal Current = 0");
-    write_checked(w, x::kBusWatchdog, 0, 1, "Bus Watchdog = 0 (clear a trip)");
     write_checked(w, x::kBusWatchdog, watchdog, 1, "Bus Watchdog");
     write_checked(w, x::kTorqueEnable, 1, 1, "Torque Enable = 1");
   }

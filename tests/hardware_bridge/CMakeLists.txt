@@ -12,3 +12,10 @@ duo_add_test(NAME test_hardware_bridge_driver
 duo_add_test(NAME test_hardware_bridge_safety
   SOURCES test_bridge.cpp
   LIBS duo_hardware_bridge duo_test_support)
+if(TARGET duo-bridge)
+  duo_add_test(NAME test_hardware_bridge_program
+    SOURCES test_duo_bridge.cpp
+    LIBS duo_hardware_bridge duo_services duo_test_support
+    TIMEOUT 60)
+  add_dependencies(test_hardware_bridge_program duo-bridge)
+endif()

@@ -42,12 +42,12 @@ TEST(WheelDriver, InitSequenceIsWhatTheIssueAsksInOrder) {
       to_hex(make_ping(1)),
       to_hex(make_write(1, x::kTorqueEnable, le(0, 1))),
       to_hex(make_read(1, x::kHardwareErrorStatus, 1)),
+      to_hex(make_write(1, x::kBusWatchdog, le(0, 1))),
       to_hex(make_write(1, x::kOperatingMode, le(0, 1))),
       to_hex(make_write(1, x::kDriveMode, le(0, 1))),
       to_hex(make_write(1, x::kReturnDelayTime, le(0, 1))),
       to_hex(make_read(1, x::kCurrentLimit, 2)),
       to_hex(make_write(1, x::kGoalCurrent, le(0, 2))),
-      to_hex(make_write(1, x::kBusWatchdog, le(0, 1))),
       to_hex(make_write(1, x::kBusWatchdog, le(5, 1))),
       to_hex(make_write(1, x::kTorqueEnable, le(1, 1))),
   };
@@ -62,8 +62,8 @@ TEST(WheelDriver, InitSequenceIsWhatTheIssueAsksInOrder) {
   EXPECT_EQ(all[1].packet.instruction, Instruction::kPing);
   // And the SDK's golden bytes for the same steps.
   EXPECT_EQ(expected_id1[1], "FF FF FD 00 01 06 00 03 40 00 00 DE E6");
-  EXPECT_EQ(expected_id1[3], "FF FF FD 00 01 06 00 03 0B 00 00 42 E3");
-  EXPECT_EQ(expected_id1[5], "FF FF FD 00 01 06 00 03 09 00 00 69 63");
+  EXPECT_EQ(expected_id1[4], "FF FF FD 00 01 06 00 03 0B 00 00 42 E3");
+  EXPECT_EQ(expected_id1[6], "FF FF FD 00 01 06 00 03 09 00 00 69 63");
   EXPECT_EQ(expected_id1[10], "FF FF FD 00 01 06 00 03 40 00 01 DB 66");
   for (std::uint8_t id : {1, 2}) {
     auto& s = rig.emulator.servo(id);

@@ -75,8 +75,9 @@ class WheelDriver {
  public:
   WheelDriver(DynamixelBus& bus, WheelDriverConfig config);
 
-  //! Ping both, torque off, Operating Mode 0, Drive Mode, Return Delay 0, Goal Current 0,
-  //! Bus Watchdog re-armed, torque on. Throws DriverError (SerialError when the port fails).
+  //! Ping both; then per servo: torque off, check Hardware Error Status, clear the Bus
+  //! Watchdog, Operating Mode 0, Drive Mode, Return Delay 0, read Current Limit; then Goal
+  //! Current 0, Bus Watchdog set, torque on. Throws DriverError (SerialError when the port fails).
   void initialize();
   //! Torques [N·m] in, wheel states out: one Sync Write + one (Fast) Sync Read.
   CycleResult cycle(double left_torque, double right_torque);

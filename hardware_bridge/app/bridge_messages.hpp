@@ -1,0 +1,20 @@
+#pragma once
+// The bridge's samples and status as the messages of topics.md.
+
+#include "duo/hardware_bridge/bridge.hpp"
+#include "duo/msgs/all.hpp"
+#include "duo/services/rate_loop.hpp"
+
+namespace duo::hardware_bridge::app {
+
+//! sensor_msgs/JointState: position [rad], velocity [rad/s], effort [N·m], + forward.
+sensor_msgs::msg::JointState to_joint_state(const BridgeSample& sample, const BridgeConfig& config);
+
+//! nav_msgs/Odometry in frame "<robot>/odom", child "<robot>/base_footprint".
+nav_msgs::msg::Odometry to_odometry(const BridgeSample& sample, const BridgeConfig& config);
+
+duo_msgs::msg::BridgeStatus to_bridge_status(const BridgeStatusSnapshot& status,
+                                             const duo::services::LoopStats& loop,
+                                             const BridgeConfig& config);
+
+}  // namespace duo::hardware_bridge::app
