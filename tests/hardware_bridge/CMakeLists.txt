@@ -2,20 +2,26 @@
 # the duo-bridge program against the emulator.
 duo_add_test(NAME test_hardware_bridge_protocol
   SOURCES test_golden_vectors.cpp test_packet_parser.cpp
-  LIBS duo_hardware_bridge)
+  LIBS duo_hardware_bridge
+  LABELS hardware_bridge)
 duo_add_test(NAME test_hardware_bridge_emulator
   SOURCES test_emulated_servo.cpp
-  LIBS duo_hardware_bridge)
+  LIBS duo_hardware_bridge
+  LABELS hardware_bridge)
 duo_add_test(NAME test_hardware_bridge_driver
   SOURCES test_wheel_driver.cpp
-  LIBS duo_hardware_bridge)
+  LIBS duo_hardware_bridge
+  LABELS hardware_bridge)
 duo_add_test(NAME test_hardware_bridge_safety
   SOURCES test_bridge.cpp
-  LIBS duo_hardware_bridge duo_test_support)
+  LIBS duo_hardware_bridge duo_test_support
+  LABELS hardware_bridge)
 if(TARGET duo-bridge)
   duo_add_test(NAME test_hardware_bridge_program
     SOURCES test_duo_bridge.cpp
     LIBS duo_hardware_bridge duo_services duo_test_support
+    LABELS hardware_bridge
     TIMEOUT 60)
   add_dependencies(test_hardware_bridge_program duo-bridge)
 endif()
+add_subdirectory(fuzz)
