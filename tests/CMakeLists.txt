@@ -6,3 +6,8 @@ foreach(component IN ITEMS idl services core hardware_bridge controller_agent
     add_subdirectory(${component})
   endif()
 endforeach()
+
+# The README's test command is what CI runs, verbatim.
+add_test(NAME Repo.ReadmeTestCommandIsWhatCiRuns
+         COMMAND bash -c "cmd=$(tail -n 1 .ci/run) && grep -qxF \"$cmd\" README.md"
+         WORKING_DIRECTORY ${DUO_SOURCE_DIR})

@@ -10,3 +10,13 @@ target_include_directories(controller_law_test PRIVATE ${CMAKE_CURRENT_SOURCE_DI
 duo_add_test(NAME controller_agent_test SOURCES test_agent.cpp test_agent_config.cpp
              LIBS duo_controller)
 target_include_directories(controller_agent_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+
+# Over DDS: the agents as real processes with a fake duo (plants, pose, odometry).
+if(TARGET duo_services AND TARGET duo-controller)
+  add_executable(duo-fake-duo fake_duo.cpp)
+  target_link_libraries(duo-fake-duo PRIVATE duo_controller duo_services)
+  set_target_properties(duo-fake-duo PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  duo_add_test(NAME controller_process_test SOURCES test_processes.cpp
+               LIBS duo_services duo_test_support TIMEOUT 60)
+  add_dependencies(controller_process_test duo-controller duo-fake-duo)
+endif()

@@ -352,6 +352,16 @@ TEST(ValidateAndFinish, RunsTheRulesOnAScenarioBuiltInMemory) {
   EXPECT_THROW(validate_and_finish(empty, "request"), ScenarioError);
 }
 
+TEST(ValidateAndFinish, PaintsTheBoxesOfAScenarioBuiltInMemory) {
+  Scenario s = parse_scenario(kBase, "t.yaml");
+  s.grid = OccupancyGrid(100, 60, 0.05);  // as a request would carry it: boxes not painted
+  s.obstacles.push_back({Vec2(1.0, 0.5), Vec2(0.2, 0.2)});
+  validate_and_finish(s, "request");
+  EXPECT_TRUE(s.grid.occupied_at(Vec2(2.5, 2.7)));
+  EXPECT_TRUE(s.grid.occupied_at(Vec2(1.0, 0.5)));
+  EXPECT_FALSE(s.grid.occupied_at(Vec2(1.0, 1.0)));
+}
+
 }  // namespace
 }  // namespace duo::core
 

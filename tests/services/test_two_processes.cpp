@@ -29,6 +29,22 @@ TEST(TwoProcesses, TalkerAndListenerExchangeEveryMessage) {
   EXPECT_EQ(talker.wait(10s), std::optional<int>(0)) << talker.err();
 }
 
+TEST(TwoProcesses, TheDeploymentDdsProfileLoadsAndTalks) {
+  duo::test::DomainLease domain;
+  const std::string d = std::to_string(domain.id());
+  const std::map<std::string, std::string> env = {
+      {"FASTRTPS_DEFAULT_PROFILES_FILE", std::string(DUO_SOURCE_DIR) + "/deploy/dds/fastdds-profile.xml"}};
+  duo::test::Process listener({duo::test::bin("duo-example-listener"), "--domain", d, "--count",
+                               "20", "--timeout", "30"},
+                              env);
+  duo::test::Process talker(
+      {duo::test::bin("duo-example-talker"), "--domain", d, "--count", "20", "--rate", "200"}, env);
+  EXPECT_EQ(listener.wait(40s), std::optional<int>(0)) << listener.err();
+  // Fast DDS reports a bad profile as XMLPARSER errors on stdout.
+  EXPECT_EQ(listener.out().find("XMLPARSER"), std::string::npos) << listener.out();
+  EXPECT_EQ(talker.wait(10s), std::optional<int>(0)) << talker.out();
+}
+
 TEST(TwoProcesses, ProgramsAnswerHelpAndVersionAndRefuseBadDomains) {
   for (const char* prog : {"duo-example-talker", "duo-example-listener"}) {
     auto help = duo::test::run({duo::test::bin(prog), "--help"}, 10s);

@@ -8,3 +8,9 @@ duo_add_test(NAME sim_runtime_test SOURCES test_pacer_clock.cpp test_servo_link.
 duo_add_test(NAME sim_program_test SOURCES test_duo_sim_program.cpp
              LIBS duo_core duo_services duo_test_support LABELS sim TIMEOUT 120)
 add_dependencies(sim_program_test duo-sim)
+duo_add_test(NAME sim_bridge_test SOURCES test_bridge_on_sim.cpp
+             LIBS duo_sim duo_services duo_test_support LABELS sim TIMEOUT 120)
+add_dependencies(sim_bridge_test duo-sim)
+if(TARGET duo-bridge)
+  add_dependencies(sim_bridge_test duo-bridge)
+endif()

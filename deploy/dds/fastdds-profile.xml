@@ -1,0 +1,36 @@
+<?xml version="1.0" encoding="UTF-8" ?>
+<!--
+  Fast DDS profile for the robots and the operator's laptop. Point every TetherDuo process at it
+  with FASTRTPS_DEFAULT_PROFILES_FILE=/etc/duo/fastdds-profile.xml (the systemd units do).
+  - UDPv4 between machines, shared memory within one (a Pi's bridge and controller).
+  - 4 MiB socket buffers: a planning request carries a whole occupancy grid and its samples are
+    fragmented; on stock buffers a reliable reader can lose fragments. The kernel caps them at
+    net.core.rmem_max / wmem_max: deploy/sysctl/90-tetherduo.conf raises those.
+-->
+<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+  <profiles>
+    <transport_descriptors>
+      <transport_descriptor>
+        <transport_id>duo_udp</transport_id>
+        <type>UDPv4</type>
+        <sendBufferSize>4194304</sendBufferSize>
+        <receiveBufferSize>4194304</receiveBufferSize>
+      </transport_descriptor>
+      <transport_descriptor>
+        <transport_id>duo_shm</transport_id>
+        <type>SHM</type>
+      </transport_descriptor>
+    </transport_descriptors>
+    <participant profile_name="tetherduo_participant" is_default_profile="true">
+      <rtps>
+        <userTransports>
+          <transport_id>duo_shm</transport_id>
+          <transport_id>duo_udp</transport_id>
+        </userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <sendSocketBufferSize>4194304</sendSocketBufferSize>
+        <listenSocketBufferSize>4194304</listenSocketBufferSize>
+      </rtps>
+    </participant>
+  </profiles>
+</dds>

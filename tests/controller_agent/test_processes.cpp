@@ -1,0 +1,270 @@
+// Two duo-controller processes and a fake duo over DDS on loopback (issue 7, "Tests with
+// processes"): synchronised execution, stale pose, and a dead partner.
+#include <signal.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <mutex>
+
+#include <gtest/gtest.h>
+
+#include "duo/services/node.hpp"
+#include "duo/services/time.hpp"
+#include "duo/test/domain.hpp"
+#include "duo/test/process.hpp"
+#include "duo/test/wait.hpp"
+
+namespace {
+
+using duo::services::QosProfile;
+using duo::test::Process;
+using duo::test::wait_until;
+using Clock = std::chrono::steady_clock;
+using namespace std::chrono_literals;
+
+struct TorqueSample {
+  Clock::time_point received;
+  double left{0}, right{0};
+  double stamp{0};
+};
+
+//! What the test sees of one robot: its torque commands and its status.
+struct RobotView {
+  std::mutex mutex;
+  std::vector<TorqueSample> torques;
+  std::optional<duo_msgs::msg::ControllerStatus> status;
+  std::vector<std::string> states_seen;
+
+  std::string state() {
+    std::lock_guard lock(mutex);
+    return status ? status->state() : "";
+  }
+  std::string reason() {
+    std::lock_guard lock(mutex);
+    return status ? status->reason() : "";
+  }
+  bool saw(const std::string& s) {
+    std::lock_guard lock(mutex);
+    return std::find(states_seen.begin(), states_seen.end(), s) != states_seen.end();
+  }
+  //! The first zero command received at or after `t`, if any.
+  std::optional<TorqueSample> first_zero_after(Clock::time_point t) {
+    std::lock_guard lock(mutex);
+    for (const auto& s : torques) {
+      if (s.received >= t && s.left == 0.0 && s.right == 0.0) return s;
+    }
+    return std::nullopt;
+  }
+  std::optional<TorqueSample> first_nonzero() {
+    std::lock_guard lock(mutex);
+    for (const auto& s : torques) {
+      if (s.left != 0.0 || s.right != 0.0) return s;
+    }
+    return std::nullopt;
+  }
+};
+
+class ControllerProcessTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    config_ = std::filesystem::temp_directory_path() /
+              ("duo-controller-test-" + std::to_string(lease_.id()) + ".yaml");
+    std::ofstream(config_) << "safety: {hold_time: 0.5}\n";
+    node_ = std::make_unique<duo::services::Node>("controller_test", "/", lease_.id());
+    plan_pub_ = node_->create_publisher<duo_msgs::msg::DuoPlan>("/duo/plan", QosProfile::latched(1));
+    for (const std::string name : {"left", "right"}) {
+      RobotView* view = &views_[name];
+      torque_subs_.push_back(node_->create_subscription<duo_msgs::msg::WheelTorque>(
+          "/duo/" + name + "/wheel_torque", QosProfile::reliable(1),
+          [view](const duo_msgs::msg::WheelTorque& m) {
+            std::lock_guard lock(view->mutex);
+            view->torques.push_back(
+                {Clock::now(), m.left(), m.right(), duo::services::to_seconds(m.stamp())});
+          }));
+      status_subs_.push_back(node_->create_subscription<duo_msgs::msg::ControllerStatus>(
+          "/duo/" + name + "/controller_status", QosProfile::reliable(1),
+          [view](const duo_msgs::msg::ControllerStatus& m) {
+            std::lock_guard lock(view->mutex);
+            view->status = m;
+            if (view->states_seen.empty() || view->states_seen.back() != m.state()) {
+              view->states_seen.push_back(m.state());
+            }
+          }));
+    }
+  }
+  void TearDown() override { std::filesystem::remove(config_); }
+
+  std::unique_ptr<Process> start_agent(const std::string& robot) {
+    return std::make_unique<Process>(std::vector<std::string>{
+        duo::test::bin("duo-controller"), "--robot", robot, "--domain",
+        std::to_string(lease_.id()), "--config", config_.string()});
+  }
+  std::unique_ptr<Process> start_fake_duo() {
+    return std::make_unique<Process>(std::vector<std::string>{
+        std::string(DUO_TEST_BIN_DIR) + "/duo-fake-duo", "--domain", std::to_string(lease_.id())});
+  }
+  //! Everyone up: both agents' statuses seen and the plan matched by both agents and the fake.
+  void wait_for_everyone() {
+    ASSERT_TRUE(wait_until([&] { return !views_["left"].state().empty(); }, 15s));
+    ASSERT_TRUE(wait_until([&] { return !views_["right"].state().empty(); }, 15s));
+    ASSERT_TRUE(plan_pub_->wait_for_subscribers(3, 15s));
+  }
+  //! A smooth straight run of `length` metres in `duration` seconds, side by side.
+  duo_msgs::msg::DuoPlan plan(std::uint32_t id, double start_in, double duration,
+                              double length) {
+    duo_msgs::msg::DuoPlan p;
+    p.plan_id(id);
+    p.left_robot("left");
+    p.right_robot("right");
+    p.step_time(0.2);
+    p.net_length(0.8);
+    start_wall_ = duo::services::to_seconds(duo::services::now_stamp()) + start_in;
+    p.start_time() = duo::services::stamp_from_seconds(start_wall_);
+    const int n = static_cast<int>(std::round(duration / 0.2));
+    for (int i = 0; i <= n; ++i) {
+      const double s = static_cast<double>(i) / n, smooth = s * s * (3 - 2 * s);
+      duo_msgs::msg::TrajectoryPoint l, r;
+      l.t(0.2 * i);
+      l.x(0.5 + length * smooth);
+      l.y(1.0);
+      r = l;
+      r.y(1.6);
+      p.left().push_back(l);
+      p.right().push_back(r);
+    }
+    return p;
+  }
+  void expect_exits_cleanly(Process& p) {
+    p.signal(SIGINT);
+    const auto code = p.wait(10s);
+    ASSERT_TRUE(code.has_value());
+    EXPECT_EQ(*code, 0) << p.err();
+  }
+
+  duo::test::DomainLease lease_;
+  std::filesystem::path config_;
+  std::unique_ptr<duo::services::Node> node_;
+  std::shared_ptr<duo::services::Publisher<duo_msgs::msg::DuoPlan>> plan_pub_;
+  std::map<std::string, RobotView> views_;
+  std::vector<std::shared_ptr<duo::services::Subscription<duo_msgs::msg::WheelTorque>>>
+      torque_subs_;
+  std::vector<std::shared_ptr<duo::services::Subscription<duo_msgs::msg::ControllerStatus>>>
+      status_subs_;
+  double start_wall_{0};
+};
+
+TEST_F(ControllerProcessTest, BothAgentsExecuteOnePlanInSync) {
+  auto fake = start_fake_duo();
+  auto left = start_agent("left");
+  auto right = start_agent("right");
+  wait_for_everyone();
+  ASSERT_TRUE(plan_pub_->publish(plan(1, 1.5, 3.0, 0.5)));
+  ASSERT_TRUE(wait_until([&] { return views_["left"].state() == "done" &&
+                                      views_["right"].state() == "done"; }, 20s))
+      << "left: " << views_["left"].state() << " " << views_["left"].reason()
+      << "; right: " << views_["right"].state() << " " << views_["right"].reason();
+  for (const std::string name : {"left", "right"}) {
+    RobotView& v = views_[name];
+    EXPECT_TRUE(v.saw("tracking")) << name;
+    std::lock_guard lock(v.mutex);
+    EXPECT_LT(v.status->tracking_error_max(), 0.02) << name;
+    EXPECT_EQ(v.status->plan_id(), 1u);
+  }
+  // In sync: both began driving at the plan's start time, within a couple of cycles.
+  const auto l = views_["left"].first_nonzero(), r = views_["right"].first_nonzero();
+  ASSERT_TRUE(l && r);
+  EXPECT_NEAR(l->stamp, start_wall_, 0.03);
+  EXPECT_NEAR(r->stamp, start_wall_, 0.03);
+  EXPECT_NEAR(l->stamp, r->stamp, 0.03);
+  expect_exits_cleanly(*left);
+  expect_exits_cleanly(*right);
+  expect_exits_cleanly(*fake);
+}
+
+TEST_F(ControllerProcessTest, LosingThePoseStopsBothWithin150ms) {
+  auto fake = start_fake_duo();
+  auto left = start_agent("left");
+  auto right = start_agent("right");
+  wait_for_everyone();
+  ASSERT_TRUE(plan_pub_->publish(plan(2, 1.5, 10.0, 1.5)));
+  ASSERT_TRUE(wait_until([&] { return views_["left"].state() == "tracking" &&
+                                      views_["right"].state() == "tracking"; }, 10s));
+  ASSERT_TRUE(wait_until([&] { return duo::services::to_seconds(duo::services::now_stamp()) >
+                                      start_wall_ + 1.0; }, 5s));
+  const auto killed = Clock::now();
+  fake->signal(SIGKILL);
+  for (const std::string name : {"left", "right"}) {
+    RobotView& v = views_[name];
+    ASSERT_TRUE(wait_until([&] { return v.first_zero_after(killed).has_value(); }, 2s)) << name;
+    const auto ms = std::chrono::duration<double, std::milli>(
+        v.first_zero_after(killed)->received - killed).count();
+    RecordProperty(name + "_stop_ms", std::to_string(ms));
+    EXPECT_LT(ms, 150.0) << name;
+    ASSERT_TRUE(wait_until([&] { return v.state() == "stopped"; }, 1s)) << name;
+    EXPECT_NE(v.reason().find("stale pose"), std::string::npos) << name << ": " << v.reason();
+  }
+  expect_exits_cleanly(*left);
+  expect_exits_cleanly(*right);
+}
+
+TEST_F(ControllerProcessTest, KillingOneAgentStopsTheOtherWithin400ms) {
+  auto fake = start_fake_duo();
+  auto left = start_agent("left");
+  auto right = start_agent("right");
+  wait_for_everyone();
+  ASSERT_TRUE(plan_pub_->publish(plan(3, 1.5, 10.0, 1.5)));
+  ASSERT_TRUE(wait_until([&] { return views_["left"].state() == "tracking" &&
+                                      views_["right"].state() == "tracking"; }, 10s));
+  ASSERT_TRUE(wait_until([&] { return duo::services::to_seconds(duo::services::now_stamp()) >
+                                      start_wall_ + 1.0; }, 5s));
+  const auto killed = Clock::now();
+  left->signal(SIGKILL);
+  RobotView& v = views_["right"];
+  ASSERT_TRUE(wait_until([&] { return v.first_zero_after(killed).has_value(); }, 2s));
+  const auto ms = std::chrono::duration<double, std::milli>(
+      v.first_zero_after(killed)->received - killed).count();
+  RecordProperty("right_stop_ms", std::to_string(ms));
+  EXPECT_LT(ms, 400.0);
+  ASSERT_TRUE(wait_until([&] { return v.state() == "stopped"; }, 1s));
+  EXPECT_NE(v.reason().find("partner left silent"), std::string::npos) << v.reason();
+  expect_exits_cleanly(*right);
+  expect_exits_cleanly(*fake);
+}
+
+TEST_F(ControllerProcessTest, RefusesAPlanThatStartedOrIsForOtherRobots) {
+  auto left = start_agent("left");
+  ASSERT_TRUE(wait_until([&] { return !views_["left"].state().empty(); }, 15s));
+  ASSERT_TRUE(plan_pub_->wait_for_subscribers(1, 15s));
+  auto late = plan(4, -2.0, 3.0, 0.5);
+  ASSERT_TRUE(plan_pub_->publish(late));
+  ASSERT_TRUE(wait_until([&] { return views_["left"].reason().find("refused") != std::string::npos; }, 5s));
+  EXPECT_NE(views_["left"].reason().find("past"), std::string::npos) << views_["left"].reason();
+  EXPECT_EQ(views_["left"].state(), "idle");
+  auto other = plan(5, 5.0, 3.0, 0.5);
+  other.left_robot("alpha");
+  other.right_robot("beta");
+  ASSERT_TRUE(plan_pub_->publish(other));
+  ASSERT_TRUE(wait_until([&] { return views_["left"].reason().find("plan 5 refused") != std::string::npos; }, 5s));
+  EXPECT_NE(views_["left"].reason().find("alpha"), std::string::npos);
+  expect_exits_cleanly(*left);
+}
+
+TEST_F(ControllerProcessTest, BadUsageExitsWithCode2) {
+  const auto r = duo::test::run({duo::test::bin("duo-controller"), "--robot", "left",
+                                 "--controller", "pid"}, 10s);
+  EXPECT_EQ(r.exit_code, 2);
+  const auto missing = duo::test::run({duo::test::bin("duo-controller")}, 10s);
+  EXPECT_EQ(missing.exit_code, 2);
+  std::ofstream(config_) << "mrac: {gama_x: [1, 1]}\n";
+  const auto bad = duo::test::run({duo::test::bin("duo-controller"), "--robot", "left",
+                                   "--config", config_.string(), "--domain",
+                                   std::to_string(lease_.id())}, 10s);
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("mrac.gama_x"), std::string::npos) << bad.err;
+}
+
+}  // namespace

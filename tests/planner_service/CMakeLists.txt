@@ -1,0 +1,4 @@
+# Tests of tetherduo::planner: one executable per unit (the half-step NLP reaches into src/).
+set(planner_src ${DUO_SOURCE_DIR}/planner_service/src)
+duo_add_test(NAME planner_half_step_problem_test SOURCES test_half_step_problem.cpp LIBS duo_planner)
+target_include_directories(planner_half_step_problem_test PRIVATE ${planner_src})

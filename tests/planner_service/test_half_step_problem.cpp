@@ -1,0 +1,147 @@
+// The assembled half-step NLP (what Ipopt sees): objective gradient, constraint Jacobian and
+// the Lagrangian Hessian against finite differences, on a real scenario's baseline.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "duo/core/distance_field.hpp"
+#include "duo/core/scenario.hpp"
+#include "duo/planner/trajectory_optimizer.hpp"
+#include "half_step_problem.hpp"
+
+namespace duo::planner::internal {
+namespace {
+
+core::Scenario corridor() {
+  return core::load_scenario(std::string(DUO_SHARED_DIR) + "/scenarios/corridor-6.yaml");
+}
+
+// Two straight rows of points through the doorway of corridor-6, slightly perturbed.
+DuoPath through_doorway(int n) {
+  DuoPath p;
+  std::mt19937 rng{7};
+  std::uniform_real_distribution<double> noise(-0.01, 0.01);
+  for (int i = 0; i < n; ++i) {
+    const double x = 0.5 + 5.0 * i / (n - 1);
+    p.left.emplace_back(x + noise(rng), 1.8 + noise(rng), 0.05 * noise(rng));
+    p.right.emplace_back(x + noise(rng), 1.2 + noise(rng), 0.05 * noise(rng));
+  }
+  return p;
+}
+
+struct Fixture : ::testing::Test {
+  core::Scenario scenario = corridor();
+  core::DistanceField field{scenario.grid};
+  HalfStepSettings settings() const {
+    HalfStepSettings s;
+    s.field = &field;
+    s.circles = scenario.circles;
+    s.objects = scenario.objects;
+    s.weights = scenario.planner.weights;
+    s.smoothness = {110, 110, 1};
+    s.distance = {300, 10, 1e-3};
+    s.expansion = expansion_params(scenario, 1.6);
+    s.active_distance = 10.0;  // every pair and sample active: all rows are exercised
+    return s;
+  }
+};
+
+TEST_F(Fixture, ObjectiveGradientMatchesFiniteDifferences) {
+  const DuoPath p = through_doorway(40);
+  const HalfStepSettings s = settings();
+  HalfStepProblem problem(p.left, p.right, true, s, assign_coverage(p, scenario.circles));
+  const int n = problem.num_variables();
+  std::vector<double> x(n), g(n);
+  problem.get_variables(x.data());
+  problem.objective_gradient(g.data());
+  const double h = 1e-6;
+  for (int k = 0; k < n; ++k) {
+    std::vector<double> xp = x, xm = x;
+    xp[k] += h;
+    xm[k] -= h;
+    problem.set_variables(xp.data());
+    const double fp = problem.objective();
+    problem.set_variables(xm.data());
+    const double fm = problem.objective();
+    const double fd = (fp - fm) / (2 * h);
+    EXPECT_NEAR(g[k], fd, 1e-4 * std::max(1.0, std::abs(fd))) << "variable " << k;
+  }
+}
+
+TEST_F(Fixture, JacobianAndHessianMatchFiniteDifferences) {
+  const DuoPath p = through_doorway(30);
+  const HalfStepSettings s = settings();
+  for (bool left : {true, false}) {
+    HalfStepProblem problem(left ? p.left : p.right, left ? p.right : p.left, left, s,
+                            assign_coverage(p, scenario.circles));
+    const int n = problem.num_variables(), m = problem.num_constraints();
+    ASSERT_GT(m, 0);
+    std::vector<double> x(n);
+    problem.get_variables(x.data());
+    // Dense Jacobian from the sparse one.
+    const int nnz = problem.jacobian_nonzeros();
+    std::vector<int> jr(nnz), jc(nnz);
+    std::vector<double> jv(nnz);
+    problem.jacobian_structure(jr.data(), jc.data());
+    problem.jacobian_values(jv.data());
+    Eigen::MatrixXd J = Eigen::MatrixXd::Zero(m, n);
+    for (int k = 0; k < nnz; ++k) J(jr[k], jc[k]) += jv[k];
+    const double h = 1e-6;
+    std::vector<double> gp(m), gm(m);
+    Eigen::MatrixXd Jfd(m, n);
+    for (int k = 0; k < n; ++k) {
+      std::vector<double> xp = x, xm = x;
+      xp[k] += h;
+      xm[k] -= h;
+      problem.set_variables(xp.data());
+      problem.constraint_values(gp.data());
+      problem.set_variables(xm.data());
+      problem.constraint_values(gm.data());
+      for (int r = 0; r < m; ++r) Jfd(r, k) = (gp[r] - gm[r]) / (2 * h);
+    }
+    problem.set_variables(x.data());
+    EXPECT_LT((J - Jfd).cwiseAbs().maxCoeff(), 1e-4) << (left ? "left" : "right");
+    // Lagrangian Hessian with random multipliers, against differences of the gradient of
+    // the Lagrangian (objective gradient + J^T lambda).
+    std::mt19937 rng{11};
+    std::uniform_real_distribution<double> u(-1, 1);
+    std::vector<double> lambda(m);
+    for (double& l : lambda) l = u(rng);
+    const Eigen::Map<Eigen::VectorXd> lam(lambda.data(), m);
+    auto lagrangian_gradient = [&](const std::vector<double>& at) {
+      problem.set_variables(at.data());
+      std::vector<double> g(n);
+      problem.objective_gradient(g.data());
+      std::vector<double> v(nnz);
+      problem.jacobian_values(v.data());
+      Eigen::VectorXd out = Eigen::Map<Eigen::VectorXd>(g.data(), n);
+      for (int k = 0; k < nnz; ++k) out[jc[k]] += v[k] * lambda[jr[k]];
+      return out;
+    };
+    const int hn = problem.hessian_nonzeros();
+    std::vector<int> hr(hn), hc(hn);
+    std::vector<double> hv(hn);
+    problem.set_variables(x.data());
+    problem.hessian_structure(hr.data(), hc.data());
+    problem.hessian_values(1.0, lambda.data(), hv.data());
+    Eigen::MatrixXd H = Eigen::MatrixXd::Zero(n, n);
+    for (int k = 0; k < hn; ++k) {
+      ASSERT_GE(hr[k], hc[k]) << "lower triangle only";
+      H(hr[k], hc[k]) += hv[k];
+      if (hr[k] != hc[k]) H(hc[k], hr[k]) += hv[k];
+    }
+    Eigen::MatrixXd Hfd(n, n);
+    for (int k = 0; k < n; ++k) {
+      std::vector<double> xp = x, xm = x;
+      xp[k] += h;
+      xm[k] -= h;
+      Hfd.col(k) = (lagrangian_gradient(xp) - lagrangian_gradient(xm)) / (2 * h);
+    }
+    problem.set_variables(x.data());
+    const double scale = std::max(1.0, Hfd.cwiseAbs().maxCoeff());
+    EXPECT_LT((H - Hfd).cwiseAbs().maxCoeff() / scale, 1e-4) << (left ? "left" : "right");
+  }
+}
+
+}  // namespace
+}  // namespace duo::planner::internal
