@@ -177,6 +177,8 @@ void validate_and_finish(Scenario& s, const std::string& display_name) {
     if (!(s.obstacles[i].size.x() > 0) || !(s.obstacles[i].size.y() > 0)) {
       rules.fail(key + ".size", "must be positive, got " + fmt(s.obstacles[i].size));
     }
+    // A scenario built in memory may list boxes without painting them; painting is idempotent.
+    s.grid.paint_box(s.obstacles[i].center, s.obstacles[i].size);
   }
 
   // Objects.

@@ -96,7 +96,8 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& display
                         const std::filesystem::path& base_dir = {});
 
 //! Runs every rule of scenario.md on a scenario built in memory (the planning service builds
-//! one from a request), computing `circles` from `objects`. Throws ScenarioError.
+//! one from a request): paints `obstacles` onto the grid (harmless if already painted), wraps
+//! the headings and computes `circles` from `objects`. Throws ScenarioError.
 void validate_and_finish(Scenario& scenario, const std::string& display_name);
 
 //! The circles of scenario.md: bounding circle size/sqrt(2) plus margin, merged until none
