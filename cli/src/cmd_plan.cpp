@@ -1,0 +1,151 @@
+// duo plan SCENARIO: plans in this process (the planner library) and prints a summary; see
+// ../shared/spec/cli.md. Progress goes to stderr through the "planner" logger, at most a few
+// lines a second, so `--log-level warn` silences it.
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "command.hpp"
+#include "duo/core/plan.hpp"
+#include "duo/core/plot.hpp"
+#include "duo/core/scenario.hpp"
+#include "duo/planner/planner.hpp"
+#include "duo/services/log.hpp"
+
+namespace duo::cli {
+namespace {
+
+struct PlanArgs {
+  std::string scenario;
+  std::string out;
+  std::string plot;
+  std::string net_length;  // METRES or "auto"; empty = the scenario's
+  std::optional<int> N;
+  std::string expansion;
+  bool remote{false};
+  double timeout{60.0};
+};
+
+// Applies the command-line overrides, then re-runs the scenario rules (a shorter net may
+// now be narrower than a circle). Throws ScenarioError or std::invalid_argument.
+void apply_overrides(const PlanArgs& args, core::Scenario& s) {
+  if (!args.net_length.empty()) {
+    if (args.net_length == "auto") {
+      s.net.length.reset();
+    } else {
+      std::size_t used = 0;
+      double v = 0;
+      try {
+        v = std::stod(args.net_length, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used != args.net_length.size() || !std::isfinite(v)) {
+        throw std::invalid_argument("--net-length: expected metres or 'auto', got '" + args.net_length + "'");
+      }
+      s.net.length = v;
+    }
+  }
+  if (args.N) {
+    if (*args.N < 5) throw std::invalid_argument("--N: expected at least 5 points, got " + std::to_string(*args.N));
+    s.planner.N = *args.N;
+  }
+  if (!args.expansion.empty()) {
+    const auto e = core::expansion_from_string(args.expansion);
+    if (!e) throw std::invalid_argument("--expansion: expected u_shape, none or fixed, got '" + args.expansion + "'");
+    s.planner.expansion = *e;
+  }
+  core::validate_and_finish(s, s.source.filename().string());
+}
+
+void print_summary(const core::Plan& p) {
+  std::cout << fmt::format("{}: {}", p.scenario, core::to_string(p.status));
+  if (!p.message.empty()) std::cout << " (" << p.message << ")";
+  std::cout << "\n";
+  if (p.left.empty()) return;
+  std::cout << fmt::format("  net length {:.3f} m (d_min {:.3f}, d_rest {:.3f}), N = {}, step {:.2f} s\n",
+                           p.net_length, p.d_min, p.d_rest, p.left.size(), p.step_time);
+  std::cout << fmt::format("  cost total {:.1f}: smooth {:.1f}, dist {:.1f}, obs {:.1f}, expansion {:.1f}\n",
+                           p.cost.total, p.cost.smooth, p.cost.dist, p.cost.obs, p.cost.expansion);
+  std::cout << fmt::format("  time {:.3f} s: centerline {:.3f}, baseline {:.3f}, optimize {:.3f}\n",
+                           p.timing.total, p.timing.centerline, p.timing.baseline, p.timing.optimize);
+  if (!p.net_search.empty()) {
+    std::cout << "  net search:";
+    for (const auto& e : p.net_search) {
+      std::cout << fmt::format(" {:.3f} m {} {:.1f};", e.net_length, e.feasible ? "ok" : "infeasible", e.total);
+    }
+    std::cout << "\n";
+  }
+  for (const auto& v : p.violations) {
+    std::cout << "  check " << v.check << " (" << v.name << ")" << (v.robot ? " " + *v.robot : "")
+              << (v.index >= 0 ? " [" + std::to_string(v.index) + "]" : "") << ": " << v.detail << "\n";
+  }
+}
+
+int run_plan(const PlanArgs& args) {
+  auto log = log::get("planner");
+  if (args.remote) {
+    std::cerr << "error: --remote: the planning service is not part of this build yet; plan without --remote\n";
+    return app::kExitBadInput;
+  }
+  core::Scenario scenario;
+  try {
+    scenario = core::load_scenario(args.scenario);
+    apply_overrides(args, scenario);
+  } catch (const core::ScenarioError& e) {
+    std::cerr << e.what() << "\n";
+    return app::kExitBadInput;
+  }
+  if (!args.plot.empty()) {
+    // Refuse a bad plot name before planning rather than after.
+    const std::string ext = std::filesystem::path(args.plot).extension().string();
+    std::string lower;
+    for (char c : ext) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (lower != ".svg" && lower != ".png") {
+      std::cerr << "error: --plot: expected a .svg or .png file, got '" << args.plot << "'\n";
+      return app::kExitBadInput;
+    }
+  }
+  planner::PlanRequestOptions options;
+  auto last = std::make_shared<std::chrono::steady_clock::time_point>();
+  options.on_progress = [log, last](const planner::Progress& p) {
+    const auto now = std::chrono::steady_clock::now();
+    const bool milestone = p.stage != planner::Stage::kOptimize;
+    if (!milestone && now - *last < std::chrono::milliseconds(500)) return;
+    *last = now;
+    log->info("{}: net {:.3f} m, iteration {}, cost {:.1f}, {:.1f} s", planner::to_string(p.stage),
+              p.net_length, p.iteration, p.cost, p.elapsed_s);
+  };
+  options.is_cancelled = [] { return app::shutdown_requested(); };
+  const core::Plan plan = planner::plan(scenario, options);
+  print_summary(plan);
+  if (!args.out.empty()) core::save_plan(plan, args.out);
+  if (!args.plot.empty()) core::plot_plan(scenario, plan.left.empty() ? nullptr : &plan, args.plot);
+  return core::exit_code(plan.status);
+}
+
+}  // namespace
+
+Command add_plan_command(CLI::App& duo, const app::CommonOptions& /*common*/) {
+  auto args = std::make_shared<PlanArgs>();
+  CLI::App* app = duo.add_subcommand("plan", "Plan a scenario: exit 0 for an ok plan, 1 when infeasible, "
+                                             "2 on bad input or a refused task");
+  app->add_option("SCENARIO", args->scenario, "The scenario file (YAML)")->required();
+  app->add_option("--out", args->out, "Write the plan (JSON of plan.md) to this file");
+  app->add_option("--plot", args->plot, "Draw the plan to this .svg or .png file");
+  app->add_option("--net-length", args->net_length, "Net length d_max in metres, or 'auto'");
+  app->add_option("--N", args->N, "Points per robot trajectory");
+  app->add_option("--expansion", args->expansion, "Expansion cost: u_shape | none | fixed");
+  app->add_flag("--remote", args->remote, "Ask the planning service over DDS");
+  app->add_option("--timeout", args->timeout, "With --remote: seconds to wait for the reply")
+      ->check(CLI::PositiveNumber);
+  return {app, [args] { return run_plan(*args); }};
+}
+
+}  // namespace duo::cli

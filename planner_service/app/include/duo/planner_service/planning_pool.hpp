@@ -1,0 +1,83 @@
+#pragma once
+// The planning service's workers: a fixed pool planning requests from a bounded queue, each
+// cancellable, with progress reported per request. No DDS here: the program wires it to topics.
+
+#include <atomic>
+#include <condition_variable>
+#include <deque>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "duo/core/plan.hpp"
+#include "duo/core/scenario.hpp"
+#include "duo/planner/request.hpp"
+
+namespace duo::planner_service {
+
+struct PoolConfig {
+  int workers{0};        // 0: cores - 1, at least 1
+  int queue_limit{8};    // requests waiting beyond the running ones; more are refused (busy)
+  void validate() const; // throws std::invalid_argument naming the field
+  int effective_workers() const;
+};
+
+//! Why a finished job has no plan of its own (for error replies).
+enum class JobEnd { kPlanned, kCancelled, kShuttingDown };
+
+struct JobCallbacks {
+  //! From a worker thread, never two at once for one job.
+  std::function<void(const planner::Progress&)> on_progress;
+  //! Exactly once per accepted job, from a worker thread (or from cancel()/shutdown() for a
+  //! job still queued). The plan is an error plan when the job did not plan.
+  std::function<void(const core::Plan&, JobEnd)> on_done;
+};
+
+class PlanningPool {
+ public:
+  enum class Submit { kAccepted, kBusy, kShuttingDown, kDuplicateId };
+
+  PlanningPool(PoolConfig config, planner::PlanLimits limits);
+  ~PlanningPool();  // shutdown()
+  PlanningPool(const PlanningPool&) = delete;
+  PlanningPool& operator=(const PlanningPool&) = delete;
+
+  //! Queues a job; never blocks. max_time_s > 0 lowers the pool's time limit for this job.
+  Submit submit(const std::string& id, core::Scenario scenario, double max_time_s,
+                JobCallbacks callbacks);
+  //! Cancels a queued or running job; a running one stops at its next iteration (well within
+  //! a second) and frees its worker. False when no such job.
+  bool cancel(const std::string& id);
+  //! Refuses new jobs, ends every job (on_done with kShuttingDown) and joins the workers.
+  void shutdown();
+
+  std::size_t queued() const;
+  std::size_t running() const;
+  int workers() const { return static_cast<int>(threads_.size()); }
+
+ private:
+  struct Job {
+    std::string id;
+    core::Scenario scenario;
+    double max_time_s{0};
+    JobCallbacks callbacks;
+    std::atomic<bool> cancelled{false};
+  };
+  void work();
+  static core::Plan error_plan(const core::Scenario& s, const std::string& message);
+
+  PoolConfig config_;
+  planner::PlanLimits limits_;
+  mutable std::mutex mutex_;
+  std::condition_variable cv_;
+  std::deque<std::shared_ptr<Job>> queue_;
+  std::map<std::string, std::shared_ptr<Job>> running_;
+  bool stopping_{false};
+  std::vector<std::thread> threads_;
+};
+
+}  // namespace duo::planner_service

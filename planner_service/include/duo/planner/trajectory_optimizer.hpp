@@ -1,0 +1,79 @@
+#pragma once
+// Stage 3, Algorithm 1 of the paper: N_total alternating half-steps, each optimising one
+// robot's interior points with the other robot and both ends fixed, on Ipopt (internal).
+// The next half-step starts from the previous one's result (warm start).
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "duo/core/distance_field.hpp"
+#include "duo/core/scenario.hpp"
+#include "duo/planner/costs/expansion.hpp"
+#include "duo/planner/local_term.hpp"
+
+namespace duo::planner {
+
+//! Tolerances between the optimiser's hard constraints and plan.md's checks (docs/planner.md).
+struct OptimizerMargins {
+  double step_length_factor{0.99};  // DeltaL_max shrunk by this (check 2 allows +1 %)
+  double step_turn_factor{0.99};
+  double heading_tolerance{0.30};   // [rad]; check 8 allows 0.35
+  double clearance_extra{0.01};     // robot points keep radius + this [m]; check 4 allows -0.02
+  double chord_clearance{0.04};     // net chord samples keep this [m] (non-enclosure)
+  double chord_sample_spacing{0.04};// [m]
+  double separation{0.005};         // inside [d_min, d_max] [m]
+};
+
+struct OptimizerSettings {
+  double net_length{1.45};  // d_max [m]
+  int iterations{8};        // N_total
+  int ipopt_max_iterations{150};
+  OptimizerMargins margins;
+  void validate() const;    // throws std::invalid_argument naming the field
+};
+
+//! Which quadrilateral (L_i, L_{i+1}, R_{i+1}, R_i) each circle centre is assigned to for
+//! the coverage constraint: the one it lies deepest in (or is closest to being in), among
+//! i in [1, N-3] so every assigned edge can move.
+std::vector<int> assign_coverage(const DuoPath& path, const std::vector<core::Circle>& circles);
+
+struct OptimizerResult {
+  DuoPath path;
+  int ipopt_iterations{0};
+  int half_steps{0};
+  std::string last_status;  // Ipopt's status of the last half-step
+  bool stopped{false};      // the caller's stop request ended it early
+  std::vector<std::string> notes;  // half-steps whose result was refused, and why
+};
+
+//! Polled and called from inside the solver loop.
+struct RunControl {
+  std::function<bool()> should_stop;
+  std::function<void(int ipopt_iteration, double cost)> on_iteration;
+};
+
+class TrajectoryOptimizer {
+ public:
+  //! The scenario and field must outlive the optimiser. Throws std::invalid_argument.
+  TrajectoryOptimizer(const core::Scenario& scenario, const core::DistanceField& field,
+                      const OptimizerSettings& settings);
+
+  //! Runs Algorithm 1 from `baseline` (N points each, ends = the scenario's poses).
+  OptimizerResult run(const DuoPath& baseline, const RunControl& control) const;
+
+  //! The expansion function for this scenario and net length (Eq. 8 or a baseline).
+  const ExpansionCostFunction& expansion() const { return expansion_; }
+
+ private:
+  const core::Scenario& scenario_;
+  const core::DistanceField& field_;
+  OptimizerSettings settings_;
+  ExpansionCostFunction expansion_;
+};
+
+//! The expansion parameters of a scenario for a net length: d_min of plan.md check 3,
+//! d_rest = 2 d_max / pi (the paper's half circle).
+ExpansionParams expansion_params(const core::Scenario& scenario, double net_length);
+
+}  // namespace duo::planner

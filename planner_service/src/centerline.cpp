@@ -1,0 +1,350 @@
+#include "duo/planner/centerline.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <queue>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace duo::planner {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Clearance of every cell centre, and which cells may be entered.
+struct SearchGrid {
+  const core::OccupancyGrid* grid{nullptr};
+  std::vector<double> clearance;
+  std::vector<std::uint8_t> allowed;  // clearance >= minimum, or a waypoint's own cell
+  int width{0}, height{0};
+
+  int id(int ix, int iy) const { return iy * width + ix; }
+  bool inside(int ix, int iy) const { return ix >= 0 && iy >= 0 && ix < width && iy < height; }
+};
+
+struct Dijkstra {
+  std::vector<double> dist;
+  std::vector<int> parent;
+};
+
+// Step multiplier from the clearance at both ends: 1 with room for the duo, more when tight.
+double penalty(const SearchGrid& g, int cell, const CenterlineOptions& o) {
+  const double missing = std::max(0.0, o.clearance_preferred - g.clearance[cell]);
+  return 1.0 + o.clearance_penalty * missing / o.clearance_preferred;
+}
+
+Dijkstra run_dijkstra(const SearchGrid& g, int source, const CenterlineOptions& o) {
+  Dijkstra d;
+  d.dist.assign(g.clearance.size(), kInf);
+  d.parent.assign(g.clearance.size(), -1);
+  using Item = std::pair<double, int>;  // ties broken by cell id: deterministic
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+  d.dist[source] = 0.0;
+  open.emplace(0.0, source);
+  const double res = g.grid->resolution();
+  while (!open.empty()) {
+    const auto [cost, cell] = open.top();
+    open.pop();
+    if (cost > d.dist[cell]) continue;
+    const int cx = cell % g.width, cy = cell / g.width;
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        if (dx == 0 && dy == 0) continue;
+        const int nx = cx + dx, ny = cy + dy;
+        if (!g.inside(nx, ny)) continue;
+        const int next = g.id(nx, ny);
+        if (!g.allowed[next]) continue;
+        // No corner cutting past a blocked cell.
+        if (dx != 0 && dy != 0 && (!g.allowed[g.id(cx + dx, cy)] || !g.allowed[g.id(cx, cy + dy)])) continue;
+        const double step = res * ((dx != 0 && dy != 0) ? std::sqrt(2.0) : 1.0);
+        const double c = cost + step * 0.5 * (penalty(g, cell, o) + penalty(g, next, o));
+        if (c < d.dist[next]) {
+          d.dist[next] = c;
+          d.parent[next] = cell;
+          open.emplace(c, next);
+        }
+      }
+    }
+  }
+  return d;
+}
+
+// Minimum clearance along the straight segment a-b, sampled at a quarter cell.
+double segment_clearance(const core::DistanceField& field, const core::Vec2& a, const core::Vec2& b,
+                         double res) {
+  const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / (0.25 * res))));
+  double m = kInf;
+  for (int k = 0; k <= n; ++k) m = std::min(m, field.distance(a + (b - a) * (double(k) / n)));
+  return m;
+}
+
+// Line-of-sight shortcuts that never pass closer to an obstacle than the path they replace
+// (or than the preferred clearance, whichever is less).
+std::vector<core::Vec2> shortcut(const std::vector<core::Vec2>& path, const core::DistanceField& field,
+                                 double preferred, double res) {
+  if (path.size() <= 2) return path;
+  std::vector<core::Vec2> out = {path.front()};
+  std::size_t i = 0;
+  while (i + 1 < path.size()) {
+    std::size_t best = i + 1;
+    double replaced_min = field.distance(path[i]);
+    for (std::size_t j = i + 1; j < path.size(); ++j) {
+      replaced_min = std::min(replaced_min, field.distance(path[j]));
+      const double need = std::min(preferred, replaced_min) - 1e-6;
+      if (segment_clearance(field, path[i], path[j], res) >= need) {
+        best = j;
+      } else if (j > best + 8) {
+        break;  // far past the last visible point: stop looking
+      }
+    }
+    out.push_back(path[best]);
+    i = best;
+  }
+  return out;
+}
+
+// Bounded Chaikin corner cutting: each interior corner is replaced by two points at most
+// `cut_max` from it along its two segments, when the new segment keeps the clearance.
+std::vector<core::Vec2> round_corners(const std::vector<core::Vec2>& path, const core::DistanceField& field,
+                                      const CenterlineOptions& o, double res) {
+  std::vector<core::Vec2> cur = path;
+  for (int round = 0; round < o.corner_rounds; ++round) {
+    if (cur.size() < 3) break;
+    std::vector<core::Vec2> next = {cur.front()};
+    for (std::size_t k = 1; k + 1 < cur.size(); ++k) {
+      const core::Vec2 a = cur[k - 1], v = cur[k], b = cur[k + 1];
+      const core::Vec2 ua = a - v, ub = b - v;
+      const double la = ua.norm(), lb = ub.norm();
+      if (la < 1e-9 || lb < 1e-9) continue;  // duplicate point: drop it
+      const double turn = std::acos(std::clamp(-ua.dot(ub) / (la * lb), -1.0, 1.0));
+      if (turn < 0.02) {
+        next.push_back(v);
+        continue;
+      }
+      const core::Vec2 pa = v + ua * (std::min(o.corner_cut_max, 0.25 * la) / la);
+      const core::Vec2 pb = v + ub * (std::min(o.corner_cut_max, 0.25 * lb) / lb);
+      const double need = std::min(o.clearance_preferred, field.distance(v)) - 1e-6;
+      if (segment_clearance(field, pa, pb, res) >= std::min(need, o.clearance_min)) {
+        next.push_back(pa);
+        next.push_back(pb);
+      } else {
+        next.push_back(v);
+      }
+    }
+    next.push_back(cur.back());
+    cur = std::move(next);
+  }
+  return cur;
+}
+
+std::string describe_waypoint(int k, int m) {
+  if (k == 0) return "the start midpoint";
+  if (k == m + 1) return "the goal midpoint";
+  return "circle " + std::to_string(k - 1);
+}
+
+}  // namespace
+
+void CenterlineOptions::validate() const {
+  auto positive = [](double v, const char* name) {
+    if (!(v > 0) || !std::isfinite(v)) {
+      throw std::invalid_argument(std::string("centerline: ") + name + " must be positive, got " +
+                                  std::to_string(v));
+    }
+  };
+  positive(clearance_min, "clearance_min");
+  positive(clearance_preferred, "clearance_preferred");
+  positive(corner_cut_max, "corner_cut_max");
+  if (!(waypoint_slack >= 0)) throw std::invalid_argument("centerline: waypoint_slack must be >= 0");
+  if (!(lead_length >= 0)) throw std::invalid_argument("centerline: lead_length must be >= 0");
+  if (clearance_penalty < 0) throw std::invalid_argument("centerline: clearance_penalty must be >= 0");
+  if (exact_order_max < 0 || exact_order_max > 16) {
+    throw std::invalid_argument("centerline: exact_order_max must be in [0, 16]");
+  }
+  if (corner_rounds < 0) throw std::invalid_argument("centerline: corner_rounds must be >= 0");
+}
+
+double polyline_length(const std::vector<core::Vec2>& polyline) {
+  double s = 0.0;
+  for (std::size_t i = 1; i < polyline.size(); ++i) s += (polyline[i] - polyline[i - 1]).norm();
+  return s;
+}
+
+Centerline build_centerline(const core::Scenario& scenario, const core::DistanceField& field,
+                            const CenterlineOptions& options) {
+  options.validate();
+  const core::OccupancyGrid& grid = scenario.grid;
+  SearchGrid g;
+  g.grid = &grid;
+  g.width = grid.width();
+  g.height = grid.height();
+  g.clearance.resize(static_cast<std::size_t>(g.width) * g.height);
+  g.allowed.resize(g.clearance.size());
+  for (int iy = 0; iy < g.height; ++iy) {
+    for (int ix = 0; ix < g.width; ++ix) {
+      const double c = field.distance(grid.cell_center(ix, iy));
+      g.clearance[g.id(ix, iy)] = c;
+      g.allowed[g.id(ix, iy)] = c >= options.clearance_min ? 1 : 0;
+    }
+  }
+  // Waypoints: start midpoint, circle centres, goal midpoint.
+  std::vector<core::Vec2> points;
+  points.push_back(0.5 * (scenario.start_left.position() + scenario.start_right.position()));
+  for (const core::Circle& c : scenario.circles) points.push_back(c.center);
+  points.push_back(0.5 * (scenario.goal_left.position() + scenario.goal_right.position()));
+  const int m = static_cast<int>(scenario.circles.size());
+  std::vector<int> cells;
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const Eigen::Vector2i c = grid.cell_of(points[k]);
+    if (!g.inside(c.x(), c.y())) {
+      throw NoPathError("centerline: " + describe_waypoint(static_cast<int>(k), m) + " lies outside the map");
+    }
+    cells.push_back(g.id(c.x(), c.y()));
+    g.allowed[cells.back()] = 1;  // a waypoint's own cell may always be entered and left
+  }
+  // One search from every waypoint but the goal gives all leg costs (symmetric).
+  std::vector<Dijkstra> searches;
+  const std::size_t count = points.size();
+  std::vector<std::vector<double>> cost(count, std::vector<double>(count, 0.0));
+  for (std::size_t a = 0; a + 1 < count; ++a) {
+    searches.push_back(run_dijkstra(g, cells[a], options));
+    for (std::size_t b = 0; b < count; ++b) {
+      if (b == a) continue;
+      const double d = searches[a].dist[cells[b]];
+      cost[a][b] = d;
+      if (b == count - 1) cost[b][a] = d;
+    }
+  }
+  for (std::size_t k = 1; k < count; ++k) {
+    if (cost[0][k] == kInf) {
+      std::ostringstream msg;
+      msg << "centerline: no path from the start midpoint to " << describe_waypoint(static_cast<int>(k), m)
+          << " with clearance " << options.clearance_min << " m";
+      throw NoPathError(msg.str());
+    }
+  }
+  Centerline out;
+  const std::vector<int> order = order_visits(cost, options.exact_order_max);
+  std::vector<int> sequence = {0};
+  sequence.insert(sequence.end(), order.begin(), order.end());
+  sequence.push_back(m + 1);
+  for (int k : order) out.visit_order.push_back(k - 1);
+  // Pull each circle's waypoint toward the line through its neighbours, by at most
+  // waypoint_slack from the centre: the net spans the centre from there (the baseline widens
+  // to cover the whole circle), and the path loses the zigzag a wide net does not need.
+  std::vector<core::Vec2> via;
+  for (int k : sequence) via.push_back(points[static_cast<std::size_t>(k)]);
+  if (options.waypoint_slack > 0) {
+    for (int round = 0; round < 30; ++round) {
+      for (std::size_t s = 1; s + 1 < via.size(); ++s) {
+        const core::Vec2 centre = points[static_cast<std::size_t>(sequence[s])];
+        core::Vec2 v = 0.5 * (via[s - 1] + via[s + 1]) - centre;
+        if (v.norm() > options.waypoint_slack) v *= options.waypoint_slack / v.norm();
+        for (int shrink = 0; shrink < 6; ++shrink, v *= 0.5) {
+          if (field.distance(centre + v) >= options.clearance_min) {
+            via[s] = centre + v;
+            break;
+          }
+        }
+      }
+    }
+  }
+  // Join the legs; each leg is shortened on its own so it still passes through its waypoints.
+  std::vector<core::Vec2> joined = {via[0]};
+  for (std::size_t s = 0; s + 1 < via.size(); ++s) {
+    const int a = sequence[s], b = sequence[s + 1];
+    const bool moved = (via[s] - points[static_cast<std::size_t>(a)]).norm() > 1e-9 ||
+                       (via[s + 1] - points[static_cast<std::size_t>(b)]).norm() > 1e-9;
+    // The search from a (never the goal: the goal is always last) holds the leg to b; a
+    // moved waypoint needs its own search. Walk the parents back from b, then turn round.
+    Dijkstra own;
+    int source_cell = cells[static_cast<std::size_t>(a)], target_cell = cells[static_cast<std::size_t>(b)];
+    const Dijkstra* search = &searches[static_cast<std::size_t>(a)];
+    if (moved) {
+      const Eigen::Vector2i ca = grid.cell_of(via[s]), cb = grid.cell_of(via[s + 1]);
+      source_cell = g.id(ca.x(), ca.y());
+      target_cell = g.id(cb.x(), cb.y());
+      g.allowed[source_cell] = 1;
+      g.allowed[target_cell] = 1;
+      own = run_dijkstra(g, source_cell, options);
+      search = &own;
+    }
+    std::vector<core::Vec2> leg;
+    for (int cell = target_cell; cell >= 0; cell = search->parent[cell]) {
+      leg.push_back(grid.cell_center(cell % g.width, cell / g.width));
+    }
+    if (search->dist[target_cell] == kInf) {
+      throw NoPathError("centerline: no path from " + describe_waypoint(a, m) + " to " + describe_waypoint(b, m));
+    }
+    std::reverse(leg.begin(), leg.end());
+    if (leg.size() < 2) leg.push_back(via[s + 1]);  // a and b share a cell
+    leg.front() = via[s];
+    leg.back() = via[s + 1];
+    const std::vector<core::Vec2> shortened =
+        shortcut(leg, field, options.clearance_preferred, grid.resolution());
+    joined.insert(joined.end(), shortened.begin() + 1, shortened.end());
+  }
+  // Leave the start along the start heading and arrive along the goal heading (a straight
+  // lead of up to lead_length, shortened where an obstacle is near), so the duo does not
+  // have to turn on the spot at either end.
+  const double h_start = scenario.start_left.phi, h_goal = scenario.goal_left.phi;
+  auto lead = [&](const core::Vec2& from, const core::Vec2& dir) {
+    for (double a = options.lead_length; a > 0.05; a *= 0.5) {
+      const core::Vec2 p = from + a * dir;
+      if (segment_clearance(field, from, p, grid.resolution()) >= options.clearance_min) return p;
+    }
+    return from;
+  };
+  const core::Vec2 lead_in = lead(points.front(), core::Vec2(std::cos(h_start), std::sin(h_start)));
+  const core::Vec2 lead_out = lead(points.back(), -core::Vec2(std::cos(h_goal), std::sin(h_goal)));
+  std::vector<core::Vec2> with_leads = {joined.front()};
+  if ((lead_in - joined.front()).norm() > 1e-9) with_leads.push_back(lead_in);
+  with_leads.insert(with_leads.end(), joined.begin() + 1, joined.end() - 1);
+  if ((lead_out - joined.back()).norm() > 1e-9) with_leads.push_back(lead_out);
+  with_leads.push_back(joined.back());
+  out.polyline = round_corners(with_leads, field, options, grid.resolution());
+  out.length = polyline_length(out.polyline);
+  return out;
+}
+
+std::vector<core::Pose2> resample(const std::vector<core::Vec2>& polyline, int n,
+                                  double start_heading, double goal_heading) {
+  if (n < 2) throw std::invalid_argument("resample: need n >= 2, got " + std::to_string(n));
+  if (polyline.size() < 2) throw std::invalid_argument("resample: polyline needs two points");
+  std::vector<double> s = {0.0};
+  for (std::size_t i = 1; i < polyline.size(); ++i) s.push_back(s.back() + (polyline[i] - polyline[i - 1]).norm());
+  const double total = s.back();
+  auto at = [&](double q) -> core::Vec2 {
+    q = std::clamp(q, 0.0, total);
+    const auto it = std::upper_bound(s.begin(), s.end(), q);
+    const std::size_t k = std::min<std::size_t>(static_cast<std::size_t>(it - s.begin()), s.size() - 1);
+    const std::size_t j = k == 0 ? 0 : k - 1;
+    const double len = s[k] - s[j];
+    const double f = len > 1e-12 ? (q - s[j]) / len : 0.0;
+    return polyline[j] + f * (polyline[k] - polyline[j]);
+  };
+  const double spacing = total / (n - 1);
+  std::vector<core::Pose2> out(static_cast<std::size_t>(n));
+  double prev = start_heading;
+  for (int i = 0; i < n; ++i) {
+    const double q = i * spacing;
+    const core::Vec2 p = at(q);
+    double heading;
+    if (i == 0) {
+      heading = start_heading;
+    } else {
+      const core::Vec2 d = at(q + 0.5 * spacing) - at(q - 0.5 * spacing);
+      heading = d.norm() > 1e-12 ? std::atan2(d.y(), d.x()) : prev;
+      if (i == n - 1) heading = goal_heading;
+      heading = prev + core::wrap_angle(heading - prev);  // unwrapped
+    }
+    out[static_cast<std::size_t>(i)] = {p.x(), p.y(), heading};
+    prev = heading;
+  }
+  return out;
+}
+
+}  // namespace duo::planner

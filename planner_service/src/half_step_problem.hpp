@@ -1,0 +1,120 @@
+#pragma once
+// One half-step of Algorithm 1 as a nonlinear program, without any solver types: the
+// interior points of one robot's path are the variables (x, y, phi per point), the other
+// robot is fixed, and the end points are fixed. Costs are Eqs. 4, 6, 8, 9 (Eq. 10 with the
+// weights a1..a4); constraints are Eq. 11, clearance (for Eq. 5), separation, objects not
+// run over, coverage, non-enclosure and heading. The Ipopt adapter only forwards to this.
+
+#include <utility>
+#include <vector>
+
+#include "duo/core/distance_field.hpp"
+#include "duo/core/scenario.hpp"
+#include "duo/planner/costs/distance.hpp"
+#include "duo/planner/costs/expansion.hpp"
+#include "duo/planner/costs/smoothness.hpp"
+#include "duo/planner/local_term.hpp"
+
+namespace duo::planner::internal {
+
+//! Everything a half-step needs besides the two paths. Built once per Algorithm 1 run.
+struct HalfStepSettings {
+  const core::DistanceField* field{nullptr};
+  std::vector<core::Circle> circles;
+  std::vector<core::ObjectSpec> objects;
+  core::Weights weights;
+  SmoothnessWeights smoothness;
+  DistanceWeights distance;
+  ExpansionParams expansion;
+  double step_length_max{0.05};  // already shrunk by the planner's safety factor
+  double step_turn_max{0.1};
+  double sin_heading_tolerance{0.29};
+  double clearance_min{0.22};        // robot points vs the field [m]
+  double chord_clearance_min{0.04};  // net chord samples vs the field [m]
+  double chord_sample_spacing{0.04}; // [m]
+  double object_clearance{0.245};    // robot point vs object centre, before the object's size
+  double separation_margin{0.005};   // [m] inside the band of the expansion function
+  double active_distance{0.35};      // pairs and samples farther than this start inactive [m]
+  double coverage_min{1e-4};         // [m^2] a centre strictly inside its quadrilateral
+};
+
+class HalfStepProblem {
+ public:
+  enum class Kind { kStep, kTurn, kHeading, kClearance, kSeparation, kObject, kCoverage, kChord };
+  struct Row {
+    Kind kind;
+    int i;
+    double lo, hi;
+    int edge{0};           // coverage
+    double orientation{1}; // coverage
+    double tau{0};         // chord
+    core::Vec2 point{core::Vec2::Zero()};  // object or circle centre
+  };
+
+  //! `path` is optimised (its first and last points stay fixed), `other` is fixed.
+  //! Coverage: `assignment[j]` is the quadrilateral index for circle j (-1: none).
+  HalfStepProblem(RobotPath path, RobotPath other, bool path_is_left, const HalfStepSettings& s,
+                  const std::vector<int>& assignment);
+
+  int num_variables() const { return 3 * (n_ - 2); }
+  int num_constraints() const { return static_cast<int>(rows_.size()); }
+  const std::vector<Row>& rows() const { return rows_; }
+
+  void set_variables(const double* x);
+  void get_variables(double* x) const;
+  const RobotPath& path() const { return path_; }
+  const RobotPath& other() const { return other_; }
+
+  double objective() const;
+  void objective_gradient(double* grad) const;
+  void constraint_values(double* g) const;
+  void constraint_bounds(double* lo, double* hi) const;
+
+  int jacobian_nonzeros() const { return static_cast<int>(jac_rows_.size()); }
+  void jacobian_structure(int* rows, int* cols) const;
+  void jacobian_values(double* values) const;
+
+  //! Lower triangle of obj_factor * Hess f + sum lambda_k Hess g_k, in a fixed band pattern.
+  int hessian_nonzeros() const { return hess_nnz_; }
+  void hessian_structure(int* rows, int* cols) const;
+  void hessian_values(double obj_factor, const double* lambda, double* values) const;
+
+  //! Adds rows for clearances, separations, object pairs and chord samples that are
+  //! violated now but were inactive (rows start active only within active_distance).
+  //! Returns how many rows were added (0: the active sets covered everything).
+  int activate_violated();
+
+  //! The largest constraint violation at the current point [constraint units].
+  double max_violation() const;
+  //! The most violated row (index, amount), or (-1, 0) when every row holds.
+  std::pair<int, double> worst_row() const;
+
+ private:
+  LocalTerm evaluate(const Row& r) const;
+  template <typename F> void for_each_cost_term(F&& f) const;
+  void add_active_rows(bool only_violated, int* added);
+  void build_structure();
+  int var_of(int point, int component) const;  // -1 for a fixed point
+  int hess_pos(int r, int c) const;
+  void scatter_hessian(const LocalTerm& t, double weight, double* values) const;
+
+  RobotPath path_, other_;
+  bool path_is_left_;
+  const HalfStepSettings& s_;
+  ExpansionCostFunction expansion_;
+  int n_;
+  std::vector<Row> rows_;
+  double sep_lo_{0.0}, sep_hi_{0.0};
+  std::vector<bool> clearance_active_, separation_active_;  // [point]
+  std::vector<std::vector<bool>> object_active_;  // [point][object]
+  std::vector<std::vector<bool>> chord_active_;   // [point][sample]
+  std::vector<int> chord_samples_;                // samples per chord (at construction)
+  std::vector<int> jac_rows_, jac_cols_;
+  std::vector<int> jac_row_begin_;                // first Jacobian entry of each row
+  std::vector<int> hess_row_begin_;
+  int hess_nnz_{0};
+};
+
+const char* to_string(HalfStepProblem::Kind k);
+
+}  // namespace duo::planner::internal

@@ -1,0 +1,35 @@
+#pragma once
+// Runs Ipopt on one half-step (internal). Ipopt 3.11's only linear solver here is sequential
+// MUMPS, which keeps global state and is not thread-safe, so solves are serialised by one
+// process-wide mutex; everything else of a plan runs concurrently.
+
+#include <functional>
+#include <string>
+
+#include "half_step_problem.hpp"
+
+namespace duo::planner::internal {
+
+struct IpoptSettings {
+  int max_iterations{200};
+  // Ipopt's scaled optimality error. Algorithm 1 runs several half-steps, so each one need
+  // not be polished: 1e-2 is reached in 12-70 iterations, and costs agree to 0.1 %.
+  double tolerance{1e-2};
+  double acceptable_tolerance{1e-1};
+  double constraint_tolerance{1e-6};  // absolute, in constraint units
+};
+
+struct HalfStepOutcome {
+  enum class Status { kSolved, kAcceptable, kNotConverged, kStopped, kFailed };
+  Status status{Status::kFailed};
+  int iterations{0};
+  std::string message;  // Ipopt's status, for logs and error messages
+};
+
+//! Solves from the problem's current point and leaves the problem at Ipopt's final point
+//! (whatever its status, so the caller can judge it).
+HalfStepOutcome solve_half_step(HalfStepProblem& problem, const IpoptSettings& settings,
+                                const std::function<bool()>& should_stop,
+                                const std::function<void(int, double)>& on_iteration);
+
+}  // namespace duo::planner::internal

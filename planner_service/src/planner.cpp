@@ -1,0 +1,350 @@
+#include "duo/planner/planner.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <mutex>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include "duo/core/distance_field.hpp"
+#include "duo/core/feasibility.hpp"
+#include "duo/planner/baseline.hpp"
+#include "duo/planner/centerline.hpp"
+#include "duo/planner/cost_report.hpp"
+#include "duo/planner/net_length.hpp"
+#include "duo/planner/trajectory_optimizer.hpp"
+#include "duo/services/log.hpp"
+
+namespace duo::planner {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Thrown inside a plan when the caller's stop request ended it; caught in plan().
+struct StopRequested : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// A stage failed in a way that leaves no plan to show: status error, message names it.
+struct StageError : std::runtime_error {
+  StageError(Stage s, const std::string& what) : std::runtime_error(std::string(to_string(s)) + ": " + what) {}
+};
+
+double seconds_since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+// One plan() call: the shared, read-only inputs plus the stop and progress plumbing.
+class PlanRun {
+ public:
+  PlanRun(const core::Scenario& scenario, const PlanRequestOptions& options)
+      : scenario_(scenario), options_(options), started_(Clock::now()),
+        deadline_(started_ + std::chrono::duration_cast<Clock::duration>(
+                                 std::chrono::duration<double>(options.limits.max_planning_time_s))) {}
+
+  core::Plan run();
+
+ private:
+  bool should_stop() const {
+    if (cancelled_.load() || timed_out_.load()) return true;
+    if (options_.is_cancelled && options_.is_cancelled()) {
+      cancelled_ = true;
+      return true;
+    }
+    if (Clock::now() > deadline_) {
+      timed_out_ = true;
+      return true;
+    }
+    return false;
+  }
+  void check_stop(Stage stage) const {
+    if (should_stop()) throw StopRequested(to_string(stage));
+  }
+  void report(Stage stage, int iteration, double cost, double net_length) const {
+    if (!options_.on_progress) return;
+    std::lock_guard lock(progress_mutex_);
+    options_.on_progress({stage, iteration, cost, seconds_since(started_), net_length});
+  }
+
+  struct StageTimes {
+    double centerline{0}, baseline{0}, optimize{0};
+  };
+  struct Route {
+    Centerline centerline;
+    std::vector<core::Pose2> poses;  // resampled to N
+  };
+  Route route_for(double net_length) const;
+  DuoPath baseline_for(const Route& route, double net_length) const;
+  core::Plan plan_for_length(double net_length, StageTimes* times) const;
+  int choose_point_count(const Centerline& centerline, double net_length) const;
+
+  const core::Scenario& scenario_;
+  const PlanRequestOptions& options_;
+  Clock::time_point started_, deadline_;
+  mutable std::atomic<bool> cancelled_{false}, timed_out_{false};
+  mutable std::mutex progress_mutex_;
+  core::DistanceField field_;
+};
+
+int PlanRun::choose_point_count(const Centerline& centerline, double net_length_hint) const {
+  if (scenario_.planner.N) return *scenario_.planner.N;
+  // Measure the baseline on a fine resampling (1 cm) of the centerline.
+  const int fine = std::max(50, static_cast<int>(std::ceil(centerline.length / 0.01)) + 1);
+  const auto poses = resample(centerline.polyline, fine, scenario_.start_left.phi, scenario_.goal_left.phi);
+  BaselineOptions bo;
+  bo.half_separation_start = 0.5 * (scenario_.start_left.position() - scenario_.start_right.position()).norm();
+  bo.half_separation_goal = 0.5 * (scenario_.goal_left.position() - scenario_.goal_right.position()).norm();
+  bo.separation_max = 0.9 * net_length_hint;
+  const DuoPath b = build_baseline(poses, scenario_.circles, bo);
+  double robot_length = 0.0;
+  for (const RobotPath* p : {&b.left, &b.right}) {
+    double s = 0.0;
+    for (std::size_t i = 1; i < p->size(); ++i) s += ((*p)[i].head<2>() - (*p)[i - 1].head<2>()).norm();
+    robot_length = std::max(robot_length, s);
+  }
+  double turn = 0.0;
+  for (std::size_t i = 1; i < poses.size(); ++i) turn += std::abs(poses[i].phi - poses[i - 1].phi);
+  return auto_point_count(scenario_, centerline.length, robot_length, turn);
+}
+
+PlanRun::Route PlanRun::route_for(double net_length) const {
+  CenterlineOptions co;
+  co.clearance_min = std::max(scenario_.planner.safety_margin, scenario_.robot_radius);
+  co.clearance_preferred = co.clearance_min + core::separation_min(net_length, scenario_.robot_radius) / 2.0;
+  // How far the path may pass from a circle's centre: the baseline then spans the circle
+  // from that side, which needs 2 (slack + circle radius) within 90 % of the net.
+  double widest = 0.0;
+  for (const core::Circle& c : scenario_.circles) widest = std::max(widest, c.radius);
+  co.waypoint_slack = std::clamp(std::min(0.3 * net_length, 0.45 * net_length - widest - 0.02), 0.0, 1.0);
+  Route r;
+  r.centerline = build_centerline(scenario_, field_, co);  // NoPathError names the leg
+  const int n = choose_point_count(r.centerline, net_length);
+  if (n > options_.limits.max_N) {
+    throw StageError(Stage::kCenterline, "the path needs N = " + std::to_string(n) +
+                                             " points, more than the limit of " +
+                                             std::to_string(options_.limits.max_N));
+  }
+  if (n < 5) throw StageError(Stage::kCenterline, "N must be at least 5, got " + std::to_string(n));
+  r.poses = resample(r.centerline.polyline, n, scenario_.start_left.phi, scenario_.goal_left.phi);
+  duo::log::get("planner")->debug("centerline for net {:.3f} m: {:.2f} m through {} circles, N = {}", net_length,
+                                  r.centerline.length, scenario_.circles.size(), n);
+  return r;
+}
+
+DuoPath PlanRun::baseline_for(const Route& route, double net_length) const {
+  BaselineOptions bo;
+  bo.half_separation_start = 0.5 * (scenario_.start_left.position() - scenario_.start_right.position()).norm();
+  bo.half_separation_goal = 0.5 * (scenario_.goal_left.position() - scenario_.goal_right.position()).norm();
+  // Start well inside the net's band so Algorithm 1 begins near feasibility.
+  bo.separation_max = std::max(0.9 * net_length, core::separation_min(net_length, scenario_.robot_radius) + 0.05);
+  DuoPath b = build_baseline(route.poses, scenario_.circles, bo);
+  // The ends are the scenario's poses exactly; headings stay unwrapped along each path.
+  auto pin = [](RobotPath& p, const core::Pose2& start, const core::Pose2& goal) {
+    p.front() = State(start.x, start.y, start.phi);
+    for (std::size_t i = 1; i < p.size(); ++i) p[i][2] = p[i - 1][2] + core::wrap_angle(p[i][2] - p[i - 1][2]);
+    const double before = p[p.size() - 2][2];
+    p.back() = State(goal.x, goal.y, before + core::wrap_angle(goal.phi - before));
+  };
+  pin(b.left, scenario_.start_left, scenario_.goal_left);
+  pin(b.right, scenario_.start_right, scenario_.goal_right);
+  return b;
+}
+
+core::Trajectory to_trajectory(const RobotPath& p, double step_time) {
+  core::Trajectory t;
+  t.reserve(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    t.push_back({static_cast<double>(i) * step_time, p[i][0], p[i][1], core::wrap_angle(p[i][2])});
+  }
+  return t;
+}
+
+core::Plan PlanRun::plan_for_length(double net_length, StageTimes* times) const {
+  const auto tc = Clock::now();
+  check_stop(Stage::kCenterline);
+  const Route route = route_for(net_length);
+  times->centerline = seconds_since(tc);
+  report(Stage::kCenterline, 0, 0.0, net_length);
+  const auto t0 = Clock::now();
+  check_stop(Stage::kBaseline);
+  const DuoPath baseline = baseline_for(route, net_length);
+  times->baseline = seconds_since(t0);
+  report(Stage::kBaseline, 0, 0.0, net_length);
+
+  const auto t1 = Clock::now();
+  OptimizerSettings os;
+  os.net_length = net_length;
+  os.iterations = scenario_.planner.iterations;
+  const TrajectoryOptimizer optimizer(scenario_, field_, os);
+  RunControl control;
+  control.should_stop = [this] { return should_stop(); };
+  control.on_iteration = [this, net_length](int iter, double cost) {
+    report(Stage::kOptimize, iter, cost, net_length);
+  };
+  const OptimizerResult r = optimizer.run(baseline, control);
+  times->optimize = seconds_since(t1);
+  if (r.stopped) throw StopRequested(to_string(Stage::kOptimize));
+
+  core::Plan plan;
+  plan.scenario = scenario_.name;
+  plan.net_length = net_length;
+  plan.d_min = core::separation_min(net_length, scenario_.robot_radius);
+  plan.d_rest = 2.0 * net_length / std::numbers::pi;
+  plan.step_time = scenario_.planner.step_time;
+  plan.left = to_trajectory(r.path.left, plan.step_time);
+  plan.right = to_trajectory(r.path.right, plan.step_time);
+  plan.cost = evaluate_costs(r.path, scenario_, field_, optimizer.expansion());
+  const core::FeasibilityReport check = core::check_plan(scenario_, plan);
+  plan.feasible = check.feasible;
+  plan.violations = check.violations;
+  plan.status = check.feasible ? core::PlanStatus::kOk : core::PlanStatus::kInfeasible;
+  if (!check.feasible) {
+    std::ostringstream msg;
+    msg << "optimize: the best plan for net length " << net_length << " m fails " << check.violations.size()
+        << " check(s), first: " << check.violations.front().name << " ("
+        << check.violations.front().detail << ")";
+    if (!r.notes.empty()) msg << "; " << r.notes.front();
+    plan.message = msg.str();
+  }
+  return plan;
+}
+
+core::Plan PlanRun::run() {
+  auto log = duo::log::get("planner");
+  core::Plan best;
+  best.scenario = scenario_.name;
+  best.step_time = scenario_.planner.step_time;
+  try {
+    options_.limits.validate();
+    field_ = core::DistanceField(scenario_.grid);
+    StageTimes total;
+    if (scenario_.net.length) {
+      best = plan_for_length(*scenario_.net.length, &total);
+    } else {
+      // Stage 4: the net-length estimate; each batch of lengths is planned in parallel.
+      std::vector<core::Plan> plans;
+      std::vector<StageTimes> times;
+      std::mutex plans_mutex;
+      const unsigned cores = options_.limits.max_threads > 0 ? static_cast<unsigned>(options_.limits.max_threads)
+                                                            : std::max(1u, std::thread::hardware_concurrency());
+      const double widest = [&] {
+        double w = 0.0;
+        for (const core::Circle& c : scenario_.circles) w = std::max(w, 2.0 * c.radius);
+        return w;
+      }();
+      auto evaluate_batch = [&](const std::vector<double>& lengths) {
+        std::vector<core::Plan> got(lengths.size());
+        std::vector<StageTimes> ts(lengths.size());
+        std::vector<std::exception_ptr> errors(lengths.size());
+        std::atomic<std::size_t> next{0};
+        auto worker = [&] {
+          for (std::size_t k = next++; k < lengths.size(); k = next++) {
+            try {
+              // Too short to plan at all: narrower than the widest circle, or so short that
+              // d_rest = 2 d_max / pi falls below d_min = 2 r (no U-shape band left).
+              const double shortest = std::max({widest, 1.02 * std::numbers::pi * scenario_.robot_radius,
+                                                2.0 * scenario_.robot_radius});
+              if (lengths[k] <= shortest) {
+                got[k].net_length = lengths[k];
+                got[k].status = core::PlanStatus::kInfeasible;
+                got[k].message = "net too short for this task";
+                continue;
+              }
+              got[k] = plan_for_length(lengths[k], &ts[k]);
+            } catch (...) {
+              errors[k] = std::current_exception();
+            }
+          }
+        };
+        std::vector<std::thread> pool;
+        for (unsigned t = 1; t < std::min<unsigned>(cores, static_cast<unsigned>(lengths.size())); ++t) {
+          pool.emplace_back(worker);
+        }
+        worker();
+        for (std::thread& t : pool) t.join();
+        for (const auto& e : errors) {
+          if (e) std::rethrow_exception(e);
+        }
+        std::vector<NetTrial> trials;
+        std::lock_guard lock(plans_mutex);
+        for (std::size_t k = 0; k < lengths.size(); ++k) {
+          trials.push_back({lengths[k], got[k].status == core::PlanStatus::kOk || !got[k].left.empty()
+                                            ? got[k].cost.total : std::numeric_limits<double>::infinity(),
+                            got[k].status == core::PlanStatus::kOk});
+          report(Stage::kNetSearch, static_cast<int>(plans.size()), trials.back().total, lengths[k]);
+          log->info("net length {:.3f} m: {} (total cost {:.1f})", lengths[k], core::to_string(got[k].status),
+                    got[k].cost.total);
+          plans.push_back(std::move(got[k]));
+          times.push_back(ts[k]);
+        }
+        return trials;
+      };
+      const std::vector<NetTrial> trials =
+          search_net_length(scenario_.net.search_min, scenario_.net.search_max, NetSearchOptions{}, evaluate_batch);
+      const int b = best_trial(trials);
+      best = plans[static_cast<std::size_t>(b)];
+      // Stage times are summed over every length tried (CPU-side work, not wall time).
+      for (const StageTimes& t : times) {
+        total.centerline += t.centerline;
+        total.baseline += t.baseline;
+        total.optimize += t.optimize;
+      }
+      for (std::size_t k = 0; k < trials.size(); ++k) {
+        best.net_search.push_back({trials[k].net_length, plans[k].cost.total, plans[k].cost.dist, trials[k].feasible});
+      }
+      std::sort(best.net_search.begin(), best.net_search.end(),
+                [](const core::NetSearchEntry& a, const core::NetSearchEntry& c) { return a.net_length < c.net_length; });
+      if (best.left.empty()) throw StageError(Stage::kNetSearch, "no net length in the range could be planned");
+    }
+    best.timing.centerline = total.centerline;
+    best.timing.baseline = total.baseline;
+    best.timing.optimize = total.optimize;
+    best.timing.total = seconds_since(started_);
+    report(Stage::kCheck, 0, best.cost.total, best.net_length);
+    return best;
+  } catch (const StopRequested& e) {
+    best = core::Plan{};
+    best.scenario = scenario_.name;
+    best.status = core::PlanStatus::kError;
+    best.message = cancelled_ ? std::string("cancelled")
+                              : "planning time limit of " + std::to_string(options_.limits.max_planning_time_s) +
+                                    " s exceeded in stage " + e.what();
+  } catch (const std::exception& e) {
+    best = core::Plan{};
+    best.scenario = scenario_.name;
+    best.status = core::PlanStatus::kError;
+    best.message = e.what();
+  }
+  best.step_time = scenario_.planner.step_time;
+  best.timing.total = seconds_since(started_);
+  log->debug("plan failed: {}", best.message);
+  return best;
+}
+
+}  // namespace
+
+int auto_point_count(const core::Scenario& scenario, double centerline_length_m, double robot_path_length_m,
+                     double total_turn_rad) {
+  const double spare = 0.7;  // use at most 70 % of each step limit
+  const double by_length = std::max(centerline_length_m, robot_path_length_m) /
+                           (spare * scenario.planner.step_length_max);
+  const double by_turn = total_turn_rad / (spare * scenario.planner.step_turn_max);
+  return std::max(10, static_cast<int>(std::ceil(std::max(by_length, by_turn))) + 1);
+}
+
+Planner::Planner(PlanRequestOptions options) : options_(std::move(options)) {}
+
+core::Plan Planner::plan(const core::Scenario& scenario) const {
+  PlanRun run(scenario, options_);
+  return run.run();
+}
+
+core::Plan plan(const core::Scenario& scenario, const PlanRequestOptions& options) {
+  return Planner(options).plan(scenario);
+}
+
+}  // namespace duo::planner
