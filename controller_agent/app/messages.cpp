@@ -1,0 +1,89 @@
+#include "messages.hpp"
+
+#include <cmath>
+
+#include "duo/services/time.hpp"
+
+namespace duo::controller::app {
+
+namespace {
+std::vector<PlanPoint> to_points(const std::vector<duo_msgs::msg::TrajectoryPoint>& in) {
+  std::vector<PlanPoint> out;
+  out.reserve(in.size());
+  for (const auto& p : in) out.push_back({p.t(), p.x(), p.y(), p.phi()});
+  return out;
+}
+}  // namespace
+
+AgentPlan to_agent_plan(const duo_msgs::msg::DuoPlan& m) {
+  AgentPlan p;
+  p.plan_id = m.plan_id();
+  p.left_robot = m.left_robot();
+  p.right_robot = m.right_robot();
+  p.start_time = duo::services::to_seconds(m.start_time());
+  p.left = to_points(m.left());
+  p.right = to_points(m.right());
+  return p;
+}
+
+Vec3 to_pose(const geometry_msgs::msg::PoseStamped& m) {
+  const auto& q = m.pose().orientation();
+  const double yaw = std::atan2(2.0 * (q.w() * q.z() + q.x() * q.y()),
+                                1.0 - 2.0 * (q.y() * q.y() + q.z() * q.z()));
+  return {m.pose().position().x(), m.pose().position().y(), yaw};
+}
+
+Vec2 to_velocity(const nav_msgs::msg::Odometry& m) {
+  return {m.twist().twist().linear().x(), m.twist().twist().angular().z()};
+}
+
+std::optional<Vec2> to_velocity(const sensor_msgs::msg::JointState& m, const std::string& left,
+                                const std::string& right, const RobotParams& robot) {
+  std::optional<double> wl, wr;
+  for (std::size_t i = 0; i < m.name().size() && i < m.velocity().size(); ++i) {
+    if (m.name()[i] == left) wl = m.velocity()[i];
+    if (m.name()[i] == right) wr = m.velocity()[i];
+  }
+  if (!wl || !wr) return std::nullopt;
+  const double r = robot.wheel_radius;
+  return Vec2{0.5 * r * (*wr + *wl), r * (*wr - *wl) / (2.0 * robot.half_track)};
+}
+
+duo_msgs::msg::ControllerStatus to_message(const AgentStatus& s, const std::string& robot,
+                                           const duo::services::LoopStats& loop) {
+  duo_msgs::msg::ControllerStatus m;
+  m.stamp() = duo::services::now_stamp();
+  m.robot(robot);
+  m.state(to_string(s.state));
+  m.reason(s.reason);
+  m.controller(s.controller);
+  m.plan_id(s.plan_id);
+  m.plan_time(s.plan_time);
+  m.tracking_error(s.tracking_error);
+  m.tracking_error_rms(s.tracking_error_rms);
+  m.tracking_error_max(s.tracking_error_max);
+  m.heading_error(s.heading_error);
+  m.torque_left(s.torque.left);
+  m.torque_right(s.torque.right);
+  m.saturated(s.saturated);
+  m.loop().rate_hz(loop.rate_hz);
+  m.loop().period_mean(loop.period_mean);
+  m.loop().period_p50(loop.period_p50);
+  m.loop().period_p99(loop.period_p99);
+  m.loop().period_max(loop.period_max);
+  m.loop().cycles(loop.cycles);
+  m.loop().overruns(loop.overruns);
+  if (s.adaptive) {
+    for (int i = 0; i < 2; ++i) {
+      for (int j = 0; j < 2; ++j) {
+        m.delta_x().push_back(s.adaptive->delta_x(i, j));
+        m.delta_m().push_back(s.adaptive->delta_m(i, j));
+      }
+    }
+    m.payload_mass_estimate(s.adaptive->payload_mass);
+    m.drag_force_estimate(s.adaptive->drag_force);
+  }
+  return m;
+}
+
+}  // namespace duo::controller::app

@@ -1,0 +1,26 @@
+#pragma once
+// Conversions between the DDS messages and the controller library's types: the only place
+// duo-controller touches both.
+
+#include <optional>
+#include <string>
+
+#include "duo/controller/agent.hpp"
+#include "duo/msgs/all.hpp"
+#include "duo/services/rate_loop.hpp"
+
+namespace duo::controller::app {
+
+AgentPlan to_agent_plan(const duo_msgs::msg::DuoPlan& m);
+//! (x, y, yaw) of a PoseStamped: yaw from the quaternion, any roll/pitch ignored.
+Vec3 to_pose(const geometry_msgs::msg::PoseStamped& m);
+//! (nu, omega) of an Odometry's twist (base frame).
+Vec2 to_velocity(const nav_msgs::msg::Odometry& m);
+//! (nu, omega) from the two wheels' speeds [rad/s]; nullopt when a joint is missing.
+std::optional<Vec2> to_velocity(const sensor_msgs::msg::JointState& m, const std::string& left,
+                                const std::string& right, const RobotParams& robot);
+
+duo_msgs::msg::ControllerStatus to_message(const AgentStatus& s, const std::string& robot,
+                                           const duo::services::LoopStats& loop);
+
+}  // namespace duo::controller::app
