@@ -21,7 +21,8 @@ struct Rgb {
 };
 constexpr Rgb kObstacle{0.30, 0.30, 0.32}, kFree{0.97, 0.97, 0.95}, kObject{0.85, 0.45, 0.05},
     kCircle{0.95, 0.60, 0.20}, kLeft{0.10, 0.35, 0.80}, kRight{0.80, 0.15, 0.25},
-    kChord{0.20, 0.60, 0.35}, kInk{0.10, 0.10, 0.10}, kGrid{0.85, 0.85, 0.85};
+    kChord{0.20, 0.60, 0.35}, kInk{0.10, 0.10, 0.10}, kGrid{0.85, 0.85, 0.85},
+    kBad{0.85, 0.00, 0.85};  // failures: magenta, apart from both robots' colours
 
 std::string fmt(double v, int precision) {
   std::ostringstream ss;
@@ -178,6 +179,19 @@ void draw_robot(cairo_t* cr, const Frame& f, const Pose2& p, double radius, cons
   cairo_stroke(cr);
 }
 
+// Objects that check 6 says are never under the net: a red ring around each.
+void draw_missed_objects(cairo_t* cr, const Frame& f, const Scenario& s, const Plan& plan) {
+  set(cr, kBad);
+  cairo_set_line_width(cr, 2.0);
+  for (const Violation& v : plan.violations) {
+    if (v.check != 6 || v.index < 0 || static_cast<std::size_t>(v.index) >= s.objects.size()) continue;
+    const Vec2& c = s.objects[static_cast<std::size_t>(v.index)].position;
+    cairo_new_sub_path(cr);
+    cairo_arc(cr, f.x(c.x()), f.y(c.y()), 8, 0, 2 * M_PI);
+  }
+  cairo_stroke(cr);
+}
+
 void draw_plan(cairo_t* cr, const Frame& f, const Plan& plan, int every) {
   const std::size_t n = std::min(plan.left.size(), plan.right.size());
   set(cr, kChord, 0.8);
@@ -197,6 +211,17 @@ void draw_plan(cairo_t* cr, const Frame& f, const Plan& plan, int every) {
     for (const auto& p : *traj) cairo_line_to(cr, f.x(p.x), f.y(p.y));
     cairo_stroke(cr);
   }
+  // Checks of the pair (3: separation at point i, 7: enclosure at step i): that chord in red.
+  set(cr, kBad);
+  cairo_set_line_width(cr, 1.5);
+  for (const Violation& v : plan.violations) {
+    if (v.robot || (v.check != 3 && v.check != 7) || v.index < 0) continue;
+    const auto i = static_cast<std::size_t>(v.index);
+    if (i >= n) continue;
+    cairo_move_to(cr, f.x(plan.left[i].x), f.y(plan.left[i].y));
+    cairo_line_to(cr, f.x(plan.right[i].x), f.y(plan.right[i].y));
+  }
+  cairo_stroke(cr);
   // Where a check fails at a point of one robot, a small cross.
   set(cr, kInk);
   cairo_set_line_width(cr, 1.2);
@@ -230,7 +255,8 @@ void draw_legend(cairo_t* cr, double x0, double y0, bool with_plan) {
     entries.push_back({Swatch::kLine, kLeft, "left robot"});
     entries.push_back({Swatch::kLine, kRight, "right robot"});
     entries.push_back({Swatch::kThinLine, kChord, "net chord"});
-    entries.push_back({Swatch::kCross, kInk, "failed check"});
+    entries.push_back({Swatch::kCross, kInk, "failed check (robot)"});
+    entries.push_back({Swatch::kLine, kBad, "failed check (chord)"});
   }
   const double row = 20, w = kLegendWidth - 24;
   set(cr, {1, 1, 1});
@@ -312,7 +338,10 @@ void draw(cairo_t* cr, const Frame& f, const Scenario& s, const Plan* plan,
     draw_robot(cr, f, s.goal_left, s.robot_radius, kLeft, true);
     draw_robot(cr, f, s.goal_right, s.robot_radius, kRight, true);
   }
-  if (plan != nullptr) draw_plan(cr, f, *plan, o.chord_every);
+  if (plan != nullptr) {
+    draw_plan(cr, f, *plan, o.chord_every);
+    draw_missed_objects(cr, f, s, *plan);
+  }
   draw_legend(cr, width - kLegendWidth + 12, kMarginTop, plan != nullptr);
   set(cr, kInk);
   cairo_set_font_size(cr, 14);
