@@ -120,14 +120,22 @@ TEST(BridgeOnSimTest, AFixedTorqueMovesTheRobotAsTheDynamicsPredict) {
   }
   const Eigen::Vector3d fit = A.colPivHouseholderQr().solve(b);
   const RobotParams rp;
-  // m a = 2 tau / r - C_rr m g, less the slack net's drag (at most its links' floor friction,
-  // 25 x 2 g x 0.2 x g = 0.1 N, under 4 % of the push).
-  const double predicted =
-      (2 * tau / rp.wheel_radius - rp.rolling_resistance * rp.mass * 9.81) / rp.mass;
-  EXPECT_NEAR(fit(2), predicted, 0.08 * predicted) << "fitted acceleration";
+  const NetParams np;
+  // m a = 2 tau / r - C_rr m g - F_net, where the slack net's drag F_net lies between 0 and
+  // its links' whole floor friction (25 x 2 g x 0.2 x g = 0.1 N, about 4 % of the push).
+  const double push = 2 * tau / rp.wheel_radius - rp.rolling_resistance * rp.mass * 9.81;
+  const double net_drag_max = 25 * np.link_mass * np.floor_friction * 9.81;
+  const double a_free = push / rp.mass;
+  const double a_dragged = (push - net_drag_max) / rp.mass;
+  EXPECT_GT(fit(2), 0.97 * a_dragged) << "fitted acceleration; free " << a_free;
+  EXPECT_LT(fit(2), 1.03 * a_free) << "fitted acceleration; dragged " << a_dragged;
+  RecordProperty("fitted_acceleration", std::to_string(fit(2)));
+  RecordProperty("predicted_acceleration_range",
+                 std::to_string(a_dragged) + " .. " + std::to_string(a_free));
+  // Straight: the wheels agree; only the net's sideways pull on the back yaws it a little.
   for (const auto& p : window) {
-    EXPECT_NEAR(p.y, 3.0, 0.01);
-    EXPECT_NEAR(p.phi, 0.0, 0.02);
+    EXPECT_NEAR(p.y, 3.0, 0.02);
+    EXPECT_NEAR(p.phi, 0.0, 0.05);
   }
 
   bridge.signal(SIGTERM);
