@@ -52,6 +52,7 @@ int main(int argc, char** argv) {
     if (c.force_auto) s.net.length.reset();
     if (c.N) s.planner.N = c.N;
     duo::core::validate_and_finish(s, c.file);
+    if (const char* it = std::getenv("DUO_BENCH_ITERATIONS")) s.planner.iterations = std::atoi(it);  // 0: the baseline
     duo::planner::PlanRequestOptions options;
     options.on_progress = [&iterations](const duo::planner::Progress& p) {
       if (p.stage == duo::planner::Stage::kOptimize) ++iterations;

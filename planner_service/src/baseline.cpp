@@ -88,6 +88,18 @@ DuoPath build_baseline(const std::vector<core::Pose2>& centerline,
     out.left.emplace_back(pl.x(), pl.y(), c.phi);
     out.right.emplace_back(pr.x(), pr.y(), c.phi);
   }
+  // Where a robot's offset path still crosses a circle (a turn swings it over one the normal
+  // line never cut), push the point radially out to the circle's padded edge: the robot
+  // goes round the object instead of over it, so the optimiser starts on the right side.
+  for (RobotPath* p : {&out.left, &out.right}) {
+    for (State& st : *p) {
+      for (const core::Circle& circle : circles) {
+        const core::Vec2 v = st.head<2>() - circle.center;
+        const double r = circle.radius + options.circle_pad;
+        if (v.norm() < r && v.norm() > 1e-9) st.head<2>() = circle.center + v * (r / v.norm());
+      }
+    }
+  }
   return out;
 }
 

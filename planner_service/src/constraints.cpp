@@ -125,41 +125,49 @@ LocalTerm object_clearance_sq_term(const RobotPath& path, int i, const core::Vec
   return t;
 }
 
-double coverage_value(const RobotPath& left, const RobotPath& right, int i, int edge,
-                      double orientation, const core::Vec2& center) {
-  const Eigen::Vector2d V[4] = {xy(left[i]), xy(left[i + 1]), xy(right[i + 1]), xy(right[i])};
-  const Eigen::Vector2d& A = V[edge];
-  const Eigen::Vector2d& B = V[(edge + 1) % 4];
-  return orientation * cross(B - A, center - A);
+double coverage_value(const RobotPath& left, const RobotPath& right, int i, int part,
+                      const core::Vec2& center) {
+  const Eigen::Vector2d L = xy(left[i]), R = xy(right[i]);
+  switch (part) {
+    case 0: return cross(R - L, center - L);
+    case 1: return (center - L).dot(R - L);
+    default: return (center - R).dot(L - R);
+  }
 }
 
 LocalTerm coverage_term(const RobotPath& path, const RobotPath& other, bool path_is_left, int i,
-                        int edge, double orientation, const core::Vec2& center) {
-  LocalTerm t = LocalTerm::consecutive(i, 2);
+                        int part, const core::Vec2& center) {
+  LocalTerm t = LocalTerm::consecutive(i, 1);
   const RobotPath& left = path_is_left ? path : other;
   const RobotPath& right = path_is_left ? other : path;
-  t.value = coverage_value(left, right, i, edge, orientation, center);
-  // Which local point (0 = index i, 1 = index i+1) each vertex is, or -1 when fixed.
-  const int local_of_vertex[4] = {path_is_left ? 0 : -1, path_is_left ? 1 : -1,
-                                  path_is_left ? -1 : 1, path_is_left ? -1 : 0};
-  const Eigen::Vector2d V[4] = {xy(left[i]), xy(left[i + 1]), xy(right[i + 1]), xy(right[i])};
-  const int a = edge, b = (edge + 1) % 4;
-  const Eigen::Vector2d& A = V[a];
-  const Eigen::Vector2d& B = V[b];
+  const Eigen::Vector2d L = xy(left[i]), R = xy(right[i]);
   const Eigen::Vector2d& c = center;
-  // f = (B - A) x (c - A): df/dA = (B_y - c_y, c_x - B_x), df/dB = (c_y - A_y, A_x - c_x),
-  // d2f/dA dB = [[0, 1], [-1, 0]] (f is bilinear in A and B).
-  const Eigen::Vector2d gA(B.y() - c.y(), c.x() - B.x());
-  const Eigen::Vector2d gB(c.y() - A.y(), A.x() - c.x());
-  Eigen::Matrix2d HAB;
-  HAB << 0.0, 1.0, -1.0, 0.0;
-  const int la = local_of_vertex[a], lb = local_of_vertex[b];
-  if (la >= 0) t.gradient.segment<2>(3 * la) += orientation * gA;
-  if (lb >= 0) t.gradient.segment<2>(3 * lb) += orientation * gB;
-  if (la >= 0 && lb >= 0) {
-    t.hessian.block<2, 2>(3 * la, 3 * lb) += orientation * HAB;
-    t.hessian.block<2, 2>(3 * lb, 3 * la) += orientation * HAB.transpose();
+  t.value = coverage_value(left, right, i, part, center);
+  Eigen::Vector2d g;
+  Eigen::Matrix2d H = Eigen::Matrix2d::Zero();
+  switch (part) {
+    case 0:  // cross(R - L, c - L): bilinear in (L, R), so each alone has zero curvature
+      g = path_is_left ? Eigen::Vector2d(R.y() - c.y(), c.x() - R.x()) : Eigen::Vector2d(c.y() - L.y(), L.x() - c.x());
+      break;
+    case 1:  // (c - L).(R - L)
+      if (path_is_left) {
+        g = 2.0 * L - R - c;
+        H = 2.0 * Eigen::Matrix2d::Identity();
+      } else {
+        g = c - L;
+      }
+      break;
+    default:  // (c - R).(L - R)
+      if (path_is_left) {
+        g = c - R;
+      } else {
+        g = 2.0 * R - L - c;
+        H = 2.0 * Eigen::Matrix2d::Identity();
+      }
+      break;
   }
+  t.gradient.head<2>() = g;
+  t.hessian.block<2, 2>(0, 0) = H;
   return t;
 }
 

@@ -32,26 +32,14 @@ HalfStepProblem::HalfStepProblem(RobotPath path, RobotPath other, bool path_is_l
   sep_hi_ = expansion_.upper_bound() - s.separation_margin;
   clearance_active_.assign(n_, false);
   separation_active_.assign(n_, false);
-  // Coverage: the edges of the assigned quadrilateral that move with this robot.
+  // Coverage: each circle's centre on its assigned chord, between the two robots.
   for (std::size_t j = 0; j < assignment.size(); ++j) {
     const int q = assignment[j];
     if (q < 0) continue;
-    const RobotPath& left = path_is_left_ ? path_ : other_;
-    const RobotPath& right = path_is_left_ ? other_ : path_;
-    const core::Vec2& a = left[q].head<2>();
-    const core::Vec2& b = left[q + 1].head<2>();
-    const core::Vec2& c = right[q + 1].head<2>();
-    const core::Vec2& d = right[q].head<2>();
-    // Signed area (shoelace) fixes the orientation of the quadrilateral for this half-step.
-    const double area2 = (a.x() * b.y() - b.x() * a.y()) + (b.x() * c.y() - c.x() * b.y()) +
-                         (c.x() * d.y() - d.x() * c.y()) + (d.x() * a.y() - a.x() * d.y());
-    const double orientation = area2 >= 0 ? 1.0 : -1.0;
-    for (int edge = 0; edge < 4; ++edge) {
-      const bool moves = path_is_left_ ? edge != 2 : edge != 0;  // edge 2 is R-R, edge 0 is L-L
-      if (!moves) continue;
-      Row r{Kind::kCoverage, q, s.coverage_min, kInf};
-      r.edge = edge;
-      r.orientation = orientation;
+    for (int part = 0; part < 3; ++part) {
+      Row r = part == 0 ? Row{Kind::kCoverage, q, -s.coverage_line_tolerance, s.coverage_line_tolerance}
+                        : Row{Kind::kCoverage, q, s.coverage_span_min, kInf};
+      r.edge = part;
       r.point = s.circles[j].center;
       rows_.push_back(r);
     }
@@ -86,7 +74,7 @@ void HalfStepProblem::add_active_rows(bool only_violated, int* added) {
       rows_.push_back({Kind::kSeparation, i, sep_lo_, sep_hi_});
       ++*added;
     }
-    for (std::size_t k = 0; k < s_.objects.size(); ++k) {
+    for (std::size_t k = 0; k < s_.objects.size() && s_.hard_object_clearance; ++k) {
       if (object_active_[i][k]) continue;
       const double need = s_.object_clearance + s_.objects[k].size / std::sqrt(2.0);
       if ((p - s_.objects[k].position).norm() < need + far) {
@@ -214,7 +202,7 @@ LocalTerm HalfStepProblem::evaluate(const Row& r) const {
     case Kind::kSeparation: return separation_term(path_, other_, r.i);
     case Kind::kObject: return object_clearance_sq_term(path_, r.i, r.point);
     case Kind::kCoverage:
-      return coverage_term(path_, other_, path_is_left_, r.i, r.edge, r.orientation, r.point);
+      return coverage_term(path_, other_, path_is_left_, r.i, r.edge, r.point);
     case Kind::kChord: return chord_clearance_term(path_, other_, r.i, r.tau, *s_.field);
   }
   return {};

@@ -33,9 +33,13 @@ struct HalfStepSettings {
   double chord_clearance_min{0.04};  // net chord samples vs the field [m]
   double chord_sample_spacing{0.04}; // [m]
   double object_clearance{0.245};    // robot point vs object centre, before the object's size
+  // Objects as hard constraints too (plan.md check 5), besides Eq. 6's K2 potential (which
+  // alone lets the coverage rows drag a robot onto an object).
+  bool hard_object_clearance{true};
   double separation_margin{0.005};   // [m] inside the band of the expansion function
   double active_distance{0.35};      // pairs and samples farther than this start inactive [m]
-  double coverage_min{1e-4};         // [m^2] a centre strictly inside its quadrilateral
+  double coverage_line_tolerance{1e-5};  // |cross| [m^2]: the centre within ~2e-5 m of its chord
+  double coverage_span_min{0.02};        // [m^2] the centre well between the two robots
 };
 
 class HalfStepProblem {
@@ -45,8 +49,7 @@ class HalfStepProblem {
     Kind kind;
     int i;
     double lo, hi;
-    int edge{0};           // coverage
-    double orientation{1}; // coverage
+    int edge{0};           // coverage: which part (see coverage_term)
     double tau{0};         // chord
     core::Vec2 point{core::Vec2::Zero()};  // object or circle centre
   };

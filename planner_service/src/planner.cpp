@@ -80,7 +80,7 @@ class PlanRun {
   Route route_for(double net_length) const;
   DuoPath baseline_for(const Route& route, double net_length) const;
   core::Plan plan_for_length(double net_length, StageTimes* times) const;
-  int choose_point_count(const Centerline& centerline, double net_length) const;
+  BaselineOptions baseline_options(double net_length) const;
 
   const core::Scenario& scenario_;
   const PlanRequestOptions& options_;
@@ -89,27 +89,6 @@ class PlanRun {
   mutable std::mutex progress_mutex_;
   core::DistanceField field_;
 };
-
-int PlanRun::choose_point_count(const Centerline& centerline, double net_length_hint) const {
-  if (scenario_.planner.N) return *scenario_.planner.N;
-  // Measure the baseline on a fine resampling (1 cm) of the centerline.
-  const int fine = std::max(50, static_cast<int>(std::ceil(centerline.length / 0.01)) + 1);
-  const auto poses = resample(centerline.polyline, fine, scenario_.start_left.phi, scenario_.goal_left.phi);
-  BaselineOptions bo;
-  bo.half_separation_start = 0.5 * (scenario_.start_left.position() - scenario_.start_right.position()).norm();
-  bo.half_separation_goal = 0.5 * (scenario_.goal_left.position() - scenario_.goal_right.position()).norm();
-  bo.separation_max = 0.9 * net_length_hint;
-  const DuoPath b = build_baseline(poses, scenario_.circles, bo);
-  double robot_length = 0.0;
-  for (const RobotPath* p : {&b.left, &b.right}) {
-    double s = 0.0;
-    for (std::size_t i = 1; i < p->size(); ++i) s += ((*p)[i].head<2>() - (*p)[i - 1].head<2>()).norm();
-    robot_length = std::max(robot_length, s);
-  }
-  double turn = 0.0;
-  for (std::size_t i = 1; i < poses.size(); ++i) turn += std::abs(poses[i].phi - poses[i - 1].phi);
-  return auto_point_count(scenario_, centerline.length, robot_length, turn);
-}
 
 PlanRun::Route PlanRun::route_for(double net_length) const {
   CenterlineOptions co;
@@ -122,26 +101,56 @@ PlanRun::Route PlanRun::route_for(double net_length) const {
   co.waypoint_slack = std::clamp(std::min(0.3 * net_length, 0.45 * net_length - widest - 0.02), 0.0, 1.0);
   Route r;
   r.centerline = build_centerline(scenario_, field_, co);  // NoPathError names the leg
-  const int n = choose_point_count(r.centerline, net_length);
+  // Resample by the duo's own progress, not the centerline's: on a fine (1 cm) resampling,
+  // each step counts as the longer of the two robots' baseline steps (or its turn, scaled
+  // to a length), so the outer robot of a turn gets as many points as it travels.
+  const int fine_n = std::max(50, static_cast<int>(std::ceil(r.centerline.length / 0.01)) + 1);
+  const std::vector<core::Pose2> fine =
+      resample(r.centerline.polyline, fine_n, scenario_.start_left.phi, scenario_.goal_left.phi);
+  const DuoPath fb = build_baseline(fine, scenario_.circles, baseline_options(net_length));
+  const double turn_scale = scenario_.planner.step_length_max / scenario_.planner.step_turn_max;
+  std::vector<double> progress(fine.size(), 0.0);
+  double robot_length = 0.0, turn = 0.0;
+  for (std::size_t k = 1; k < fine.size(); ++k) {
+    const double dl = (fb.left[k].head<2>() - fb.left[k - 1].head<2>()).norm();
+    const double dr = (fb.right[k].head<2>() - fb.right[k - 1].head<2>()).norm();
+    const double dphi = std::abs(fine[k].phi - fine[k - 1].phi);
+    progress[k] = progress[k - 1] + std::max({dl, dr, dphi * turn_scale});
+    robot_length += std::max(dl, dr);
+    turn += dphi;
+  }
+  const int n = scenario_.planner.N ? *scenario_.planner.N
+                                    : auto_point_count(scenario_, r.centerline.length, progress.back(), turn);
   if (n > options_.limits.max_N) {
     throw StageError(Stage::kCenterline, "the path needs N = " + std::to_string(n) +
                                              " points, more than the limit of " +
                                              std::to_string(options_.limits.max_N));
   }
   if (n < 5) throw StageError(Stage::kCenterline, "N must be at least 5, got " + std::to_string(n));
-  r.poses = resample(r.centerline.polyline, n, scenario_.start_left.phi, scenario_.goal_left.phi);
+  r.poses.resize(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    const double target = progress.back() * i / (n - 1);
+    const auto it = std::lower_bound(progress.begin(), progress.end(), target);
+    r.poses[static_cast<std::size_t>(i)] = fine[static_cast<std::size_t>(std::min<long>(it - progress.begin(), fine_n - 1))];
+  }
+  r.poses.front() = fine.front();
+  r.poses.back() = fine.back();
   duo::log::get("planner")->debug("centerline for net {:.3f} m: {:.2f} m through {} circles, N = {}", net_length,
                                   r.centerline.length, scenario_.circles.size(), n);
   return r;
 }
 
-DuoPath PlanRun::baseline_for(const Route& route, double net_length) const {
+BaselineOptions PlanRun::baseline_options(double net_length) const {
   BaselineOptions bo;
   bo.half_separation_start = 0.5 * (scenario_.start_left.position() - scenario_.start_right.position()).norm();
   bo.half_separation_goal = 0.5 * (scenario_.goal_left.position() - scenario_.goal_right.position()).norm();
   // Start well inside the net's band so Algorithm 1 begins near feasibility.
   bo.separation_max = std::max(0.9 * net_length, core::separation_min(net_length, scenario_.robot_radius) + 0.05);
-  DuoPath b = build_baseline(route.poses, scenario_.circles, bo);
+  return bo;
+}
+
+DuoPath PlanRun::baseline_for(const Route& route, double net_length) const {
+  DuoPath b = build_baseline(route.poses, scenario_.circles, baseline_options(net_length));
   // The ends are the scenario's poses exactly; headings stay unwrapped along each path.
   auto pin = [](RobotPath& p, const core::Pose2& start, const core::Pose2& goal) {
     p.front() = State(start.x, start.y, start.phi);

@@ -46,25 +46,21 @@ std::vector<int> assign_coverage(const DuoPath& path, const std::vector<core::Ci
   const int n = static_cast<int>(path.left.size());
   std::vector<int> out(circles.size(), -1);
   for (std::size_t j = 0; j < circles.size(); ++j) {
-    double best = -std::numeric_limits<double>::infinity();
-    for (int q = 1; q + 2 < n; ++q) {
-      // Depth of the centre inside quadrilateral q: the least signed distance to its four
-      // edge lines, oriented by the quadrilateral's signed area.
-      const core::Vec2 V[4] = {path.left[q].head<2>(), path.left[q + 1].head<2>(),
-                               path.right[q + 1].head<2>(), path.right[q].head<2>()};
-      double area2 = 0.0;
-      for (int k = 0; k < 4; ++k) area2 += V[k].x() * V[(k + 1) % 4].y() - V[(k + 1) % 4].x() * V[k].y();
-      const double orientation = area2 >= 0 ? 1.0 : -1.0;
-      double depth = std::numeric_limits<double>::infinity();
-      for (int k = 0; k < 4; ++k) {
-        const core::Vec2 e = V[(k + 1) % 4] - V[k];
-        const double len = e.norm();
-        if (len < 1e-9) continue;  // a robot standing still: the edge is a point
-        const core::Vec2 c = circles[j].center - V[k];
-        depth = std::min(depth, orientation * (e.x() * c.y() - e.y() * c.x()) / len);
-      }
-      if (depth > best) {
-        best = depth;
+    double best = std::numeric_limits<double>::infinity();
+    for (int q = 1; q + 1 < n; ++q) {
+      // Distance from the centre to chord q (the segment), plus a steep penalty for a centre
+      // that projects closer to either robot than the circle's radius (+5 cm): on such a chord
+      // the robot would have to stand on the object.
+      const core::Vec2 L = path.left[q].head<2>(), R = path.right[q].head<2>();
+      const core::Vec2 d = R - L;
+      const double len2 = d.squaredNorm();
+      if (len2 < 1e-12) continue;
+      const double t = std::clamp((circles[j].center - L).dot(d) / len2, 0.0, 1.0);
+      const double dist = (circles[j].center - (L + t * d)).norm();
+      const double edge = std::min(t, 1.0 - t) * std::sqrt(len2);
+      const double score = dist + 10.0 * std::max(0.0, circles[j].radius + 0.05 - edge);
+      if (score < best) {
+        best = score;
         out[j] = q;
       }
     }
@@ -106,11 +102,13 @@ OptimizerResult TrajectoryOptimizer::run(const DuoPath& baseline, const RunContr
 
   OptimizerResult result;
   result.path = baseline;
+  // Each circle keeps the chord the baseline gave it: re-assigning per half-step makes the
+  // centre jump between chords the fixed robot cannot serve.
+  const std::vector<int> assignment = assign_coverage(result.path, scenario_.circles);
   for (int step = 1; step <= settings_.iterations; ++step) {
     const bool left = step % 2 == 1;
     RobotPath& mine = left ? result.path.left : result.path.right;
     const RobotPath& other = left ? result.path.right : result.path.left;
-    const std::vector<int> assignment = assign_coverage(result.path, scenario_.circles);
     internal::HalfStepProblem problem(mine, other, left, hs, assignment);
     const double violation_before = problem.max_violation();
     if (const auto [row, amount] = problem.worst_row(); row >= 0 && amount > 1e-4) {

@@ -54,7 +54,10 @@ TEST_F(Fixture, ObjectiveGradientMatchesFiniteDifferences) {
   std::vector<double> x(n), g(n);
   problem.get_variables(x.data());
   problem.objective_gradient(g.data());
-  const double h = 1e-6;
+  // The objective holds K2 = 1e7 terms: allow for round-off of f / h in the difference.
+  const double h = 1e-5;
+  problem.set_variables(x.data());
+  const double roundoff = 1e-15 * std::abs(problem.objective()) / h;
   for (int k = 0; k < n; ++k) {
     std::vector<double> xp = x, xm = x;
     xp[k] += h;
@@ -64,7 +67,7 @@ TEST_F(Fixture, ObjectiveGradientMatchesFiniteDifferences) {
     problem.set_variables(xm.data());
     const double fm = problem.objective();
     const double fd = (fp - fm) / (2 * h);
-    EXPECT_NEAR(g[k], fd, 1e-4 * std::max(1.0, std::abs(fd))) << "variable " << k;
+    EXPECT_NEAR(g[k], fd, 1e-3 * std::max(1.0, std::abs(fd)) + 10 * roundoff) << "variable " << k;
   }
 }
 

@@ -30,15 +30,17 @@ LocalTerm separation_term(const RobotPath& path, const RobotPath& other, int i);
 //! Squared distance from point i to an object centre (plan.md check 5, hard).
 LocalTerm object_clearance_sq_term(const RobotPath& path, int i, const core::Vec2& center);
 
-//! Coverage: `orientation` * cross(V_{k+1} - V_k, c - V_k) for edge k (0..3) of the
-//! quadrilateral V = (L_i, L_{i+1}, R_{i+1}, R_i). A centre c is inside when all four are
-//! >= 0 (orientation = sign of the quadrilateral's signed area). `path_is_left` says which
-//! robot `path` is; `other` is the fixed one.
+//! Coverage, on chord i = L_i R_i: `part` 0 is cross(R_i - L_i, c - L_i), kept near zero
+//! (c on the chord's line); parts 1 and 2 are (c - L_i).(R_i - L_i) and (c - R_i).(L_i - R_i),
+//! kept positive (c between the two robots). A centre on chord i lies in the hull of the
+//! quadrilaterals i-1 and i on either side of it, whatever their shape (a turning duo's
+//! quadrilaterals can be non-convex or crossed, which defeats an edge-by-edge test).
+//! `path` is the optimised robot (left when `path_is_left`), `other` the fixed one.
 LocalTerm coverage_term(const RobotPath& path, const RobotPath& other, bool path_is_left, int i,
-                        int edge, double orientation, const core::Vec2& center);
-//! The same value with both paths fixed (for edges that do not involve the optimised robot).
-double coverage_value(const RobotPath& left, const RobotPath& right, int i, int edge,
-                      double orientation, const core::Vec2& center);
+                        int part, const core::Vec2& center);
+//! The same value with both paths given.
+double coverage_value(const RobotPath& left, const RobotPath& right, int i, int part,
+                      const core::Vec2& center);
 
 //! Non-enclosure: distance-field clearance of the point (1 - tau) p_i + tau q_i of chord i.
 LocalTerm chord_clearance_term(const RobotPath& path, const RobotPath& other, int i, double tau,

@@ -33,9 +33,8 @@ struct OptimizerSettings {
   void validate() const;    // throws std::invalid_argument naming the field
 };
 
-//! Which quadrilateral (L_i, L_{i+1}, R_{i+1}, R_i) each circle centre is assigned to for
-//! the coverage constraint: the one it lies deepest in (or is closest to being in), among
-//! i in [1, N-3] so every assigned edge can move.
+//! Which chord i (L_i R_i, 1 <= i <= N-2 so both ends can move) each circle centre is
+//! assigned to for the coverage constraint: the nearest one that spans it with room.
 std::vector<int> assign_coverage(const DuoPath& path, const std::vector<core::Circle>& circles);
 
 struct OptimizerResult {
