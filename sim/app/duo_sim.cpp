@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -120,6 +121,13 @@ int main(int argc, char** argv) {
     options.trace_rate = config.trace_rate;
     options.duration = duration;
     const double length = duo::sim::choose_net_length(scenario, net_length);
+    if (!trace.empty()) {
+      const auto parent = std::filesystem::absolute(trace).parent_path();
+      if (!std::filesystem::is_directory(parent)) {
+        throw std::invalid_argument("--trace " + trace + ": the directory " + parent.string() +
+                                    " does not exist");
+      }
+    }
 
     duo::services::Node node("sim", "/duo", duo::app::resolve_domain(common.domain));
     auto qos = duo::services::QosProfile::sensor();

@@ -4,7 +4,8 @@ duo_add_test(NAME sim_world_test SOURCES test_world_motion.cpp test_world_net.cp
 duo_add_test(NAME sim_geometry_test SOURCES test_map_rectangles.cpp test_net_layout.cpp
              test_polygon.cpp test_params.cpp LIBS duo_sim LABELS sim)
 duo_add_test(NAME sim_runtime_test SOURCES test_pacer_clock.cpp test_servo_link.cpp
-             LIBS duo_sim duo_test_support LABELS sim)
+             test_setup_and_trace.cpp LIBS duo_sim duo_test_support nlohmann_json::nlohmann_json
+             LABELS sim)
 duo_add_test(NAME sim_program_test SOURCES test_duo_sim_program.cpp
              LIBS duo_core duo_services duo_test_support LABELS sim TIMEOUT 120)
 add_dependencies(sim_program_test duo-sim)

@@ -70,7 +70,8 @@ TEST(DuoSimProgramTest, AnAutoNetNeedsTheNetLength) {
 TEST(DuoSimProgramTest, RefusesBadOptionsWithExitTwo) {
   for (const std::vector<std::string>& extra :
        {std::vector<std::string>{"--speed", "fast"}, {"--speed", "0"}, {"--net-length", "0.1"},
-        {"--net-length", "-1"}, {"--duration", "nope"}, {"--no-such-option"}}) {
+        {"--net-length", "-1"}, {"--duration", "nope"}, {"--no-such-option"},
+        {"--trace", "/nonexistent-dir/trace.jsonl"}}) {
     std::vector<std::string> argv{test::bin("duo-sim"), kLab8.string(), "--net-length", "1.45",
                                   "--duration", "0.01"};
     argv.insert(argv.end(), extra.begin(), extra.end());
