@@ -45,11 +45,10 @@ int run_agent(const std::string& robot, const std::optional<std::string>& contro
   std::mutex mutex;
   std::condition_variable pose_arrived;
   std::uint64_t pose_seq = 0;
-  duo::services::RateLoop loop(std::chrono::microseconds(
-      static_cast<long>(1e6 / config.rate_hz)));
+  duo::services::PeriodRecorder recorder;  // the control loop's periods
 
   const auto publish_status = [&](const ctl::AgentStatus& s) {
-    status_pub->publish(ctl::app::to_message(s, robot, loop.stats()));
+    status_pub->publish(ctl::app::to_message(s, robot, recorder.snapshot()));
   };
 
   auto plan_sub = node.create_subscription<duo_msgs::msg::DuoPlan>(
@@ -111,42 +110,60 @@ int run_agent(const std::string& robot, const std::optional<std::string>& contro
         agent.on_partner_status(m.state(), m.reason(), Clock::now());
       });
 
-  // The loop: each 10 ms slot computes once, as soon as a fresh pose arrives (so the torque
-  // follows the pose by microseconds, not by up to a period), or at the end of the slot with
-  // the last pose extrapolated by the wheel odometry.
-  const auto period = loop.period();
-  const auto margin = period / 10;
-  const int status_every = std::max(1, static_cast<int>(config.rate_hz / config.status_rate_hz));
-  std::uint32_t seq = 0;
-  std::uint64_t used_pose = 0;
+  // The loop, on its own thread: one cycle per fresh pose, computed the moment the pose
+  // arrives (so the torque follows the pose by the computation, not by up to a period), and a
+  // cycle on the last pose extrapolated by the wheel odometry whenever no pose has come for a
+  // period (1.25 periods right after a pose, so a 100 Hz pose stream with jitter drives the
+  // loop by itself instead of racing it). A fixed-phase RateLoop would add up to a period of
+  // latency whenever the pose phase drifts across its slot boundary.
+  const auto period = std::chrono::duration_cast<Clock::duration>(
+      std::chrono::duration<double>(1.0 / config.rate_hz));
+  const auto status_period = std::chrono::duration_cast<Clock::duration>(
+      std::chrono::duration<double>(1.0 / config.status_rate_hz));
+  std::atomic<bool> stopping{false};
   std::atomic<bool> loop_failed{false};
+  std::uint32_t seq = 0;
   std::thread loop_thread([&] {
     try {
-      loop.run([&](Clock::time_point slot) {
+      std::uint64_t used_pose = 0;
+      auto deadline = Clock::now() + period;
+      auto last = Clock::time_point{};
+      auto next_status = Clock::now();
+      while (!stopping.load()) {
         ctl::AgentOutput out;
-        ctl::AgentStatus status;
+        std::optional<ctl::AgentStatus> status;
+        bool fresh = false;
+        Clock::time_point now;
         {
           std::unique_lock lock(mutex);
-          pose_arrived.wait_until(lock, slot + period - margin,
-                                  [&] { return pose_seq != used_pose || loop.stopping(); });
+          pose_arrived.wait_until(lock, deadline,
+                                  [&] { return pose_seq != used_pose || stopping.load(); });
+          if (stopping.load()) break;
+          fresh = pose_seq != used_pose;
           used_pose = pose_seq;
-          out = agent.step(Clock::now(), wall_seconds());
-          if (seq % status_every == 0) status = agent.status();
+          now = Clock::now();
+          out = agent.step(now, wall_seconds());
+          if (now >= next_status) status = agent.status();
         }
         duo_msgs::msg::WheelTorque cmd;
         cmd.stamp() = duo::services::now_stamp();
         cmd.left(out.torque.left);
         cmd.right(out.torque.right);
-        cmd.seq(seq);
+        cmd.seq(seq++);
         if (out.from_pose) cmd.pose_stamp() = duo::services::stamp_from_seconds(out.pose_stamp);
         torque_pub->publish(cmd);
-        if (seq % status_every == 0) {
-          publish_status(status);
-          duo::app::notify_watchdog();
+        if (last != Clock::time_point{}) {
+          recorder.record(std::chrono::duration<double>(now - last).count());
+          if (now - last > 2 * period) recorder.count_overrun();
         }
-        ++seq;
-        return true;
-      });
+        last = now;
+        deadline = now + (fresh ? period * 5 / 4 : period);
+        if (status) {
+          publish_status(*status);
+          duo::app::notify_watchdog();
+          next_status = now + status_period;
+        }
+      }
     } catch (const std::exception& e) {
       log->critical("control loop failed: {}", e.what());
       loop_failed = true;
@@ -160,7 +177,10 @@ int run_agent(const std::string& robot, const std::optional<std::string>& contro
   while (!duo::app::wait_for_shutdown(std::chrono::milliseconds(200))) {
   }
   duo::app::notify_stopping();
-  loop.stop();
+  {
+    std::lock_guard lock(mutex);
+    stopping = true;
+  }
   pose_arrived.notify_all();
   loop_thread.join();
   // Leave the wheels with a zero command, whatever the last cycle sent.

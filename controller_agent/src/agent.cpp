@@ -1,5 +1,6 @@
 #include "duo/controller/agent.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -228,6 +229,7 @@ AgentOutput Agent::step(Clock::time_point now, double wall_now) {
       stop(stop_reason_);
     }
   }
+  const auto previous_step = last_step_;
   last_step_ = now;
   last_plan_time_ = plan_time;
 
@@ -258,7 +260,10 @@ AgentOutput Agent::step(Clock::time_point now, double wall_now) {
   in.v = velocity_;
   in.ref = reference_->at(status_.state == AgentState::kHolding ? reference_->end_time() + 1.0
                                                                 : plan_time);
-  in.dt = 1.0 / config_.rate_hz;
+  // The adaptive laws integrate over the real interval (cycles follow the pose's arrivals).
+  in.dt = previous_step ? std::clamp(std::chrono::duration<double>(now - *previous_step).count(),
+                                     0.0, 2.0 / config_.rate_hz)
+                        : 1.0 / config_.rate_hz;
   in.adapt = status_.state == AgentState::kTracking;
   const ControlOutput c = controller_->compute(in);
 
