@@ -19,4 +19,8 @@ if(TARGET duo_services AND TARGET duo-controller)
   duo_add_test(NAME controller_process_test SOURCES test_processes.cpp
                LIBS duo_services duo_test_support TIMEOUT 60)
   add_dependencies(controller_process_test duo-controller duo-fake-duo)
+  duo_add_test(NAME controller_messages_test
+               SOURCES test_messages.cpp ${DUO_SOURCE_DIR}/controller_agent/app/messages.cpp
+               LIBS duo_controller duo_services)
+  target_include_directories(controller_messages_test PRIVATE ${DUO_SOURCE_DIR}/controller_agent/app)
 endif()

@@ -1,0 +1,93 @@
+// duo-controller's conversions between DDS messages and the library's types.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "messages.hpp"
+
+namespace duo::controller::app {
+namespace {
+
+TEST(ControllerMessages, PoseYawComesFromTheQuaternion) {
+  geometry_msgs::msg::PoseStamped m;
+  m.pose().position().x(1.5);
+  m.pose().position().y(-0.5);
+  const double yaw = 2.5;
+  m.pose().orientation().z(std::sin(yaw / 2));
+  m.pose().orientation().w(std::cos(yaw / 2));
+  const Vec3 q = to_pose(m);
+  EXPECT_DOUBLE_EQ(q.x(), 1.5);
+  EXPECT_DOUBLE_EQ(q.y(), -0.5);
+  EXPECT_NEAR(q.z(), yaw, 1e-12);
+}
+
+TEST(ControllerMessages, VelocityFromOdometryTwist) {
+  nav_msgs::msg::Odometry m;
+  m.twist().twist().linear().x(0.2);
+  m.twist().twist().angular().z(-0.4);
+  EXPECT_EQ(to_velocity(m), Vec2(0.2, -0.4));
+}
+
+TEST(ControllerMessages, VelocityFromWheelSpeedsByName) {
+  sensor_msgs::msg::JointState m;
+  m.name({"right_wheel", "left_wheel"});
+  m.velocity({10.0, 6.0});
+  const RobotParams p;
+  const auto v = to_velocity(m, "left_wheel", "right_wheel", p);
+  ASSERT_TRUE(v);
+  EXPECT_NEAR(v->x(), 0.033 * 8.0, 1e-12);
+  EXPECT_NEAR(v->y(), 0.033 * 4.0 / (2 * 0.144), 1e-12);
+  m.name({"right_wheel", "caster"});
+  EXPECT_FALSE(to_velocity(m, "left_wheel", "right_wheel", p));
+}
+
+TEST(ControllerMessages, PlanKeepsRobotsStartAndPoints) {
+  duo_msgs::msg::DuoPlan m;
+  m.plan_id(9);
+  m.left_robot("left");
+  m.right_robot("right");
+  m.start_time().sec(100);
+  m.start_time().nanosec(500000000);
+  duo_msgs::msg::TrajectoryPoint p;
+  p.t(0.2);
+  p.x(1.0);
+  p.y(2.0);
+  p.phi(0.3);
+  m.left().push_back(p);
+  m.right().push_back(p);
+  const AgentPlan a = to_agent_plan(m);
+  EXPECT_EQ(a.plan_id, 9u);
+  EXPECT_DOUBLE_EQ(a.start_time, 100.5);
+  ASSERT_EQ(a.left.size(), 1u);
+  EXPECT_DOUBLE_EQ(a.left[0].phi, 0.3);
+  EXPECT_EQ(a.right_robot, "right");
+}
+
+TEST(ControllerMessages, StatusCarriesTheAdaptedParametersRowMajor) {
+  AgentStatus s;
+  s.state = AgentState::kTracking;
+  s.reason = "ok";
+  s.controller = "mrac";
+  AdaptiveState a;
+  a.delta_x << 1, 2, 3, 4;
+  a.delta_m << 5, 6, 7, 8;
+  a.payload_mass = 0.2;
+  a.drag_force = 0.9;
+  s.adaptive = a;
+  duo::services::LoopStats loop;
+  loop.rate_hz = 100;
+  loop.cycles = 42;
+  const auto m = to_message(s, "left", loop);
+  EXPECT_EQ(m.state(), "tracking");
+  EXPECT_EQ(m.robot(), "left");
+  EXPECT_EQ(m.delta_x(), (std::vector<double>{1, 2, 3, 4}));
+  EXPECT_EQ(m.delta_m(), (std::vector<double>{5, 6, 7, 8}));
+  EXPECT_DOUBLE_EQ(m.payload_mass_estimate(), 0.2);
+  EXPECT_DOUBLE_EQ(m.drag_force_estimate(), 0.9);
+  EXPECT_EQ(m.loop().cycles(), 42u);
+  s.adaptive.reset();
+  EXPECT_TRUE(to_message(s, "left", loop).delta_x().empty());  // "model": empty
+}
+
+}  // namespace
+}  // namespace duo::controller::app
