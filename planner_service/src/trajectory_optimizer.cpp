@@ -42,25 +42,28 @@ ExpansionParams expansion_params(const core::Scenario& scenario, double net_leng
   return p;
 }
 
-std::vector<int> assign_coverage(const DuoPath& path, const std::vector<core::Circle>& circles) {
-  const int n = static_cast<int>(path.left.size());
+std::vector<int> assign_coverage(const RobotPath& path, const RobotPath& other,
+                                 const std::vector<core::Circle>& circles, double separation_max) {
+  const int n = static_cast<int>(path.size());
   std::vector<int> out(circles.size(), -1);
   for (std::size_t j = 0; j < circles.size(); ++j) {
+    const core::Vec2 c = circles[j].center;
+    const double r = circles[j].radius;
     double best = std::numeric_limits<double>::infinity();
     for (int q = 1; q + 1 < n; ++q) {
-      // Distance from the centre to chord q (the segment), plus a steep penalty for a centre
-      // that projects closer to either robot than the circle's radius (+5 cm): on such a chord
-      // the robot would have to stand on the object.
-      const core::Vec2 L = path.left[q].head<2>(), R = path.right[q].head<2>();
-      const core::Vec2 d = R - L;
-      const double len2 = d.squaredNorm();
-      if (len2 < 1e-12) continue;
-      const double t = std::clamp((circles[j].center - L).dot(d) / len2, 0.0, 1.0);
-      const double dist = (circles[j].center - (L + t * d)).norm();
-      const double edge = std::min(t, 1.0 - t) * std::sqrt(len2);
-      const double score = dist + 10.0 * std::max(0.0, circles[j].radius + 0.05 - edge);
-      if (score < best) {
-        best = score;
+      // With the other robot fixed at F, chord q spans c only if this robot stands on the
+      // ray from F through c, beyond the circle and within the net: the segment
+      // F + u t, t in [|c - F| + r, separation_max]. Score: how far this robot must move.
+      const core::Vec2 F = other[q].head<2>(), P = path[q].head<2>();
+      const double dF = (c - F).norm();
+      if (dF < r) continue;  // the fixed robot stands on the circle
+      const core::Vec2 u = (c - F) / dF;
+      const double t_lo = dF + r, t_hi = separation_max;
+      if (t_lo > t_hi) continue;  // the net is too short from there
+      const double t = std::clamp((P - F).dot(u), t_lo, t_hi);
+      const double move = (P - (F + t * u)).norm();
+      if (move < best) {
+        best = move;
         out[j] = q;
       }
     }
@@ -102,13 +105,13 @@ OptimizerResult TrajectoryOptimizer::run(const DuoPath& baseline, const RunContr
 
   OptimizerResult result;
   result.path = baseline;
-  // Each circle keeps the chord the baseline gave it: re-assigning per half-step makes the
-  // centre jump between chords the fixed robot cannot serve.
-  const std::vector<int> assignment = assign_coverage(result.path, scenario_.circles);
   for (int step = 1; step <= settings_.iterations; ++step) {
     const bool left = step % 2 == 1;
     RobotPath& mine = left ? result.path.left : result.path.right;
     const RobotPath& other = left ? result.path.right : result.path.left;
+    // Each circle goes to the chord this robot can make span it with the least motion.
+    const std::vector<int> assignment =
+        assign_coverage(mine, other, scenario_.circles, expansion_.upper_bound() - 2 * m.separation);
     internal::HalfStepProblem problem(mine, other, left, hs, assignment);
     const double violation_before = problem.max_violation();
     if (const auto [row, amount] = problem.worst_row(); row >= 0 && amount > 1e-4) {

@@ -4,3 +4,6 @@ duo_add_test(NAME planner_half_step_problem_test SOURCES test_half_step_problem.
 target_include_directories(planner_half_step_problem_test PRIVATE ${planner_src})
 duo_add_test(NAME planner_costs_test SOURCES test_costs.cpp LIBS duo_planner)
 duo_add_test(NAME planner_constraints_test SOURCES test_constraints.cpp LIBS duo_planner)
+duo_add_test(NAME planner_centerline_test SOURCES test_centerline.cpp LIBS duo_planner)
+duo_add_test(NAME planner_baseline_test SOURCES test_baseline.cpp LIBS duo_planner)
+duo_add_test(NAME planner_net_length_test SOURCES test_net_length.cpp LIBS duo_planner)

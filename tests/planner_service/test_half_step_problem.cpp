@@ -49,7 +49,7 @@ struct Fixture : ::testing::Test {
 TEST_F(Fixture, ObjectiveGradientMatchesFiniteDifferences) {
   const DuoPath p = through_doorway(40);
   const HalfStepSettings s = settings();
-  HalfStepProblem problem(p.left, p.right, true, s, assign_coverage(p, scenario.circles));
+  HalfStepProblem problem(p.left, p.right, true, s, assign_coverage(p.left, p.right, scenario.circles, 1.5));
   const int n = problem.num_variables();
   std::vector<double> x(n), g(n);
   problem.get_variables(x.data());
@@ -76,7 +76,7 @@ TEST_F(Fixture, JacobianAndHessianMatchFiniteDifferences) {
   const HalfStepSettings s = settings();
   for (bool left : {true, false}) {
     HalfStepProblem problem(left ? p.left : p.right, left ? p.right : p.left, left, s,
-                            assign_coverage(p, scenario.circles));
+                            assign_coverage(p.left, p.right, scenario.circles, 1.5));
     const int n = problem.num_variables(), m = problem.num_constraints();
     ASSERT_GT(m, 0);
     std::vector<double> x(n);

@@ -33,9 +33,12 @@ struct OptimizerSettings {
   void validate() const;    // throws std::invalid_argument naming the field
 };
 
-//! Which chord i (L_i R_i, 1 <= i <= N-2 so both ends can move) each circle centre is
-//! assigned to for the coverage constraint: the nearest one that spans it with room.
-std::vector<int> assign_coverage(const DuoPath& path, const std::vector<core::Circle>& circles);
+//! Which chord i (1 <= i <= N-2) each circle centre is assigned to for the coverage
+//! constraint of a half-step optimising `path` with `other` fixed: the chord that `path`'s
+//! robot can make pass over the centre, between the robots, with the least motion (-1 when
+//! no chord can, e.g. a net shorter than needed everywhere).
+std::vector<int> assign_coverage(const RobotPath& path, const RobotPath& other,
+                                 const std::vector<core::Circle>& circles, double separation_max);
 
 struct OptimizerResult {
   DuoPath path;
