@@ -15,6 +15,7 @@ bridge:
   reboot_on_hardware_error: true
   max_reboots: 3             # per servo, then stay in fault (wheels off) for a human
   health_period: 0.1         # [s] hardware error, bus watchdog, voltage, temperature
+  realtime_priority: 40      # SCHED_FIFO priority of the 500 Hz thread (0: normal scheduling)
   servos:
     torque_constant: 1.304348 # [N·m/A] XM430-W210: 3.0 N·m stall / 2.3 A stall at 12 V
     max_current: 2.3         # [A] the stall current; also held to the servo's Current Limit

@@ -7,7 +7,9 @@
 #include <thread>
 
 #include "bridge_messages.hpp"
+#include "outbox.hpp"
 #include "duo/hardware_bridge/bridge.hpp"
+#include "duo/hardware_bridge/realtime.hpp"
 #include "duo/services/app.hpp"
 #include "duo/services/config.hpp"
 #include "duo/services/log.hpp"
@@ -71,19 +73,24 @@ int main(int argc, char** argv) {
     const auto odom_every = std::max<long>(1, std::lround(config.cycle_rate / config.odom_rate));
     const auto status_every = std::max<long>(1, std::lround(config.cycle_rate / config.status_rate));
     duo::services::RateLoop loop(period);
+    hb::app::Outbox outbox;
     std::thread loop_thread([&] {
+      if (const auto why = hb::set_realtime_priority(config.realtime_priority); !why.empty()) {
+        log->warn("cycle thread stays at normal priority (SCHED_FIFO {} refused: {}): expect "
+                  "millisecond jitter on a loaded machine",
+                  config.realtime_priority, why);
+      }
       long n = 0;
       loop.run([&](auto now) {
         try {
-          const auto sample = bridge.step(now);
-          if (sample) {
-            joint_pub->publish(hb::app::to_joint_state(*sample, config));
-            if (n % odom_every == 0) odom_pub->publish(hb::app::to_odometry(*sample, config));
-          }
+          hb::app::OutboxItem item;
+          item.sample = bridge.step(now);
+          item.odometry = item.sample && n % odom_every == 0;
           if (n % status_every == 0) {
-            status_pub->publish(hb::app::to_bridge_status(bridge.status(), loop.stats(), config));
-            duo::app::notify_watchdog();  // the loop is alive
+            item.status = bridge.status();
+            item.loop = loop.stats();
           }
+          if (item.sample || item.status) outbox.push(std::move(item));
         } catch (const std::exception& e) {
           // Nothing escapes the loop: a fault here must not stop the wheels' safety logic.
           log->error("cycle failed: {}", e.what());
@@ -91,6 +98,23 @@ int main(int argc, char** argv) {
         ++n;
         return !duo::app::shutdown_requested();
       });
+    });
+    // DDS happens here, at normal priority.
+    std::thread publish_thread([&] {
+      while (auto item = outbox.pop()) {
+        try {
+          if (item->sample) {
+            joint_pub->publish(hb::app::to_joint_state(*item->sample, config));
+            if (item->odometry) odom_pub->publish(hb::app::to_odometry(*item->sample, config));
+          }
+          if (item->status) {
+            status_pub->publish(hb::app::to_bridge_status(*item->status, item->loop, config));
+            duo::app::notify_watchdog();  // the loop and the publisher are alive
+          }
+        } catch (const std::exception& e) {
+          log->error("publishing failed: {}", e.what());
+        }
+      }
     });
     duo::app::notify_ready();
     log->info("bridge for robot '{}' on {} at {} baud, {} Hz", robot, config.port, config.baud,
@@ -100,6 +124,9 @@ int main(int argc, char** argv) {
     duo::app::notify_stopping();
     loop.stop();
     loop_thread.join();
+    outbox.close();
+    publish_thread.join();
+    if (outbox.dropped() > 0) log->warn("{} samples not published (publisher behind)", outbox.dropped());
     bridge.shutdown();
     log->info("stopped");
     return duo::app::kExitOk;

@@ -215,7 +215,9 @@ std::optional<BridgeSample> Bridge::step(Clock::time_point now) {
   }
 
   try {
-    const CycleResult result = driver_->cycle(left, right);
+    // Leave a tenth of the slot for publishing, so a late reply never delays the next cycle.
+    const auto slot_end = now + seconds(0.9 / config_.cycle_rate);
+    const CycleResult result = driver_->cycle(left, right, slot_end);
     if (!result.ok) {
       if (++missed_cycles_ >= config_.max_missed_cycles) {
         lose_connection(now, "no reply from the wheels on " + config_.port + " for " +

@@ -38,6 +38,7 @@ void BridgeConfig::validate() const {
   }
   if (max_reboots < 0) fail("max_reboots must be >= 0");
   if (!(health_period > 0)) fail("health_period must be > 0 s");
+  if (realtime_priority < 0 || realtime_priority > 99) fail("realtime_priority must be in [0, 99]");
 }
 
 namespace {
@@ -72,6 +73,7 @@ BridgeConfig load_bridge_config(const std::string& file) {
   s.read("reboot_on_hardware_error", c.reboot_on_hardware_error);
   s.read("max_reboots", c.max_reboots);
   s.read("health_period", c.health_period);
+  s.read("realtime_priority", c.realtime_priority);
   auto servos = s.section("servos");
   servos.read("torque_constant", c.driver.torque_constant);
   servos.read("max_current", c.driver.max_current);

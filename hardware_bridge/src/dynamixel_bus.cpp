@@ -1,5 +1,6 @@
 #include "duo/hardware_bridge/dynamixel_bus.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace duo::hardware_bridge {
@@ -33,14 +34,18 @@ std::chrono::microseconds DynamixelBus::reply_timeout(std::size_t sent_bytes,
 }
 
 std::optional<Status> DynamixelBus::transact(const Bytes& packet, std::uint8_t id,
-                                             std::size_t reply_data) {
+                                             std::size_t reply_data,
+                                             std::chrono::microseconds min_wait) {
+  flush();
   send(packet);
   // A status packet: header 7 + INST + ERR + data + CRC 2.
-  const auto deadline =
-      std::chrono::steady_clock::now() + reply_timeout(packet.size(), 11 + reply_data);
+  const auto wait = std::max(reply_timeout(packet.size(), 11 + reply_data), min_wait);
+  const auto deadline = std::chrono::steady_clock::now() + wait;
   while (auto reply = receive(deadline)) {
     auto status = decode_status(*reply);
-    if (status && status->id == id) return status;
+    if (status && status->id == id && (status->data.size() == reply_data || !status->error.ok())) {
+      return status;
+    }
   }
   ++counters_.timeouts;
   flush();

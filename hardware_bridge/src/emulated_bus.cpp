@@ -12,6 +12,7 @@
 #include <system_error>
 
 #include "duo/services/log.hpp"
+#include "duo/hardware_bridge/realtime.hpp"
 #include "line_speed.hpp"
 
 namespace duo::hardware_bridge {
@@ -156,6 +157,9 @@ EmulatedServo* EmulatedBus::find(std::uint8_t id) {
 }
 
 void EmulatedBus::serve() {
+  if (const auto why = set_realtime_priority(options_.realtime_priority); !why.empty()) {
+    duo::log::get("emulator")->warn("emulated bus: no real-time priority: {}", why);
+  }
   std::uint8_t buf[4096];
   while (!stop_.load()) {
     int fd;

@@ -173,7 +173,11 @@ std::size_t SerialPort::read(std::span<std::uint8_t> buffer, std::chrono::micros
     if (r < 0 && errno != EINTR) {
       throw SerialError("poll on " + path_ + " failed: " + errno_text(errno), errno, false);
     }
-    if (r > 0 && (pfd.revents & (POLLHUP | POLLERR | POLLNVAL)) && !(pfd.revents & POLLIN)) {
+    if (r > 0 && (pfd.revents & (POLLHUP | POLLERR | POLLNVAL))) {
+      // A hung-up tty polls readable too, and with VMIN=0 its read() returns 0 both for "no
+      // data" and after a hang-up: only the poll flags tell them apart. Take what is left.
+      const ssize_t last = ::read(fd_, buffer.data(), buffer.size());
+      if (last > 0) return static_cast<std::size_t>(last);
       throw SerialError("serial port " + path_ + " hung up (device unplugged?)", EIO, true);
     }
   }

@@ -23,6 +23,9 @@ constexpr std::uint16_t kHealthAddress1 = x::kPresentInputVoltage;
 constexpr std::uint16_t kHealthLength1 = 3;
 
 constexpr std::size_t kStatusOverhead = 11;  // header 7 + INST + ERR + CRC 2
+// Start-up and maintenance exchanges are not time-critical: wait at least this long, so a
+// loaded machine's late reply is not taken for a missing servo.
+constexpr std::chrono::milliseconds kSetupWait{20};
 
 }  // namespace
 
@@ -61,7 +64,7 @@ std::string WheelDriver::where(const WheelConfig& wheel) const {
 std::optional<Status> WheelDriver::transact_retry(const Bytes& packet, const WheelConfig& wheel,
                                                   std::size_t reply_data) {
   for (int attempt = 0; attempt <= config_.init_retries; ++attempt) {
-    if (auto status = bus_.transact(packet, wheel.id, reply_data)) return status;
+    if (auto status = bus_.transact(packet, wheel.id, reply_data, kSetupWait)) return status;
   }
   return std::nullopt;
 }
@@ -192,7 +195,11 @@ void WheelDriver::release() {
 }
 
 bool WheelDriver::read_state(std::array<Bytes, 2>& data, std::array<StatusError, 2>& errors,
-                             std::size_t& bytes) {
+                             std::size_t& bytes,
+                             std::optional<std::chrono::steady_clock::time_point> latest) {
+  auto cap = [&](std::chrono::steady_clock::time_point t) {
+    return latest ? std::min(t, *latest) : t;
+  };
   const std::uint8_t ids[] = {config_.wheels[0].id, config_.wheels[1].id};
   if (fast_sync_) {
     const Bytes packet = make_fast_sync_read(kStateAddress, kStateLength, ids);
@@ -200,7 +207,7 @@ bool WheelDriver::read_state(std::array<Bytes, 2>& data, std::array<StatusError,
     bytes += packet.size();
     const std::size_t reply = kHeaderSize + 1 + 2 * (kStateLength + 4u) + 0;
     const auto deadline =
-        std::chrono::steady_clock::now() + bus_.reply_timeout(packet.size(), reply);
+        cap(std::chrono::steady_clock::now() + bus_.reply_timeout(packet.size(), reply));
     while (auto p = bus_.receive(deadline)) {
       if (p->id == kBroadcastId && p->instruction == Instruction::kStatus) {
         const auto entries = decode_fast_sync_status(*p, kStateLength);
@@ -236,8 +243,8 @@ bool WheelDriver::read_state(std::array<Bytes, 2>& data, std::array<StatusError,
   const Bytes packet = make_sync_read(kStateAddress, kStateLength, ids);
   bus_.send(packet);
   bytes += packet.size();
-  const auto deadline = std::chrono::steady_clock::now() +
-                        bus_.reply_timeout(packet.size(), 2 * (kStatusOverhead + kStateLength));
+  const auto deadline = cap(std::chrono::steady_clock::now() +
+                            bus_.reply_timeout(packet.size(), 2 * (kStatusOverhead + kStateLength)));
   std::array<bool, 2> got{false, false};
   while (!(got[0] && got[1])) {
     const auto p = bus_.receive(deadline);
@@ -260,12 +267,15 @@ bool WheelDriver::read_state(std::array<Bytes, 2>& data, std::array<StatusError,
   return true;
 }
 
-CycleResult WheelDriver::cycle(double left_torque, double right_torque) {
+CycleResult WheelDriver::cycle(double left_torque, double right_torque,
+                               std::optional<std::chrono::steady_clock::time_point> latest) {
   CycleResult result;
+  // A reply that came after its cycle gave up on it must not pass for this cycle's answer.
+  bus_.flush();
   sync_write_current(current_units(left_torque), current_units(right_torque), result.bytes);
   std::array<Bytes, 2> data;
   std::array<StatusError, 2> errors;
-  if (!read_state(data, errors, result.bytes)) return result;
+  if (!read_state(data, errors, result.bytes, latest)) return result;
   for (std::size_t i = 0; i < 2; ++i) {
     const std::span<const std::uint8_t> d(data[i]);
     auto& w = result.wheels[i];

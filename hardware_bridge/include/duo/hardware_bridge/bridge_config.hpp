@@ -26,6 +26,7 @@ struct BridgeConfig {
   bool reboot_on_hardware_error{true};
   int max_reboots{3};                // per servo over the bridge's life; then stay in fault
   double health_period{0.1};         // [s] Hardware Error Status, watchdog, voltage, temperature
+  int realtime_priority{40};         // SCHED_FIFO priority of the cycle thread; 0: normal
 
   //! Throws std::invalid_argument naming the key and what is wrong.
   void validate() const;

@@ -34,9 +34,12 @@ class DynamixelBus {
   //! How long to wait for `reply_bytes` after sending `sent_bytes`: wire time plus margin.
   std::chrono::microseconds reply_timeout(std::size_t sent_bytes, std::size_t reply_bytes) const;
 
-  //! Sends an instruction to one servo and waits for its status packet (ignoring stray
-  //! packets from other IDs). nullopt on timeout (counted).
-  std::optional<Status> transact(const Bytes& packet, std::uint8_t id, std::size_t reply_data);
+  //! Sends an instruction to one servo and waits, at least `min_wait`, for its status packet
+  //! with `reply_data` bytes (or an error code). Stale input is dropped first, and packets
+  //! from other IDs or of another size (a late answer to an earlier question) are skipped.
+  //! nullopt on timeout (counted).
+  std::optional<Status> transact(const Bytes& packet, std::uint8_t id, std::size_t reply_data,
+                                 std::chrono::microseconds min_wait = {});
   //! Drops whatever is buffered (after a timeout, so a late reply cannot be taken for the
   //! answer to the next question).
   void flush();

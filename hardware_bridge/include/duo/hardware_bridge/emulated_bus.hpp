@@ -37,6 +37,9 @@ struct EmulatedBusOptions {
   std::shared_ptr<EmulatorClock> clock;
   //! How many received packets record() keeps (the oldest are dropped).
   std::size_t record_limit{100000};
+  //! SCHED_FIFO priority of the thread that answers (0: normal scheduling). A benchmark sets
+  //! it so the emulator answers as promptly as real servos do on a loaded machine.
+  int realtime_priority{0};
 };
 
 //! One instruction packet the bus received, stamped on the emulator clock.

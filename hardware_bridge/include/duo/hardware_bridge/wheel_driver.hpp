@@ -79,8 +79,11 @@ class WheelDriver {
   //! Watchdog, Operating Mode 0, Drive Mode, Return Delay 0, read Current Limit; then Goal
   //! Current 0, Bus Watchdog set, torque on. Throws DriverError (SerialError when the port fails).
   void initialize();
-  //! Torques [N·m] in, wheel states out: one Sync Write + one (Fast) Sync Read.
-  CycleResult cycle(double left_torque, double right_torque);
+  //! Torques [N·m] in, wheel states out: one Sync Write + one (Fast) Sync Read. The reply is
+  //! awaited until its wire time plus margin, but never past `latest` (the end of the cycle's
+  //! slot): a late reply is a missed cycle, not a late next cycle.
+  CycleResult cycle(double left_torque, double right_torque,
+                    std::optional<std::chrono::steady_clock::time_point> latest = std::nullopt);
   //! Goal Current 0 on both (one Sync Write, no reply).
   void command_zero();
   //! Goal Current 0 and Torque Enable 0 on both (Sync Writes, no reply): a clean shutdown.
@@ -109,7 +112,8 @@ class WheelDriver {
   std::int32_t read_checked(const WheelConfig& wheel, std::uint16_t address, std::size_t size,
                             const char* what);
   bool read_state(std::array<Bytes, 2>& data, std::array<StatusError, 2>& errors,
-                  std::size_t& bytes);
+                  std::size_t& bytes,
+                  std::optional<std::chrono::steady_clock::time_point> latest);
   void sync_write_current(std::int16_t left, std::int16_t right, std::size_t& bytes);
   std::string where(const WheelConfig& wheel) const;
 
