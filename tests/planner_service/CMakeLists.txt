@@ -7,3 +7,4 @@ duo_add_test(NAME planner_constraints_test SOURCES test_constraints.cpp LIBS duo
 duo_add_test(NAME planner_centerline_test SOURCES test_centerline.cpp LIBS duo_planner)
 duo_add_test(NAME planner_baseline_test SOURCES test_baseline.cpp LIBS duo_planner)
 duo_add_test(NAME planner_net_length_test SOURCES test_net_length.cpp LIBS duo_planner)
+duo_add_test(NAME planner_test SOURCES test_planner.cpp LIBS duo_planner TIMEOUT 300)

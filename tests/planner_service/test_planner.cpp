@@ -1,0 +1,124 @@
+// The top-level plan(): statuses, checks, determinism, concurrency, cancellation, limits.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <thread>
+
+#include "duo/core/feasibility.hpp"
+#include "duo/core/scenario.hpp"
+#include "duo/planner/planner.hpp"
+
+namespace duo::planner {
+namespace {
+
+core::Scenario scenario(const std::string& name) {
+  return core::load_scenario(std::string(DUO_SHARED_DIR) + "/scenarios/" + name + ".yaml");
+}
+
+TEST(Planner, OpenThreePlansOkAndPassesEveryCheck) {
+  const core::Scenario s = scenario("open-3");
+  const core::Plan p = plan(s);
+  ASSERT_EQ(p.status, core::PlanStatus::kOk) << p.message;
+  EXPECT_TRUE(p.feasible);
+  EXPECT_TRUE(p.violations.empty());
+  EXPECT_TRUE(core::check_plan(s, p).feasible);
+  EXPECT_EQ(p.left.size(), p.right.size());
+  EXPECT_DOUBLE_EQ(p.net_length, 1.45);
+  EXPECT_DOUBLE_EQ(p.d_min, 0.42);
+  EXPECT_TRUE(p.net_search.empty());
+  EXPECT_NEAR(p.cost.total, p.cost.smooth + p.cost.dist + p.cost.obs + p.cost.expansion, 1e-6);
+  EXPECT_GT(p.cost.dist, 0.0);
+  EXPECT_DOUBLE_EQ(p.cost.obs, 0.0);  // no robot near an obstacle or inside a circle
+  EXPECT_GT(p.timing.total, 0.0);
+  EXPECT_DOUBLE_EQ(p.left[1].t, s.planner.step_time);
+}
+
+TEST(Planner, CorridorPlansOkThroughTheDoorway) {
+  const core::Scenario s = scenario("corridor-6");
+  const core::Plan p = plan(s);
+  ASSERT_EQ(p.status, core::PlanStatus::kOk) << p.message;
+  EXPECT_TRUE(core::check_plan(s, p).feasible);
+}
+
+TEST(Planner, SameScenarioSamePlanAlsoConcurrently) {
+  const core::Scenario s = scenario("open-3");
+  const core::Plan first = plan(s);
+  core::Plan a, b;
+  std::thread ta([&] { a = plan(s); });
+  std::thread tb([&] { b = plan(s); });
+  ta.join();
+  tb.join();
+  for (const core::Plan* p : {&a, &b}) {
+    EXPECT_EQ(p->left, first.left);
+    EXPECT_EQ(p->right, first.right);
+    EXPECT_EQ(p->cost, first.cost);
+  }
+}
+
+TEST(Planner, ReportsProgressThroughTheStages) {
+  std::vector<Stage> seen;
+  PlanRequestOptions o;
+  o.on_progress = [&](const Progress& p) {
+    if (seen.empty() || seen.back() != p.stage) seen.push_back(p.stage);
+    EXPECT_GE(p.elapsed_s, 0.0);
+  };
+  const core::Plan p = plan(scenario("open-3"), o);
+  ASSERT_EQ(p.status, core::PlanStatus::kOk);
+  ASSERT_GE(seen.size(), 4u);
+  EXPECT_EQ(seen.front(), Stage::kCenterline);
+  EXPECT_EQ(seen[1], Stage::kBaseline);
+  EXPECT_EQ(seen[2], Stage::kOptimize);
+  EXPECT_EQ(seen.back(), Stage::kCheck);
+}
+
+TEST(Planner, CancellationReturnsErrorCancelled) {
+  std::atomic<int> iterations{0};
+  PlanRequestOptions o;
+  o.on_progress = [&](const Progress& p) {
+    if (p.stage == Stage::kOptimize) ++iterations;
+  };
+  o.is_cancelled = [&] { return iterations.load() >= 3; };
+  const core::Plan p = plan(scenario("open-3"), o);
+  EXPECT_EQ(p.status, core::PlanStatus::kError);
+  EXPECT_EQ(p.message, "cancelled");
+  EXPECT_LT(iterations.load(), 10);
+}
+
+TEST(Planner, TimeLimitReturnsErrorNamingTheStage) {
+  PlanRequestOptions o;
+  o.limits.max_planning_time_s = 1e-4;
+  const core::Plan p = plan(scenario("open-3"), o);
+  EXPECT_EQ(p.status, core::PlanStatus::kError);
+  EXPECT_NE(p.message.find("time limit"), std::string::npos) << p.message;
+}
+
+TEST(Planner, PointLimitAndBadLimitsAreErrors) {
+  PlanRequestOptions o;
+  o.limits.max_N = 50;
+  core::Scenario s = scenario("open-3");
+  s.planner.N.reset();  // auto needs ~110
+  const core::Plan p = plan(s, o);
+  EXPECT_EQ(p.status, core::PlanStatus::kError);
+  EXPECT_NE(p.message.find("limit of 50"), std::string::npos) << p.message;
+  o.limits.max_N = 1;
+  EXPECT_NE(plan(s, o).message.find("max_N"), std::string::npos);
+}
+
+TEST(Planner, UnreachableGoalIsAnErrorFromTheCenterline) {
+  core::Scenario s = scenario("open-3");
+  s.grid.paint_box(core::Vec2(4.0, 1.5), core::Vec2(0.2, 3.0));  // a wall before the goal
+  const core::Plan p = plan(s);
+  EXPECT_EQ(p.status, core::PlanStatus::kError);
+  EXPECT_EQ(p.message.rfind("centerline:", 0), 0u) << p.message;
+}
+
+TEST(AutoPointCount, LeavesRoomInEveryStep) {
+  const core::Scenario s = scenario("open-3");
+  const int n = auto_point_count(s, 4.0, 4.2, 1.0);
+  EXPECT_GE((n - 1) * 0.7 * s.planner.step_length_max, 4.2);
+  EXPECT_GE((n - 1) * 0.7 * s.planner.step_turn_max, 1.0);
+  EXPECT_LE((n - 2) * 0.7 * s.planner.step_length_max, 4.2 + 0.05);
+}
+
+}  // namespace
+}  // namespace duo::planner
