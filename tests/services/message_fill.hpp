@@ -121,7 +121,7 @@ class Filler {
   void fill(duo_msgs::msg::ObjectSpec& m) { m.x(d()); m.y(d()); m.size(d()); m.mass(d()); }
   void fill(duo_msgs::msg::Pose2D& m) { m.x(d()); m.y(d()); m.phi(d()); }
   void fill(duo_msgs::srv::PlanTask_Request& m) {
-    m.request_id(s()); m.name(s()); fill(m.grid());
+    m.request_id(s()); m.name(s()); fill(m.grid()); m.grid_resolution(d());
     m.obstacles().resize(2);
     for (auto& o : m.obstacles()) fill(o);
     m.objects().resize(3);

@@ -1,0 +1,5 @@
+duo_add_test(NAME planning_service_codec_test SOURCES test_request_codec.cpp
+             LIBS duo_planner_service)
+duo_add_test(NAME planning_service_test SOURCES test_planning_service.cpp
+             LIBS duo_planner_service duo_test_support TIMEOUT 300)
+add_dependencies(planning_service_test duo-planner duo)

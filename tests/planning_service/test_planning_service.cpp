@@ -1,0 +1,248 @@
+// The planning service as real processes on loopback DDS, each test on its own domain.
+#include <gtest/gtest.h>
+
+#include <csignal>
+#include <fstream>
+#include <thread>
+
+#include "duo/planner/planner.hpp"
+#include "duo/planner_service/remote_client.hpp"
+#include "duo/planner_service/request_codec.hpp"
+#include "duo/services/node.hpp"
+#include "duo/test/domain.hpp"
+#include "duo/test/process.hpp"
+#include "duo/test/wait.hpp"
+
+namespace {
+
+using namespace std::chrono_literals;
+using duo::core::Plan;
+using duo::core::PlanStatus;
+using duo::planner_service::plan_remote;
+using duo::planner_service::RemoteOptions;
+
+std::string scenario_path(const std::string& name) {
+  return std::string(DUO_SOURCE_DIR) + "/scenarios/" + name + ".yaml";
+}
+
+duo::core::Scenario load(const std::string& name) {
+  return duo::core::load_scenario(scenario_path(name));
+}
+
+// A small, quick task: open-3 with few points and a fixed net.
+duo::core::Scenario quick(double net_length = 1.45) {
+  auto s = load("open-3");
+  s.net.length = net_length;
+  s.planner.N = 120;
+  duo::core::validate_and_finish(s, "open-3");
+  return s;
+}
+
+// Everything but the timings, which differ from run to run.
+void expect_same_plan(const Plan& a, const Plan& b) {
+  EXPECT_EQ(a.scenario, b.scenario);
+  EXPECT_EQ(a.status, b.status);
+  EXPECT_EQ(a.message, b.message);
+  EXPECT_EQ(a.net_length, b.net_length);
+  EXPECT_EQ(a.d_min, b.d_min);
+  EXPECT_EQ(a.d_rest, b.d_rest);
+  EXPECT_EQ(a.left, b.left);
+  EXPECT_EQ(a.right, b.right);
+  EXPECT_EQ(a.cost, b.cost);
+  EXPECT_EQ(a.net_search, b.net_search);
+  EXPECT_EQ(a.violations, b.violations);
+  EXPECT_EQ(a.feasible, b.feasible);
+}
+
+class PlanningService : public ::testing::Test {
+ protected:
+  void start(int workers = 2, int queue = 4) {
+    config_ = "/tmp/duo-planner-test-" + std::to_string(domain_.id()) + ".yaml";
+    std::ofstream(config_) << "workers: " << workers << "\nqueue_limit: " << queue << "\n";
+    service_ = std::make_unique<duo::test::Process>(std::vector<std::string>{
+        duo::test::bin("duo-planner"), "--domain", std::to_string(domain_.id()), "--config",
+        config_});
+  }
+  void TearDown() override {
+    if (service_) {
+      service_->signal(SIGTERM);
+      EXPECT_EQ(service_->wait(20s), std::optional<int>(0)) << service_->err();
+    }
+    std::remove(config_.c_str());
+  }
+  RemoteOptions options(std::chrono::milliseconds timeout = 120s) {
+    RemoteOptions o;
+    o.domain_id = domain_.id();
+    o.timeout = timeout;
+    return o;
+  }
+
+  duo::test::DomainLease domain_;
+  std::string config_;
+  std::unique_ptr<duo::test::Process> service_;
+};
+
+TEST_F(PlanningService, RemotePlanIsTheLocalPlan) {
+  start();
+  const auto scenario = load("lab-8");
+  const Plan local = duo::planner::plan(scenario);
+  std::atomic<int> reports{0};
+  auto o = options();
+  o.on_progress = [&](const auto&) { ++reports; };
+  const Plan remote = plan_remote(scenario, o);
+  expect_same_plan(remote, local);
+  EXPECT_GT(reports.load(), 0) << "no progress reached the client";
+}
+
+TEST_F(PlanningService, ThreeClientsAtOnceEachGetTheirOwnPlan) {
+  start(2, 4);
+  const double lengths[] = {1.2, 1.45, 1.7};
+  std::vector<Plan> plans(3);
+  std::vector<std::thread> clients;
+  for (int i = 0; i < 3; ++i) {
+    clients.emplace_back([&, i] { plans[i] = plan_remote(quick(lengths[i]), options()); });
+  }
+  for (auto& c : clients) c.join();
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NE(plans[i].status, PlanStatus::kError) << plans[i].message;
+    EXPECT_EQ(plans[i].net_length, lengths[i]);
+    expect_same_plan(plans[i], duo::planner::plan(quick(lengths[i])));
+  }
+}
+
+TEST_F(PlanningService, CancelFreesTheWorker) {
+  start(1, 2);
+  // A long job (paper-sim, net length estimated) on the only worker, cancelled at its first
+  // progress report; a quick job queued behind it must then be served.
+  std::atomic<bool> cancel{false};
+  Plan long_plan;
+  std::thread long_client([&] {
+    auto o = options();
+    o.on_progress = [&](const auto& p) {
+      if (p.stage != "queued") cancel = true;
+    };
+    o.should_cancel = [&] { return cancel.load(); };
+    long_plan = plan_remote(load("paper-sim"), o);
+  });
+  ASSERT_TRUE(duo::test::wait_until([&] { return cancel.load(); }, 60s));
+  const auto t0 = std::chrono::steady_clock::now();
+  const Plan quick_plan = plan_remote(quick(), options());
+  long_client.join();
+  EXPECT_EQ(long_plan.status, PlanStatus::kError);
+  EXPECT_NE(long_plan.message.find("cancelled"), std::string::npos) << long_plan.message;
+  EXPECT_NE(quick_plan.status, PlanStatus::kError) << quick_plan.message;
+  (void)t0;
+}
+
+TEST_F(PlanningService, HostileRequestsGetErrorsAndTheServiceKeepsServing) {
+  start();
+  duo::services::Node node("hostile", "/", domain_.id());
+  auto client =
+      node.create_client<duo_msgs::srv::PlanTask_Request, duo_msgs::srv::PlanTask_Response>(
+          "/duo/plan");
+  ASSERT_TRUE(client->wait_for_service(20s)) << service_->err();
+  const auto good = duo::planner_service::encode_request(quick(), "good");
+
+  auto wrong_size = good;
+  wrong_size.request_id("wrong-size");
+  wrong_size.grid().data().resize(10);
+  auto nan = good;
+  nan.request_id("nan");
+  nan.objects()[0].x(std::nan(""));
+  auto billion = good;
+  billion.request_id("billion");
+  billion.grid().info().width(40000);
+  billion.grid().info().height(25000);
+  auto huge_n = good;
+  huge_n.request_id("huge-n");
+  huge_n.n_points(10'000'000);
+
+  for (const auto* bad : {&wrong_size, &nan, &billion, &huge_n}) {
+    const auto r = client->call(*bad, 20s);
+    ASSERT_TRUE(r.ok()) << bad->request_id() << ": " << r.message;
+    EXPECT_EQ(r.reply->status(), "error") << bad->request_id();
+    EXPECT_EQ(r.reply->error_code(), "bad_request") << bad->request_id();
+    EXPECT_EQ(r.reply->request_id(), bad->request_id());
+    EXPECT_FALSE(r.reply->message().empty());
+  }
+  const auto r = client->call(good, 120s);
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_NE(r.reply->status(), "error") << r.reply->message();
+  EXPECT_FALSE(r.reply->plan_json().empty());
+}
+
+TEST_F(PlanningService, BeyondTheQueueRequestsAreRefusedBusy) {
+  start(1, 0);
+  std::atomic<bool> cancel{false};
+  std::thread first([&] {
+    auto o = options();
+    o.should_cancel = [&] { return cancel.load(); };
+    plan_remote(load("paper-sim"), o);
+  });
+  // Wait until the only worker is taken (the first request has reported progress).
+  duo::services::Node node("watcher", "/", domain_.id());
+  std::atomic<bool> working{false};
+  auto progress = node.create_subscription<duo_msgs::msg::PlanProgress>(
+      "/duo/plan/progress", duo::services::QosProfile::reliable(10),
+      [&](const duo_msgs::msg::PlanProgress& p) { working = working || p.stage() != "queued"; });
+  ASSERT_TRUE(duo::test::wait_until([&] { return working.load(); }, 60s));
+  const Plan refused = plan_remote(quick(), options());
+  cancel = true;
+  first.join();
+  EXPECT_EQ(refused.status, PlanStatus::kError);
+  EXPECT_NE(refused.message.find("busy"), std::string::npos) << refused.message;
+}
+
+TEST_F(PlanningService, KillingTheServiceMidRequestGivesTheClientAnError) {
+  start(1, 2);
+  Plan result;
+  std::atomic<bool> started{false};
+  std::thread client([&] {
+    auto o = options(60s);
+    o.on_progress = [&](const auto& p) { started = started || p.stage != "queued"; };
+    result = plan_remote(load("paper-sim"), o);
+  });
+  ASSERT_TRUE(duo::test::wait_until([&] { return started.load(); }, 60s));
+  service_->signal(SIGKILL);
+  client.join();
+  service_.reset();
+  EXPECT_EQ(result.status, PlanStatus::kError);
+  EXPECT_NE(result.message.find("went away"), std::string::npos) << result.message;
+}
+
+TEST_F(PlanningService, SigtermRepliesShuttingDownToWorkInFlight) {
+  start(1, 2);
+  Plan result;
+  std::atomic<bool> started{false};
+  std::thread client([&] {
+    auto o = options(60s);
+    o.on_progress = [&](const auto& p) { started = started || p.stage != "queued"; };
+    result = plan_remote(load("paper-sim"), o);
+  });
+  ASSERT_TRUE(duo::test::wait_until([&] { return started.load(); }, 60s));
+  service_->signal(SIGTERM);
+  client.join();
+  EXPECT_EQ(service_->wait(20s), std::optional<int>(0)) << service_->err();
+  service_.reset();
+  EXPECT_EQ(result.status, PlanStatus::kError);
+  EXPECT_NE(result.message.find("shutting down"), std::string::npos) << result.message;
+}
+
+TEST(PlanningServiceClient, NoServiceIsAClearErrorWithinTheTimeout) {
+  duo::test::DomainLease domain;
+  RemoteOptions o;
+  o.domain_id = domain.id();
+  o.timeout = 1500ms;
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    plan_remote(quick(), o);
+    FAIL() << "planned without a service";
+  } catch (const duo::planner_service::NoService& e) {
+    EXPECT_NE(std::string(e.what()).find("domain " + std::to_string(domain.id())),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, 10s);
+}
+
+}  // namespace
