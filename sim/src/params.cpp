@@ -25,6 +25,9 @@ void require_non_negative(double v, const char* name) {
 void RobotParams::validate() const {
   require_positive(mass, "robot.mass");
   require_positive(inertia, "robot.inertia");
+  if (inertia <= mass * com_offset * com_offset) {
+    throw std::invalid_argument("robot.inertia (about the axle) must exceed mass * com_offset^2");
+  }
   require_positive(wheel_radius, "robot.wheel_radius");
   require_positive(wheel_separation, "robot.wheel_separation");
   if (!std::isfinite(com_offset)) throw std::invalid_argument("robot.com_offset must be finite");

@@ -192,11 +192,12 @@ b2Body* World::Impl::make_robot(const core::Pose2& pose) {
   fixture.filter.categoryBits = kRobot;
   fixture.filter.maskBits = kWall | kRobot | kObject;
   body->CreateFixture(&fixture);
-  // Mass and inertia of Table I, the CoM d ahead of the axle (Box2D wants I about the origin).
+  // Mass and inertia of Table I, the CoM d ahead of the axle. J is M33 of Eq. 13, the inertia
+  // about the pose point (the axle midpoint), which is what Box2D wants: I about the origin.
   b2MassData mass;
   mass.mass = float(rp.mass);
   mass.center = b2Vec2(float(rp.com_offset * S), 0.0f);
-  mass.I = float((rp.inertia + rp.mass * rp.com_offset * rp.com_offset) * S * S);
+  mass.I = float(rp.inertia * S * S);
   body->SetMassData(&mass);
   return body;
 }
@@ -323,7 +324,8 @@ void World::Impl::drive(Robot& robot) {
   state.v = from_b2(body->GetLinearVelocity());
   state.w = body->GetAngularVelocity();
   state.inv_mass = 1.0 / rp.mass;
-  state.inv_inertia = 1.0 / rp.inertia;
+  // Centroidal inertia: J is about the axle, the CoM is d ahead of it.
+  state.inv_inertia = 1.0 / (rp.inertia - rp.mass * rp.com_offset * rp.com_offset);
 
   const core::Vec2 forward = from_b2(body->GetWorldVector(b2Vec2(float(S), 0)));
   const core::Vec2 leftward(-forward.y(), forward.x());

@@ -53,9 +53,9 @@ TEST_F(WorldMotionTest, OppositeTorquesSpinInPlaceAtTheModelsRate) {
   const RobotState s = world.robot(Side::kLeft);
   const RobotParams& rp = params_.robot;
   const double R = rp.wheel_separation / 2;
-  // (J + m d^2) dw/dt = 2 R tau / r - R C_rr m g, about the axle midpoint.
+  // J dw/dt = 2 R tau / r - R C_rr m g, J about the axle midpoint (Eq. 13's M33).
   const double alpha = (2 * R * tau / rp.wheel_radius - R * rp.rolling_resistance * rp.mass * kG) /
-                       (rp.inertia + rp.mass * rp.com_offset * rp.com_offset);
+                       rp.inertia;
   ASSERT_GT(alpha, 0.0);
   EXPECT_NEAR(s.omega, alpha * 1.0, 0.02 * alpha);
   EXPECT_NEAR(s.pose.phi, 0.5 * alpha, 0.02 * 0.5 * alpha);

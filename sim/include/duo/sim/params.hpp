@@ -15,7 +15,7 @@ namespace duo::sim {
 //! x forward, y to the left.
 struct RobotParams {
   double mass{1.43};               // m [kg], Table I
-  double inertia{0.146};           // J about the CoM [kg m^2], Table I
+  double inertia{0.146};           // J about the axle midpoint [kg m^2], Table I (Eq. 13: M33)
   double wheel_radius{0.033};      // r [m], Table I
   double wheel_separation{0.288};  // 2R [m], Table I (R = 0.144; the URDF says 0.287)
   double com_offset{0.02};         // d [m], CoM ahead of the axle, Table I
