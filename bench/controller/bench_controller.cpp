@@ -127,6 +127,9 @@ int main(int argc, char** argv) {
   std::string controller = "mrac";
   app.add_option("--seconds", seconds, "how long the agent runs")->check(CLI::PositiveNumber);
   app.add_option("--controller", controller, "mrac|model for the process run");
+  int realtime_priority = 0;
+  app.add_option("--realtime-priority", realtime_priority,
+                 "the agent's controller.realtime_priority (0: normal scheduling)");
   app.add_flag("--echo", echo, "internal: be the ping-pong echo");
   return duo::app::run(app, argc, argv, common, [&]() -> int {
     const int domain = duo::app::resolve_domain(common.domain);
@@ -144,7 +147,8 @@ int main(int argc, char** argv) {
 
     // 2. + 3. Processes.
     const std::string cfg = "/tmp/duo-bench-controller-" + std::to_string(getpid()) + ".yaml";
-    std::ofstream(cfg) << "controller: {require_partner: false}\n";
+    std::ofstream(cfg) << "controller: {require_partner: false, realtime_priority: "
+                       << realtime_priority << "}\n";
     duo::test::Process agent({std::string(DUO_BIN_DIR) + "/duo-controller", "--robot", "left",
                               "--controller", controller, "--domain", std::to_string(domain),
                               "--config", cfg, "--log-level", "warn"});
@@ -249,8 +253,8 @@ int main(int argc, char** argv) {
       ping = pingpong_us;
     }
     const auto pl = percentiles(lat), pp = percentiles(ping);
-    std::printf("\n2. duo-controller (%s) over %.0f s tracking, pose+odom at 100 Hz\n",
-                controller.c_str(), wall);
+    std::printf("\n2. duo-controller (%s, realtime_priority %d) over %.0f s tracking, "
+                "pose+odom at 100 Hz\n", controller.c_str(), realtime_priority, wall);
     std::printf("| CPU (of one core) | RSS now | RSS peak |\n|---|---|---|\n");
     std::printf("| %.1f %% | %.1f MB | %.1f MB |\n",
                 100.0 * (after.cpu_seconds - before.cpu_seconds) / wall, after.rss_mb, after.hwm_mb);

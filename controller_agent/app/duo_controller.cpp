@@ -1,6 +1,10 @@
 // duo-controller: one robot's trajectory-tracking agent (issue 7, cli.md). A thin shell over
 // duo::controller::Agent: DDS in, the 100 Hz loop on its own thread, DDS out.
+#include <pthread.h>
+#include <sched.h>
+
 #include <atomic>
+#include <cstring>
 #include <condition_variable>
 #include <mutex>
 #include <optional>
@@ -171,6 +175,15 @@ int run_agent(const std::string& robot, const std::optional<std::string>& contro
     }
   });
 
+  if (config.realtime_priority > 0) {
+    sched_param param{};
+    param.sched_priority = config.realtime_priority;
+    const int rc = pthread_setschedparam(loop_thread.native_handle(), SCHED_FIFO, &param);
+    if (rc != 0) {
+      log->warn("controller.realtime_priority {}: SCHED_FIFO refused ({}); running with normal "
+                "scheduling", config.realtime_priority, std::strerror(rc));
+    }
+  }
   log->info("{} agent up ({} controller, partner {}, domain {})", robot, config.controller,
             partner, node.domain_id());
   duo::app::notify_ready();

@@ -58,6 +58,10 @@ void AgentConfig::validate() const {
   }
   require_positive(rate_hz, "controller.rate_hz");
   require_positive(status_rate_hz, "controller.status_rate_hz");
+  if (realtime_priority < 0 || realtime_priority > 99) {
+    throw std::invalid_argument("controller.realtime_priority must be 0 (off) or 1-99, got " +
+                                std::to_string(realtime_priority));
+  }
   if (velocity_source != "odom" && velocity_source != "joint_states") {
     throw std::invalid_argument("velocity.source must be odom or joint_states, got '" +
                                 velocity_source + "'");
@@ -77,6 +81,7 @@ AgentConfig load_agent_config(duo::config::Section root, AgentConfig c) {
   controller.read("require_partner", c.require_partner);
   controller.read("rate_hz", c.rate_hz);
   controller.read("status_rate_hz", c.status_rate_hz);
+  controller.read("realtime_priority", c.realtime_priority);
   controller.finish();
 
   RobotParams robot = c.mrac.model;

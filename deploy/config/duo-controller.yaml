@@ -6,6 +6,7 @@ controller:
   require_partner: true   # stop when the partner's controller_status goes silent
   rate_hz: 100            # the control loop (wheel_torque)
   status_rate_hz: 10      # controller_status
+  realtime_priority: 0    # SCHED_FIFO priority of the loop thread, 1-99; 0 = normal
 
 robot:                    # paper Table I; P0 = pose point on the wheel axle, CoM ahead of it
   mass: 1.43              # [kg]

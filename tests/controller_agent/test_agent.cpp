@@ -303,6 +303,9 @@ TEST_F(ControllerAgentTest, RejectsBadConfig) {
   c.partner = "alpha";
   EXPECT_THROW(Agent{c}, std::invalid_argument);
   c = config();
+  c.realtime_priority = 100;
+  EXPECT_THROW(Agent{c}, std::invalid_argument);
+  c = config();
   c.safety.pose_timeout = 0;
   EXPECT_THROW(Agent{c}, std::invalid_argument);
 }

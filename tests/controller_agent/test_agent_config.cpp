@@ -68,6 +68,7 @@ TEST(ControllerConfig, ShippedDefaultsFileEqualsTheBuiltInDefaults) {
   EXPECT_EQ(file.safety.partner_timeout, d.safety.partner_timeout);
   EXPECT_EQ(file.safety.tracking_error_max, d.safety.tracking_error_max);
   EXPECT_EQ(file.velocity_source, d.velocity_source);
+  EXPECT_EQ(file.realtime_priority, d.realtime_priority);
 }
 
 }  // namespace

@@ -29,6 +29,8 @@ struct AgentConfig {
   std::string controller{"mrac"};  // "mrac" | "model"
   double rate_hz{100.0};
   double status_rate_hz{10.0};
+  //! SCHED_FIFO priority of the control-loop thread (1-99); 0 keeps normal scheduling.
+  int realtime_priority{0};
   std::string velocity_source{"odom"};  // "odom" | "joint_states"
   std::string left_joint{"left_wheel"};   // joint_states names of the wheels
   std::string right_joint{"right_wheel"};
