@@ -16,6 +16,7 @@
 #include "duo/core/plot.hpp"
 #include "duo/core/scenario.hpp"
 #include "duo/planner/planner.hpp"
+#include "duo/planner_service/remote_client.hpp"
 #include "duo/services/log.hpp"
 
 namespace duo::cli {
@@ -30,6 +31,7 @@ struct PlanArgs {
   std::string expansion;
   bool remote{false};
   double timeout{60.0};
+  std::optional<int> domain;  // the common --domain, copied when the command runs
 };
 
 // Applies the command-line overrides, then re-runs the scenario rules (a shorter net may
@@ -88,12 +90,33 @@ void print_summary(const core::Plan& p) {
   }
 }
 
+// The same ending for a local and a remote plan: summary, plan file, plot, exit code.
+int finish(const PlanArgs& args, const core::Scenario& scenario, const core::Plan& plan) {
+  print_summary(plan);
+  if (!args.out.empty()) core::save_plan(plan, args.out);
+  if (!args.plot.empty()) core::plot_plan(scenario, plan.left.empty() ? nullptr : &plan, args.plot);
+  return core::exit_code(plan.status);
+}
+
+// Plans on the planning service, printing its progress on stderr as it comes (as Nav2's
+// feedback); Ctrl-C cancels the request on the server.
+core::Plan plan_remotely(const core::Scenario& scenario, double timeout_s, int domain) {
+  auto log = log::get("planner");
+  planner_service::RemoteOptions o;
+  o.domain_id = domain;
+  o.timeout = std::chrono::milliseconds(static_cast<long>(timeout_s * 1000));
+  o.on_progress = [log](const planner_service::RemoteProgress& p) {
+    log->info("remote {}: iteration {}, cost {:.1f}, {:.1f} s", p.stage, p.iteration, p.cost,
+              p.elapsed_s);
+  };
+  o.should_cancel = [] { return app::shutdown_requested(); };
+  log->info("waiting for the planning service on /duo/plan (domain {})", domain);
+  return planner_service::plan_remote(scenario, o);
+}
+
 int run_plan(const PlanArgs& args) {
   auto log = log::get("planner");
-  if (args.remote) {
-    std::cerr << "error: --remote: the planning service is not part of this build yet; plan without --remote\n";
-    return app::kExitBadInput;
-  }
+  app::install_signal_handlers();  // Ctrl-C cancels the plan (locally or on the service)
   core::Scenario scenario;
   try {
     scenario = core::load_scenario(args.scenario);
@@ -112,6 +135,16 @@ int run_plan(const PlanArgs& args) {
       return app::kExitBadInput;
     }
   }
+  if (args.remote) {
+    core::Plan plan;
+    try {
+      plan = plan_remotely(scenario, args.timeout, app::resolve_domain(args.domain));
+    } catch (const planner_service::NoService& e) {
+      std::cerr << "error: " << e.what() << "\n";
+      return app::kExitBadInput;
+    }
+    return finish(args, scenario, plan);
+  }
   planner::PlanRequestOptions options;
   auto last = std::make_shared<std::chrono::steady_clock::time_point>();
   options.on_progress = [log, last](const planner::Progress& p) {
@@ -123,16 +156,12 @@ int run_plan(const PlanArgs& args) {
               p.net_length, p.iteration, p.cost, p.elapsed_s);
   };
   options.is_cancelled = [] { return app::shutdown_requested(); };
-  const core::Plan plan = planner::plan(scenario, options);
-  print_summary(plan);
-  if (!args.out.empty()) core::save_plan(plan, args.out);
-  if (!args.plot.empty()) core::plot_plan(scenario, plan.left.empty() ? nullptr : &plan, args.plot);
-  return core::exit_code(plan.status);
+  return finish(args, scenario, planner::plan(scenario, options));
 }
 
 }  // namespace
 
-Command add_plan_command(CLI::App& duo, const app::CommonOptions& /*common*/) {
+Command add_plan_command(CLI::App& duo, const app::CommonOptions& common) {
   auto args = std::make_shared<PlanArgs>();
   CLI::App* app = duo.add_subcommand("plan", "Plan a scenario: exit 0 for an ok plan, 1 when infeasible, "
                                              "2 on bad input or a refused task");
@@ -145,7 +174,10 @@ Command add_plan_command(CLI::App& duo, const app::CommonOptions& /*common*/) {
   app->add_flag("--remote", args->remote, "Ask the planning service over DDS");
   app->add_option("--timeout", args->timeout, "With --remote: seconds to wait for the reply")
       ->check(CLI::PositiveNumber);
-  return {app, [args] { return run_plan(*args); }};
+  return {app, [args, &common] {
+            args->domain = common.domain;
+            return run_plan(*args);
+          }};
 }
 
 }  // namespace duo::cli

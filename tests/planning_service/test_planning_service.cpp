@@ -84,7 +84,10 @@ class PlanningService : public ::testing::Test {
 
 TEST_F(PlanningService, RemotePlanIsTheLocalPlan) {
   start();
-  const auto scenario = load("lab-8");
+  // lab-8 with its net fixed, so the suite stays quick; the auto search runs the same code.
+  auto scenario = load("lab-8");
+  scenario.net.length = 1.45;
+  duo::core::validate_and_finish(scenario, "lab-8");
   const Plan local = duo::planner::plan(scenario);
   std::atomic<int> reports{0};
   auto o = options();
