@@ -183,6 +183,14 @@ std::size_t SerialPort::read(std::span<std::uint8_t> buffer, std::chrono::micros
   }
 }
 
-void SerialPort::discard_input() { ::ioctl(fd_, TCFLSH, 0 /* TCIFLUSH */); }
+void SerialPort::discard_input() {
+  // Read and drop rather than TCIFLUSH: flushing takes the tty buffer's mutex, which the
+  // kernel's (normal-priority) receive worker holds while it delivers bytes; on a loaded
+  // machine the real-time cycle thread then waited milliseconds behind a preempted worker.
+  std::uint8_t sink[256];
+  for (int i = 0; i < 64; ++i) {
+    if (::read(fd_, sink, sizeof sink) <= 0) return;
+  }
+}
 
 }  // namespace duo::hardware_bridge

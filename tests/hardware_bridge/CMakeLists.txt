@@ -5,7 +5,7 @@ duo_add_test(NAME test_hardware_bridge_protocol
   LIBS duo_hardware_bridge
   LABELS hardware_bridge)
 duo_add_test(NAME test_hardware_bridge_emulator
-  SOURCES test_emulated_servo.cpp
+  SOURCES test_emulated_servo.cpp test_emulated_bus.cpp
   LIBS duo_hardware_bridge
   LABELS hardware_bridge)
 duo_add_test(NAME test_hardware_bridge_driver

@@ -40,6 +40,7 @@ inline constexpr std::uint16_t kOperatingMode = 11;
 inline constexpr std::uint16_t kCurrentLimit = 38;
 inline constexpr std::uint16_t kShutdown = 63;
 inline constexpr std::uint16_t kTorqueEnable = 64;
+inline constexpr std::uint16_t kLed = 65;
 inline constexpr std::uint16_t kStatusReturnLevel = 68;
 inline constexpr std::uint16_t kHardwareErrorStatus = 70;
 inline constexpr std::uint16_t kBusWatchdog = 98;
