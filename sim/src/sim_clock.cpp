@@ -9,7 +9,11 @@ SimClock::Duration SimClock::now() const {
 
 void SimClock::sleep_until(Duration t) {
   std::unique_lock lock(mutex_);
-  advanced_.wait(lock, [&] { return released_ || now_ >= t; });
+  if (released_ || now_ >= t || !speed_) return;
+  const auto wall_bound = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+      std::chrono::duration<double>(std::chrono::duration<double>(t - now_).count() / *speed_));
+  advanced_.wait_until(lock, std::chrono::steady_clock::now() + wall_bound,
+                       [&] { return released_ || now_ >= t; });
 }
 
 void SimClock::set(Duration t) {

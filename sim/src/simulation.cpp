@@ -46,7 +46,7 @@ Simulation::Simulation(const core::Scenario& scenario, double net_length,
   options_.validate(params_.step);
   const WorldSetup setup = setup_from_scenario(scenario, net_length, params_.objects);
   world_ = std::make_unique<World>(setup, params_);
-  clock_ = std::make_shared<SimClock>();
+  clock_ = std::make_shared<SimClock>(options_.speed);
   if (options_.servos) {
     if (!options_.pty_dir.empty()) {
       std::error_code ec;

@@ -72,7 +72,7 @@ TEST(SimClockTest, MovesOnlyForwardWhenSet) {
 }
 
 TEST(SimClockTest, SleepersWakeWhenTheSimulationReachesThem) {
-  SimClock clock;
+  SimClock clock(1e-6);  // so slow that only the simulation reaching 3 ms can wake it
   std::atomic<bool> woke{false};
   std::thread sleeper([&] {
     clock.sleep_until(3ms);
@@ -85,8 +85,24 @@ TEST(SimClockTest, SleepersWakeWhenTheSimulationReachesThem) {
   EXPECT_TRUE(woke);
 }
 
+TEST(SimClockTest, ASleeperWaitsNoLongerThanTheDelayAtTheRunsSpeed) {
+  // The simulation is stuck (nobody sets the clock): a 20 ms reply delay at --speed 1 still
+  // ends after about 20 ms of wall time, not never.
+  SimClock clock(1.0);
+  const auto t0 = std::chrono::steady_clock::now();
+  clock.sleep_until(20ms);
+  EXPECT_GE(std::chrono::steady_clock::now() - t0, 20ms);
+  EXPECT_EQ(clock.now(), 0ns);  // sleeping does not move simulated time
+}
+
+TEST(SimClockTest, AtMaxSpeedNobodyWaits) {
+  SimClock clock(std::nullopt);
+  clock.sleep_until(std::chrono::hours(1));  // returns at once
+  EXPECT_EQ(clock.now(), 0ns);
+}
+
 TEST(SimClockTest, ReleaseFreesEverySleeper) {
-  SimClock clock;
+  SimClock clock(1.0);
   std::atomic<bool> woke{false};
   std::thread sleeper([&] {
     clock.sleep_until(std::chrono::hours(1));

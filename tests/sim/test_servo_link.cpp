@@ -53,6 +53,10 @@ class RunningSimulation {
     return left_;
   }
   Simulation& sim() { return sim_; }
+  int samples() {
+    std::lock_guard lock(mutex_);
+    return samples_;
+  }
 
  private:
   Simulation sim_;
@@ -65,7 +69,7 @@ class RunningSimulation {
 
 struct Driver {
   explicit Driver(const std::string& port)
-      : bus(std::make_unique<hb::SerialPort>(port, 1'000'000), 5ms),
+      : bus(std::make_unique<hb::SerialPort>(port, 1'000'000), 50ms),  // timing is not under test
         wheels(bus, hb::WheelDriverConfig{}) {
     wheels.initialize();
   }
@@ -116,7 +120,13 @@ TEST(ServoLinkTest, OppositeGoalCurrentsTurnTheRobotTheWayTheSignsSay) {
 TEST(ServoLinkTest, NoGoalCurrentNoTorque) {
   RunningSimulation rs;
   Driver driver(rs.sim().port(Side::kLeft));
-  for (int i = 0; i < 50; ++i) driver.wheels.cycle(0.0, 0.0);
+  // Zero current for 0.2 s of simulated time (20 pose samples).
+  ASSERT_TRUE(test::wait_until(
+      [&] {
+        driver.wheels.cycle(0.0, 0.0);
+        return rs.samples() >= 20;
+      },
+      20s));
   const RobotState s = rs.left();
   EXPECT_DOUBLE_EQ(s.wheels[0].torque, 0.0);
   EXPECT_DOUBLE_EQ(s.wheels[1].torque, 0.0);

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <mutex>
+#include <optional>
 
 #include "duo/hardware_bridge/emulator_clock.hpp"
 
@@ -13,8 +14,15 @@ namespace duo::sim {
 
 class SimClock final : public hardware_bridge::EmulatorClock {
  public:
+  //! `speed` is the run's pace (simulated seconds per wall second; nullopt = as fast as
+  //! possible). It bounds how long a sleeper waits in wall time, see sleep_until.
+  explicit SimClock(std::optional<double> speed = 1.0) : speed_(speed) {}
+
   Duration now() const override;
-  //! Blocks until the simulation reaches `t`, or until release().
+  //! Blocks until the simulation reaches `t`, or until release(), but never longer in wall
+  //! time than (t - now) / speed: a servo's reply delay is not stretched when the simulation
+  //! thread is descheduled for a moment (a real servo answers on time regardless), and at
+  //! --speed max it is not waited for at all.
   void sleep_until(Duration t) override;
   //! Moves to `t` (never backwards) and wakes the sleepers it reached.
   void set(Duration t);
@@ -26,6 +34,7 @@ class SimClock final : public hardware_bridge::EmulatorClock {
   std::condition_variable advanced_;
   Duration now_{Duration::zero()};
   bool released_{false};
+  std::optional<double> speed_;
 };
 
 }  // namespace duo::sim
