@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "duo/hardware_bridge/bridge.hpp"
+#include "duo/hardware_bridge/realtime.hpp"
 #include "duo/services/rate_loop.hpp"
 
 namespace duo::hardware_bridge::test {
@@ -15,6 +16,8 @@ class BridgeRunner {
  public:
   explicit BridgeRunner(Bridge& bridge) : bridge_(bridge) {
     thread_ = std::thread([this] {
+      // As duo-bridge does: a loaded test machine must not make the timing tests flaky.
+      (void)set_realtime_priority(bridge_.config().realtime_priority);
       duo::services::RateLoop loop(std::chrono::microseconds(
           static_cast<long>(1e6 / bridge_.config().cycle_rate)));
       loop.run([this](auto now) {

@@ -52,7 +52,9 @@ std::vector<std::pair<std::chrono::nanoseconds, std::int16_t>> goal_currents(
 }
 
 TEST(Bridge, NoTorqueCommandMeansZeroCurrentWithin60ms) {
-  EmulatedBus emulator;  // steady clock: the same clock as the bridge's commands
+  EmulatedBusOptions options;
+  options.realtime_priority = 45;  // stamp arrivals promptly, as a servo would see them
+  EmulatedBus emulator(options);   // steady clock: the same clock as the bridge's commands
   Bridge bridge(config_for(emulator));
   test::BridgeRunner runner(bridge);
   ASSERT_TRUE(wait_until([&] { return runner.samples() > 5; }, 3s));
