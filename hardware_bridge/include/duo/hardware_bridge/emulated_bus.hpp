@@ -35,7 +35,7 @@ struct EmulatedBusOptions {
   std::filesystem::path link;
   //! The clock of the servos (Bus Watchdog, return delay); the steady clock when null.
   std::shared_ptr<EmulatorClock> clock;
-  //! How many received packets record() keeps (the oldest are dropped).
+  //! How many received packets received() keeps (the oldest are dropped; 0 keeps none).
   std::size_t record_limit{100000};
   //! SCHED_FIFO priority of the thread that answers (0: normal scheduling). A benchmark sets
   //! it so the emulator answers as promptly as real servos do on a loaded machine.
