@@ -161,6 +161,18 @@ int run_plan(const PlanArgs& args) {
 
 }  // namespace
 
+int run_remote_plan(const std::string& scenario, const std::string& out, const std::string& plot,
+                    double timeout_s, std::optional<int> domain) {
+  PlanArgs args;
+  args.scenario = scenario;
+  args.out = out;
+  args.plot = plot;
+  args.remote = true;
+  args.timeout = timeout_s;
+  args.domain = domain;
+  return run_plan(args);
+}
+
 Command add_plan_command(CLI::App& duo, const app::CommonOptions& common) {
   auto args = std::make_shared<PlanArgs>();
   CLI::App* app = duo.add_subcommand("plan", "Plan a scenario: exit 0 for an ok plan, 1 when infeasible, "

@@ -3,6 +3,8 @@
 // the top-level CLI::App and hands back what to run when it was the one chosen.
 
 #include <functional>
+#include <optional>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
@@ -19,5 +21,11 @@ struct Command {
 Command add_check_command(CLI::App& duo, const app::CommonOptions& common);
 Command add_plan_command(CLI::App& duo, const app::CommonOptions& common);
 Command add_plot_command(CLI::App& duo, const app::CommonOptions& common);
+
+Command add_service_command(CLI::App& duo, const app::CommonOptions& common);
+
+//! `duo plan SCENARIO --remote` as a function, for `duo service call /duo/plan SCENARIO`.
+int run_remote_plan(const std::string& scenario, const std::string& out, const std::string& plot,
+                    double timeout_s, std::optional<int> domain);
 
 }  // namespace duo::cli

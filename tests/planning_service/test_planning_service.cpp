@@ -231,6 +231,77 @@ TEST_F(PlanningService, SigtermRepliesShuttingDownToWorkInFlight) {
   EXPECT_NE(result.message.find("shutting down"), std::string::npos) << result.message;
 }
 
+// Everything but the timings of two plan files.
+std::string without_timing(const std::string& file) {
+  auto p = duo::core::load_plan(file);
+  p.timing = {};
+  return duo::core::plan_to_json(p);
+}
+
+TEST_F(PlanningService, DuoPlanRemoteWritesTheSamePlanFileAsALocalPlan) {
+  start();
+  const std::string d = std::to_string(domain_.id());
+  const std::string remote = "/tmp/duo-remote-" + d + ".json";
+  const std::string local = "/tmp/duo-local-" + d + ".json";
+  const auto r = duo::test::run({duo::test::bin("duo"), "plan", scenario_path("open-3"), "--N",
+                                 "120", "--remote", "--timeout", "120", "--out", remote,
+                                 "--domain", d},
+                                180s);
+  const auto l = duo::test::run(
+      {duo::test::bin("duo"), "plan", scenario_path("open-3"), "--N", "120", "--out", local}, 180s);
+  EXPECT_EQ(r.exit_code, l.exit_code) << r.err;
+  EXPECT_NE(r.err.find("remote"), std::string::npos) << "no progress printed: " << r.err;
+  EXPECT_EQ(without_timing(remote), without_timing(local));
+  std::remove(remote.c_str());
+  std::remove(local.c_str());
+}
+
+TEST_F(PlanningService, ServiceListAndCall) {
+  start();
+  const std::string d = std::to_string(domain_.id());
+  const auto list = duo::test::run(
+      {duo::test::bin("duo"), "service", "list", "--wait", "3", "--domain", d}, 30s);
+  EXPECT_EQ(list.exit_code, 0) << list.err;
+  EXPECT_NE(list.out.find("/duo/plan  [duo_msgs/srv/PlanTask]  served by /duo/planner"),
+            std::string::npos)
+      << list.out;
+  const auto call = duo::test::run({duo::test::bin("duo"), "service", "call", "/duo/plan",
+                                    scenario_path("open-3"), "--domain", d, "--timeout", "120"},
+                                   180s);
+  EXPECT_NE(call.exit_code, 2) << call.err;
+  EXPECT_NE(call.out.find("open-3: "), std::string::npos) << call.out;
+}
+
+TEST_F(PlanningService, CtrlCOnDuoPlanRemoteCancelsTheRequestOnTheServer) {
+  start(1, 0);
+  const std::string d = std::to_string(domain_.id());
+  duo::test::Process plan({duo::test::bin("duo"), "plan", scenario_path("paper-sim"), "--remote",
+                           "--domain", d});
+  ASSERT_TRUE(duo::test::wait_until(
+      [&] { return plan.err().find("remote optimize") != std::string::npos ||
+                   plan.err().find("remote centerline") != std::string::npos ||
+                   plan.err().find("remote baseline") != std::string::npos ||
+                   plan.err().find("remote net_search") != std::string::npos; },
+      60s))
+      << plan.err();
+  plan.signal(SIGINT);
+  EXPECT_EQ(plan.wait(20s), std::optional<int>(2)) << plan.out() << plan.err();
+  EXPECT_NE(plan.out().find("cancelled"), std::string::npos) << plan.out();
+  // The only worker is free again: a quick request is served, not refused busy.
+  const Plan next = plan_remote(quick(), options());
+  EXPECT_NE(next.status, PlanStatus::kError) << next.message;
+}
+
+TEST(PlanningServiceClient, DuoPlanRemoteWithNoServiceExitsTwoNamingTheDomain) {
+  duo::test::DomainLease domain;
+  const auto r = duo::test::run({duo::test::bin("duo"), "plan", scenario_path("open-3"),
+                                 "--remote", "--timeout", "1.5", "--domain",
+                                 std::to_string(domain.id())},
+                                30s);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("domain " + std::to_string(domain.id())), std::string::npos) << r.err;
+}
+
 TEST(PlanningServiceClient, NoServiceIsAClearErrorWithinTheTimeout) {
   duo::test::DomainLease domain;
   RemoteOptions o;
