@@ -23,5 +23,10 @@ if(TARGET duo-bridge)
     LABELS hardware_bridge
     TIMEOUT 60)
   add_dependencies(test_hardware_bridge_program duo-bridge)
+  duo_add_test(NAME test_hardware_bridge_outbox
+    SOURCES test_outbox.cpp
+    LIBS duo_hardware_bridge duo_services
+    LABELS hardware_bridge)
+  target_include_directories(test_hardware_bridge_outbox PRIVATE ${DUO_SOURCE_DIR}/hardware_bridge/app)
 endif()
 add_subdirectory(fuzz)
