@@ -166,6 +166,10 @@ TEST(DuoSimProgramTest, PublishesGroundTruthPosesAndObjects) {
         return stamps.size() >= 50 && right->latest() && objects->latest();
       },
       30s))
+      << "left poses " << stamps.size() << ", right pose " << right->latest().has_value()
+      << ", objects " << objects->latest().has_value() << "; publishers matched: left "
+      << left->publisher_count() << " right " << right->publisher_count() << " objects "
+      << objects->publisher_count() << "\nduo-sim stdout:\n" << sim.out() << "\nstderr:\n"
       << sim.err();
   const auto l = *left->latest();
   const auto r = *right->latest();
