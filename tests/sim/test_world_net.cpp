@@ -84,6 +84,35 @@ TEST(WorldNetTest, ACubeInTheNetsPathIsCarriedAlong) {
   EXPECT_EQ(world.contacts().robot_object, 0u);  // the robots passed either side of it
 }
 
+TEST(WorldNetTest, GatheredCubesStayInTheNetThroughATurn) {
+  WorldSetup setup = test::open_room(8.0, 8.0);
+  setup.start[0] = core::Pose2{1.0, 2.3, 0.0};
+  setup.start[1] = core::Pose2{1.0, 1.7, 0.0};
+  setup.net_length = 1.45;
+  for (double x : {1.8, 2.2, 2.6}) setup.objects.push_back(ObjectSetup{{x, 2.0}, 0.05, 0.025});
+  setup.objects.push_back(ObjectSetup{{2.4, 2.1}, 0.05, 0.05});  // a heavier one, off-centre
+  World world(setup, SimParams{});
+  // 12 s straight at 0.2 m/s, then a quarter turn to the left about a point 1 m left of the
+  // duo's middle (the left robot on the inside: 0.7 m radius, the right one 1.3 m).
+  const double omega = 0.2 / 1.0;
+  for (int i = 0; i < 12000; ++i) {
+    test::hold_speed(world, Side::kLeft, 0.2);
+    test::hold_speed(world, Side::kRight, 0.2);
+    world.step();
+  }
+  for (int i = 0; i < static_cast<int>(M_PI / 2 / omega * 1000); ++i) {
+    test::hold_speed(world, Side::kLeft, omega * 0.7, omega);
+    test::hold_speed(world, Side::kRight, omega * 1.3, omega);
+    world.step();
+  }
+  EXPECT_NEAR(world.robot(Side::kLeft).pose.phi, M_PI / 2, 0.2);
+  for (const auto& o : world.objects()) {
+    EXPECT_TRUE(o.in_net) << o.position.transpose();
+  }
+  EXPECT_EQ(world.contacts().robot_object, 0u);
+  EXPECT_EQ(world.contacts().robot_robot, 0u);
+}
+
 TEST(WorldNetTest, RefusesANetShorterThanTheRobotsStartApart) {
   WorldSetup setup = test::open_room(6.0, 4.0);
   setup.start[0] = core::Pose2{1.0, 3.0, 0.0};
