@@ -3,6 +3,10 @@
 // publishes each robot's pose (ground truth) and wheel odometry at 100 Hz. A new plan on
 // /duo/plan puts each robot at its trajectory's first point. Like the bridge, it zeroes a
 // robot's wheels when its commands stop for 100 ms.
+//
+// With --pose-topic true_pose the ground truth goes to /duo/<robot>/true_pose instead, and a
+// second instance started with --relay republishes it on /duo/<robot>/pose: a pose publisher
+// that is its own process (as the simulator or SLAM is), which a test can kill alone.
 #include <cmath>
 #include <map>
 #include <mutex>
@@ -43,10 +47,32 @@ int main(int argc, char** argv) {
   duo::app::CommonOptions common;
   duo::app::add_common_options(app, common);
   double period_ms = 2.0;
+  std::string pose_topic = "pose";
+  bool relay = false;
   app.add_option("--period-ms", period_ms, "physics step [ms]")->check(CLI::PositiveNumber);
+  app.add_option("--pose-topic", pose_topic, "where the ground-truth pose goes (under /duo/<robot>/)");
+  app.add_flag("--relay", relay, "only republish /duo/<robot>/true_pose on /duo/<robot>/pose");
   return duo::app::run(app, argc, argv, common, [&] {
     duo::app::install_signal_handlers();
     auto log = duo::log::get("fake_duo");
+    if (relay) {
+      duo::services::Node node("fake_localiser", "/duo", duo::app::resolve_domain(common.domain));
+      std::vector<std::shared_ptr<duo::services::Publisher<geometry_msgs::msg::PoseStamped>>> pubs;
+      std::vector<std::shared_ptr<duo::services::Subscription<geometry_msgs::msg::PoseStamped>>>
+          subs;
+      for (const std::string name : {"left", "right"}) {
+        auto pub = node.create_publisher<geometry_msgs::msg::PoseStamped>(
+            "/duo/" + name + "/pose", QosProfile::sensor());
+        pubs.push_back(pub);
+        subs.push_back(node.create_subscription<geometry_msgs::msg::PoseStamped>(
+            "/duo/" + name + "/true_pose", QosProfile::sensor(),
+            [pub](const geometry_msgs::msg::PoseStamped& m) { pub->publish(m); }));
+      }
+      duo::app::notify_ready();
+      while (!duo::app::wait_for_shutdown(std::chrono::milliseconds(100))) {
+      }
+      return 0;
+    }
     duo::services::Node node("fake_duo", "/duo", duo::app::resolve_domain(common.domain));
     std::mutex mutex;
     std::map<std::string, Robot> robots;
@@ -54,7 +80,7 @@ int main(int argc, char** argv) {
       Robot& r = robots[name];
       r.name = name;
       r.pose_pub = node.create_publisher<geometry_msgs::msg::PoseStamped>(
-          "/duo/" + name + "/pose", QosProfile::sensor());
+          "/duo/" + name + "/" + pose_topic, QosProfile::sensor());
       r.odom_pub = node.create_publisher<nav_msgs::msg::Odometry>("/duo/" + name + "/odom",
                                                                    QosProfile::sensor());
       r.torque_sub = node.create_subscription<duo_msgs::msg::WheelTorque>(

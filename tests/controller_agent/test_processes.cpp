@@ -39,6 +39,10 @@ struct RobotView {
   std::optional<duo_msgs::msg::ControllerStatus> status;
   std::vector<std::string> states_seen;
 
+  std::size_t commands() {
+    std::lock_guard lock(mutex);
+    return torques.size();
+  }
   std::string state() {
     std::lock_guard lock(mutex);
     return status ? status->state() : "";
@@ -103,9 +107,11 @@ class ControllerProcessTest : public ::testing::Test {
         duo::test::bin("duo-controller"), "--robot", robot, "--domain",
         std::to_string(lease_.id()), "--config", config_.string()});
   }
-  std::unique_ptr<Process> start_fake_duo() {
-    return std::make_unique<Process>(std::vector<std::string>{
-        std::string(DUO_TEST_BIN_DIR) + "/duo-fake-duo", "--domain", std::to_string(lease_.id())});
+  std::unique_ptr<Process> start_fake_duo(std::vector<std::string> extra = {}) {
+    std::vector<std::string> argv{std::string(DUO_TEST_BIN_DIR) + "/duo-fake-duo", "--domain",
+                                  std::to_string(lease_.id())};
+    argv.insert(argv.end(), extra.begin(), extra.end());
+    return std::make_unique<Process>(argv);
   }
   //! Everyone up: both agents' statuses seen and the plan matched by both agents and the fake.
   void wait_for_everyone() {
@@ -113,6 +119,7 @@ class ControllerProcessTest : public ::testing::Test {
     ASSERT_TRUE(wait_until([&] { return !views_["right"].state().empty(); }, 15s));
     ASSERT_TRUE(plan_pub_->wait_for_subscribers(3, 15s));
   }
+
   //! A smooth straight run of `length` metres in `duration` seconds, side by side.
   duo_msgs::msg::DuoPlan plan(std::uint32_t id, double start_in, double duration,
                               double length) {
@@ -185,8 +192,11 @@ TEST_F(ControllerProcessTest, BothAgentsExecuteOnePlanInSync) {
   expect_exits_cleanly(*fake);
 }
 
+// The pose publisher is a process of its own (as the simulator or SLAM is; it reads no
+// wheel_torque), relaying the fake duo's ground truth.
 TEST_F(ControllerProcessTest, LosingThePoseStopsBothWithin150ms) {
-  auto fake = start_fake_duo();
+  auto fake = start_fake_duo({"--pose-topic", "true_pose"});
+  auto localiser = start_fake_duo({"--relay"});
   auto left = start_agent("left");
   auto right = start_agent("right");
   wait_for_everyone();
@@ -196,10 +206,12 @@ TEST_F(ControllerProcessTest, LosingThePoseStopsBothWithin150ms) {
   ASSERT_TRUE(wait_until([&] { return duo::services::to_seconds(duo::services::now_stamp()) >
                                       start_wall_ + 1.0; }, 5s));
   const auto killed = Clock::now();
-  fake->signal(SIGKILL);
+  localiser->signal(SIGKILL);
   for (const std::string name : {"left", "right"}) {
     RobotView& v = views_[name];
-    ASSERT_TRUE(wait_until([&] { return v.first_zero_after(killed).has_value(); }, 2s)) << name;
+    ASSERT_TRUE(wait_until([&] { return v.first_zero_after(killed).has_value(); }, 2s))
+        << name << " (" << v.state() << ": " << v.reason() << ", " << v.commands()
+        << " commands)\nleft agent:\n" << left->err() << "\nright agent:\n" << right->err();
     const auto ms = std::chrono::duration<double, std::milli>(
         v.first_zero_after(killed)->received - killed).count();
     RecordProperty(name + "_stop_ms", std::to_string(ms));
@@ -209,6 +221,7 @@ TEST_F(ControllerProcessTest, LosingThePoseStopsBothWithin150ms) {
   }
   expect_exits_cleanly(*left);
   expect_exits_cleanly(*right);
+  expect_exits_cleanly(*fake);
 }
 
 TEST_F(ControllerProcessTest, KillingOneAgentStopsTheOtherWithin400ms) {
