@@ -36,7 +36,8 @@ HalfStepProblem::HalfStepProblem(RobotPath path, RobotPath other, bool path_is_l
   for (std::size_t j = 0; j < assignment.size(); ++j) {
     const int q = assignment[j];
     if (q < 0) continue;
-    for (int part = 0; part < 3; ++part) {
+    if (!s.coverage_hard) soft_coverage_.push_back({q, s.circles[j].center});
+    for (int part = s.coverage_hard ? 0 : 1; part < 3; ++part) {
       Row r = part == 0 ? Row{Kind::kCoverage, q, -s.coverage_line_tolerance, s.coverage_line_tolerance}
                         : Row{Kind::kCoverage, q, s.coverage_span_min, kInf};
       r.edge = part;
@@ -172,6 +173,16 @@ void HalfStepProblem::for_each_cost_term(F&& f) const {
   }
   if (s_.expansion.mode != core::ExpansionCost::kNone) {
     for (int i = 1; i + 1 < n_; ++i) f(expansion_.term(path_, other_, i), w.a4);
+  }
+  // Elastic coverage (early half-steps): weight * cross^2, cross linear in this robot's point.
+  for (const auto& [i, c] : soft_coverage_) {
+    LocalTerm t = coverage_term(path_, other_, path_is_left_, i, 0, c);
+    const Eigen::Vector2d g = t.gradient.head<2>();
+    const double v = t.value;
+    t.value = s_.coverage_weight * v * v;
+    t.gradient.head<2>() = 2.0 * s_.coverage_weight * v * g;
+    t.hessian.block<2, 2>(0, 0) = 2.0 * s_.coverage_weight * g * g.transpose();
+    f(t, 1.0);
   }
 }
 

@@ -40,6 +40,10 @@ struct HalfStepSettings {
   double active_distance{0.35};      // pairs and samples farther than this start inactive [m]
   double coverage_line_tolerance{1e-5};  // |cross| [m^2]: the centre within ~2e-5 m of its chord
   double coverage_span_min{0.02};        // [m^2] the centre well between the two robots
+  // Early half-steps hold the centre on its chord by a penalty (weight * cross^2) instead of
+  // the hard row, so a chord the fixed robot cannot yet serve does not force a jump.
+  bool coverage_hard{true};
+  double coverage_weight{1e5};
 };
 
 class HalfStepProblem {
@@ -112,6 +116,7 @@ class HalfStepProblem {
   std::vector<std::vector<bool>> object_active_;  // [point][object]
   std::vector<std::vector<bool>> chord_active_;   // [point][sample]
   std::vector<int> chord_samples_;                // samples per chord (at construction)
+  std::vector<std::pair<int, core::Vec2>> soft_coverage_;  // (chord, centre) when elastic
   std::vector<int> jac_rows_, jac_cols_;
   std::vector<int> jac_row_begin_;                // first Jacobian entry of each row
   std::vector<int> hess_row_begin_;

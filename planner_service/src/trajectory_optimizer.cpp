@@ -112,6 +112,8 @@ OptimizerResult TrajectoryOptimizer::run(const DuoPath& baseline, const RunContr
     // Each circle goes to the chord this robot can make span it with the least motion.
     const std::vector<int> assignment =
         assign_coverage(mine, other, scenario_.circles, expansion_.upper_bound() - 2 * m.separation);
+    // Coverage is elastic except in the last two half-steps (one per robot).
+    hs.coverage_hard = step > settings_.iterations - 2;
     internal::HalfStepProblem problem(mine, other, left, hs, assignment);
     const double violation_before = problem.max_violation();
     if (const auto [row, amount] = problem.worst_row(); row >= 0 && amount > 1e-4) {
