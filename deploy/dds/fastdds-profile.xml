@@ -19,6 +19,9 @@
       <transport_descriptor>
         <transport_id>duo_shm</transport_id>
         <type>SHM</type>
+        <!-- A dead reader's port is given up after 200 ms (default 1 s) so that a writer
+             never stalls longer than that when a peer process dies. -->
+        <healthy_check_timeout_ms>200</healthy_check_timeout_ms>
       </transport_descriptor>
     </transport_descriptors>
     <participant profile_name="tetherduo_participant" is_default_profile="true">

@@ -5,6 +5,8 @@
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 
 #include "duo/services/log.hpp"
 
@@ -14,6 +16,8 @@ namespace dds = eprosima::fastdds::dds;
 namespace rtps = eprosima::fastrtps::rtps;
 
 namespace {
+constexpr std::uint32_t kShmHealthCheckMs = 200;
+
 std::string guid_string(const rtps::GUID_t& guid) {
   std::ostringstream os;
   os << guid;
@@ -37,6 +41,19 @@ NodeCore::NodeCore(const NodeOptions& options)
   auto& discovery = qos.wire_protocol().builtin.discovery_config;
   discovery.leaseDuration = eprosima::fastrtps::Duration_t(lease);
   discovery.leaseDuration_announcementperiod = eprosima::fastrtps::Duration_t(lease / 4.0);
+
+  // Shared memory between processes of one machine, UDP between machines, as the builtin
+  // transports, but with a short SHM port health check: with the default (1 s) a writer whose
+  // reader process was killed can block for a second, which would stall a controller's loop
+  // when a bridge or a monitor dies. A deployment XML that sets its own transports wins.
+  if (qos.transport().use_builtin_transports) {
+    auto shm = std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>();
+    shm->healthy_check_timeout_ms(kShmHealthCheckMs);
+    qos.transport().use_builtin_transports = false;
+    qos.transport().user_transports.push_back(shm);
+    qos.transport().user_transports.push_back(
+        std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>());
+  }
 
   participant_ = factory->create_participant(options_.domain_id, qos, this,
                                              dds::StatusMask::none());
