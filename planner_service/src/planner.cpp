@@ -292,8 +292,12 @@ core::Plan PlanRun::run() {
         }
         return trials;
       };
+      // Search from the shortest plannable length (no sweep point is wasted below it).
+      const double shortest = std::max({widest, 1.02 * std::numbers::pi * scenario_.robot_radius,
+                                        2.0 * scenario_.robot_radius});
+      const double lo = std::max(scenario_.net.search_min, std::min(1.01 * shortest, scenario_.net.search_max - 0.05));
       const std::vector<NetTrial> trials =
-          search_net_length(scenario_.net.search_min, scenario_.net.search_max, NetSearchOptions{}, evaluate_batch);
+          search_net_length(lo, scenario_.net.search_max, NetSearchOptions{}, evaluate_batch);
       const int b = best_trial(trials);
       best = plans[static_cast<std::size_t>(b)];
       // Stage times are summed over every length tried (CPU-side work, not wall time).

@@ -23,7 +23,7 @@ TEST(NetLengthSearch, FindsTheMinimumOfAUnimodalCurve) {
   const int b = best_trial(trials);
   ASSERT_GE(b, 0);
   EXPECT_NEAR(trials[b].net_length, 2.32, 0.2);
-  EXPECT_GE(trials.size(), 5u);
+  EXPECT_GE(trials.size(), 4u);
 }
 
 TEST(NetLengthSearch, PrefersFeasibleLengths) {

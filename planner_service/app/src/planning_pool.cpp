@@ -1,3 +1,4 @@
+#include "duo/planner_service/error_plan.hpp"
 #include "duo/planner_service/planning_pool.hpp"
 
 #include <algorithm>
@@ -28,15 +29,6 @@ PlanningPool::PlanningPool(PoolConfig config, planner::PlanLimits limits)
 }
 
 PlanningPool::~PlanningPool() { shutdown(); }
-
-core::Plan PlanningPool::error_plan(const core::Scenario& s, const std::string& message) {
-  core::Plan p;
-  p.scenario = s.name;
-  p.status = core::PlanStatus::kError;
-  p.message = message;
-  p.step_time = s.planner.step_time;
-  return p;
-}
 
 PlanningPool::Submit PlanningPool::submit(const std::string& id, core::Scenario scenario,
                                           double max_time_s, JobCallbacks callbacks) {

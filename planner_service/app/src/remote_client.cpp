@@ -1,3 +1,4 @@
+#include "duo/planner_service/error_plan.hpp"
 #include "duo/planner_service/remote_client.hpp"
 
 #include <unistd.h>
@@ -16,15 +17,6 @@ namespace {
 
 using Request = duo_msgs::srv::PlanTask_Request;
 using Response = duo_msgs::srv::PlanTask_Response;
-
-core::Plan error_plan(const core::Scenario& s, const std::string& message) {
-  core::Plan p;
-  p.scenario = s.name;
-  p.status = core::PlanStatus::kError;
-  p.message = message;
-  p.step_time = s.planner.step_time;
-  return p;
-}
 
 }  // namespace
 

@@ -11,7 +11,7 @@ namespace duo::planner {
 
 struct NetSearchOptions {
   int sweep_points{5};     // lengths of the coarse sweep, ends included
-  int refine_steps{3};     // golden-section evaluations after the sweep
+  int refine_steps{2};     // golden-section rounds after the sweep (two lengths each)
   void validate() const;   // throws std::invalid_argument naming the field
 };
 

@@ -22,7 +22,7 @@ struct Progress {
 };
 
 struct PlanLimits {
-  double max_planning_time_s{120.0};  // the whole plan(), net search included
+  double max_planning_time_s{300.0};  // the whole plan(), net search included (the paper: 180 s)
   int max_N{2000};                    // refuse (status error) a scenario needing more points
   int max_threads{0};                 // net search workers; 0 = the machine's core count
   void validate() const;              // throws std::invalid_argument naming the field

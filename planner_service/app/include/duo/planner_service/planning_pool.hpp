@@ -68,7 +68,6 @@ class PlanningPool {
     std::atomic<bool> cancelled{false};
   };
   void work();
-  static core::Plan error_plan(const core::Scenario& s, const std::string& message);
 
   PoolConfig config_;
   planner::PlanLimits limits_;
