@@ -140,38 +140,36 @@ void NodeCore::on_participant_discovery(dds::DomainParticipant*,
   }
 }
 
+namespace {
+// A discovered reader's or writer's proxy data, as our graph keeps it.
+template <typename ProxyData>
+GraphEndpoint endpoint_of(const ProxyData& d, bool writer) {
+  GraphEndpoint e;
+  e.topic = d.topicName().to_string();
+  e.type = d.typeName().to_string();
+  e.writer = writer;
+  e.reliable = d.m_qos.m_reliability.kind == dds::RELIABLE_RELIABILITY_QOS;
+  e.transient_local = d.m_qos.m_durability.kind != dds::VOLATILE_DURABILITY_QOS;
+  return e;
+}
+}  // namespace
+
 void NodeCore::on_subscriber_discovery(dds::DomainParticipant*, rtps::ReaderDiscoveryInfo&& info) {
   std::lock_guard lock(graph_mutex_);
-  const auto& d = info.info;
   if (info.status == rtps::ReaderDiscoveryInfo::REMOVED_READER) {
-    endpoints_.erase(d.guid());
-    return;
+    endpoints_.erase(info.info.guid());
+  } else {
+    endpoints_[info.info.guid()] = {endpoint_of(info.info, false), info.info.guid().guidPrefix};
   }
-  RemoteEndpoint e;
-  e.participant = d.guid().guidPrefix;
-  e.info.topic = d.topicName().to_string();
-  e.info.type = d.typeName().to_string();
-  e.info.writer = false;
-  e.info.reliable = d.m_qos.m_reliability.kind == dds::RELIABLE_RELIABILITY_QOS;
-  e.info.transient_local = d.m_qos.m_durability.kind != dds::VOLATILE_DURABILITY_QOS;
-  endpoints_[d.guid()] = std::move(e);
 }
 
 void NodeCore::on_publisher_discovery(dds::DomainParticipant*, rtps::WriterDiscoveryInfo&& info) {
   std::lock_guard lock(graph_mutex_);
-  const auto& d = info.info;
   if (info.status == rtps::WriterDiscoveryInfo::REMOVED_WRITER) {
-    endpoints_.erase(d.guid());
-    return;
+    endpoints_.erase(info.info.guid());
+  } else {
+    endpoints_[info.info.guid()] = {endpoint_of(info.info, true), info.info.guid().guidPrefix};
   }
-  RemoteEndpoint e;
-  e.participant = d.guid().guidPrefix;
-  e.info.topic = d.topicName().to_string();
-  e.info.type = d.typeName().to_string();
-  e.info.writer = true;
-  e.info.reliable = d.m_qos.m_reliability.kind == dds::RELIABLE_RELIABILITY_QOS;
-  e.info.transient_local = d.m_qos.m_durability.kind != dds::VOLATILE_DURABILITY_QOS;
-  endpoints_[d.guid()] = std::move(e);
 }
 
 GraphSnapshot NodeCore::graph() const {
