@@ -2,6 +2,9 @@
 // length, time per stage, Ipopt iterations and the process's peak RSS. Without arguments it
 // runs the cases: lab-8 with N = 200 and a fixed net (1.45 m, the paper's), lab-8
 // with `auto`, and paper-sim (auto). A program, not a test: speed is measured, not asserted.
+// Environment, for investigating a case: DUO_BENCH_LOG=debug (the planner's log, with each
+// half-step's Ipopt status and worst constraint), DUO_BENCH_OUT=DIR (write each plan's JSON
+// there), DUO_BENCH_ITERATIONS=K (override N_total; 0 returns the baseline itself).
 #include <sys/resource.h>
 
 #include <cstdio>
