@@ -150,6 +150,7 @@ int serve(const duo::app::CommonOptions& common) {
   pool.shutdown();  // every pending request gets "error: shutting down"
   {
     std::lock_guard lock(server_mutex);
+    server->flush(std::chrono::seconds(2));  // those replies reach their clients before we go
     server.reset();
   }
   return 0;

@@ -131,6 +131,12 @@ bool WriterEndpoint::write(void* sample, rtps::WriteParams& params) {
 
 rtps::GUID_t WriterEndpoint::guid() const { return writer_->guid(); }
 
+bool WriterEndpoint::wait_for_acknowledgments(std::chrono::milliseconds timeout) {
+  return writer_->wait_for_acknowledgments(
+             eprosima::fastrtps::Duration_t(std::chrono::duration<double>(timeout).count())) ==
+         ReturnCode_t::RETCODE_OK;
+}
+
 void WriterEndpoint::on_publication_matched(dds::DataWriter*,
                                             const dds::PublicationMatchedStatus& status) {
   matches_.on_change(rtps::iHandle2GUID(status.last_subscription_handle),

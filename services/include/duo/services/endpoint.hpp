@@ -61,6 +61,9 @@ class WriterEndpoint : public eprosima::fastdds::dds::DataWriterListener {
   eprosima::fastrtps::rtps::GUID_t guid() const;
   const MatchTracker& matches() const { return matches_; }
   MatchTracker& matches() { return matches_; }
+  //! Blocks until every reliable reader has acknowledged what was written (or the timeout):
+  //! a process that is about to leave calls it so its last samples are not lost with it.
+  bool wait_for_acknowledgments(std::chrono::milliseconds timeout);
 
   void on_publication_matched(eprosima::fastdds::dds::DataWriter*,
                               const eprosima::fastdds::dds::PublicationMatchedStatus&) override;

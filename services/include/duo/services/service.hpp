@@ -72,6 +72,9 @@ class ServiceServer {
 
   const std::string& name() const { return name_; }
   std::size_t client_count() const { return requests_->matches().count(); }
+  //! Waits until the clients have acknowledged every reply sent so far (bounded): call it
+  //! before the server goes away, or its last replies may go with it.
+  bool flush(std::chrono::milliseconds timeout) { return replies_->wait_for_acknowledgments(timeout); }
 
  private:
   friend class Node;
