@@ -153,11 +153,13 @@ class ServiceClient {
       pending_[key] = pending;
     }
     std::unique_lock lock(mutex_);
-    const bool done = cv_.wait_until(lock, deadline, [&] { return pending->done || gone_; });
+    const auto server_gone = [&] { return replies_->matches().count() == 0; };
+    const bool done =
+        cv_.wait_until(lock, deadline, [&] { return pending->done || server_gone(); });
     pending_.erase(key);
     if (pending->reply) {
       result.reply = std::move(pending->reply);
-    } else if (done && gone_) {
+    } else if (done) {
       result.error = CallError::kServerGone;
       result.message = "the server of " + name_ + " went away before it replied";
     } else {
@@ -183,7 +185,10 @@ class ServiceClient {
     return [this](void* sample, const eprosima::fastdds::dds::SampleInfo& info) {
       std::lock_guard lock(mutex_);
       // Replies to other clients share the topic: keep only those to our request writer.
-      if (!requests_ready_.load() || info.related_sample_identity.writer_guid() != requests_->guid()) return;
+      if (!requests_ready_.load() ||
+          info.related_sample_identity.writer_guid() != requests_->guid()) {
+        return;
+      }
       const auto key = info.related_sample_identity.sequence_number().to64long();
       const auto it = pending_.find(key);
       if (it == pending_.end()) {
@@ -202,11 +207,10 @@ class ServiceClient {
     requests_ = std::move(requests);
     replies_ = std::move(replies);
     requests_ready_.store(true);
-    // A server that leaves (its reply writer unmatched) fails every pending call at once.
-    replies_->matches().set_on_change([this](std::size_t count) {
+    // A server that leaves (its reply writer unmatched) fails every pending call at once:
+    // wake the callers so they look at the match count.
+    replies_->matches().set_on_change([this](std::size_t) {
       std::lock_guard l(mutex_);
-      gone_ = count == 0 && !pending_.empty();
-      if (count > 0) gone_ = false;
       cv_.notify_all();
     });
   }
@@ -218,7 +222,6 @@ class ServiceClient {
   std::map<std::uint64_t, std::shared_ptr<Pending>> pending_;
   std::map<std::uint64_t, Rep> early_;
   std::uint64_t registered_up_to_{0};
-  bool gone_{false};
   std::atomic<bool> requests_ready_{false};  // requests_ is set (replies may come before)
   std::shared_ptr<WriterEndpoint> requests_;
   std::shared_ptr<ReaderEndpoint> replies_;
