@@ -1,4 +1,12 @@
 # duo, the operator's tool: one file per subcommand, over the component libraries.
+# `duo demo`'s parts (cli/src/demo/, docs/demo.md) are a library of their own so that
+# tests/demo can test them without running the whole job.
+file(GLOB duo_demo_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/demo/*.cpp)
+add_library(duo_demo STATIC ${duo_demo_sources})
+target_include_directories(duo_demo PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(duo_demo PUBLIC duo_common duo_core duo_services duo_planner_service
+                               PRIVATE nlohmann_json::nlohmann_json Threads::Threads)
+
 file(GLOB duo_cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_executable(duo ${duo_cli_sources})
-target_link_libraries(duo PRIVATE duo_common duo_core duo_planner duo_planner_service)
+target_link_libraries(duo PRIVATE duo_common duo_core duo_planner duo_planner_service duo_demo)

@@ -19,6 +19,7 @@ struct Command {
 
 // One function per subcommand. `common` holds the options every program takes.
 Command add_check_command(CLI::App& duo, const app::CommonOptions& common);
+Command add_demo_command(CLI::App& duo, const app::CommonOptions& common);
 Command add_plan_command(CLI::App& duo, const app::CommonOptions& common);
 Command add_plot_command(CLI::App& duo, const app::CommonOptions& common);
 

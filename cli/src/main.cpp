@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   const std::vector<duo::cli::Command> commands = {
       // one line per subcommand (see command.hpp)
       duo::cli::add_check_command(duo, common),
+      duo::cli::add_demo_command(duo, common),
       duo::cli::add_plan_command(duo, common),
       duo::cli::add_plot_command(duo, common),
       duo::cli::add_service_command(duo, common),

@@ -1,0 +1,29 @@
+#pragma once
+// `duo demo`, the main job of cli.md: plan a scenario on the planning service, run the plan on
+// the simulator through the real bridges and controller agents, and write report.json, the
+// plots and every process's log.
+
+#include <optional>
+#include <string>
+
+namespace duo::cli::demo {
+
+struct DemoOptions {
+  std::string scenario{"scenarios/lab-8.yaml"};
+  std::string controller{"mrac"};  // mrac | model
+  std::string out{"demo-out"};
+  std::string speed{"1"};          // only real time: see docs/demo.md
+  std::optional<int> domain;       // the common --domain; else a free one
+  double planning_timeout_s{180};  // waiting for the service and its plan
+  double start_delay_s{3};         // plan start after publishing it
+  double settle_s{5};              // after the plan's end: holding (2 s) and done
+
+  //! Throws std::invalid_argument naming the bad option.
+  void validate() const;
+};
+
+//! Runs the demo; returns the exit code of cli.md (0 success, 1 mission failed or
+//! interrupted, 2 bad input).
+int run_demo(const DemoOptions& options);
+
+}  // namespace duo::cli::demo

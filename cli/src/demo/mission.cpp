@@ -1,0 +1,232 @@
+#include "mission.hpp"
+
+#include <algorithm>
+#include <chrono>
+
+#include <fmt/format.h>
+
+#include "duo/planner_service/remote_client.hpp"
+#include "duo/services/app.hpp"
+#include "duo/services/log.hpp"
+#include "duo/services/time.hpp"
+
+namespace duo::cli::demo {
+namespace {
+
+using namespace std::chrono_literals;
+
+double wall_now() { return services::to_seconds(services::now_stamp()); }
+
+bool is_bridge_fault(const std::optional<std::string>& s) {
+  return s && (*s == "fault" || *s == "disconnected" || *s == "stopped");
+}
+
+// A controller fault seen on controller_status: the safe state, or a refused plan.
+std::optional<std::string> controller_fault(const std::string& robot, const RobotView& r) {
+  if (r.controller_state && *r.controller_state == "stopped") {
+    return fmt::format("controller-{} stopped: {}", robot, r.controller_reason);
+  }
+  if (r.controller_reason.find("refused") != std::string::npos) {
+    return fmt::format("controller-{}: {}", robot, r.controller_reason);
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+Mission::Mission(MissionMonitor& monitor, Stack& stack, int domain, std::string scenario_name,
+                 const DemoOptions& options)
+    : monitor_(monitor), stack_(stack), domain_(domain), options_(options) {
+  state_.scenario = std::move(scenario_name);
+  state_.state = "planning";
+  heartbeat_ = std::thread([this] { heartbeat(); });
+}
+
+Mission::~Mission() {
+  {
+    std::lock_guard lock(mutex_);
+    stopping_ = true;
+  }
+  wake_.notify_all();
+  heartbeat_.join();
+}
+
+void Mission::heartbeat() {
+  std::unique_lock lock(mutex_);
+  while (!stopping_) {
+    monitor_.publish_mission(state_);
+    wake_.wait_for(lock, 500ms, [this] { return stopping_; });  // 2 Hz (topics.md)
+  }
+}
+
+void Mission::set_state(const std::string& state, const std::string& message) {
+  std::lock_guard lock(mutex_);
+  state_.state = state;
+  state_.message = message;
+}
+
+void Mission::publish_final(const std::string& state, const std::string& message) {
+  std::lock_guard lock(mutex_);
+  state_.state = state;
+  state_.message = message;
+  monitor_.publish_mission(state_);
+}
+
+core::Plan Mission::plan(const core::Scenario& scenario) {
+  auto log = log::get("demo");
+  set_state("planning", "planning on the service");
+  core::Plan failed;
+  failed.scenario = scenario.name;
+  try {
+    stack_.start_planner();
+  } catch (const std::runtime_error& e) {
+    failed.message = e.what();
+    return failed;
+  }
+  planner_service::RemoteOptions o;
+  o.domain_id = domain_;
+  o.timeout = std::chrono::milliseconds(static_cast<long>(options_.planning_timeout_s * 1000));
+  o.on_progress = [log](const planner_service::RemoteProgress& p) {
+    log->info("planning {}: iteration {}, cost {:.1f}, {:.1f} s", p.stage, p.iteration, p.cost, p.elapsed_s);
+  };
+  o.should_cancel = [] { return app::shutdown_requested(); };
+  try {
+    core::Plan p = planner_service::plan_remote(scenario, o);
+    if (app::shutdown_requested()) {
+      p.status = core::PlanStatus::kError;
+      p.message = "interrupted while planning";
+    }
+    log->info("plan {}{}: net {:.3f} m, N = {}, {:.1f} s", core::to_string(p.status),
+              p.message.empty() ? "" : " (" + p.message + ")", p.net_length, p.left.size(), p.timing.total);
+    return p;
+  } catch (const planner_service::NoService& e) {
+    failed.message = e.what();
+    return failed;
+  }
+}
+
+std::string Mission::wait_for(const std::function<bool(const MonitorSnapshot&)>& ready, double timeout_s,
+                              const std::string& what) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(static_cast<long>(timeout_s * 1000));
+  for (;;) {
+    const MonitorSnapshot s = monitor_.snapshot();
+    if (ready(s)) return {};
+    if (auto ended = stack_.first_ended()) return *ended + " while waiting for " + what;
+    for (const auto& [robot, r] : {std::pair{"left", s.left}, std::pair{"right", s.right}}) {
+      if (is_bridge_fault(r.bridge_state)) {
+        return fmt::format("bridge-{} is {} ({}) while waiting for {}", robot, *r.bridge_state, r.bridge_reason, what);
+      }
+      if (auto fault = controller_fault(robot, r)) return *fault;
+    }
+    if (app::shutdown_requested()) return "interrupted while waiting for " + what;
+    if (std::chrono::steady_clock::now() >= deadline) {
+      return fmt::format("timed out after {:.0f} s waiting for {}", timeout_s, what);
+    }
+    app::wait_for_shutdown(20ms);  // returns at once on SIGINT/SIGTERM
+  }
+}
+
+MissionOutcome Mission::execute(const std::filesystem::path& scenario_file, const core::Plan& plan) {
+  auto log = log::get("demo");
+  MissionOutcome outcome;
+  const auto fail = [&](const std::string& why) {
+    outcome.failures.push_back(why);
+    const bool interrupted = app::shutdown_requested();
+    // Stop the wheels before the processes go: bridges zero them, controllers go safe.
+    monitor_.publish_stop(why);
+    publish_final(interrupted ? "aborted" : "failed", why);
+    log->error("{}", why);
+    return outcome;
+  };
+
+  // 2. The simulator, then a bridge and a controller per robot on its serial lines.
+  set_state("starting", "starting the simulator, bridges and controllers");
+  try {
+    stack_.start_sim(scenario_file, plan.net_length);
+  } catch (const std::runtime_error& e) {
+    return fail(e.what());
+  }
+  const auto sim_ready = [&](const MonitorSnapshot&) { return stack_.sim_output().state().ready; };
+  if (auto why = wait_for(sim_ready, 30, "the simulator's ready line"); !why.empty()) return fail(why);
+  const auto sim = stack_.sim_output().state();
+  for (const char* robot : {"left", "right"}) {
+    if (!sim.ports.count(robot)) return fail(std::string("the simulator gave no pty for ") + robot);
+  }
+  try {
+    for (const char* robot : {"left", "right"}) stack_.start_robot(robot, sim.ports.at(robot), options_.controller);
+  } catch (const std::runtime_error& e) {
+    return fail(e.what());
+  }
+  const auto stack_up = [](const MonitorSnapshot& s) {
+    return s.left.bridge_state == "running" && s.right.bridge_state == "running" && s.left.controller_state &&
+           s.right.controller_state;
+  };
+  if (auto why = wait_for(stack_up, 30, "bridges running and controllers reporting"); !why.empty()) return fail(why);
+
+  // 3. The plan, a few seconds ahead so both agents accept it before its start.
+  const unsigned plan_id = 1;
+  outcome.timing.start_time = wall_now() + options_.start_delay_s;
+  monitor_.publish_plan(plan, plan_id, outcome.timing.start_time);
+  outcome.timing.started = true;
+  const auto accepted = [&](const MonitorSnapshot& s) {
+    for (const RobotView* r : {&s.left, &s.right}) {
+      if (r->plan_id != plan_id || !r->controller_state) return false;
+      const auto& st = *r->controller_state;
+      if (st != "waiting" && st != "tracking" && st != "holding" && st != "done") return false;
+    }
+    return true;
+  };
+  if (auto why = wait_for(accepted, options_.start_delay_s, "both controllers to accept the plan"); !why.empty()) {
+    return fail(why);
+  }
+  log->info("plan {} accepted by both controllers; it starts in {:.1f} s", plan_id,
+            outcome.timing.start_time - wall_now());
+
+  // 4. Follow it to its end plus the settling time, or to the first fault.
+  const double duration = plan.left.back().t;
+  const double end = outcome.timing.start_time + duration + options_.settle_s;
+  double next_print = 0;
+  for (;;) {
+    const double now = wall_now();
+    const double elapsed = now - outcome.timing.start_time;
+    outcome.duration_s = std::max(0.0, elapsed);
+    const MonitorSnapshot s = monitor_.snapshot();
+    {
+      std::lock_guard lock(mutex_);
+      state_.state = elapsed < 0 ? "starting" : "executing";
+      state_.message = "";
+      state_.plan_id = plan_id;
+      state_.elapsed = elapsed;
+      state_.progress = std::clamp(elapsed / duration, 0.0, 1.0);
+      state_.objects_total = s.objects_total;
+      state_.objects_in_net = s.objects_in_net;
+    }
+    if (now >= next_print) {
+      std::cerr << fmt::format("demo: {:5.1f}/{:.1f} s  left {} err {:.3f} m (max {:.3f})  right {} err {:.3f} m (max {:.3f})  objects in net {}/{}\n",
+                               elapsed, duration, s.left.controller_state.value_or("?"), s.left.tracking_error,
+                               s.left.tracking_error_max, s.right.controller_state.value_or("?"),
+                               s.right.tracking_error, s.right.tracking_error_max, s.objects_in_net, s.objects_total);
+      next_print = now + 2.0;
+    }
+    if (auto ended = stack_.first_ended()) return fail(*ended + " during the mission");
+    for (const auto& [robot, r] : {std::pair{"left", s.left}, std::pair{"right", s.right}}) {
+      if (is_bridge_fault(r.bridge_state)) {
+        return fail(fmt::format("bridge-{} is {}: {}", robot, *r.bridge_state, r.bridge_reason));
+      }
+      if (auto fault = controller_fault(robot, r)) return fail(*fault);
+    }
+    if (app::shutdown_requested()) return fail("interrupted");
+    if (s.left.controller_state == "done" && s.right.controller_state == "done") break;
+    if (now >= end) {
+      return fail(fmt::format("controllers not done {:.0f} s after the plan's end (left {}, right {})",
+                              options_.settle_s, s.left.controller_state.value_or("?"),
+                              s.right.controller_state.value_or("?")));
+    }
+    app::wait_for_shutdown(100ms);
+  }
+  publish_final("done", "plan complete");
+  log->info("mission done after {:.1f} s", outcome.duration_s);
+  return outcome;
+}
+
+}  // namespace duo::cli::demo

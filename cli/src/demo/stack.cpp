@@ -1,0 +1,77 @@
+#include "stack.hpp"
+
+#include <fmt/format.h>
+
+#include "duo/services/log.hpp"
+#include "duo/services/time.hpp"
+
+namespace duo::cli::demo {
+namespace fs = std::filesystem;
+
+Stack::Stack(fs::path bin_dir, fs::path out_dir, int domain)
+    : bin_dir_(std::move(bin_dir)), out_dir_(std::move(out_dir)), domain_(std::to_string(domain)) {}
+
+Stack::~Stack() { stop(std::chrono::seconds(5)); }
+
+ChildProcess& Stack::start(const std::string& name, std::vector<std::string> args,
+                           ChildProcess::LineHandler on_stdout) {
+  args.push_back("--domain");
+  args.push_back(domain_);
+  const fs::path log_file = out_dir_ / "logs" / (name + ".log");
+  children_.push_back(std::make_unique<ChildProcess>(name, std::move(args), log_file, std::move(on_stdout)));
+  log::get("demo")->info("started {} (pid {}), log {}", name, children_.back()->pid(), log_file.string());
+  return *children_.back();
+}
+
+void Stack::start_planner() { start("planner", {(bin_dir_ / "duo-planner").string()}); }
+
+void Stack::start_sim(const fs::path& scenario, double net_length) {
+  start("sim",
+        {(bin_dir_ / "duo-sim").string(), fs::absolute(scenario).string(), "--net-length",
+         fmt::format("{:.17g}", net_length), "--pty-dir", (out_dir_ / "pty").string(), "--trace",
+         trace_file().string(), "--speed", "1"},
+        [this](const std::string& line) {
+          sim_output_.on_line(line, services::to_seconds(services::now_stamp()));
+        });
+}
+
+void Stack::start_robot(const std::string& robot, const std::string& port, const std::string& controller) {
+  start("bridge-" + robot, {(bin_dir_ / "duo-bridge").string(), "--robot", robot, "--port", port});
+  start("controller-" + robot,
+        {(bin_dir_ / "duo-controller").string(), "--robot", robot, "--controller", controller});
+}
+
+std::optional<std::string> Stack::first_ended() {
+  for (auto& c : children_) {
+    if (!c->running()) return fmt::format("{} exited with code {}", c->name(), c->exit()->code);
+  }
+  return std::nullopt;
+}
+
+bool Stack::sim_running() {
+  for (auto& c : children_) {
+    if (c->name() == "sim") return c->running();
+  }
+  return false;
+}
+
+void Stack::stop(std::chrono::milliseconds grace) {
+  std::vector<ChildProcess*> order;
+  for (const char* prefix : {"controller-", "bridge-", "sim", "planner"}) {
+    for (auto& c : children_) {
+      if (c->name().rfind(prefix, 0) == 0) order.push_back(c.get());
+    }
+  }
+  stop_all(order, grace);
+}
+
+std::vector<ProcessRecord> Stack::records() const {
+  std::vector<ProcessRecord> out;
+  for (const auto& c : children_) {
+    const auto& e = c->exit();
+    out.push_back({c->name(), e ? e->code : -1, e ? e->max_rss_mb : 0.0});
+  }
+  return out;
+}
+
+}  // namespace duo::cli::demo

@@ -1,0 +1,55 @@
+#pragma once
+// The processes of one demo run, each its own program on the demo's DDS domain: the planning
+// service, the simulator, and per robot a hardware bridge and a controller agent. Logs go to
+// <out>/logs/<name>.log.
+
+#include <chrono>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "child_process.hpp"
+#include "report.hpp"
+#include "sim_output.hpp"
+
+namespace duo::cli::demo {
+
+class Stack {
+ public:
+  Stack(std::filesystem::path bin_dir, std::filesystem::path out_dir, int domain);
+  ~Stack();  // stops whatever is still running
+  Stack(const Stack&) = delete;
+  Stack& operator=(const Stack&) = delete;
+
+  void start_planner();
+  //! duo-sim at real time with its ptys in <out>/pty and its trace in <out>/trace.jsonl.
+  void start_sim(const std::filesystem::path& scenario, double net_length);
+  //! A bridge on `port` and a controller agent for `robot`.
+  void start_robot(const std::string& robot, const std::string& port, const std::string& controller);
+
+  const SimOutput& sim_output() const { return sim_output_; }
+  std::filesystem::path trace_file() const { return out_dir_ / "trace.jsonl"; }
+
+  //! The first started process that has ended, if any (name and exit code).
+  std::optional<std::string> first_ended();
+  bool sim_running();
+
+  //! SIGTERM to every process still running (controllers first, then bridges, the simulator
+  //! and the planner, so nothing drives the wheels of a stopped link), SIGKILL after `grace`.
+  void stop(std::chrono::milliseconds grace);
+  //! Name, exit code and peak RSS of every process started, in start order.
+  std::vector<ProcessRecord> records() const;
+
+ private:
+  ChildProcess& start(const std::string& name, std::vector<std::string> args,
+                      ChildProcess::LineHandler on_stdout = {});
+
+  std::filesystem::path bin_dir_, out_dir_;
+  std::string domain_;
+  SimOutput sim_output_;
+  std::vector<std::unique_ptr<ChildProcess>> children_;  // in start order
+};
+
+}  // namespace duo::cli::demo

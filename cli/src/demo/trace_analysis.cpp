@@ -1,0 +1,109 @@
+#include "trace_analysis.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace duo::cli::demo {
+namespace {
+
+core::Pose2 robot_pose(const nlohmann::json& j) {
+  return {j.at("x").get<double>(), j.at("y").get<double>(), j.at("phi").get<double>()};
+}
+
+}  // namespace
+
+Trace read_trace(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw TraceError(file.string() + ": cannot open the simulator's trace");
+  Trace trace;
+  std::string line;
+  int number = 0;
+  bool cut_short = false;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.empty()) continue;
+    if (cut_short) throw TraceError(file.string() + ":" + std::to_string(number - 1) + ": not JSON");
+    nlohmann::json j;
+    try {
+      j = nlohmann::json::parse(line);
+    } catch (const nlohmann::json::parse_error&) {
+      cut_short = true;  // acceptable only as the last line
+      continue;
+    }
+    if (j.contains("type")) continue;  // the header
+    try {
+      trace.samples.push_back({j.at("t").get<double>(), robot_pose(j.at("left")), robot_pose(j.at("right"))});
+      trace.final_objects.clear();
+      for (const auto& o : j.at("objects")) trace.final_objects.emplace_back(o.at(0).get<double>(), o.at(1).get<double>());
+    } catch (const nlohmann::json::exception& e) {
+      throw TraceError(file.string() + ":" + std::to_string(number) + ": " + e.what());
+    }
+  }
+  if (trace.samples.empty()) throw TraceError(file.string() + ": no samples in the trace");
+  return trace;
+}
+
+core::Vec2 reference_at(const core::Trajectory& trajectory, double plan_time) {
+  if (trajectory.empty()) return {0, 0};
+  if (plan_time <= trajectory.front().t) return {trajectory.front().x, trajectory.front().y};
+  if (plan_time >= trajectory.back().t) return {trajectory.back().x, trajectory.back().y};
+  const auto next = std::upper_bound(trajectory.begin(), trajectory.end(), plan_time,
+                                     [](double t, const core::TrajectoryPoint& p) { return t < p.t; });
+  const auto& b = *next;
+  const auto& a = *(next - 1);
+  const double s = (plan_time - a.t) / (b.t - a.t);
+  return {a.x + s * (b.x - a.x), a.y + s * (b.y - a.y)};
+}
+
+TrackingError tracking_error(const Trace& trace, bool left, const core::Trajectory& reference,
+                             double plan_offset, double mission_end) {
+  TrackingError e;
+  double sum_sq = 0;
+  for (const auto& s : trace.samples) {
+    const double plan_time = s.t - plan_offset;
+    if (plan_time < 0 || plan_time > mission_end) continue;
+    const core::Pose2& p = left ? s.left : s.right;
+    const double d = (p.position() - reference_at(reference, plan_time)).norm();
+    sum_sq += d * d;
+    e.max_m = std::max(e.max_m, d);
+    ++e.samples;
+  }
+  if (e.samples > 0) e.rms_m = std::sqrt(sum_sq / e.samples);
+  return e;
+}
+
+core::Plan executed_plan(const Trace& trace, const core::Plan& planned, double plan_offset,
+                         double mission_end) {
+  core::Plan p;
+  p.scenario = planned.scenario;
+  p.status = planned.status;
+  p.net_length = planned.net_length;
+  p.d_min = planned.d_min;
+  p.d_rest = planned.d_rest;
+  p.step_time = planned.step_time;
+  p.feasible = planned.feasible;
+  double next = 0;
+  for (const auto& s : trace.samples) {
+    const double plan_time = s.t - plan_offset;
+    if (plan_time < next - 1e-9 || plan_time > mission_end) continue;
+    p.left.push_back({plan_time, s.left.x, s.left.y, s.left.phi});
+    p.right.push_back({plan_time, s.right.x, s.right.y, s.right.phi});
+    next += planned.step_time;
+    while (next < plan_time) next += planned.step_time;
+  }
+  return p;
+}
+
+int delivered_objects(const std::vector<core::Vec2>& objects, const core::Pose2& goal_left,
+                      const core::Pose2& goal_right, double net_length) {
+  const core::Vec2 mid = 0.5 * (goal_left.position() + goal_right.position());
+  return static_cast<int>(std::count_if(objects.begin(), objects.end(), [&](const core::Vec2& o) {
+    return (o - mid).norm() <= net_length;
+  }));
+}
+
+}  // namespace duo::cli::demo

@@ -1,0 +1,124 @@
+// The trace's meaning for the report: reference interpolation, tracking error at the same
+// instant, delivered objects (cli.md), and reading the file (header, cut-short last line).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "demo/trace_analysis.hpp"
+
+namespace duo::cli::demo {
+namespace {
+
+namespace fs = std::filesystem;
+
+core::Trajectory line_x(double x0, double x1, double y, double duration, int points) {
+  core::Trajectory t;
+  for (int i = 0; i < points; ++i) {
+    const double s = static_cast<double>(i) / (points - 1);
+    t.push_back({s * duration, x0 + s * (x1 - x0), y, 0.0});
+  }
+  return t;
+}
+
+TEST(DemoTraceTest, ReferenceInterpolatesBetweenPointsAndHoldsTheEnds) {
+  const auto t = line_x(0.0, 1.0, 2.0, 10.0, 11);  // 0.1 m per second
+  EXPECT_NEAR(reference_at(t, 2.5).x(), 0.25, 1e-12);
+  EXPECT_NEAR(reference_at(t, 2.5).y(), 2.0, 1e-12);
+  EXPECT_NEAR(reference_at(t, -3.0).x(), 0.0, 1e-12);  // waiting: the start pose
+  EXPECT_NEAR(reference_at(t, 99.0).x(), 1.0, 1e-12);  // holding: the goal
+  EXPECT_NEAR(reference_at(t, 10.0).x(), 1.0, 1e-12);
+}
+
+TEST(DemoTraceTest, TrackingErrorComparesAtTheSameInstantOfPlanTime) {
+  const auto ref = line_x(0.0, 1.0, 0.0, 10.0, 11);
+  Trace trace;
+  // The simulator started 4 s before the plan: plan time = t - 4. The left robot runs 0.5 s
+  // late (0.05 m behind), the right one is 0.03 m to the side, and samples outside the
+  // mission (before its start) are ignored even though they are far off.
+  for (int i = 0; i <= 700; ++i) {
+    const double t = i * 0.02;
+    const double plan_t = t - 4.0;
+    TraceSample s;
+    s.t = t;
+    s.left = {reference_at(ref, plan_t - 0.5).x(), 0.0, 0.0};
+    s.right = {reference_at(ref, plan_t).x(), 0.03, 0.0};
+    if (plan_t < 0) s.right.y = 5.0;
+    trace.samples.push_back(s);
+  }
+  const auto right = tracking_error(trace, false, ref, 4.0, 10.0);
+  EXPECT_NEAR(right.rms_m, 0.03, 1e-9);
+  EXPECT_NEAR(right.max_m, 0.03, 1e-9);
+  const auto left = tracking_error(trace, true, ref, 4.0, 10.0);
+  EXPECT_NEAR(left.max_m, 0.05, 1e-9);
+  EXPECT_GT(left.rms_m, 0.045);  // 0.05 but for the first half second (0 .. 0.05 m)
+  EXPECT_LT(left.rms_m, 0.05);
+  EXPECT_NEAR(left.samples, 501, 1);  // the ends fall on the boundaries, give or take rounding
+}
+
+TEST(DemoTraceTest, DeliveredMeansWithinTheNetLengthOfTheGoalsMidpoint) {
+  const core::Pose2 gl{2.0, 2.0, 0.0}, gr{2.0, 1.0, 0.0};  // midpoint (2, 1.5)
+  const std::vector<core::Vec2> objects = {{2.0, 1.5}, {3.0, 1.5}, {3.01, 1.5}, {2.0, 0.0}};
+  EXPECT_EQ(delivered_objects(objects, gl, gr, 1.0), 2);  // the centre and exactly 1.0 m
+  EXPECT_EQ(delivered_objects(objects, gl, gr, 1.5), 4);
+  EXPECT_EQ(delivered_objects({}, gl, gr, 1.0), 0);
+}
+
+TEST(DemoTraceTest, ExecutedPlanSamplesTheTraceAtTheStepTime) {
+  Trace trace;
+  for (int i = 0; i <= 100; ++i) trace.samples.push_back({i * 0.02, {i * 0.01, 1.0, 0.0}, {i * 0.01, 0.0, 0.0}});
+  core::Plan planned;
+  planned.step_time = 0.2;
+  const auto p = executed_plan(trace, planned, 0.5, 1.0 + 1e-9);  // plan time 0 .. 1 s of [-0.5, 1.5]
+  ASSERT_EQ(p.left.size(), 6u);
+  EXPECT_NEAR(p.left.front().t, 0.0, 1e-9);
+  EXPECT_NEAR(p.left.back().t, 1.0, 1e-9);
+  EXPECT_NEAR(p.left[1].x, 0.35, 1e-9);  // trace t = 0.7 s
+}
+
+class DemoTraceFileTest : public ::testing::Test {
+ protected:
+  void SetUp() override { file_ = fs::temp_directory_path() / ("duo-demo-trace-" + std::to_string(::getpid()) + ".jsonl"); }
+  void TearDown() override { fs::remove(file_); }
+  void write(const std::string& text) { std::ofstream(file_) << text; }
+  fs::path file_;
+};
+
+const char* kHeader = R"({"type":"header","format":"tetherduo-sim-trace/1","scenario":"x","step":0.001})";
+std::string sample(double t, double x) {
+  return R"({"t":)" + std::to_string(t) + R"(,"left":{"x":)" + std::to_string(x) +
+         R"(,"y":1,"phi":0},"right":{"x":0,"y":0,"phi":0.5},"objects":[[1.5,2.5,0,true]],"net":[],"contacts":{}})";
+}
+
+TEST_F(DemoTraceFileTest, ReadsSamplesAndTheLastObjectsAndSkipsACutShortLastLine) {
+  write(std::string(kHeader) + "\n" + sample(0.0, 0.1) + "\n" + sample(0.02, 0.2) + "\n{\"t\":0.04,\"le");
+  const Trace t = read_trace(file_);
+  ASSERT_EQ(t.samples.size(), 2u);
+  EXPECT_DOUBLE_EQ(t.samples[1].t, 0.02);
+  EXPECT_DOUBLE_EQ(t.samples[1].left.x, 0.2);
+  EXPECT_DOUBLE_EQ(t.samples[1].right.phi, 0.5);
+  ASSERT_EQ(t.final_objects.size(), 1u);
+  EXPECT_DOUBLE_EQ(t.final_objects[0].y(), 2.5);
+}
+
+TEST_F(DemoTraceFileTest, RefusesABrokenLineInTheMiddleNamingItsNumber) {
+  write(std::string(kHeader) + "\nnot json\n" + sample(0.0, 0.1) + "\n");
+  try {
+    read_trace(file_);
+    FAIL() << "a broken line in the middle was accepted";
+  } catch (const TraceError& e) {
+    EXPECT_NE(std::string(e.what()).find(":2:"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(DemoTraceFileTest, RefusesAMissingFieldAndAMissingOrEmptyFile) {
+  write(std::string(kHeader) + "\n" + R"({"t":0,"left":{"x":0}})" + "\n");
+  EXPECT_THROW(read_trace(file_), TraceError);
+  write(std::string(kHeader) + "\n");
+  EXPECT_THROW(read_trace(file_), TraceError);
+  fs::remove(file_);
+  EXPECT_THROW(read_trace(file_), TraceError);
+}
+
+}  // namespace
+}  // namespace duo::cli::demo
