@@ -1,0 +1,144 @@
+// `duo demo` as a real process: the whole job on open-3 (planner, simulator, two bridges, two
+// controllers), a refused scenario, and an interrupt mid-mission.
+#include <gtest/gtest.h>
+
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "duo/services/node.hpp"
+#include "duo/test/domain.hpp"
+#include "duo/test/process.hpp"
+#include "duo/test/wait.hpp"
+
+namespace duo::cli::demo {
+namespace {
+
+using namespace std::chrono_literals;
+namespace fs = std::filesystem;
+
+const fs::path kSource = DUO_SOURCE_DIR;
+
+fs::path temp_dir(const std::string& tag) {
+  const fs::path d = fs::temp_directory_path() / ("duo-demo-" + tag + "-" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  return d;
+}
+
+nlohmann::json read_json(const fs::path& p) {
+  std::ifstream in(p);
+  return nlohmann::json::parse(in);
+}
+
+// Our stack's programs still running on `domain` (every child the demo starts gets --domain).
+std::vector<std::string> leftovers(int domain) {
+  const std::set<std::string> ours = {"duo-sim", "duo-bridge", "duo-controller", "duo-planner"};
+  std::vector<std::string> found;
+  for (const auto& entry : fs::directory_iterator("/proc")) {
+    std::ifstream in(entry.path() / "cmdline");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    std::vector<std::string> args;
+    std::string arg;
+    while (std::getline(ss, arg, '\0')) args.push_back(arg);
+    if (args.empty() || !ours.count(fs::path(args[0]).filename().string())) continue;
+    for (std::size_t i = 0; i + 1 < args.size(); ++i) {
+      if (args[i] == "--domain" && args[i + 1] == std::to_string(domain)) {
+        found.push_back(entry.path().filename().string() + " " + args[0]);
+      }
+    }
+  }
+  return found;
+}
+
+TEST(DemoProgramTest, OpenThreeRunsToSuccessAndWritesReportPlotsAndLogs) {
+  test::DomainLease domain;
+  const fs::path out = temp_dir("open3");
+  const auto r = test::run({test::bin("duo"), "demo", (kSource / "scenarios/open-3.yaml").string(), "--out",
+                            out.string(), "--domain", std::to_string(domain.id())},
+                           140s);
+  ASSERT_TRUE(fs::exists(out / "report.json")) << r.err;
+  const auto j = read_json(out / "report.json");
+  EXPECT_EQ(r.exit_code, 0) << j.dump(2) << "\n" << r.err;
+  EXPECT_EQ(j["scenario"], "open-3");
+  EXPECT_EQ(j["controller"], "mrac");
+  EXPECT_EQ(j["success"], true) << j.dump(2);
+  EXPECT_GT(j["net_length"].get<double>(), 0.3);
+  EXPECT_GT(j["duration_s"].get<double>(), 10.0);
+  EXPECT_EQ(j["objects"]["total"], 3);
+  EXPECT_EQ(j["objects"]["delivered"], 3);
+  EXPECT_EQ(j["collisions"]["robot_robot"], 0);
+  EXPECT_EQ(j["collisions"]["robot_obstacle"], 0);
+  for (const char* robot : {"left", "right"}) {
+    const auto& t = j["tracking"][robot];
+    EXPECT_GT(t["rms_m"].get<double>(), 0.0) << robot;  // a real trace is never exact
+    EXPECT_LE(t["rms_m"].get<double>(), t["max_m"].get<double>()) << robot;
+    EXPECT_LT(t["max_m"].get<double>(), 0.10) << robot;
+  }
+  EXPECT_EQ(j["plan"]["status"], "ok");
+  EXPECT_GE(j["plan"]["N"].get<int>(), 5);
+  EXPECT_GT(j["plan"]["planning_s"].get<double>(), 0.0);
+  std::set<std::string> names;
+  for (const auto& p : j["processes"]) {
+    names.insert(p["name"].get<std::string>());
+    EXPECT_EQ(p["exit"], 0) << p["name"];  // each shut down cleanly on SIGTERM
+    EXPECT_GT(p["max_rss_mb"].get<double>(), 1.0) << p["name"];
+    EXPECT_TRUE(fs::file_size(out / "logs" / (p["name"].get<std::string>() + ".log")) > 0) << p["name"];
+  }
+  const std::set<std::string> expected = {"planner", "sim", "bridge-left", "bridge-right",
+                                          "controller-left", "controller-right"};
+  EXPECT_EQ(names, expected);
+  for (const char* f : {"plan.json", "plan.png", "executed.png", "trace.jsonl"}) {
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  }
+  EXPECT_NE(r.out.find("report: " + (out / "report.json").string()), std::string::npos) << r.out;
+  EXPECT_TRUE(leftovers(domain.id()).empty());
+  fs::remove_all(out);
+}
+
+TEST(DemoProgramTest, BadScenarioExits2WithTheReadersLineAndStartsNothing) {
+  const fs::path out = temp_dir("bad");
+  const auto r = test::run({test::bin("duo"), "demo", std::string(DUO_SHARED_DIR) + "/scenarios/bad/misspelt-key.yaml",
+                            "--out", out.string()},
+                           30s);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("misspelt-key.yaml: robot.radious: unknown key"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+  const auto speed = test::run({test::bin("duo"), "demo", "--speed", "10", "--out", out.string()}, 30s);
+  EXPECT_EQ(speed.exit_code, 2);
+  EXPECT_NE(speed.err.find("--speed: only 1 (real time)"), std::string::npos) << speed.err;
+}
+
+TEST(DemoProgramTest, SigintMidMissionStopsEveryChildAndStillReports) {
+  test::DomainLease domain;
+  const fs::path out = temp_dir("sigint");
+  services::Node node("demo_test", "/duo", domain.id());
+  auto mission = node.create_subscription<duo_msgs::msg::MissionState>("/duo/mission",
+                                                                       services::QosProfile::latched(1));
+  test::Process demo({test::bin("duo"), "demo", (kSource / "scenarios/open-3.yaml").string(), "--out",
+                      out.string(), "--domain", std::to_string(domain.id())});
+  const auto executing = [&] {
+    const auto m = mission->latest();
+    return m && m->state() == "executing" && m->elapsed() > 2.0;
+  };
+  ASSERT_TRUE(test::wait_until(executing, 90s)) << demo.err();
+  demo.signal(SIGINT);
+  const auto code = demo.wait(40s);
+  ASSERT_TRUE(code.has_value()) << "the demo did not end after SIGINT";
+  EXPECT_EQ(*code, 1) << demo.err();
+  EXPECT_TRUE(leftovers(domain.id()).empty());
+  ASSERT_TRUE(fs::exists(out / "report.json"));
+  const auto j = read_json(out / "report.json");
+  EXPECT_EQ(j["success"], false);
+  EXPECT_EQ(j["processes"].size(), 6u);
+  EXPECT_NE(j["failures"].dump().find("interrupted"), std::string::npos) << j.dump(2);
+  EXPECT_TRUE(test::wait_until([&] { return mission->latest() && mission->latest()->state() == "aborted"; }, 5s));
+  fs::remove_all(out);
+}
+
+}  // namespace
+}  // namespace duo::cli::demo
