@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <memory>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -86,7 +88,13 @@ core::Plan Mission::plan(const core::Scenario& scenario) {
   planner_service::RemoteOptions o;
   o.domain_id = domain_;
   o.timeout = std::chrono::milliseconds(static_cast<long>(options_.planning_timeout_s * 1000));
-  o.on_progress = [log](const planner_service::RemoteProgress& p) {
+  // The service reports up to 10 times a second; one line a second (and every new stage) is
+  // enough to show it is working. Progress arrives on one DDS thread.
+  auto last = std::make_shared<std::pair<std::string, std::chrono::steady_clock::time_point>>();
+  o.on_progress = [log, last](const planner_service::RemoteProgress& p) {
+    const auto now = std::chrono::steady_clock::now();
+    if (p.stage == last->first && now - last->second < 1s) return;
+    *last = {p.stage, now};
     log->info("planning {}: iteration {}, cost {:.1f}, {:.1f} s", p.stage, p.iteration, p.cost, p.elapsed_s);
   };
   o.should_cancel = [] { return app::shutdown_requested(); };
