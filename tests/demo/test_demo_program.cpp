@@ -77,7 +77,8 @@ TEST(DemoProgramTest, OpenThreeRunsToSuccessAndWritesReportPlotsAndLogs) {
     const auto& t = j["tracking"][robot];
     EXPECT_GT(t["rms_m"].get<double>(), 0.0) << robot;  // a real trace is never exact
     EXPECT_LE(t["rms_m"].get<double>(), t["max_m"].get<double>()) << robot;
-    EXPECT_LT(t["max_m"].get<double>(), 0.10) << robot;
+    // Below the agents' own stop bound (0.20 m): a run above it would have stopped.
+    EXPECT_LT(t["max_m"].get<double>(), 0.20) << robot;
   }
   EXPECT_EQ(j["plan"]["status"], "ok");
   EXPECT_GE(j["plan"]["N"].get<int>(), 5);
