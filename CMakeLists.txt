@@ -33,6 +33,12 @@ set(DUO_SHARED_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../shared CACHE PATH
     "The shared contracts folder (specs, scenarios, golden vectors)")
 
 if(DUO_BUILD_TESTS)
+  if(NOT EXISTS ${DUO_SHARED_DIR}/spec/plan.md)
+    message(FATAL_ERROR
+      "The tests read the shared contracts (golden vectors, scenarios) from DUO_SHARED_DIR="
+      "'${DUO_SHARED_DIR}', which has no spec/plan.md. Put the shared/ folder beside this "
+      "checkout, pass -DDUO_SHARED_DIR=/path/to/shared, or configure with -DDUO_BUILD_TESTS=OFF.")
+  endif()
   enable_testing()
   include(GoogleTest)
 endif()

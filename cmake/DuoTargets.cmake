@@ -1,9 +1,11 @@
 # Small helpers so every component's CMakeLists reads the same way.
 
-# duo_add_test(NAME name SOURCES a.cpp b.cpp LIBS lib1 lib2 [LABELS l] [TIMEOUT s])
-# One GoogleTest executable; each TEST is discovered as its own CTest test.
+# duo_add_test(NAME name SOURCES a.cpp b.cpp LIBS lib1 lib2 [LABELS l] [TIMEOUT s] [SERIAL])
+# One GoogleTest executable; each TEST is discovered as its own CTest test. SERIAL: its tests
+# run alone (ctest -j runs nothing beside them), for tests of many real-time processes whose
+# deadlines (100 ms stale-pose limits) a loaded 2-core machine would miss.
 function(duo_add_test)
-  cmake_parse_arguments(ARG "" "NAME;TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "SERIAL" "NAME;TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 120)
   endif()
@@ -13,7 +15,11 @@ function(duo_add_test)
   target_compile_definitions(${ARG_NAME} PRIVATE
     DUO_SOURCE_DIR="${DUO_SOURCE_DIR}" DUO_SHARED_DIR="${DUO_SHARED_DIR}"
     DUO_BIN_DIR="${CMAKE_BINARY_DIR}/bin" DUO_TEST_BIN_DIR="${CMAKE_BINARY_DIR}/tests")
+  set(serial)
+  if(ARG_SERIAL)
+    set(serial RUN_SERIAL TRUE)
+  endif()
   gtest_discover_tests(${ARG_NAME}
     DISCOVERY_TIMEOUT 60
-    PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS "${ARG_LABELS}")
+    PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS "${ARG_LABELS}" ${serial})
 endfunction()

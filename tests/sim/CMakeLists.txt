@@ -16,7 +16,7 @@ if(TARGET duo-bridge)
   add_dependencies(sim_bridge_test duo-bridge)
 endif()
 duo_add_test(NAME sim_stack_test SOURCES test_stack_on_sim.cpp
-             LIBS duo_services duo_test_support LABELS sim TIMEOUT 120)
+             LIBS duo_services duo_test_support LABELS sim TIMEOUT 120 SERIAL)
 add_dependencies(sim_stack_test duo-sim)
 foreach(program IN ITEMS duo-bridge duo-controller)
   if(TARGET ${program})
