@@ -7,7 +7,8 @@ add_library(duo_common
   src/log.cpp
   src/config.cpp
   src/app.cpp
-  src/rate_loop.cpp)
+  src/rate_loop.cpp
+  src/domain_lock.cpp)
 target_include_directories(duo_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(duo_common PUBLIC spdlog::spdlog yaml-cpp CLI11::CLI11 Threads::Threads
                                  PRIVATE PkgConfig::SYSTEMD)

@@ -1,7 +1,5 @@
 #include "environment.hpp"
 
-#include <fcntl.h>
-#include <sys/file.h>
 #include <unistd.h>
 
 #include <stdexcept>
@@ -32,25 +30,6 @@ fs::path find_scenario(const std::string& given) {
                                 " exists (run from the repository root or give its path)");
   }
   throw std::invalid_argument("scenario '" + given + "' not found");
-}
-
-DomainClaim::DomainClaim() {
-  for (int id = kFirstDomain; id <= kLastDomain; ++id) {
-    const std::string path = "/tmp/tetherduo-demo-domain-" + std::to_string(id) + ".lock";
-    const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
-    if (fd < 0) continue;
-    if (::flock(fd, LOCK_EX | LOCK_NB) == 0) {
-      id_ = id;
-      fd_ = fd;
-      return;
-    }
-    ::close(fd);
-  }
-  throw std::runtime_error("no free DDS domain id in [10, 99] for the demo; pass --domain N");
-}
-
-DomainClaim::~DomainClaim() {
-  if (fd_ >= 0) ::close(fd_);
 }
 
 }  // namespace duo::cli::demo

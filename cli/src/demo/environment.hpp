@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <string>
 
+#include "duo/services/domain_lock.hpp"
+
 namespace duo::cli::demo {
 
 //! The directory of the running `duo` (build/bin): the other programs live there too.
@@ -15,20 +17,11 @@ std::filesystem::path program_dir();
 //! works from anywhere inside a build. Throws std::invalid_argument naming both places.
 std::filesystem::path find_scenario(const std::string& given);
 
-//! A DDS domain id no other `duo demo` on this machine holds: an flock on
-//! /tmp/tetherduo-demo-domain-<id>.lock over [10, 99] (ids the test leases leave free),
-//! released when the claim (or the process) dies.
-class DomainClaim {
+//! A DDS domain id no other `duo demo` on this machine holds, in [10, 99] (ids the test
+//! leases leave free); released when the claim (or the process) dies.
+class DomainClaim : public app::DomainLock {
  public:
-  DomainClaim();  // throws std::runtime_error when every id is taken
-  ~DomainClaim();
-  DomainClaim(const DomainClaim&) = delete;
-  DomainClaim& operator=(const DomainClaim&) = delete;
-  int id() const { return id_; }
-
- private:
-  int id_{-1};
-  int fd_{-1};
+  DomainClaim() : app::DomainLock(10, 99, "demo") {}  // throws when every id is taken
 };
 
 }  // namespace duo::cli::demo

@@ -1,21 +1,14 @@
 #pragma once
 // Each test runs on a DDS domain of its own, so tests running in parallel never cross.
 
+#include "duo/services/domain_lock.hpp"
+
 namespace duo::test {
 
-//! Claims a DDS domain id no other live test process holds (an flock on
-//! /tmp/tetherduo-test-domain-<id>.lock, released when the lease dies, also on a crash).
-class DomainLease {
+//! A domain id in [100, 230] no other live test process holds (the demo takes 10-99).
+class DomainLease : public app::DomainLock {
  public:
-  DomainLease();
-  ~DomainLease();
-  DomainLease(const DomainLease&) = delete;
-  DomainLease& operator=(const DomainLease&) = delete;
-  int id() const { return id_; }
-
- private:
-  int id_{-1};
-  int fd_{-1};
+  DomainLease() : app::DomainLock(100, 230, "test", /*spread=*/true) {}
 };
 
 }  // namespace duo::test
