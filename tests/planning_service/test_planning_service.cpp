@@ -3,6 +3,7 @@
 
 #include <csignal>
 #include <fstream>
+#include <functional>
 #include <thread>
 
 #include "duo/planner/planner.hpp"
@@ -69,6 +70,22 @@ class PlanningService : public ::testing::Test {
       EXPECT_EQ(service_->wait(20s), std::optional<int>(0)) << service_->err();
     }
     std::remove(config_.c_str());
+  }
+  // Plans a long task (paper-sim) remotely and, once the service is working on it, does
+  // `meanwhile` to the service; returns what the client got.
+  Plan plan_long_task_and(const std::function<void()>& meanwhile) {
+    Plan result;
+    std::atomic<bool> started{false};
+    std::thread client([&] {
+      auto o = options(60s);
+      o.on_progress = [&](const auto& p) { started = started || p.stage != "queued"; };
+      result = plan_remote(load("paper-sim"), o);
+    });
+    const bool working = duo::test::wait_until([&] { return started.load(); }, 60s);
+    EXPECT_TRUE(working) << "the service never started on the task";
+    meanwhile();
+    client.join();
+    return result;
   }
   RemoteOptions options(std::chrono::milliseconds timeout = 120s) {
     RemoteOptions o;
@@ -198,16 +215,7 @@ TEST_F(PlanningService, BeyondTheQueueRequestsAreRefusedBusy) {
 
 TEST_F(PlanningService, KillingTheServiceMidRequestGivesTheClientAnError) {
   start(1, 2);
-  Plan result;
-  std::atomic<bool> started{false};
-  std::thread client([&] {
-    auto o = options(60s);
-    o.on_progress = [&](const auto& p) { started = started || p.stage != "queued"; };
-    result = plan_remote(load("paper-sim"), o);
-  });
-  ASSERT_TRUE(duo::test::wait_until([&] { return started.load(); }, 60s));
-  service_->signal(SIGKILL);
-  client.join();
+  const Plan result = plan_long_task_and([&] { service_->signal(SIGKILL); });
   service_.reset();
   EXPECT_EQ(result.status, PlanStatus::kError);
   EXPECT_NE(result.message.find("went away"), std::string::npos) << result.message;
@@ -215,16 +223,7 @@ TEST_F(PlanningService, KillingTheServiceMidRequestGivesTheClientAnError) {
 
 TEST_F(PlanningService, SigtermRepliesShuttingDownToWorkInFlight) {
   start(1, 2);
-  Plan result;
-  std::atomic<bool> started{false};
-  std::thread client([&] {
-    auto o = options(60s);
-    o.on_progress = [&](const auto& p) { started = started || p.stage != "queued"; };
-    result = plan_remote(load("paper-sim"), o);
-  });
-  ASSERT_TRUE(duo::test::wait_until([&] { return started.load(); }, 60s));
-  service_->signal(SIGTERM);
-  client.join();
+  const Plan result = plan_long_task_and([&] { service_->signal(SIGTERM); });
   EXPECT_EQ(service_->wait(20s), std::optional<int>(0)) << service_->err();
   service_.reset();
   EXPECT_EQ(result.status, PlanStatus::kError);
