@@ -26,8 +26,17 @@ void OccupancyGrid::set_occupied(int ix, int iy, bool occupied) {
 }
 
 Eigen::Vector2i OccupancyGrid::cell_of(const Vec2& p) const {
+  // Far outside the map every cell is the same (outside = obstacle), so clamp before the cast:
+  // a huge or non-finite coordinate must not overflow int (found by fuzz_plan).
+  constexpr double kFar = 1 << 24;
+  const auto index = [](double v) {
+    v = std::floor(v);
+    if (!(v > -kFar)) v = -kFar;  // also NaN
+    if (v > kFar) v = kFar;
+    return static_cast<int>(v);
+  };
   const Vec2 q = (p - origin_) / resolution_;
-  return {static_cast<int>(std::floor(q.x())), static_cast<int>(std::floor(q.y()))};
+  return {index(q.x()), index(q.y())};
 }
 
 Vec2 OccupancyGrid::cell_center(int ix, int iy) const {

@@ -26,7 +26,8 @@ std::string one_line(std::string s) {
 }
 
 [[noreturn]] void fail(const std::string& file, const std::string& key, const std::string& what) {
-  throw PlanFileError("error: " + file + (key.empty() ? "" : ": " + key) + ": " + one_line(what));
+  // One line, whatever the file puts in its key names (found by fuzz_plan: a key with "\n").
+  throw PlanFileError(one_line("error: " + file + (key.empty() ? "" : ": " + key) + ": " + what));
 }
 
 std::string render(const json& j) {

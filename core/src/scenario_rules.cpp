@@ -110,10 +110,20 @@ bool valid_name(const std::string& name) {
 
 }  // namespace
 
+namespace {
+// The refusal is one line of stderr, whatever a file puts in its key names or values.
+std::string one_line(std::string s) {
+  for (auto& c : s) {
+    if (c == '\n' || c == '\r') c = ' ';
+  }
+  return s;
+}
+}  // namespace
+
 ScenarioError::ScenarioError(const std::string& file, const std::string& key_path,
                              const std::string& what)
-    : std::runtime_error("error: " + file + (key_path.empty() ? "" : ": " + key_path) + ": " +
-                         what),
+    : std::runtime_error(one_line("error: " + file + (key_path.empty() ? "" : ": " + key_path) +
+                                  ": " + what)),
       file_(file),
       key_path_(key_path) {}
 

@@ -24,13 +24,16 @@ ExternalProject_Add(duo_fuzzers
   USES_TERMINAL_BUILD ON)
 
 # A bounded run each: ~25 s, new inputs into a scratch corpus in the build tree, the seeds
-# read from the source tree. Any crash, leak, uncaught exception or slow input fails the test.
+# read from the source tree, with a fixed random seed so a CI run is reproducible (fuzz longer
+# by hand, without -seed, to explore). Any crash, leak, uncaught exception or slow input fails
+# the test.
 set(duo_fuzz_seconds 25 CACHE STRING "Seconds each fuzzer runs under ctest")
 function(duo_fuzz_test name)
   set(scratch ${CMAKE_CURRENT_BINARY_DIR}/corpus/${name})
   file(MAKE_DIRECTORY ${scratch})
   add_test(NAME core_fuzz_${name}
            COMMAND ${duo_fuzz_bin}/fuzz_${name} -max_total_time=${duo_fuzz_seconds} -timeout=10
+                   -seed=1
                    -rss_limit_mb=2048 -max_len=16384 -print_final_stats=1
                    -artifact_prefix=${scratch}/ ${scratch} ${ARGN})
   set_tests_properties(core_fuzz_${name} PROPERTIES LABELS "core;fuzz"
