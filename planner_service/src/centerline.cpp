@@ -348,3 +348,27 @@ std::vector<core::Pose2> resample(const std::vector<core::Vec2>& polyline, int n
 }
 
 }  // namespace duo::planner
+
+namespace duo::planner {
+
+void smooth_headings(std::vector<core::Pose2>& poses, double window) {
+  if (poses.size() < 3 || !(window > 0)) return;
+  std::vector<double> arc(poses.size(), 0.0);
+  for (std::size_t i = 1; i < poses.size(); ++i) arc[i] = arc[i - 1] + (poses[i].position() - poses[i - 1].position()).norm();
+  const double first = poses.front().phi, last = poses.back().phi;
+  for (int pass = 0; pass < 2; ++pass) {  // two box passes: a triangular average
+    std::vector<double> src(poses.size());
+    for (std::size_t i = 0; i < poses.size(); ++i) src[i] = poses[i].phi;
+    std::size_t lo = 0, hi = 0;
+    double sum = 0.0;
+    for (std::size_t i = 0; i < poses.size(); ++i) {
+      while (hi < poses.size() && arc[hi] <= arc[i] + 0.5 * window) sum += src[hi++];
+      while (arc[lo] < arc[i] - 0.5 * window) sum -= src[lo++];
+      poses[i].phi = sum / static_cast<double>(hi - lo);
+    }
+  }
+  poses.front().phi = first;
+  poses.back().phi = last;
+}
+
+}  // namespace duo::planner

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <mutex>
+#include <optional>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
@@ -16,6 +17,7 @@
 #include "duo/planner/centerline.hpp"
 #include "duo/planner/cost_report.hpp"
 #include "duo/planner/net_length.hpp"
+#include "duo/planner/offset_profile.hpp"
 #include "duo/planner/trajectory_optimizer.hpp"
 #include "duo/services/log.hpp"
 
@@ -23,6 +25,10 @@ namespace duo::planner {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// The centerline's normals are averaged over this much arc before the robots are placed on
+// them [m] (centerline.hpp, smooth_headings).
+constexpr double kNormalSmoothing = 0.3;
 
 // Thrown inside a plan when the caller's stop request ended it; caught in plan().
 struct StopRequested : std::runtime_error {
@@ -75,12 +81,16 @@ class PlanRun {
   };
   struct Route {
     Centerline centerline;
-    std::vector<core::Pose2> poses;  // resampled to N
+    DuoPath fine;                    // both robots on the 1 cm resampling
+    std::vector<double> picks;       // the N points, as fractional indices into `fine`
+    std::vector<int> unspanned;      // circles the offsets could not span
   };
   Route route_for(double net_length) const;
   DuoPath baseline_for(const Route& route, double net_length) const;
   core::Plan plan_for_length(double net_length, StageTimes* times) const;
   BaselineOptions baseline_options(double net_length) const;
+  OffsetProfileOptions offset_options(double net_length) const;
+  core::FeasibilityReport check_path(const DuoPath& path, double net_length) const;
 
   const core::Scenario& scenario_;
   const PlanRequestOptions& options_;
@@ -101,23 +111,39 @@ PlanRun::Route PlanRun::route_for(double net_length) const {
   co.waypoint_slack = std::clamp(std::min(0.3 * net_length, 0.45 * net_length - widest - 0.02), 0.0, 1.0);
   Route r;
   r.centerline = build_centerline(scenario_, field_, co);  // NoPathError names the leg
-  // Resample by the duo's own progress, not the centerline's: on a fine (1 cm) resampling,
-  // each step counts as the longer of the two robots' baseline steps (or its turn, scaled
-  // to a length), so the outer robot of a turn gets as many points as it travels.
+  // Stage 2 runs on a fine (1 cm) resampling: the offsets of the robots along each normal
+  // (Eqs. 1-3 as the preference and requirement of one search, offset_profile.hpp), then
+  // the robots' own headings.
   const int fine_n = std::max(50, static_cast<int>(std::ceil(r.centerline.length / 0.01)) + 1);
-  const std::vector<core::Pose2> fine =
+  std::vector<core::Pose2> fine =
       resample(r.centerline.polyline, fine_n, scenario_.start_left.phi, scenario_.goal_left.phi);
-  const DuoPath fb = build_baseline(fine, scenario_.circles, baseline_options(net_length));
+  smooth_headings(fine, kNormalSmoothing);
+  const std::optional<OffsetProfile> profile = plan_offsets(fine, field_, scenario_.circles, offset_options(net_length));
+  if (profile) {
+    r.fine = place_robots(fine, scenario_.circles, *profile, scenario_.start_left.phi, scenario_.start_right.phi,
+                          scenario_.goal_left.phi, scenario_.goal_right.phi);
+    r.unspanned = profile->unspanned;
+  } else {
+    // The duo does not fit side by side somewhere: Eqs. 1-3 point by point, for the
+    // optimiser to repair.
+    r.fine = build_baseline(fine, scenario_.circles, baseline_options(net_length));
+    duo::log::get("planner")->debug("baseline for net {:.3f} m: no offset profile, Eqs. 1-3 point by point",
+                                    net_length);
+  }
+  // Resample by the duo's own progress, not the centerline's: each fine step counts as the
+  // longest of the two robots' steps and their turns (scaled to a length), so the outer
+  // robot of a turn gets as many points as it travels, and a robot turning on the spot as
+  // many as it turns.
   const double turn_scale = scenario_.planner.step_length_max / scenario_.planner.step_turn_max;
   std::vector<double> progress(fine.size(), 0.0);
-  double robot_length = 0.0, turn = 0.0;
+  double turn = 0.0;
   for (std::size_t k = 1; k < fine.size(); ++k) {
-    const double dl = (fb.left[k].head<2>() - fb.left[k - 1].head<2>()).norm();
-    const double dr = (fb.right[k].head<2>() - fb.right[k - 1].head<2>()).norm();
-    const double dphi = std::abs(fine[k].phi - fine[k - 1].phi);
-    progress[k] = progress[k - 1] + std::max({dl, dr, dphi * turn_scale});
-    robot_length += std::max(dl, dr);
-    turn += dphi;
+    const double dl = (r.fine.left[k].head<2>() - r.fine.left[k - 1].head<2>()).norm();
+    const double dr = (r.fine.right[k].head<2>() - r.fine.right[k - 1].head<2>()).norm();
+    const double tl = std::abs(r.fine.left[k][2] - r.fine.left[k - 1][2]);
+    const double tr = std::abs(r.fine.right[k][2] - r.fine.right[k - 1][2]);
+    progress[k] = progress[k - 1] + std::max({dl, dr, tl * turn_scale, tr * turn_scale});
+    turn += std::max(tl, tr);
   }
   const int n = scenario_.planner.N ? *scenario_.planner.N
                                     : auto_point_count(scenario_, r.centerline.length, progress.back(), turn);
@@ -127,14 +153,19 @@ PlanRun::Route PlanRun::route_for(double net_length) const {
                                              std::to_string(options_.limits.max_N));
   }
   if (n < 5) throw StageError(Stage::kCenterline, "N must be at least 5, got " + std::to_string(n));
-  r.poses.resize(static_cast<std::size_t>(n));
+  // Point i sits at progress i / (n - 1) of the total, interpolated between fine points: a
+  // fine step that turns a robot more than a point may (a cusp) is spread over several.
+  r.picks.resize(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) {
     const double target = progress.back() * i / (n - 1);
     const auto it = std::lower_bound(progress.begin(), progress.end(), target);
-    r.poses[static_cast<std::size_t>(i)] = fine[static_cast<std::size_t>(std::min<long>(it - progress.begin(), fine_n - 1))];
+    const std::size_t k = static_cast<std::size_t>(std::clamp<long>(it - progress.begin(), 1, fine_n - 1));
+    const double span = progress[k] - progress[k - 1];
+    const double f = span > 0 ? std::clamp((target - progress[k - 1]) / span, 0.0, 1.0) : 1.0;
+    r.picks[static_cast<std::size_t>(i)] = static_cast<double>(k - 1) + f;
   }
-  r.poses.front() = fine.front();
-  r.poses.back() = fine.back();
+  r.picks.front() = 0.0;
+  r.picks.back() = static_cast<double>(fine.size() - 1);
   duo::log::get("planner")->debug("centerline for net {:.3f} m: {:.2f} m through {} circles, N = {}", net_length,
                                   r.centerline.length, scenario_.circles.size(), n);
   return r;
@@ -149,8 +180,32 @@ BaselineOptions PlanRun::baseline_options(double net_length) const {
   return bo;
 }
 
-DuoPath PlanRun::baseline_for(const Route& route, double net_length) const {
-  DuoPath b = build_baseline(route.poses, scenario_.circles, baseline_options(net_length));
+OffsetProfileOptions PlanRun::offset_options(double net_length) const {
+  const BaselineOptions bo = baseline_options(net_length);
+  OffsetProfileOptions o;
+  o.half_separation_start = bo.half_separation_start;
+  o.half_separation_goal = bo.half_separation_goal;
+  // A little inside the optimiser's own rows (trajectory_optimizer.hpp), so the baseline
+  // starts feasible for them after smoothing and retiming.
+  o.separation_min = core::separation_min(net_length, scenario_.robot_radius) + 0.03;
+  // Up to nearly the whole net: spanning two circles the centerline passes between can
+  // take all of it (lab-8's objects 1 and 2 need 1.31 m of a 1.45 m net).
+  o.separation_max = std::max(net_length - 0.03, o.separation_min);
+  o.robot_clearance = std::max(scenario_.planner.safety_margin, scenario_.robot_radius);
+  o.circle_pad = 0.0;  // the circle already holds the safety margin
+  o.chord_clearance = 0.06;
+  o.reach = std::min(o.separation_max, 1.6);
+  return o;
+}
+
+DuoPath PlanRun::baseline_for(const Route& route, double /*net_length*/) const {
+  DuoPath b;
+  for (double pick : route.picks) {
+    const std::size_t k = std::min(static_cast<std::size_t>(pick), route.fine.left.size() - 2);
+    const double f = pick - static_cast<double>(k);
+    b.left.push_back((1 - f) * route.fine.left[k] + f * route.fine.left[k + 1]);
+    b.right.push_back((1 - f) * route.fine.right[k] + f * route.fine.right[k + 1]);
+  }
   // The ends are the scenario's poses exactly; headings stay unwrapped along each path.
   auto pin = [](RobotPath& p, const core::Pose2& start, const core::Pose2& goal) {
     p.front() = State(start.x, start.y, start.phi);
@@ -170,6 +225,15 @@ core::Trajectory to_trajectory(const RobotPath& p, double step_time) {
     t.push_back({static_cast<double>(i) * step_time, p[i][0], p[i][1], core::wrap_angle(p[i][2])});
   }
   return t;
+}
+
+core::FeasibilityReport PlanRun::check_path(const DuoPath& path, double net_length) const {
+  core::Plan plan;
+  plan.net_length = net_length;
+  plan.step_time = scenario_.planner.step_time;
+  plan.left = to_trajectory(path.left, plan.step_time);
+  plan.right = to_trajectory(path.right, plan.step_time);
+  return core::check_plan(scenario_, plan);
 }
 
 core::Plan PlanRun::plan_for_length(double net_length, StageTimes* times) const {
@@ -193,6 +257,9 @@ core::Plan PlanRun::plan_for_length(double net_length, StageTimes* times) const 
   control.should_stop = [this] { return should_stop(); };
   control.on_iteration = [this, net_length](int iter, double cost) {
     report(Stage::kOptimize, iter, cost, net_length);
+  };
+  control.infeasibility = [this, net_length](const DuoPath& path) {
+    return static_cast<double>(check_path(path, net_length).violations.size());
   };
   const OptimizerResult r = optimizer.run(baseline, control);
   times->optimize = seconds_since(t1);

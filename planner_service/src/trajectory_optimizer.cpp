@@ -98,13 +98,27 @@ OptimizerResult TrajectoryOptimizer::run(const DuoPath& baseline, const RunContr
   hs.clearance_min = std::max(po.safety_margin, scenario_.robot_radius) + m.clearance_extra;
   hs.chord_clearance_min = m.chord_clearance;
   hs.chord_sample_spacing = m.chord_sample_spacing;
-  hs.object_clearance = scenario_.robot_radius;
+  hs.object_clearance = scenario_.robot_radius + m.object_extra;
   hs.separation_margin = m.separation;
   internal::IpoptSettings ipopt;
   ipopt.max_iterations = settings_.ipopt_max_iterations;
 
   OptimizerResult result;
   result.path = baseline;
+  // The best path so far by (infeasibility, cost), when the caller can score paths.
+  DuoPath best = baseline;
+  double best_score = control.infeasibility ? control.infeasibility(baseline) : 0.0;
+  double best_cost = std::numeric_limits<double>::infinity();
+  auto consider = [&](int step, double cost) {
+    if (!control.infeasibility) return;
+    const double score = control.infeasibility(result.path);
+    if (score < best_score || (score == best_score && cost < best_cost)) {
+      best = result.path;
+      best_score = score;
+      best_cost = cost;
+      result.best_half_step = step;
+    }
+  };
   for (int step = 1; step <= settings_.iterations; ++step) {
     const bool left = step % 2 == 1;
     RobotPath& mine = left ? result.path.left : result.path.right;
@@ -151,6 +165,7 @@ OptimizerResult TrajectoryOptimizer::run(const DuoPath& baseline, const RunContr
     }
     if (accept) {
       mine = problem.path();
+      consider(step, cost_after);
     } else {
       result.notes.push_back("half-step " + std::to_string(step) + " (" + (left ? "left" : "right") +
                              "): " + outcome.message);
@@ -160,6 +175,7 @@ OptimizerResult TrajectoryOptimizer::run(const DuoPath& baseline, const RunContr
       break;
     }
   }
+  if (control.infeasibility) result.path = best;
   return result;
 }
 

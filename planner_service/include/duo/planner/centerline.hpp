@@ -65,6 +65,12 @@ Centerline build_centerline(const core::Scenario& scenario, const core::Distance
 std::vector<core::Pose2> resample(const std::vector<core::Vec2>& polyline, int n,
                                   double start_heading, double goal_heading);
 
+//! Averages the (unwrapped) headings of densely resampled poses over `window` metres of arc
+//! (triangular), ends kept. A polyline's tangent jumps at every vertex, and the robots' points
+//! on its normals would jump with it (by offset x angle); averaged, each corner becomes a turn
+//! of radius about window / angle.
+void smooth_headings(std::vector<core::Pose2>& poses, double window);
+
 //! Length of a polyline [m].
 double polyline_length(const std::vector<core::Vec2>& polyline);
 

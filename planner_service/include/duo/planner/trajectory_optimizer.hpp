@@ -19,7 +19,10 @@ struct OptimizerMargins {
   double step_length_factor{0.99};  // DeltaL_max shrunk by this (check 2 allows +1 %)
   double step_turn_factor{0.99};
   double heading_tolerance{0.30};   // [rad]; check 8 allows 0.35
-  double clearance_extra{0.01};     // robot points keep radius + this [m]; check 4 allows -0.02
+  double clearance_extra{0.0};      // robot points keep radius + this [m]; check 4 allows -0.02
+  double object_extra{-0.01};       // robots keep radius + size / sqrt 2 + this from objects [m];
+                                    // check 5 allows -0.02 (lab-8's object 4 is 0.461 m from an
+                                    // obstacle: room for 0.235 + 0.21 and no more)
   double chord_clearance{0.04};     // net chord samples keep this [m] (non-enclosure)
   double chord_sample_spacing{0.04};// [m]
   double separation{0.005};         // inside [d_min, d_max] [m]
@@ -47,12 +50,17 @@ struct OptimizerResult {
   std::string last_status;  // Ipopt's status of the last half-step
   bool stopped{false};      // the caller's stop request ended it early
   std::vector<std::string> notes;  // half-steps whose result was refused, and why
+  int best_half_step{0};           // which half-step's path was returned (0 = the baseline)
 };
 
 //! Polled and called from inside the solver loop.
 struct RunControl {
   std::function<bool()> should_stop;
   std::function<void(int ipopt_iteration, double cost)> on_iteration;
+  //! How far a path is from feasible (e.g. plan.md's failed checks; 0 = feasible). When set,
+  //! run() returns the best path it saw, the baseline included, by this score and then by
+  //! cost: a half-step that trades one violation for several never makes the plan worse.
+  std::function<double(const DuoPath&)> infeasibility;
 };
 
 class TrajectoryOptimizer {
