@@ -38,6 +38,7 @@ struct Stage {
   double arc{0.0};                 // arc length at that pose [m]
   core::Vec2 c, t, n;              // position, tangent, normal (+90 degrees)
   std::vector<char> robot_ok;      // a robot may stand at bin i
+  std::vector<char> on_circle;     // bin i is inside a circle
   std::vector<int> blocked_before; // obstacle bins strictly below bin i (prefix count)
 };
 
@@ -140,15 +141,17 @@ void OffsetSearch::build_stages(const std::vector<core::Pose2>& centerline, cons
     st.t = core::Vec2(std::cos(centerline[p].phi), std::sin(centerline[p].phi));
     st.n = core::Vec2(-st.t.y(), st.t.x());
     st.robot_ok.assign(static_cast<std::size_t>(b_), 0);
+    st.on_circle.assign(static_cast<std::size_t>(b_), 0);
     st.blocked_before.assign(static_cast<std::size_t>(b_) + 1, 0);
     for (int i = 0; i < b_; ++i) {
       const core::Vec2 q = st.c + offset(i) * st.n;
       const double clearance = field.distance(q);
-      bool ok = clearance >= o_.robot_clearance;
+      bool inside = false;
       for (const core::Circle& circle : circles) {
-        if (ok && (q - circle.center).norm() < circle.radius + o_.circle_pad) ok = false;
+        if ((q - circle.center).norm() < circle.radius + o_.circle_pad) inside = true;
       }
-      st.robot_ok[static_cast<std::size_t>(i)] = ok;
+      st.robot_ok[static_cast<std::size_t>(i)] = clearance >= o_.robot_clearance && !inside;
+      st.on_circle[static_cast<std::size_t>(i)] = inside;
       st.blocked_before[static_cast<std::size_t>(i) + 1] =
           st.blocked_before[static_cast<std::size_t>(i)] + (clearance < o_.chord_clearance ? 1 : 0);
     }
@@ -218,7 +221,12 @@ OffsetSearch::Result OffsetSearch::run(const std::vector<SpanWindow>& windows, c
         if (!soft && (!b_ok || !chord_ok)) continue;  // a robot on something, or an obstacle on the chord
         const double ob = offset(b);
         double here = ds * ((oa - l) * (oa - l) + (ob + l) * (ob + l));
-        if (soft) here += kRelaxedPenalty * ((a_ok ? 0 : 1) + (b_ok ? 0 : 1) + (chord_ok ? 0 : 1));
+        if (soft) {
+          // Standing on an object is much worse than grazing an obstacle's margin: the one
+          // loses the object, the other is what the optimiser repairs best.
+          const int circles_hit = st.on_circle[static_cast<std::size_t>(a)] + st.on_circle[static_cast<std::size_t>(b)];
+          here += kRelaxedPenalty * ((a_ok ? 0 : 1) + (b_ok ? 0 : 1) + (chord_ok ? 0 : 1) + 10 * circles_hit);
+        }
         if (st.arc <= o_.hold_ends) here += end_weight * ((oa - l0) * (oa - l0) + (ob + l0) * (ob + l0));
         if (st.arc >= stages_.back().arc - o_.hold_ends) {
           here += end_weight * ((oa - l1) * (oa - l1) + (ob + l1) * (ob + l1));
