@@ -19,7 +19,7 @@ constexpr float kInf = std::numeric_limits<float>::infinity();
 // obstacles and circles sweep across the normal line faster than the centerline advances,
 // so one bin per stage (the nominal slope) is not always enough to keep clear of them;
 // larger moves cost quadratically.
-constexpr int kMaxMove = 6;
+constexpr int kMaxMove = 12;
 // A robot's heading on the fine path is the direction of its motion over this distance:
 // over 1 cm steps the offsets' rounding would make it jitter.
 constexpr double kHeadingLookahead = 0.03;
@@ -30,7 +30,7 @@ constexpr int kMoves = 2 * kMaxMove + 1;
 constexpr double kRelaxedPenalty = 10.0;
 constexpr int kRelaxedHalfWidth = 5;   // stages either side of the one where the search died
 constexpr int kRelaxRoundsMax = 20;
-constexpr std::uint8_t kStay = kMaxMove * kMoves + kMaxMove;
+constexpr std::uint16_t kStay = kMaxMove * kMoves + kMaxMove;
 
 // One stage of the search: a centerline pose and what each offset bin allows there.
 struct Stage {
@@ -164,7 +164,7 @@ OffsetSearch::Result OffsetSearch::run(const std::vector<SpanWindow>& windows, c
   const int sep_lo = static_cast<int>(std::ceil(o_.separation_min / o_.bin - 1e-9));
   const int sep_hi = static_cast<int>(std::floor(o_.separation_max / o_.bin + 1e-9));
   std::vector<float> prev(cells, kInf), cur(cells, kInf);
-  std::vector<std::vector<std::uint8_t>> back(stages_.size(), std::vector<std::uint8_t>(cells, kStay));
+  std::vector<std::vector<std::uint16_t>> back(stages_.size(), std::vector<std::uint16_t>(cells, kStay));
   std::vector<float> row_best(cells, kInf);
   std::vector<std::uint8_t> row_move(cells, kMaxMove);
   std::array<float, kMoves> move_cost{};
@@ -232,7 +232,7 @@ OffsetSearch::Result OffsetSearch::run(const std::vector<SpanWindow>& windows, c
           here += end_weight * ((oa - l1) * (oa - l1) + (ob + l1) * (ob + l1));
         }
         float best = s == 0 ? 0.0f : kInf;
-        std::uint8_t code = kStay;
+        std::uint16_t code = kStay;
         if (s > 0) {
           for (int da = -kMaxMove; da <= kMaxMove; ++da) {
             const int pa = a + da;
@@ -241,7 +241,7 @@ OffsetSearch::Result OffsetSearch::run(const std::vector<SpanWindow>& windows, c
             const float v = row_best[via] + move_cost[static_cast<std::size_t>(da + kMaxMove)];
             if (v < best) {
               best = v;
-              code = static_cast<std::uint8_t>((da + kMaxMove) * kMoves + row_move[via]);
+              code = static_cast<std::uint16_t>((da + kMaxMove) * kMoves + row_move[via]);
             }
           }
         }
@@ -265,7 +265,7 @@ OffsetSearch::Result OffsetSearch::run(const std::vector<SpanWindow>& windows, c
   for (std::size_t s = stages_.size(); s-- > 0;) {
     result.left[s] = a;
     result.right[s] = b;
-    const std::uint8_t code = back[s][static_cast<std::size_t>(a) * b_ + b];
+    const std::uint16_t code = back[s][static_cast<std::size_t>(a) * b_ + b];
     a += code / kMoves - kMaxMove;
     b += code % kMoves - kMaxMove;
   }

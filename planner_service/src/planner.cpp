@@ -108,7 +108,7 @@ PlanRun::Route PlanRun::route_for(double net_length) const {
   // from that side, which needs 2 (slack + circle radius) within 90 % of the net.
   double widest = 0.0;
   for (const core::Circle& c : scenario_.circles) widest = std::max(widest, c.radius);
-  co.waypoint_slack = std::clamp(std::min(0.3 * net_length, 0.45 * net_length - widest - 0.02), 0.0, 1.0);
+  co.waypoint_slack = std::clamp(std::min(0.3 * net_length, 0.45 * net_length - widest - 0.02), 0.0, 0.5);
   Route r;
   r.centerline = build_centerline(scenario_, field_, co);  // NoPathError names the leg
   // Stage 2 runs on a fine (1 cm) resampling: the offsets of the robots along each normal
@@ -191,7 +191,7 @@ OffsetProfileOptions PlanRun::offset_options(double net_length) const {
   // Up to nearly the whole net: spanning two circles the centerline passes between can
   // take all of it (lab-8's objects 1 and 2 need 1.31 m of a 1.45 m net).
   o.separation_max = std::max(net_length - 0.03, o.separation_min);
-  o.robot_clearance = std::max(scenario_.planner.safety_margin, scenario_.robot_radius);
+  o.robot_clearance = std::max(scenario_.planner.safety_margin, scenario_.robot_radius) + 0.005;
   o.circle_pad = 0.0;  // the circle already holds the safety margin
   o.chord_clearance = 0.06;
   o.reach = std::min(o.separation_max, 1.6);
@@ -409,7 +409,7 @@ core::Plan PlanRun::run() {
 
 int auto_point_count(const core::Scenario& scenario, double centerline_length_m, double robot_path_length_m,
                      double total_turn_rad) {
-  const double spare = 0.7;  // use at most 70 % of each step limit
+  const double spare = 0.85;  // use at most 85 % of each step limit
   const double by_length = std::max(centerline_length_m, robot_path_length_m) /
                            (spare * scenario.planner.step_length_max);
   const double by_turn = total_turn_rad / (spare * scenario.planner.step_turn_max);

@@ -19,7 +19,7 @@ struct OptimizerMargins {
   double step_length_factor{0.99};  // DeltaL_max shrunk by this (check 2 allows +1 %)
   double step_turn_factor{0.99};
   double heading_tolerance{0.30};   // [rad]; check 8 allows 0.35
-  double clearance_extra{0.0};      // robot points keep radius + this [m]; check 4 allows -0.02
+  double clearance_extra{0.003};    // robot points keep radius + this [m]; check 4 allows -0.02
   double object_extra{-0.01};       // robots keep radius + size / sqrt 2 + this from objects [m];
                                     // check 5 allows -0.02 (lab-8's object 4 is 0.461 m from an
                                     // obstacle: room for 0.235 + 0.21 and no more)
@@ -31,7 +31,7 @@ struct OptimizerMargins {
 struct OptimizerSettings {
   double net_length{1.45};  // d_max [m]
   int iterations{8};        // N_total
-  int ipopt_max_iterations{150};
+  int ipopt_max_iterations{60};
   OptimizerMargins margins;
   void validate() const;    // throws std::invalid_argument naming the field
 };
