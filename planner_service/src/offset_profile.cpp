@@ -399,14 +399,13 @@ void set_headings_from_motion(RobotPath& path, double start_phi, double end_phi,
   // the end heading. A greedy choice (the nearer of the two) keeps a robot reversing after
   // one cusp for the rest of the path; this one turns it round where that is cheapest.
   constexpr double kReversePerMetre = 1.0;  // [rad of turning per metre driven backwards]
-  std::vector<std::array<double, 2>> cost(n, {0.0, 0.0});
   std::vector<std::array<std::uint8_t, 2>> from(n, {0, 1});
   std::array<double, 2> last_cost{0.0, std::numeric_limits<double>::infinity()};
   std::array<double, 2> last_heading{start_phi, start_phi};
   std::vector<std::size_t> moving;
   for (std::size_t i = 1; i < n; ++i) {
     if (std::isnan(direction[i])) continue;
-    std::array<double, 2> c{};
+    std::array<double, 2> c{}, heading{};
     for (int s = 0; s < 2; ++s) {
       const double h = direction[i] + s * std::numbers::pi;
       double best = std::numeric_limits<double>::infinity();
@@ -416,10 +415,10 @@ void set_headings_from_motion(RobotPath& path, double start_phi, double end_phi,
         if (v < best) best = v, from[i][static_cast<std::size_t>(s)] = static_cast<std::uint8_t>(p);
       }
       c[static_cast<std::size_t>(s)] = best + (s == 1 ? kReversePerMetre * travel[i] : 0.0);
-      last_heading[static_cast<std::size_t>(s)] = h;
+      heading[static_cast<std::size_t>(s)] = h;
     }
-    cost[i] = c;
     last_cost = c;
+    last_heading = heading;
     moving.push_back(i);
   }
   std::vector<int> state(n, 0);

@@ -16,6 +16,7 @@
 #include "duo/planner/baseline.hpp"
 #include "duo/planner/centerline.hpp"
 #include "duo/planner/cost_report.hpp"
+#include "duo/planner/cover_detour.hpp"
 #include "duo/planner/net_length.hpp"
 #include "duo/planner/offset_profile.hpp"
 #include "duo/planner/trajectory_optimizer.hpp"
@@ -29,6 +30,8 @@ using Clock = std::chrono::steady_clock;
 // The centerline's normals are averaged over this much arc before the robots are placed on
 // them [m] (centerline.hpp, smooth_headings).
 constexpr double kNormalSmoothing = 0.3;
+// Robots' headings on the fine path: their motion over this distance [m].
+constexpr double kHeadingLookahead = 0.03;
 
 // Thrown inside a plan when the caller's stop request ended it; caught in plan().
 struct StopRequested : std::runtime_error {
@@ -84,6 +87,7 @@ class PlanRun {
     DuoPath fine;                    // both robots on the 1 cm resampling
     std::vector<double> picks;       // the N points, as fractional indices into `fine`
     std::vector<int> unspanned;      // circles the offsets could not span
+    std::vector<std::size_t> keep;   // fine points that must be points of the plan (detour tips)
   };
   Route route_for(double net_length) const;
   DuoPath baseline_for(const Route& route, double net_length) const;
@@ -123,6 +127,19 @@ PlanRun::Route PlanRun::route_for(double net_length) const {
     r.fine = place_robots(fine, scenario_.circles, *profile, scenario_.start_left.phi, scenario_.start_right.phi,
                           scenario_.goal_left.phi, scenario_.goal_right.phi);
     r.unspanned = profile->unspanned;
+    if (!r.unspanned.empty()) {
+      // Circles no offset could span: both robots detour so the chord passes over them.
+      CoverDetourOptions co_detour;
+      const OffsetProfileOptions oo = offset_options(net_length);
+      co_detour.robot_clearance = oo.robot_clearance;
+      co_detour.separation_min = oo.separation_min;
+      co_detour.separation_max = oo.separation_max;
+      const CoverDetours detours = insert_cover_detours(r.fine, r.unspanned, scenario_.circles, field_, co_detour);
+      r.unspanned = detours.missed;
+      r.keep = detours.tips;
+      set_headings_from_motion(r.fine.left, scenario_.start_left.phi, scenario_.goal_left.phi, kHeadingLookahead);
+      set_headings_from_motion(r.fine.right, scenario_.start_right.phi, scenario_.goal_right.phi, kHeadingLookahead);
+    }
   } else {
     // The duo does not fit side by side somewhere: Eqs. 1-3 point by point, for the
     // optimiser to repair.
@@ -135,9 +152,10 @@ PlanRun::Route PlanRun::route_for(double net_length) const {
   // robot of a turn gets as many points as it travels, and a robot turning on the spot as
   // many as it turns.
   const double turn_scale = scenario_.planner.step_length_max / scenario_.planner.step_turn_max;
-  std::vector<double> progress(fine.size(), 0.0);
+  const std::size_t fine_points = r.fine.left.size();
+  std::vector<double> progress(fine_points, 0.0);
   double turn = 0.0;
-  for (std::size_t k = 1; k < fine.size(); ++k) {
+  for (std::size_t k = 1; k < fine_points; ++k) {
     const double dl = (r.fine.left[k].head<2>() - r.fine.left[k - 1].head<2>()).norm();
     const double dr = (r.fine.right[k].head<2>() - r.fine.right[k - 1].head<2>()).norm();
     const double tl = std::abs(r.fine.left[k][2] - r.fine.left[k - 1][2]);
@@ -159,13 +177,21 @@ PlanRun::Route PlanRun::route_for(double net_length) const {
   for (int i = 0; i < n; ++i) {
     const double target = progress.back() * i / (n - 1);
     const auto it = std::lower_bound(progress.begin(), progress.end(), target);
-    const std::size_t k = static_cast<std::size_t>(std::clamp<long>(it - progress.begin(), 1, fine_n - 1));
+    const std::size_t k = static_cast<std::size_t>(std::clamp<long>(it - progress.begin(), 1, static_cast<long>(fine_points) - 1));
     const double span = progress[k] - progress[k - 1];
     const double f = span > 0 ? std::clamp((target - progress[k - 1]) / span, 0.0, 1.0) : 1.0;
     r.picks[static_cast<std::size_t>(i)] = static_cast<double>(k - 1) + f;
   }
   r.picks.front() = 0.0;
-  r.picks.back() = static_cast<double>(fine.size() - 1);
+  r.picks.back() = static_cast<double>(fine_points - 1);
+  // A detour's tip is the one instant its chord spans its circle: the nearest point moves
+  // onto it exactly (its neighbours' steps change by at most a fraction of a step).
+  for (std::size_t tip : r.keep) {
+    const auto nearest = std::min_element(r.picks.begin() + 1, r.picks.end() - 1, [&](double a, double b) {
+      return std::abs(a - static_cast<double>(tip)) < std::abs(b - static_cast<double>(tip));
+    });
+    if (nearest != r.picks.end() - 1) *nearest = static_cast<double>(tip);
+  }
   duo::log::get("planner")->debug("centerline for net {:.3f} m: {:.2f} m through {} circles, N = {}", net_length,
                                   r.centerline.length, scenario_.circles.size(), n);
   return r;
