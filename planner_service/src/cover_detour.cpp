@@ -205,8 +205,10 @@ CoverDetours insert_cover_detours(DuoPath& fine, const std::vector<int>& circles
             const core::Vec2 leftp = left_covers ? cover : partner, rightp = left_covers ? partner : cover;
             const core::Vec2 before = fine.left[i].head<2>() - fine.right[i].head<2>();
             if (before.dot(leftp - rightp) < 0) continue;
-            const double cost = cells.distance_at(to_cover, c_robot.head<2>()) +
-                                cells.distance_at(to_partner, p_robot.head<2>());
+            // The robots drive at once: the longer drive is the time the detour takes.
+            const double dc = cells.distance_at(to_cover, c_robot.head<2>());
+            const double dp = cells.distance_at(to_partner, p_robot.head<2>());
+            const double cost = std::max(dc, dp) + 0.1 * std::min(dc, dp);
             if (cost < best.cost) best = {cost, i, left_covers, cover, partner};
           }
         }
