@@ -7,6 +7,7 @@ duo_add_test(NAME planner_constraints_test SOURCES test_constraints.cpp LIBS duo
 duo_add_test(NAME planner_centerline_test SOURCES test_centerline.cpp LIBS duo_planner)
 duo_add_test(NAME planner_baseline_test SOURCES test_baseline.cpp LIBS duo_planner)
 duo_add_test(NAME planner_offset_profile_test SOURCES test_offset_profile.cpp LIBS duo_planner)
+duo_add_test(NAME planner_cover_detour_test SOURCES test_cover_detour.cpp LIBS duo_planner)
 duo_add_test(NAME planner_net_length_test SOURCES test_net_length.cpp LIBS duo_planner)
 duo_add_test(NAME planner_test SOURCES test_planner.cpp LIBS duo_planner TIMEOUT 300)
 duo_add_test(NAME planner_cmd_plan_test SOURCES test_cmd_plan.cpp LIBS duo_core duo_test_support)
