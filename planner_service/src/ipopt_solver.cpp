@@ -100,7 +100,7 @@ HalfStepOutcome solve_half_step(HalfStepProblem& problem, const IpoptSettings& s
     opts->SetNumericValue("bound_push", 1e-6);
     opts->SetNumericValue("bound_frac", 1e-6);
     opts->SetStringValue("hessian_approximation", "exact");
-    status = app->Initialize();
+    status = app->Initialize("");  // no options file: a stray ipopt.opt must not change a plan
     if (status == Ipopt::Solve_Succeeded) status = app->OptimizeTNLP(Ipopt::GetRawPtr(nlp));
   }
   out.iterations = nlp->iterations();

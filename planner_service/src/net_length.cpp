@@ -20,10 +20,15 @@ void NetSearchOptions::validate() const {
 
 int best_trial(const std::vector<NetTrial>& trials) {
   int best = -1;
-  for (int pass = 0; pass < 2 && best < 0; ++pass) {
-    for (std::size_t k = 0; k < trials.size(); ++k) {
-      if (pass == 0 && !trials[k].feasible) continue;
-      if (best < 0 || trials[k].total < trials[best].total) best = static_cast<int>(k);
+  for (std::size_t k = 0; k < trials.size(); ++k) {
+    if (trials[k].feasible && (best < 0 || trials[k].total < trials[best].total)) best = static_cast<int>(k);
+  }
+  if (best >= 0) return best;
+  for (std::size_t k = 0; k < trials.size(); ++k) {
+    const NetTrial& t = trials[k];
+    if (best < 0 || t.infeasibility < trials[best].infeasibility ||
+        (t.infeasibility == trials[best].infeasibility && t.total < trials[best].total)) {
+      best = static_cast<int>(k);
     }
   }
   return best;
@@ -49,10 +54,11 @@ std::vector<NetTrial> search_net_length(
   }
   run(sweep);
   // Golden-section steps on both sides of the best length at once (two lengths per round,
-  // planned in parallel), each into the gap to the nearest length already tried.
+  // planned in parallel), each into the gap to the nearest length already tried. With
+  // nothing feasible yet, the best is the least infeasible length.
   for (int step = 0; step < options.refine_steps; ++step) {
     const int b = best_trial(trials);
-    if (b < 0 || !trials[b].feasible) break;  // nothing feasible to refine around
+    if (b < 0) break;
     const double x = trials[b].net_length;
     double left = lo, right = hi;
     for (const NetTrial& t : trials) {

@@ -135,6 +135,8 @@ PlanRun::Route PlanRun::route_for(double net_length) const {
       co_detour.separation_min = oo.separation_min;
       co_detour.separation_max = oo.separation_max;
       const CoverDetours detours = insert_cover_detours(r.fine, r.unspanned, scenario_.circles, field_, co_detour);
+      duo::log::get("planner")->debug("baseline for net {:.3f} m: {} circle(s) no offset spans, {} detour(s), {} missed",
+                                      net_length, r.unspanned.size(), detours.tips.size(), detours.missed.size());
       r.unspanned = detours.missed;
       r.keep = detours.tips;
       set_headings_from_motion(r.fine.left, scenario_.start_left.phi, scenario_.goal_left.phi, kHeadingLookahead);
@@ -244,6 +246,16 @@ DuoPath PlanRun::baseline_for(const Route& route, double /*net_length*/) const {
   return b;
 }
 
+// How far a plan is from feasible: its failed checks, an object left behind (check 6)
+// weighing as much as a hundred others. Ipopt repairs a step or a clearance locally but
+// never brings back a chord it moved off an object, so a path that covers everything is the
+// better one to keep (Algorithm 1) and to search round (the net length).
+double infeasibility(const std::vector<core::Violation>& violations) {
+  double score = 0.0;
+  for (const core::Violation& v : violations) score += v.check == 6 ? 100.0 : 1.0;
+  return score;
+}
+
 core::Trajectory to_trajectory(const RobotPath& p, double step_time) {
   core::Trajectory t;
   t.reserve(p.size());
@@ -285,7 +297,7 @@ core::Plan PlanRun::plan_for_length(double net_length, StageTimes* times) const 
     report(Stage::kOptimize, iter, cost, net_length);
   };
   control.infeasibility = [this, net_length](const DuoPath& path) {
-    return static_cast<double>(check_path(path, net_length).violations.size());
+    return infeasibility(check_path(path, net_length).violations);
   };
   const OptimizerResult r = optimizer.run(baseline, control);
   times->optimize = seconds_since(t1);
@@ -374,9 +386,10 @@ core::Plan PlanRun::run() {
         std::vector<NetTrial> trials;
         std::lock_guard lock(plans_mutex);
         for (std::size_t k = 0; k < lengths.size(); ++k) {
-          trials.push_back({lengths[k], got[k].status == core::PlanStatus::kOk || !got[k].left.empty()
-                                            ? got[k].cost.total : std::numeric_limits<double>::infinity(),
-                            got[k].status == core::PlanStatus::kOk});
+          const bool planned = got[k].status == core::PlanStatus::kOk || !got[k].left.empty();
+          trials.push_back({lengths[k], planned ? got[k].cost.total : std::numeric_limits<double>::infinity(),
+                            got[k].status == core::PlanStatus::kOk,
+                            planned ? infeasibility(got[k].violations) : std::numeric_limits<double>::infinity()});
           report(Stage::kNetSearch, static_cast<int>(plans.size()), trials.back().total, lengths[k]);
           log->info("net length {:.3f} m: {} (total cost {:.1f})", lengths[k], core::to_string(got[k].status),
                     got[k].cost.total);
