@@ -117,9 +117,9 @@ TEST(Planner, UnreachableGoalIsAnErrorFromTheCenterline) {
 TEST(AutoPointCount, LeavesRoomInEveryStep) {
   const core::Scenario s = scenario("open-3");
   const int n = auto_point_count(s, 4.0, 4.2, 1.0);
-  EXPECT_GE((n - 1) * 0.7 * s.planner.step_length_max, 4.2);
-  EXPECT_GE((n - 1) * 0.7 * s.planner.step_turn_max, 1.0);
-  EXPECT_LE((n - 2) * 0.7 * s.planner.step_length_max, 4.2 + 0.05);
+  EXPECT_GE((n - 1) * 0.85 * s.planner.step_length_max, 4.2);
+  EXPECT_GE((n - 1) * 0.85 * s.planner.step_turn_max, 1.0);
+  EXPECT_LE((n - 2) * 0.85 * s.planner.step_length_max, 4.2 + 0.05);
 }
 
 }  // namespace
