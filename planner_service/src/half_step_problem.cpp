@@ -77,7 +77,8 @@ void HalfStepProblem::add_active_rows(bool only_violated, int* added) {
     }
     for (std::size_t k = 0; k < s_.objects.size() && s_.hard_object_clearance; ++k) {
       if (object_active_[i][k]) continue;
-      const double need = s_.object_clearance + s_.objects[k].size / std::sqrt(2.0);
+      const double slack = k < s_.object_slack.size() ? s_.object_slack[k] : 0.0;
+      const double need = s_.object_clearance + s_.objects[k].size / std::sqrt(2.0) - slack;
       if ((p - s_.objects[k].position).norm() < need + far) {
         object_active_[i][k] = true;
         Row r{Kind::kObject, i, need * need, kInf};

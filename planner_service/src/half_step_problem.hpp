@@ -33,6 +33,7 @@ struct HalfStepSettings {
   double chord_clearance_min{0.04};  // net chord samples vs the field [m]
   double chord_sample_spacing{0.04}; // [m]
   double object_clearance{0.245};    // robot point vs object centre, before the object's size
+  std::vector<double> object_slack;  // per object, subtracted from that (empty: none)
   // Objects as hard constraints too (plan.md check 5), besides Eq. 6's K2 potential (which
   // alone lets the coverage rows drag a robot onto an object).
   bool hard_object_clearance{true};

@@ -98,7 +98,11 @@ OptimizerResult TrajectoryOptimizer::run(const DuoPath& baseline, const RunContr
   hs.clearance_min = std::max(po.safety_margin, scenario_.robot_radius) + m.clearance_extra;
   hs.chord_clearance_min = m.chord_clearance;
   hs.chord_sample_spacing = m.chord_sample_spacing;
-  hs.object_clearance = scenario_.robot_radius + m.object_extra;
+  hs.object_clearance = scenario_.robot_radius;
+  for (const core::ObjectSpec& o : scenario_.objects) {
+    const double room = field_.distance(o.position) - (hs.object_clearance + o.size / std::sqrt(2.0));
+    hs.object_slack.push_back(room < hs.clearance_min + 0.005 ? m.object_slack : 0.0);
+  }
   hs.separation_margin = m.separation;
   internal::IpoptSettings ipopt;
   ipopt.max_iterations = settings_.ipopt_max_iterations;

@@ -20,9 +20,11 @@ struct OptimizerMargins {
   double step_turn_factor{0.99};
   double heading_tolerance{0.30};   // [rad]; check 8 allows 0.35
   double clearance_extra{0.003};    // robot points keep radius + this [m]; check 4 allows -0.02
-  double object_extra{-0.01};       // robots keep radius + size / sqrt 2 + this from objects [m];
-                                    // check 5 allows -0.02 (lab-8's object 4 is 0.461 m from an
-                                    // obstacle: room for 0.235 + 0.21 and no more)
+  double object_slack{0.01};        // an object closer to an obstacle than a robot needs
+                                    // between them (r + size / sqrt 2 + the clearance row) has
+                                    // its row moved in by this [m]; check 5 allows 0.02.
+                                    // lab-8's object 4 is 0.461 m from an obstacle: room for
+                                    // 0.235 + 0.213 and not for 0.245 + 0.213
   double chord_clearance{0.04};     // net chord samples keep this [m] (non-enclosure)
   double chord_sample_spacing{0.04};// [m]
   double separation{0.005};         // inside [d_min, d_max] [m]
