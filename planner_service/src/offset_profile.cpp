@@ -20,9 +20,6 @@ constexpr float kInf = std::numeric_limits<float>::infinity();
 // so one bin per stage (the nominal slope) is not always enough to keep clear of them;
 // larger moves cost quadratically.
 constexpr int kMaxMove = 12;
-// A robot's heading on the fine path is the direction of its motion over this distance:
-// over 1 cm steps the offsets' rounding would make it jitter.
-constexpr double kHeadingLookahead = 0.03;
 constexpr int kMoves = 2 * kMaxMove + 1;
 // Where no profile gets through, a few stages are relaxed: a robot on an obstacle or a
 // circle, or an obstacle on the chord, costs this instead of being forbidden, and the

@@ -30,8 +30,6 @@ using Clock = std::chrono::steady_clock;
 // The centerline's normals are averaged over this much arc before the robots are placed on
 // them [m] (centerline.hpp, smooth_headings).
 constexpr double kNormalSmoothing = 0.3;
-// Robots' headings on the fine path: their motion over this distance [m].
-constexpr double kHeadingLookahead = 0.03;
 
 // Thrown inside a plan when the caller's stop request ended it; caught in plan().
 struct StopRequested : std::runtime_error {
@@ -86,7 +84,6 @@ class PlanRun {
     Centerline centerline;
     DuoPath fine;                    // both robots on the 1 cm resampling
     std::vector<double> picks;       // the N points, as fractional indices into `fine`
-    std::vector<int> unspanned;      // circles the offsets could not span
     std::vector<std::size_t> keep;   // fine points that must be points of the plan (detour tips)
   };
   Route route_for(double net_length) const;
@@ -109,7 +106,8 @@ PlanRun::Route PlanRun::route_for(double net_length) const {
   co.clearance_min = std::max(scenario_.planner.safety_margin, scenario_.robot_radius);
   co.clearance_preferred = co.clearance_min + core::separation_min(net_length, scenario_.robot_radius) / 2.0;
   // How far the path may pass from a circle's centre: the baseline then spans the circle
-  // from that side, which needs 2 (slack + circle radius) within 90 % of the net.
+  // from that side, which needs 2 (slack + circle radius) within 90 % of the net; at most
+  // 0.5 m, or a wide net's outer robot swings too far at the turns (paper-sim at 2.32 m).
   double widest = 0.0;
   for (const core::Circle& c : scenario_.circles) widest = std::max(widest, c.radius);
   co.waypoint_slack = std::clamp(std::min(0.3 * net_length, 0.45 * net_length - widest - 0.02), 0.0, 0.5);
@@ -126,18 +124,21 @@ PlanRun::Route PlanRun::route_for(double net_length) const {
   if (profile) {
     r.fine = place_robots(fine, scenario_.circles, *profile, scenario_.start_left.phi, scenario_.start_right.phi,
                           scenario_.goal_left.phi, scenario_.goal_right.phi);
-    r.unspanned = profile->unspanned;
-    if (!r.unspanned.empty()) {
+    if (profile->relaxed_spots > 0) {
+      duo::log::get("planner")->debug("baseline for net {:.3f} m: the duo fits side by side nowhere at {} spot(s); "
+                                      "relaxed there for the optimiser to repair", net_length, profile->relaxed_spots);
+    }
+    if (!profile->unspanned.empty()) {
       // Circles no offset could span: both robots detour so the chord passes over them.
       CoverDetourOptions co_detour;
       const OffsetProfileOptions oo = offset_options(net_length);
       co_detour.robot_clearance = oo.robot_clearance;
       co_detour.separation_min = oo.separation_min;
       co_detour.separation_max = oo.separation_max;
-      const CoverDetours detours = insert_cover_detours(r.fine, r.unspanned, scenario_.circles, field_, co_detour);
+      const CoverDetours detours =
+          insert_cover_detours(r.fine, profile->unspanned, scenario_.circles, field_, co_detour);
       duo::log::get("planner")->debug("baseline for net {:.3f} m: {} circle(s) no offset spans, {} detour(s), {} missed",
-                                      net_length, r.unspanned.size(), detours.tips.size(), detours.missed.size());
-      r.unspanned = detours.missed;
+                                      net_length, profile->unspanned.size(), detours.tips.size(), detours.missed.size());
       r.keep = detours.tips;
       set_headings_from_motion(r.fine.left, scenario_.start_left.phi, scenario_.goal_left.phi, kHeadingLookahead);
       set_headings_from_motion(r.fine.right, scenario_.start_right.phi, scenario_.goal_right.phi, kHeadingLookahead);

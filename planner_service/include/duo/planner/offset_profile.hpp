@@ -62,6 +62,10 @@ std::optional<OffsetProfile> plan_offsets(const std::vector<core::Pose2>& center
                                           const std::vector<core::Circle>& circles,
                                           const OffsetProfileOptions& options);
 
+//! A robot's heading on a fine path is the direction of its motion over this distance [m]:
+//! over 1 cm steps the offsets' rounding would make it jitter.
+inline constexpr double kHeadingLookahead = 0.03;
+
 //! The robots at `profile`'s offsets along each pose's normal, with headings from their
 //! own motion (set_headings_from_motion, over 3 cm). A point the smoothing left inside a
 //! circle is pushed radially out to its rim.
