@@ -1,7 +1,5 @@
 #include "duo/planner/offset_profile.hpp"
 
-#include "duo/services/log.hpp"
-
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -10,6 +8,8 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+
+#include "duo/services/log.hpp"
 
 namespace duo::planner {
 namespace {
@@ -189,7 +189,7 @@ OffsetSearch::Result OffsetSearch::run(const std::vector<SpanWindow>& windows, c
     std::fill(cur.begin(), cur.end(), kInf);
     if (s > 0) {
       // The best predecessor is separable: first the right offset's move within each row of
-      // the left offset, then the left offset's move (2 x 7 instead of 49 candidates).
+      // the left offset, then the left offset's move (2 x 25 candidates instead of 625).
       for (int pa = 0; pa < b_; ++pa) {
         for (int b = 0; b < b_; ++b) {
           float best = kInf;

@@ -13,13 +13,16 @@
 //   circle: at least the outer candidates. Everywhere else the robots stay outside every
 //   circle, so a chord that spans one keeps going round it until the circle is behind;
 // - feasibility: each robot's point keeps the clearance from obstacles and stays outside
-//   every circle, the chord between the robots is free of obstacles, the separation stays
-//   in its band, and each offset changes by at most one bin per stage (a slope).
+//   every circle, the chord between the robots is free of obstacles, and the separation
+//   stays in its band;
+// - smoothness: each offset moves by at most 12 bins from one stage to the next, at a cost
+//   quadratic in the move (one bin per stage is the nominal `slope`).
 //
 // Offsets live on a grid of `bin` metres, stages every bin / slope metres of centerline; the
-// search is exact on that grid. A circle whose requirement cannot be met anywhere (a robot
-// would have to stand on an obstacle to span it) is dropped from the requirements and
-// reported in `unspanned`; the optimiser's coverage constraint is left to deal with it.
+// search is exact on that grid. A circle whose requirement cannot be met (a robot would have
+// to stand on an obstacle to span it) is dropped from the requirements and reported in
+// `unspanned` (cover_detour.hpp deals with it). Where the duo cannot get through at all, a
+// few stages are relaxed (counted in `relaxed_spots`) and the optimiser repairs them.
 #include <optional>
 #include <vector>
 
@@ -55,8 +58,7 @@ struct OffsetProfile {
 };
 
 //! Offsets for every pose of `centerline` (any spacing; headings are the tangent). Returns
-//! nullopt when no profile exists even without span requirements (the duo does not fit
-//! side by side somewhere along the path).
+//! nullopt only when 20 rounds of relaxing did not get the search through.
 std::optional<OffsetProfile> plan_offsets(const std::vector<core::Pose2>& centerline,
                                           const core::DistanceField& field,
                                           const std::vector<core::Circle>& circles,
