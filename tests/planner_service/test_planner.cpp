@@ -35,6 +35,25 @@ TEST(Planner, OpenThreePlansOkAndPassesEveryCheck) {
   EXPECT_DOUBLE_EQ(p.left[1].t, s.planner.step_time);
 }
 
+TEST(Planner, LabEightPlansOkWithItsTwoHundredPointsAndCoversThePinchedObject) {
+  // Object 3 sits 0.36 m below an obstacle that touches the wall: only a cover detour (one
+  // robot into the pocket beyond it) gets the chord over it.
+  core::Scenario s = scenario("lab-8");
+  s.net.length = 1.45;  // the paper's net; the scenario's own auto is the slow case (bench)
+  const core::Plan p = plan(s);
+  ASSERT_EQ(p.status, core::PlanStatus::kOk) << p.message;
+  EXPECT_EQ(p.left.size(), 200u);
+  EXPECT_TRUE(core::check_plan(s, p).feasible);
+}
+
+TEST(Planner, PaperSimPlansOkAtThePapersNetLength) {
+  core::Scenario s = scenario("paper-sim");
+  s.net.length = 2.32;
+  const core::Plan p = plan(s);
+  ASSERT_EQ(p.status, core::PlanStatus::kOk) << p.message;
+  EXPECT_TRUE(core::check_plan(s, p).feasible);
+}
+
 TEST(Planner, CorridorPlansOkThroughTheDoorway) {
   const core::Scenario s = scenario("corridor-6");
   const core::Plan p = plan(s);
