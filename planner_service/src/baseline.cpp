@@ -5,18 +5,14 @@
 #include <stdexcept>
 #include <string>
 
+#include "require.hpp"
+
 namespace duo::planner {
 
 void BaselineOptions::validate() const {
-  auto positive = [](double v, const char* name) {
-    if (!(v > 0) || !std::isfinite(v)) {
-      throw std::invalid_argument(std::string("baseline: ") + name + " must be positive, got " +
-                                  std::to_string(v));
-    }
-  };
-  positive(half_separation_start, "half_separation_start");
-  positive(half_separation_goal, "half_separation_goal");
-  positive(separation_max, "separation_max");
+  internal::require_positive("baseline", "half_separation_start", half_separation_start);
+  internal::require_positive("baseline", "half_separation_goal", half_separation_goal);
+  internal::require_positive("baseline", "separation_max", separation_max);
   if (!(circle_pad >= 0)) throw std::invalid_argument("baseline: circle_pad must be >= 0");
   if (!(offset_slope > 0)) throw std::invalid_argument("baseline: offset_slope must be positive");
 }

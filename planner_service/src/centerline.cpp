@@ -9,6 +9,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "require.hpp"
+
 namespace duo::planner {
 namespace {
 
@@ -149,15 +151,9 @@ std::string describe_waypoint(int k, int m) {
 }  // namespace
 
 void CenterlineOptions::validate() const {
-  auto positive = [](double v, const char* name) {
-    if (!(v > 0) || !std::isfinite(v)) {
-      throw std::invalid_argument(std::string("centerline: ") + name + " must be positive, got " +
-                                  std::to_string(v));
-    }
-  };
-  positive(clearance_min, "clearance_min");
-  positive(clearance_preferred, "clearance_preferred");
-  positive(corner_cut_max, "corner_cut_max");
+  internal::require_positive("centerline", "clearance_min", clearance_min);
+  internal::require_positive("centerline", "clearance_preferred", clearance_preferred);
+  internal::require_positive("centerline", "corner_cut_max", corner_cut_max);
   if (!(waypoint_slack >= 0)) throw std::invalid_argument("centerline: waypoint_slack must be >= 0");
   if (!(lead_length >= 0)) throw std::invalid_argument("centerline: lead_length must be >= 0");
   if (clearance_penalty < 0) throw std::invalid_argument("centerline: clearance_penalty must be >= 0");

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "duo/services/log.hpp"
+#include "require.hpp"
 
 namespace duo::planner {
 namespace {
@@ -272,19 +273,13 @@ OffsetSearch::Result OffsetSearch::run(const std::vector<SpanWindow>& windows, c
 }  // namespace
 
 void OffsetProfileOptions::validate() const {
-  auto positive = [](double v, const char* name) {
-    if (!(v > 0) || !std::isfinite(v)) {
-      throw std::invalid_argument(std::string("offset profile: ") + name + " must be positive, got " +
-                                  std::to_string(v));
-    }
-  };
-  positive(bin, "bin");
-  positive(slope, "slope");
-  positive(reach, "reach");
-  positive(separation_min, "separation_min");
-  positive(separation_max, "separation_max");
-  positive(half_separation_start, "half_separation_start");
-  positive(half_separation_goal, "half_separation_goal");
+  internal::require_positive("offset profile", "bin", bin);
+  internal::require_positive("offset profile", "slope", slope);
+  internal::require_positive("offset profile", "reach", reach);
+  internal::require_positive("offset profile", "separation_min", separation_min);
+  internal::require_positive("offset profile", "separation_max", separation_max);
+  internal::require_positive("offset profile", "half_separation_start", half_separation_start);
+  internal::require_positive("offset profile", "half_separation_goal", half_separation_goal);
   if (separation_max < separation_min) {
     throw std::invalid_argument("offset profile: separation_max is below separation_min");
   }

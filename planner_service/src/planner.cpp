@@ -120,7 +120,8 @@ PlanRun::Route PlanRun::route_for(double net_length) const {
   std::vector<core::Pose2> fine =
       resample(r.centerline.polyline, fine_n, scenario_.start_left.phi, scenario_.goal_left.phi);
   smooth_headings(fine, kNormalSmoothing);
-  const std::optional<OffsetProfile> profile = plan_offsets(fine, field_, scenario_.circles, offset_options(net_length));
+  const OffsetProfileOptions offsets = offset_options(net_length);
+  const std::optional<OffsetProfile> profile = plan_offsets(fine, field_, scenario_.circles, offsets);
   if (profile) {
     r.fine = place_robots(fine, scenario_.circles, *profile, scenario_.start_left.phi, scenario_.start_right.phi,
                           scenario_.goal_left.phi, scenario_.goal_right.phi);
@@ -131,10 +132,9 @@ PlanRun::Route PlanRun::route_for(double net_length) const {
     if (!profile->unspanned.empty()) {
       // Circles no offset could span: both robots detour so the chord passes over them.
       CoverDetourOptions co_detour;
-      const OffsetProfileOptions oo = offset_options(net_length);
-      co_detour.robot_clearance = oo.robot_clearance;
-      co_detour.separation_min = oo.separation_min;
-      co_detour.separation_max = oo.separation_max;
+      co_detour.robot_clearance = offsets.robot_clearance;
+      co_detour.separation_min = offsets.separation_min;
+      co_detour.separation_max = offsets.separation_max;
       const CoverDetours detours =
           insert_cover_detours(r.fine, profile->unspanned, scenario_.circles, field_, co_detour);
       duo::log::get("planner")->debug("baseline for net {:.3f} m: {} circle(s) no offset spans, {} detour(s), {} missed",

@@ -12,6 +12,7 @@
 #include "duo/services/log.hpp"
 #include "half_step_problem.hpp"
 #include "ipopt_solver.hpp"
+#include "require.hpp"
 
 namespace duo::planner {
 namespace {
@@ -22,9 +23,7 @@ constexpr int kActivationRounds = 3;
 }  // namespace
 
 void OptimizerSettings::validate() const {
-  if (!(net_length > 0) || !std::isfinite(net_length)) {
-    throw std::invalid_argument("optimizer: net_length must be positive, got " + std::to_string(net_length));
-  }
+  internal::require_positive("optimizer", "net_length", net_length);
   if (iterations < 0) throw std::invalid_argument("optimizer: iterations must be >= 0");
   if (ipopt_max_iterations < 1) throw std::invalid_argument("optimizer: ipopt_max_iterations must be >= 1");
 }

@@ -4,18 +4,13 @@
 
 #include <cmath>
 
-#include "duo/core/distance_field.hpp"
-#include "duo/core/grid.hpp"
 #include "duo/planner/cover_detour.hpp"
+#include "test_room.hpp"
 
 namespace duo::planner {
 namespace {
 
-core::DistanceField room(const std::vector<std::pair<core::Vec2, core::Vec2>>& boxes = {}) {
-  core::OccupancyGrid grid(120, 80, 0.05);  // 6 m x 4 m
-  for (const auto& [lo, hi] : boxes) grid.paint_box(0.5 * (lo + hi), hi - lo);
-  return core::DistanceField(grid);
-}
+using test_rooms::room;
 
 // The duo driving east, 0.6 m apart about y = 1.2, every centimetre.
 DuoPath duo_east() {

@@ -6,26 +6,13 @@
 #include <cmath>
 #include <numbers>
 
-#include "duo/core/distance_field.hpp"
-#include "duo/core/grid.hpp"
 #include "duo/planner/offset_profile.hpp"
+#include "test_room.hpp"
 
 namespace duo::planner {
 namespace {
 
-// A 6 m x 4 m room of 5 cm cells, optionally with a box obstacle.
-core::DistanceField room(const std::vector<std::pair<core::Vec2, core::Vec2>>& boxes = {}) {
-  core::OccupancyGrid grid(120, 80, 0.05);
-  for (const auto& [lo, hi] : boxes) {
-    for (int ix = 0; ix < grid.width(); ++ix) {
-      for (int iy = 0; iy < grid.height(); ++iy) {
-        const core::Vec2 c((ix + 0.5) * 0.05, (iy + 0.5) * 0.05);
-        if (c.x() >= lo.x() && c.x() <= hi.x() && c.y() >= lo.y() && c.y() <= hi.y()) grid.set_occupied(ix, iy, true);
-      }
-    }
-  }
-  return core::DistanceField(grid);
-}
+using test_rooms::room;
 
 // Heading east along y = 2 from x = 0.5 to 5.5, every centimetre.
 std::vector<core::Pose2> straight_east() {
