@@ -1,19 +1,5 @@
-# Two libraries:
-#  - tetherduo::common: logging, config, the program skeleton, rate loops, systemd. No DDS:
-#    the DDS-free component libraries link it.
-#  - tetherduo::services: the middleware on Fast DDS (nodes, pub/sub, request/reply, QoS).
-
-add_library(duo_common
-  src/log.cpp
-  src/config.cpp
-  src/app.cpp
-  src/rate_loop.cpp
-  src/domain_lock.cpp)
-target_include_directories(duo_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(duo_common PUBLIC spdlog::spdlog yaml-cpp CLI11::CLI11 Threads::Threads
-                                 PRIVATE PkgConfig::SYSTEMD)
-target_compile_definitions(duo_common PRIVATE DUO_VERSION="${PROJECT_VERSION}")
-add_library(tetherduo::common ALIAS duo_common)
+# tetherduo::services: the middleware on Fast DDS (nodes, pub/sub, request/reply, QoS).
+# The DDS-free common library is ../common.
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/node.cpp)
   file(GLOB duo_services_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/dds/*.cpp)

@@ -17,7 +17,7 @@
 
 #include "duo/hardware_bridge/emulated_bus.hpp"
 #include "duo/services/node.hpp"
-#include "duo/services/rate_loop.hpp"
+#include "duo/common/rate_loop.hpp"
 #include "duo/services/time.hpp"
 #include "duo/test/domain.hpp"
 #include "duo/test/process.hpp"
@@ -116,7 +116,7 @@ int main(int argc, char** argv) {
   const auto use0 = proc_usage(bridge.pid());
   const auto t0 = std::chrono::steady_clock::now();
 
-  duo::services::RateLoop commands(10ms);
+  duo::common::RateLoop commands(10ms);
   std::uint32_t seq = 0;
   // The bridge's own period statistics cover its last 5000 cycles (10 s): take one window
   // every 10 s, and report the worst.

@@ -21,9 +21,9 @@
 #include "duo/controller/agent.hpp"
 #include "duo/controller/model_based_controller.hpp"
 #include "duo/controller/mrac_controller.hpp"
-#include "duo/services/app.hpp"
+#include "duo/common/app.hpp"
 #include "duo/services/node.hpp"
-#include "duo/services/rate_loop.hpp"
+#include "duo/common/rate_loop.hpp"
 #include "duo/services/time.hpp"
 #include "duo/test/process.hpp"
 #include "support/figure_eight.hpp"
@@ -223,7 +223,7 @@ int main(int argc, char** argv) {
       (ping ? ping_pub : pose_pub)->publish(pose);
     };
     // Inputs at 100 Hz, plus a ping at 100 Hz half a period later (so they do not queue).
-    duo::services::RateLoop loop(std::chrono::milliseconds(5));
+    duo::common::RateLoop loop(std::chrono::milliseconds(5));
     long cycle = 0;
     ProcStats before, after;
     Clock::time_point measure_start;

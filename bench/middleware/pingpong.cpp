@@ -32,7 +32,7 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 
-#include "duo/services/app.hpp"
+#include "duo/common/app.hpp"
 #include "duo/services/node.hpp"
 #include "duo_msgs/msg/WheelTorquePubSubTypes.h"
 

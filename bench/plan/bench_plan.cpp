@@ -15,7 +15,7 @@
 #include "duo/core/plan.hpp"
 #include "duo/core/scenario.hpp"
 #include "duo/planner/planner.hpp"
-#include "duo/services/log.hpp"
+#include "duo/common/log.hpp"
 
 namespace {
 

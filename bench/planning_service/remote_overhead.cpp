@@ -20,7 +20,7 @@
 #include "duo/planner/planner.hpp"
 #include "duo/planner_service/remote_client.hpp"
 #include "duo/planner_service/request_codec.hpp"
-#include "duo/services/app.hpp"
+#include "duo/common/app.hpp"
 #include "duo_msgs/srv/PlanTaskPubSubTypes.h"
 
 namespace {

@@ -5,7 +5,7 @@
 #include "duo/core/feasibility.hpp"
 #include "duo/core/plan.hpp"
 #include "duo/core/scenario.hpp"
-#include "duo/services/log.hpp"
+#include "duo/common/log.hpp"
 
 namespace duo::cli {
 namespace {

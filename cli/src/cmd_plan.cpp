@@ -17,7 +17,7 @@
 #include "duo/core/scenario.hpp"
 #include "duo/planner/planner.hpp"
 #include "duo/planner_service/remote_client.hpp"
-#include "duo/services/log.hpp"
+#include "duo/common/log.hpp"
 
 namespace duo::cli {
 namespace {

@@ -6,7 +6,7 @@
 #include "duo/core/plan.hpp"
 #include "duo/core/plot.hpp"
 #include "duo/core/scenario.hpp"
-#include "duo/services/log.hpp"
+#include "duo/common/log.hpp"
 
 namespace duo::cli {
 namespace {

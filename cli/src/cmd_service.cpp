@@ -9,7 +9,7 @@
 #include <fmt/format.h>
 
 #include "command.hpp"
-#include "duo/services/log.hpp"
+#include "duo/common/log.hpp"
 #include "duo/services/node.hpp"
 
 namespace duo::cli {

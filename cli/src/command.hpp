@@ -8,7 +8,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "duo/services/app.hpp"
+#include "duo/common/app.hpp"
 
 namespace duo::cli {
 

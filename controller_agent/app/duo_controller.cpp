@@ -11,10 +11,10 @@
 #include <thread>
 
 #include "duo/controller/agent.hpp"
-#include "duo/services/app.hpp"
-#include "duo/services/log.hpp"
+#include "duo/common/app.hpp"
+#include "duo/common/log.hpp"
 #include "duo/services/node.hpp"
-#include "duo/services/rate_loop.hpp"
+#include "duo/common/rate_loop.hpp"
 #include "duo/services/time.hpp"
 #include "messages.hpp"
 
@@ -49,7 +49,7 @@ int run_agent(const std::string& robot, const std::optional<std::string>& contro
   std::mutex mutex;
   std::condition_variable pose_arrived;
   std::uint64_t pose_seq = 0;
-  duo::services::PeriodRecorder recorder;  // the control loop's periods
+  duo::common::PeriodRecorder recorder;  // the control loop's periods
 
   const auto publish_status = [&](const ctl::AgentStatus& s) {
     status_pub->publish(ctl::app::to_message(s, robot, recorder.snapshot()));

@@ -50,7 +50,7 @@ std::optional<Vec2> to_velocity(const sensor_msgs::msg::JointState& m, const std
 }
 
 duo_msgs::msg::ControllerStatus to_message(const AgentStatus& s, const std::string& robot,
-                                           const duo::services::LoopStats& loop) {
+                                           const duo::common::LoopStats& loop) {
   duo_msgs::msg::ControllerStatus m;
   m.stamp() = duo::services::now_stamp();
   m.robot(robot);

@@ -7,7 +7,7 @@
 
 #include "duo/controller/agent.hpp"
 #include "duo/msgs/all.hpp"
-#include "duo/services/rate_loop.hpp"
+#include "duo/common/rate_loop.hpp"
 
 namespace duo::controller::app {
 
@@ -21,6 +21,6 @@ std::optional<Vec2> to_velocity(const sensor_msgs::msg::JointState& m, const std
                                 const std::string& right, const RobotParams& robot);
 
 duo_msgs::msg::ControllerStatus to_message(const AgentStatus& s, const std::string& robot,
-                                           const duo::services::LoopStats& loop);
+                                           const duo::common::LoopStats& loop);
 
 }  // namespace duo::controller::app

@@ -7,7 +7,7 @@
 
 #include "duo/controller/model_based_controller.hpp"
 #include "duo/controller/mrac_controller.hpp"
-#include "duo/services/log.hpp"
+#include "duo/common/log.hpp"
 
 namespace duo::controller {
 

@@ -6,7 +6,7 @@
 
 #include "duo/core/map_image.hpp"
 #include "duo/core/scenario.hpp"
-#include "duo/services/log.hpp"
+#include "duo/common/log.hpp"
 #include "yaml_fields.hpp"
 
 namespace duo::core {

@@ -35,7 +35,7 @@ nav_msgs::msg::Odometry to_odometry(const BridgeSample& sample, const BridgeConf
 }
 
 duo_msgs::msg::BridgeStatus to_bridge_status(const BridgeStatusSnapshot& s,
-                                             const duo::services::LoopStats& loop,
+                                             const duo::common::LoopStats& loop,
                                              const BridgeConfig& config) {
   duo_msgs::msg::BridgeStatus m;
   m.stamp() = duo::services::now_stamp();

@@ -3,7 +3,7 @@
 
 #include "duo/hardware_bridge/bridge.hpp"
 #include "duo/msgs/all.hpp"
-#include "duo/services/rate_loop.hpp"
+#include "duo/common/rate_loop.hpp"
 
 namespace duo::hardware_bridge::app {
 
@@ -14,7 +14,7 @@ sensor_msgs::msg::JointState to_joint_state(const BridgeSample& sample, const Br
 nav_msgs::msg::Odometry to_odometry(const BridgeSample& sample, const BridgeConfig& config);
 
 duo_msgs::msg::BridgeStatus to_bridge_status(const BridgeStatusSnapshot& status,
-                                             const duo::services::LoopStats& loop,
+                                             const duo::common::LoopStats& loop,
                                              const BridgeConfig& config);
 
 }  // namespace duo::hardware_bridge::app

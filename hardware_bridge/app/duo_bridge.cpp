@@ -10,11 +10,11 @@
 #include "outbox.hpp"
 #include "duo/hardware_bridge/bridge.hpp"
 #include "duo/hardware_bridge/realtime.hpp"
-#include "duo/services/app.hpp"
-#include "duo/services/config.hpp"
-#include "duo/services/log.hpp"
+#include "duo/common/app.hpp"
+#include "duo/common/config.hpp"
+#include "duo/common/log.hpp"
 #include "duo/services/node.hpp"
-#include "duo/services/rate_loop.hpp"
+#include "duo/common/rate_loop.hpp"
 
 namespace hb = duo::hardware_bridge;
 using duo::services::QosProfile;
@@ -72,7 +72,7 @@ int main(int argc, char** argv) {
     const auto period = std::chrono::nanoseconds(static_cast<long>(std::llround(1e9 / config.cycle_rate)));
     const auto odom_every = std::max<long>(1, std::lround(config.cycle_rate / config.odom_rate));
     const auto status_every = std::max<long>(1, std::lround(config.cycle_rate / config.status_rate));
-    duo::services::RateLoop loop(period);
+    duo::common::RateLoop loop(period);
     hb::app::Outbox outbox;
     std::thread loop_thread([&] {
       if (const auto why = hb::set_realtime_priority(config.realtime_priority); !why.empty()) {

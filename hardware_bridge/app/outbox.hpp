@@ -11,7 +11,7 @@
 #include <optional>
 
 #include "duo/hardware_bridge/bridge.hpp"
-#include "duo/services/rate_loop.hpp"
+#include "duo/common/rate_loop.hpp"
 
 namespace duo::hardware_bridge::app {
 
@@ -19,7 +19,7 @@ struct OutboxItem {
   std::optional<BridgeSample> sample;   // -> joint_states
   bool odometry{false};                 // also -> odom
   std::optional<BridgeStatusSnapshot> status;  // -> bridge_status
-  duo::services::LoopStats loop;
+  duo::common::LoopStats loop;
 };
 
 class Outbox {

@@ -4,7 +4,7 @@
 #include <stdexcept>
 
 #include "duo/hardware_bridge/serial_port.hpp"
-#include "duo/services/config.hpp"
+#include "duo/common/config.hpp"
 
 namespace duo::hardware_bridge {
 

@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <system_error>
 
-#include "duo/services/log.hpp"
+#include "duo/common/log.hpp"
 #include "duo/hardware_bridge/realtime.hpp"
 #include "line_speed.hpp"
 

@@ -14,7 +14,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "duo/services/log.hpp"
+#include "duo/common/log.hpp"
 #include "line_speed.hpp"
 
 namespace duo::hardware_bridge {

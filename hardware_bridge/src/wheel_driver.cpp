@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "duo/services/log.hpp"
+#include "duo/common/log.hpp"
 
 namespace duo::hardware_bridge {
 

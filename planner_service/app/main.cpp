@@ -8,8 +8,8 @@
 #include "duo/core/plan.hpp"
 #include "duo/planner_service/request_codec.hpp"
 #include "duo/planner_service/service_config.hpp"
-#include "duo/services/app.hpp"
-#include "duo/services/log.hpp"
+#include "duo/common/app.hpp"
+#include "duo/common/log.hpp"
 #include "duo/services/node.hpp"
 
 namespace {

@@ -8,7 +8,7 @@
 #include <coin/IpIpoptApplication.hpp>
 #include <coin/IpJournalist.hpp>
 
-#include "duo/services/log.hpp"
+#include "duo/common/log.hpp"
 #include "ipopt_half_step_nlp.hpp"
 
 namespace duo::planner::internal {

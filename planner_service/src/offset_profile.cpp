@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "duo/services/log.hpp"
+#include "duo/common/log.hpp"
 #include "require.hpp"
 
 namespace duo::planner {

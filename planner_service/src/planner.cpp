@@ -20,7 +20,7 @@
 #include "duo/planner/net_length.hpp"
 #include "duo/planner/offset_profile.hpp"
 #include "duo/planner/trajectory_optimizer.hpp"
-#include "duo/services/log.hpp"
+#include "duo/common/log.hpp"
 
 namespace duo::planner {
 namespace {

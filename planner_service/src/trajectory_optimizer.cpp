@@ -9,7 +9,7 @@
 
 #include "duo/core/feasibility.hpp"
 #include "duo/planner/constraints.hpp"
-#include "duo/services/log.hpp"
+#include "duo/common/log.hpp"
 #include "half_step_problem.hpp"
 #include "ipopt_solver.hpp"
 #include "require.hpp"

@@ -3,8 +3,8 @@
 #include <atomic>
 #include <iostream>
 
-#include "duo/services/app.hpp"
-#include "duo/services/log.hpp"
+#include "duo/common/app.hpp"
+#include "duo/common/log.hpp"
 #include "duo/services/node.hpp"
 
 int main(int argc, char** argv) {

@@ -1,9 +1,9 @@
 // duo-example-talker: publishes WheelTorque samples at a fixed rate. With duo-example-listener
 // it checks that two machines (or processes) on one domain talk to each other.
-#include "duo/services/app.hpp"
-#include "duo/services/log.hpp"
+#include "duo/common/app.hpp"
+#include "duo/common/log.hpp"
 #include "duo/services/node.hpp"
-#include "duo/services/rate_loop.hpp"
+#include "duo/common/rate_loop.hpp"
 #include "duo/services/time.hpp"
 
 int main(int argc, char** argv) {
@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
         return 0;
       }
     }
-    duo::services::RateLoop loop(std::chrono::nanoseconds(static_cast<long>(1e9 / rate)));
+    duo::common::RateLoop loop(std::chrono::nanoseconds(static_cast<long>(1e9 / rate)));
     std::uint32_t seq = 0;
     loop.run([&](auto) {
       duo_msgs::msg::WheelTorque m;

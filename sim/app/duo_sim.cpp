@@ -14,9 +14,9 @@
 #include <nlohmann/json.hpp>
 
 #include "duo/core/scenario.hpp"
-#include "duo/services/app.hpp"
-#include "duo/services/config.hpp"
-#include "duo/services/log.hpp"
+#include "duo/common/app.hpp"
+#include "duo/common/config.hpp"
+#include "duo/common/log.hpp"
 #include "duo/services/node.hpp"
 #include "duo/services/time.hpp"
 #include "duo/sim/pacer.hpp"

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "duo/services/config.hpp"
+#include "duo/common/config.hpp"
 
 namespace duo::sim {
 namespace {

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "duo/services/log.hpp"
+#include "duo/common/log.hpp"
 #include "duo/sim/scenario_setup.hpp"
 #include "duo/sim/servo_link.hpp"
 #include "duo/sim/sim_clock.hpp"

@@ -13,10 +13,10 @@
 #include <thread>
 
 #include "duo/controller/plant.hpp"
-#include "duo/services/app.hpp"
-#include "duo/services/log.hpp"
+#include "duo/common/app.hpp"
+#include "duo/common/log.hpp"
 #include "duo/services/node.hpp"
-#include "duo/services/rate_loop.hpp"
+#include "duo/common/rate_loop.hpp"
 #include "duo/services/time.hpp"
 
 namespace {
@@ -110,7 +110,7 @@ int main(int argc, char** argv) {
 
     const double dt = period_ms * 1e-3;
     const int publish_every = std::max(1, static_cast<int>(0.01 / dt + 0.5));  // 100 Hz
-    duo::services::RateLoop loop(std::chrono::microseconds(static_cast<long>(period_ms * 1e3)));
+    duo::common::RateLoop loop(std::chrono::microseconds(static_cast<long>(period_ms * 1e3)));
     long cycle = 0;
     std::thread physics([&] {
       loop.run([&](Clock::time_point now) {

@@ -74,7 +74,7 @@ TEST(ControllerMessages, StatusCarriesTheAdaptedParametersRowMajor) {
   a.payload_mass = 0.2;
   a.drag_force = 0.9;
   s.adaptive = a;
-  duo::services::LoopStats loop;
+  duo::common::LoopStats loop;
   loop.rate_hz = 100;
   loop.cycles = 42;
   const auto m = to_message(s, "left", loop);

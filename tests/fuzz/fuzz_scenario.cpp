@@ -5,7 +5,7 @@
 #include <string>
 
 #include "duo/core/scenario.hpp"
-#include "duo/services/log.hpp"
+#include "duo/common/log.hpp"
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
   duo::log::set_level("off");  // net.search with a fixed length warns; keep the run quiet

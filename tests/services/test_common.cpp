@@ -3,10 +3,10 @@
 
 #include <cstdlib>
 
-#include "duo/services/app.hpp"
-#include "duo/services/config.hpp"
-#include "duo/services/log.hpp"
-#include "duo/services/rate_loop.hpp"
+#include "duo/common/app.hpp"
+#include "duo/common/config.hpp"
+#include "duo/common/log.hpp"
+#include "duo/common/rate_loop.hpp"
 
 namespace {
 
@@ -76,7 +76,7 @@ TEST(Logging, OneNamedLoggerPerComponentAndLevelsAreChecked) {
 }
 
 TEST(PeriodRecorder, StatisticsOfKnownPeriods) {
-  duo::services::PeriodRecorder rec(100);
+  duo::common::PeriodRecorder rec(100);
   for (int i = 0; i < 99; ++i) rec.record(0.002);
   rec.record(0.010);
   rec.count_overrun();
@@ -90,7 +90,7 @@ TEST(PeriodRecorder, StatisticsOfKnownPeriods) {
 }
 
 TEST(PeriodRecorder, WindowKeepsOnlyRecentPeriods) {
-  duo::services::PeriodRecorder rec(10);
+  duo::common::PeriodRecorder rec(10);
   for (int i = 0; i < 10; ++i) rec.record(1.0);
   for (int i = 0; i < 10; ++i) rec.record(0.01);
   EXPECT_DOUBLE_EQ(rec.snapshot().period_max, 0.01);
@@ -98,7 +98,7 @@ TEST(PeriodRecorder, WindowKeepsOnlyRecentPeriods) {
 }
 
 TEST(RateLoop, RunsUntilTheStepSaysStopAndCountsCycles) {
-  duo::services::RateLoop loop(std::chrono::milliseconds(1));
+  duo::common::RateLoop loop(std::chrono::milliseconds(1));
   int n = 0;
   loop.run([&](auto) { return ++n < 50; });
   EXPECT_EQ(n, 50);
@@ -107,7 +107,7 @@ TEST(RateLoop, RunsUntilTheStepSaysStopAndCountsCycles) {
 }
 
 TEST(RateLoop, StopFromAnotherThreadEndsTheLoop) {
-  duo::services::RateLoop loop(std::chrono::milliseconds(1));
+  duo::common::RateLoop loop(std::chrono::milliseconds(1));
   std::thread t([&] { loop.run([](auto) { return true; }); });
   loop.stop();
   t.join();

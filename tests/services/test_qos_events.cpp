@@ -4,7 +4,7 @@
 
 #include <spdlog/sinks/ringbuffer_sink.h>
 
-#include "duo/services/log.hpp"
+#include "duo/common/log.hpp"
 #include "duo/services/node.hpp"
 #include "duo/test/domain.hpp"
 #include "duo/test/wait.hpp"

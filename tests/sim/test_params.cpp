@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "duo/services/config.hpp"
+#include "duo/common/config.hpp"
 #include "duo/sim/params.hpp"
 
 namespace duo::sim {

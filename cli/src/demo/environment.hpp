@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <string>
 
-#include "duo/services/domain_lock.hpp"
+#include "duo/common/domain_lock.hpp"
 
 namespace duo::cli::demo {
 

@@ -8,8 +8,8 @@
 #include <fmt/format.h>
 
 #include "duo/planner_service/remote_client.hpp"
-#include "duo/services/app.hpp"
-#include "duo/services/log.hpp"
+#include "duo/common/app.hpp"
+#include "duo/common/log.hpp"
 #include "duo/services/time.hpp"
 
 namespace duo::cli::demo {

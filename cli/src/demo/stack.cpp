@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-#include "duo/services/log.hpp"
+#include "duo/common/log.hpp"
 #include "duo/services/time.hpp"
 
 namespace duo::cli::demo {

@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "duo/planner/planner.hpp"
-#include "duo/services/log.hpp"
+#include "duo/common/log.hpp"
 
 namespace duo::planner_service {
 

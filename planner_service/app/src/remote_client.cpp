@@ -9,7 +9,7 @@
 #include <thread>
 
 #include "duo/planner_service/request_codec.hpp"
-#include "duo/services/log.hpp"
+#include "duo/common/log.hpp"
 #include "duo/services/node.hpp"
 
 namespace duo::planner_service {

@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "duo/services/config.hpp"
+#include "duo/common/config.hpp"
 
 namespace duo::planner_service {
 

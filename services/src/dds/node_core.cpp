@@ -8,7 +8,7 @@
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 
-#include "duo/services/log.hpp"
+#include "duo/common/log.hpp"
 
 namespace duo::services {
 

@@ -2,7 +2,7 @@
 // kills a server in the middle of a call. Prints "request <id>" per request on stdout.
 #include <iostream>
 
-#include "duo/services/app.hpp"
+#include "duo/common/app.hpp"
 #include "duo/services/node.hpp"
 
 int main(int argc, char** argv) {

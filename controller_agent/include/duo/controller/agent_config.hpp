@@ -6,7 +6,7 @@
 
 #include "duo/controller/model_based_controller.hpp"
 #include "duo/controller/mrac_controller.hpp"
-#include "duo/services/config.hpp"
+#include "duo/common/config.hpp"
 
 namespace duo::controller {
 

@@ -1,7 +1,7 @@
 #pragma once
 // Each test runs on a DDS domain of its own, so tests running in parallel never cross.
 
-#include "duo/services/domain_lock.hpp"
+#include "duo/common/domain_lock.hpp"
 
 namespace duo::test {
 

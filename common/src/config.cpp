@@ -1,4 +1,4 @@
-#include "duo/services/config.hpp"
+#include "duo/common/config.hpp"
 
 #include <cmath>
 #include <fstream>

@@ -1,10 +1,10 @@
-#include "duo/services/rate_loop.hpp"
+#include "duo/common/rate_loop.hpp"
 
 #include <time.h>
 
 #include <algorithm>
 
-namespace duo::services {
+namespace duo::common {
 
 PeriodRecorder::PeriodRecorder(std::size_t window) : periods_(std::max<std::size_t>(window, 1)) {}
 
@@ -90,4 +90,4 @@ void RateLoop::run(const std::function<bool(Clock::time_point)>& step) {
   }
 }
 
-}  // namespace duo::services
+}  // namespace duo::common

@@ -1,4 +1,4 @@
-#include "duo/services/domain_lock.hpp"
+#include "duo/common/domain_lock.hpp"
 
 #include <fcntl.h>
 #include <sys/file.h>

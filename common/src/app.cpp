@@ -1,4 +1,4 @@
-#include "duo/services/app.hpp"
+#include "duo/common/app.hpp"
 
 #include <systemd/sd-daemon.h>
 
@@ -9,8 +9,8 @@
 #include <mutex>
 #include <stdexcept>
 
-#include "duo/services/config.hpp"
-#include "duo/services/log.hpp"
+#include "duo/common/config.hpp"
+#include "duo/common/log.hpp"
 
 #ifndef DUO_VERSION
 #define DUO_VERSION "0.0.0"

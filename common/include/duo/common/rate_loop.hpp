@@ -8,7 +8,7 @@
 #include <mutex>
 #include <vector>
 
-namespace duo::services {
+namespace duo::common {
 
 //! Period statistics over a window of cycles [s].
 struct LoopStats {
@@ -63,4 +63,4 @@ class RateLoop {
   PeriodRecorder recorder_;
 };
 
-}  // namespace duo::services
+}  // namespace duo::common

@@ -1,4 +1,4 @@
-#include "duo/services/log.hpp"
+#include "duo/common/log.hpp"
 
 #include <sys/stat.h>
 #include <unistd.h>

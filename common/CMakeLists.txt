@@ -1,0 +1,14 @@
+# tetherduo::common: logging, config, the program skeleton, rate loops, systemd, domain locks.
+# No DDS: the DDS-free component libraries link it (and only it) for these.
+
+add_library(duo_common
+  src/log.cpp
+  src/config.cpp
+  src/app.cpp
+  src/rate_loop.cpp
+  src/domain_lock.cpp)
+target_include_directories(duo_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(duo_common PUBLIC spdlog::spdlog yaml-cpp CLI11::CLI11 Threads::Threads
+                                 PRIVATE PkgConfig::SYSTEMD)
+target_compile_definitions(duo_common PRIVATE DUO_VERSION="${PROJECT_VERSION}")
+add_library(tetherduo::common ALIAS duo_common)
