@@ -3,7 +3,12 @@
 
 add_library(duo_common
   src/log.cpp
-  src/config.cpp
+  src/config/error.cpp
+  src/config/node.cpp
+  src/config/rule.cpp
+  src/config/print.cpp
+  src/config/section.cpp
+  src/robot_description.cpp
   src/app.cpp
   src/rate_loop.cpp
   src/domain_lock.cpp)

@@ -9,7 +9,7 @@
 #include <mutex>
 #include <stdexcept>
 
-#include "duo/common/config.hpp"
+#include "duo/common/config/error.hpp"
 #include "duo/common/log.hpp"
 
 #ifndef DUO_VERSION
@@ -46,6 +46,27 @@ void add_common_options(CLI::App& app, CommonOptions& options) {
   app.add_option("--log-level", options.log_level, "trace|debug|info|warn|error")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
   app.add_option("--config", options.config, "YAML config file")->check(CLI::ExistingFile);
+  app.add_flag("--print-config", options.print_config,
+               "Print the effective configuration (defaults, then --config, then flags) and exit");
+}
+
+void add_robot_description_option(CLI::App& app, std::string& file) {
+  app.add_option("--robot-description", file,
+                 "Robot description YAML (default: the built-in TurtleBot3 Waffle Pi)")
+      ->check(CLI::ExistingFile);
+}
+
+bool print_config(const CLI::App& app, const CommonOptions& options, const std::string& yaml) {
+  if (!options.print_config) return false;
+  std::cout << "# " << app.get_name() << ": effective configuration (domain "
+            << resolve_domain(options.domain) << ", log level " << options.log_level
+            << (options.config.empty() ? "" : ", from " + options.config) << ")\n"
+            << yaml << std::flush;
+  return true;
+}
+
+std::string error_line(const std::string& what) {
+  return what.rfind("error: ", 0) == 0 ? what : "error: " + what;
 }
 
 int resolve_domain(const std::optional<int>& flag) {
@@ -68,17 +89,17 @@ int run(CLI::App& app, int argc, char** argv, CommonOptions& options,
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "error: " << app.get_name() << ": " << e.what() << "\n";
+    std::cerr << error_line(app.get_name() + ": " + e.what()) << "\n";
     return kExitBadInput;
   }
   try {
     log::set_level(options.log_level);
     return body();
   } catch (const config::ConfigError& e) {
-    std::cerr << e.what() << "\n";
+    std::cerr << error_line(e.what()) << "\n";
     return kExitBadInput;
   } catch (const std::invalid_argument& e) {
-    std::cerr << "error: " << e.what() << "\n";
+    std::cerr << error_line(e.what()) << "\n";
     return kExitBadInput;
   } catch (const std::exception& e) {
     log::get(app.get_name())->error("{}", e.what());

@@ -33,7 +33,7 @@ int run_agent(const std::string& robot, const std::optional<std::string>& contro
               const duo::app::CommonOptions& common) {
   auto log = duo::log::get("controller");
   duo::app::install_signal_handlers();
-  ctl::AgentConfig config = ctl::load_agent_config(duo::config::load_file(common.config));
+  ctl::AgentConfig config = ctl::load_agent_config(duo::config::load_section_file(common.config));
   config.robot = robot;
   if (controller_kind) config.controller = *controller_kind;
   ctl::Agent agent(config);  // validates: std::invalid_argument -> exit 2

@@ -57,7 +57,7 @@ void read_wheel(duo::config::Section& s, WheelConfig& wheel) {
 
 BridgeConfig load_bridge_config(const std::string& file) {
   BridgeConfig c;
-  auto top = duo::config::load_file(file);
+  auto top = duo::config::load_section_file(file);
   auto s = top.section("bridge");
   s.read("port", c.port);
   s.read("baud", c.baud);

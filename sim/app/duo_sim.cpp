@@ -65,7 +65,7 @@ struct ProgramConfig {
 
 ProgramConfig read_config(const std::string& file) {
   ProgramConfig c;
-  auto doc = duo::config::load_file(file);
+  auto doc = duo::config::load_section_file(file);
   auto physics = doc.section("physics");
   duo::sim::read_params(physics, c.physics);
   auto rates = doc.section("rates");

@@ -7,7 +7,7 @@ namespace duo::controller {
 namespace {
 
 TEST(ControllerConfig, ReadsEverySectionOverTheDefaults) {
-  const auto c = load_agent_config(duo::config::load_text(R"(
+  const auto c = load_agent_config(duo::config::load_section_text(R"(
 controller: {kind: model, partner: bob, require_partner: false, rate_hz: 50}
 robot: {mass: 1.6, com_offset: 0.0}
 tracking: {k1: 2.0}
@@ -37,23 +37,23 @@ velocity: {source: joint_states, left_joint: wl, right_joint: wr}
 
 TEST(ControllerConfig, UnknownKeysAreErrorsNamingTheKey) {
   try {
-    load_agent_config(duo::config::load_text("mrac: {gama_x: [1, 1]}\n", "bad.yaml"));
+    load_agent_config(duo::config::load_section_text("mrac: {gama_x: [1, 1]}\n", "bad.yaml"));
     FAIL();
   } catch (const duo::config::ConfigError& e) {
     EXPECT_EQ(e.key_path(), "mrac.gama_x");
   }
-  EXPECT_THROW(load_agent_config(duo::config::load_text("bogus: 1\n", "bad.yaml")),
+  EXPECT_THROW(load_agent_config(duo::config::load_section_text("bogus: 1\n", "bad.yaml")),
                duo::config::ConfigError);
 }
 
 TEST(ControllerConfig, VectorsNeedTwoEntries) {
-  EXPECT_THROW(load_agent_config(duo::config::load_text("mrac: {k: [1, 2, 3]}\n", "bad.yaml")),
+  EXPECT_THROW(load_agent_config(duo::config::load_section_text("mrac: {k: [1, 2, 3]}\n", "bad.yaml")),
                duo::config::ConfigError);
 }
 
 TEST(ControllerConfig, ShippedDefaultsFileEqualsTheBuiltInDefaults) {
   const auto file = load_agent_config(
-      duo::config::load_file(std::string(DUO_SOURCE_DIR) + "/deploy/config/duo-controller.yaml"));
+      duo::config::load_section_file(std::string(DUO_SOURCE_DIR) + "/deploy/config/duo-controller.yaml"));
   const AgentConfig d;
   EXPECT_EQ(file.controller, d.controller);
   EXPECT_EQ(file.mrac.model, d.mrac.model);

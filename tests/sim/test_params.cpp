@@ -36,7 +36,7 @@ TEST(SimParamsTest, ValidateNamesTheBadField) {
 }
 
 TEST(SimParamsTest, ReadsTheConfigSection) {
-  auto doc = config::load_text("robot: {mass: 2.0}\nnet: {link_mass: 0.004}\nstep: 0.002\n",
+  auto doc = config::load_section_text("robot: {mass: 2.0}\nnet: {link_mass: 0.004}\nstep: 0.002\n",
                                "test.yaml");
   SimParams p;
   read_params(doc, p);
@@ -47,7 +47,7 @@ TEST(SimParamsTest, ReadsTheConfigSection) {
 }
 
 TEST(SimParamsTest, RefusesUnknownKeysAndBadValuesNamingThem) {
-  auto misspelt = config::load_text("robot: {mas: 2.0}\n", "test.yaml");
+  auto misspelt = config::load_section_text("robot: {mas: 2.0}\n", "test.yaml");
   SimParams p;
   try {
     read_params(misspelt, p);
@@ -55,7 +55,7 @@ TEST(SimParamsTest, RefusesUnknownKeysAndBadValuesNamingThem) {
   } catch (const config::ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("robot.mas"), std::string::npos) << e.what();
   }
-  auto negative = config::load_text("net: {link_length: -0.1}\n", "test.yaml");
+  auto negative = config::load_section_text("net: {link_length: -0.1}\n", "test.yaml");
   EXPECT_THROW(read_params(negative, p), config::ConfigError);
 }
 

@@ -14,7 +14,7 @@ void ServiceConfig::validate() const {
 
 ServiceConfig load_service_config(const std::filesystem::path& file) {
   ServiceConfig c;
-  auto root = config::load_file(file);
+  auto root = config::load_section_file(file);
   root.read("workers", c.pool.workers);
   root.read("queue_limit", c.pool.queue_limit);
   root.read("progress_rate_hz", c.progress_rate_hz);

@@ -22,10 +22,16 @@ struct CommonOptions {
   std::optional<int> domain;  // --domain; else DUO_DOMAIN_ID, else ROS_DOMAIN_ID, else 0
   std::string log_level{"info"};
   std::string config;  // --config FILE
+  bool print_config{false};  // --print-config: print the effective configuration, exit 0
 };
 
-//! Adds --version, --domain, --log-level and --config to `app` (its --help is CLI11's).
+//! Adds --version, --domain, --log-level, --config and --print-config to `app` (its --help is
+//! CLI11's).
 void add_common_options(CLI::App& app, CommonOptions& options);
+
+//! Adds --robot-description FILE (the robot of docs/robot.md; without it, the shipped
+//! TurtleBot3 Waffle Pi) to a program that needs the robot's dimensions.
+void add_robot_description_option(CLI::App& app, std::string& file);
 
 //! The domain id of cli.md/topics.md. Throws std::invalid_argument on a bad environment value.
 int resolve_domain(const std::optional<int>& flag);
@@ -34,6 +40,14 @@ int resolve_domain(const std::optional<int>& flag);
 //! usage errors and std::invalid_argument -> 2 with one line on stderr; other exceptions -> 1.
 int run(CLI::App& app, int argc, char** argv, CommonOptions& options,
         const std::function<int()>& body);
+
+//! With --print-config, writes the effective configuration (`yaml`, from config::to_yaml of
+//! each of the program's config structs) to stdout under a header naming the program, its domain
+//! and log level, and returns true: the program then exits 0 without starting anything.
+bool print_config(const CLI::App& app, const CommonOptions& options, const std::string& yaml);
+
+//! The one line a refusal prints: "error: <what>", prefixed once whatever `what` holds.
+std::string error_line(const std::string& what);
 
 //! Installs SIGINT/SIGTERM handlers that set a flag (and wake wait_for_shutdown). Idempotent.
 void install_signal_handlers();

@@ -13,7 +13,7 @@ namespace {
 using duo::config::ConfigError;
 
 TEST(Config, ReadsKnownKeysAndKeepsDefaults) {
-  auto root = duo::config::load_text("rate: 250\nport: /dev/ttyUSB1\n", "bridge.yaml");
+  auto root = duo::config::load_section_text("rate: 250\nport: /dev/ttyUSB1\n", "bridge.yaml");
   double rate = 500;
   std::string port = "/dev/ttyUSB0";
   int baud = 1000000;
@@ -27,7 +27,7 @@ TEST(Config, ReadsKnownKeysAndKeepsDefaults) {
 }
 
 TEST(Config, UnknownKeyIsAnErrorNamingFileAndKeyPath) {
-  auto root = duo::config::load_text("loop:\n  rate: 100\n  rat: 3\n", "ctl.yaml");
+  auto root = duo::config::load_section_text("loop:\n  rate: 100\n  rat: 3\n", "ctl.yaml");
   auto loop = root.section("loop");
   double rate = 0;
   loop.read("rate", rate);
@@ -41,13 +41,13 @@ TEST(Config, UnknownKeyIsAnErrorNamingFileAndKeyPath) {
 
 TEST(Config, WrongTypeAndNonFiniteNumbersAreErrors) {
   double v = 0;
-  auto a = duo::config::load_text("gain: fast\n", "a.yaml");
+  auto a = duo::config::load_section_text("gain: fast\n", "a.yaml");
   EXPECT_THROW(a.read("gain", v), ConfigError);
-  auto b = duo::config::load_text("gain: .nan\n", "b.yaml");
+  auto b = duo::config::load_section_text("gain: .nan\n", "b.yaml");
   EXPECT_THROW(b.read("gain", v), ConfigError);
-  EXPECT_THROW(duo::config::load_text("gain: [1,\n", "c.yaml"), ConfigError);
-  EXPECT_THROW(duo::config::load_file("/nonexistent/config.yaml"), ConfigError);
-  auto d = duo::config::load_text("k: 1\n", "d.yaml");
+  EXPECT_THROW(duo::config::load_section_text("gain: [1,\n", "c.yaml"), ConfigError);
+  EXPECT_THROW(duo::config::load_section_file("/nonexistent/config.yaml"), ConfigError);
+  auto d = duo::config::load_section_text("k: 1\n", "d.yaml");
   EXPECT_THROW(d.require<double>("missing"), ConfigError);
 }
 

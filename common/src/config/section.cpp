@@ -1,16 +1,10 @@
-#include "duo/common/config.hpp"
+#include "duo/common/config/section.hpp"
 
 #include <cmath>
 #include <fstream>
 #include <sstream>
 
 namespace duo::config {
-
-ConfigError::ConfigError(const std::string& file, const std::string& key_path,
-                         const std::string& what)
-    : std::runtime_error("error: " + file + (key_path.empty() ? "" : ": " + key_path) + ": " +
-                         what),
-      key_path_(key_path) {}
 
 Section::Section(YAML::Node node, std::string file, std::string path)
     : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {
@@ -51,7 +45,7 @@ void check_finite(double v, const Section& s, const std::string& key) {
 }
 }  // namespace detail
 
-Section load_text(const std::string& yaml, const std::string& display_name) {
+Section load_section_text(const std::string& yaml, const std::string& display_name) {
   try {
     return Section(YAML::Load(yaml), display_name, "");
   } catch (const YAML::Exception& e) {
@@ -60,13 +54,13 @@ Section load_text(const std::string& yaml, const std::string& display_name) {
   }
 }
 
-Section load_file(const std::filesystem::path& file) {
+Section load_section_file(const std::filesystem::path& file) {
   if (file.empty()) return Section(YAML::Node(), "<defaults>", "");
   std::ifstream in(file);
   if (!in) throw ConfigError(file.string(), "", "cannot be read");
   std::stringstream ss;
   ss << in.rdbuf();
-  return load_text(ss.str(), file.string());
+  return load_section_text(ss.str(), file.string());
 }
 
 }  // namespace duo::config
