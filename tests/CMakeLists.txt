@@ -11,3 +11,7 @@ endforeach()
 add_test(NAME Repo.ReadmeTestCommandIsWhatCiRuns
          COMMAND bash -c "cmd=$(tail -n 1 .ci/run) && grep -qxF \"$cmd\" README.md"
          WORKING_DIRECTORY ${DUO_SOURCE_DIR})
+
+# Every C++ file is formatted with the tree's .clang-format (scripts/format applies it).
+add_test(NAME Repo.EveryFileIsFormatted COMMAND scripts/format --check
+         WORKING_DIRECTORY ${DUO_SOURCE_DIR})
