@@ -182,17 +182,20 @@ void read_into(const Field& field, T& value) {
   value.describe(reader);
 }
 
-//! Reads `section` of a YAML file ("" for the whole file) over `defaults`. Unknown keys at the
-//! top of the file are refused too. An empty path gives the defaults. Throws ConfigError.
+//! Reads `section` of a document's root ("" for the whole document) over `value`; unknown keys
+//! at the top are refused too.
+template <Describable T>
+void read_section(const Field& root, const std::string& section, T& value) {
+  if (section.empty()) return read_into(root, value);
+  Mapping top(root, {section}, /*absent_is_empty=*/true);
+  read_into(root.child(section), value);
+}
+
+//! Reads `section` of a YAML file over `defaults`. An empty path gives the defaults.
+//! Throws ConfigError.
 template <Describable T>
 T read_file(const std::filesystem::path& file, const std::string& section = "", T value = {}) {
-  const Field root = load_file(file);
-  if (section.empty()) {
-    read_into(root, value);
-  } else {
-    Mapping top(root, {section}, /*absent_is_empty=*/true);
-    read_into(root.child(section), value);
-  }
+  read_section(load_file(file), section, value);
   return value;
 }
 
@@ -200,13 +203,7 @@ T read_file(const std::filesystem::path& file, const std::string& section = "", 
 template <Describable T>
 T read_text(const std::string& yaml, const std::string& display_name,
             const std::string& section = "", T value = {}) {
-  const Field root = load_text(yaml, display_name);
-  if (section.empty()) {
-    read_into(root, value);
-  } else {
-    Mapping top(root, {section}, /*absent_is_empty=*/true);
-    read_into(root.child(section), value);
-  }
+  read_section(load_text(yaml, display_name), section, value);
   return value;
 }
 
