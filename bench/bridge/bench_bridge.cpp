@@ -15,9 +15,9 @@
 
 #include <CLI/CLI.hpp>
 
-#include "duo/hardware_bridge/emulated_bus.hpp"
-#include "duo/services/node.hpp"
 #include "duo/common/rate_loop.hpp"
+#include "duo/dynamixel_emulation/emulated_bus.hpp"
+#include "duo/services/node.hpp"
 #include "duo/services/time.hpp"
 #include "duo/test/domain.hpp"
 #include "duo/test/process.hpp"

@@ -1,10 +1,10 @@
-#include "line_speed.hpp"
+#include "duo/hardware_bridge/line_speed.hpp"
 
 #include <asm/termbits.h>
 #include <cerrno>
 #include <sys/ioctl.h>
 
-namespace duo::hardware_bridge::detail {
+namespace duo::hardware_bridge {
 
 int set_raw_line(int fd, int baud) {
   struct termios2 tio {};
@@ -30,4 +30,4 @@ int get_line_speed(int fd) {
   return static_cast<int>(tio.c_ospeed);
 }
 
-}  // namespace duo::hardware_bridge::detail
+}  // namespace duo::hardware_bridge

@@ -15,7 +15,7 @@
 #include <fstream>
 
 #include "duo/common/log.hpp"
-#include "line_speed.hpp"
+#include "duo/hardware_bridge/line_speed.hpp"
 
 namespace duo::hardware_bridge {
 
@@ -63,7 +63,7 @@ SerialPort::SerialPort(std::string path, int baud, bool low_latency)
     fd_ = -1;
     throw SerialError("serial port " + path_ + " is in use by another process", e, false);
   }
-  if (const int e = detail::set_raw_line(fd_, baud); e != 0) {
+  if (const int e = set_raw_line(fd_, baud); e != 0) {
     ::close(fd_);
     fd_ = -1;
     throw SerialError("cannot configure serial port " + path_ + " at " + std::to_string(baud) +

@@ -6,20 +6,20 @@ duo_add_test(NAME test_hardware_bridge_protocol
   LABELS hardware_bridge)
 duo_add_test(NAME test_hardware_bridge_emulator
   SOURCES test_emulated_servo.cpp test_emulated_bus.cpp
-  LIBS duo_hardware_bridge
+  LIBS duo_dynamixel_emulation duo_hardware_bridge
   LABELS hardware_bridge)
 duo_add_test(NAME test_hardware_bridge_driver
   SOURCES test_wheel_driver.cpp
-  LIBS duo_hardware_bridge
+  LIBS duo_hardware_bridge duo_dynamixel_emulation
   LABELS hardware_bridge)
 duo_add_test(NAME test_hardware_bridge_safety
   SOURCES test_bridge.cpp
-  LIBS duo_hardware_bridge duo_test_support
+  LIBS duo_hardware_bridge duo_dynamixel_emulation duo_test_support
   LABELS hardware_bridge)
 if(TARGET duo-bridge)
   duo_add_test(NAME test_hardware_bridge_program
     SOURCES test_duo_bridge.cpp
-    LIBS duo_hardware_bridge duo_services duo_test_support
+    LIBS duo_dynamixel_emulation duo_services duo_test_support
     LABELS hardware_bridge
     TIMEOUT 60)
   add_dependencies(test_hardware_bridge_program duo-bridge)

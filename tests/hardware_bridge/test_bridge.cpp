@@ -11,7 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "bridge_runner.hpp"
-#include "duo/hardware_bridge/emulated_bus.hpp"
+#include "duo/dynamixel_emulation/emulated_bus.hpp"
 #include "duo/test/wait.hpp"
 
 namespace duo::hardware_bridge {

@@ -12,7 +12,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "duo/hardware_bridge/emulated_bus.hpp"
+#include "duo/dynamixel_emulation/emulated_bus.hpp"
 #include "duo/services/node.hpp"
 #include "duo/services/time.hpp"
 #include "duo/test/domain.hpp"

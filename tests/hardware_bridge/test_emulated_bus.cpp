@@ -2,8 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "duo/dynamixel_emulation/emulated_bus.hpp"
 #include "duo/hardware_bridge/dynamixel_bus.hpp"
-#include "duo/hardware_bridge/emulated_bus.hpp"
 #include "golden_vectors.hpp"
 
 namespace duo::hardware_bridge {

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "duo/hardware_bridge/emulated_servo.hpp"
+#include "duo/dynamixel_emulation/emulated_servo.hpp"
 
 namespace duo::hardware_bridge {
 namespace {

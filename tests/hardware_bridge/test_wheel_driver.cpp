@@ -6,7 +6,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "duo/hardware_bridge/emulated_bus.hpp"
+#include "duo/dynamixel_emulation/emulated_bus.hpp"
 #include "duo/hardware_bridge/wheel_driver.hpp"
 
 namespace duo::hardware_bridge {

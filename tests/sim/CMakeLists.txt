@@ -4,13 +4,15 @@ duo_add_test(NAME sim_world_test SOURCES test_world_motion.cpp test_world_net.cp
 duo_add_test(NAME sim_geometry_test SOURCES test_map_rectangles.cpp test_net_layout.cpp
              test_polygon.cpp test_params.cpp LIBS duo_sim LABELS sim)
 duo_add_test(NAME sim_runtime_test SOURCES test_pacer_clock.cpp test_servo_link.cpp
-             test_setup_and_trace.cpp LIBS duo_sim duo_test_support nlohmann_json::nlohmann_json
+             test_setup_and_trace.cpp LIBS duo_sim duo_hardware_bridge duo_test_support
+             nlohmann_json::nlohmann_json
              LABELS sim)
 duo_add_test(NAME sim_program_test SOURCES test_duo_sim_program.cpp
              LIBS duo_core duo_services duo_test_support LABELS sim TIMEOUT 120)
 add_dependencies(sim_program_test duo-sim)
 duo_add_test(NAME sim_bridge_test SOURCES test_bridge_on_sim.cpp
-             LIBS duo_sim duo_services duo_test_support LABELS sim TIMEOUT 120)
+             LIBS duo_sim duo_hardware_bridge duo_services duo_test_support LABELS sim
+             TIMEOUT 120)
 add_dependencies(sim_bridge_test duo-sim)
 if(TARGET duo-bridge)
   add_dependencies(sim_bridge_test duo-bridge)

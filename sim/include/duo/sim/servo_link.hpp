@@ -8,7 +8,7 @@
 #include <memory>
 #include <string>
 
-#include "duo/hardware_bridge/emulated_bus.hpp"
+#include "duo/dynamixel_emulation/emulated_bus.hpp"
 #include "duo/sim/sim_clock.hpp"
 #include "duo/sim/world.hpp"
 

@@ -8,7 +8,7 @@
 #include <mutex>
 #include <optional>
 
-#include "duo/hardware_bridge/emulator_clock.hpp"
+#include "duo/dynamixel_emulation/emulator_clock.hpp"
 
 namespace duo::sim {
 

@@ -1,4 +1,4 @@
-#include "duo/hardware_bridge/emulator_clock.hpp"
+#include "duo/dynamixel_emulation/emulator_clock.hpp"
 
 #include <thread>
 

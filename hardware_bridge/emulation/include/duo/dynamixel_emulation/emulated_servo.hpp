@@ -14,8 +14,8 @@
 #include <optional>
 #include <span>
 
+#include "duo/dynamixel_emulation/motor_model.hpp"
 #include "duo/hardware_bridge/control_table.hpp"
-#include "duo/hardware_bridge/motor_model.hpp"
 #include "duo/hardware_bridge/protocol.hpp"
 
 namespace duo::hardware_bridge {

@@ -1,4 +1,4 @@
-#include "duo/hardware_bridge/emulated_bus.hpp"
+#include "duo/dynamixel_emulation/emulated_bus.hpp"
 
 #include <fcntl.h>
 #include <poll.h>
@@ -12,8 +12,8 @@
 #include <system_error>
 
 #include "duo/common/log.hpp"
+#include "duo/hardware_bridge/line_speed.hpp"
 #include "duo/hardware_bridge/realtime.hpp"
-#include "line_speed.hpp"
 
 namespace duo::hardware_bridge {
 
@@ -179,7 +179,7 @@ void EmulatedBus::serve() {
     const ssize_t n = ::read(fd, buf, sizeof buf);
     if (n <= 0) continue;
     const auto now = clock_->now();
-    line_baud_.store(detail::get_line_speed(fd));
+    line_baud_.store(get_line_speed(fd));
     std::uint64_t before_garbage;
     {
       std::lock_guard lock(record_mutex_);

@@ -1,4 +1,4 @@
-#include "duo/hardware_bridge/motor_model.hpp"
+#include "duo/dynamixel_emulation/motor_model.hpp"
 
 #include <cmath>
 #include <stdexcept>

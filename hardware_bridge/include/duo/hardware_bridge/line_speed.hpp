@@ -1,9 +1,10 @@
 #pragma once
 // Arbitrary line speeds through termios2 (TCGETS2/TCSETS2 with BOTHER): 1M, 2M, 3M and 4M
 // baud have no classic Bxxx constant on every libc. Kept apart because <asm/termbits.h>
-// cannot be included together with <termios.h>.
+// cannot be included together with <termios.h>. Public because the emulated bus
+// (tetherduo::dynamixel_emulation) reads the baud a program set on its pty the same way.
 
-namespace duo::hardware_bridge::detail {
+namespace duo::hardware_bridge {
 
 //! Puts the line raw (8N1, no flow control, no echo, VMIN=0/VTIME=0) at `baud`.
 //! Returns 0 or an errno.
@@ -12,4 +13,4 @@ int set_raw_line(int fd, int baud);
 //! slave's setting (Linux applies termios ioctls on a master to its slave).
 int get_line_speed(int fd);
 
-}  // namespace duo::hardware_bridge::detail
+}  // namespace duo::hardware_bridge

@@ -21,8 +21,8 @@
 #include <thread>
 #include <vector>
 
-#include "duo/hardware_bridge/emulated_servo.hpp"
-#include "duo/hardware_bridge/emulator_clock.hpp"
+#include "duo/dynamixel_emulation/emulated_servo.hpp"
+#include "duo/dynamixel_emulation/emulator_clock.hpp"
 #include "duo/hardware_bridge/packet_parser.hpp"
 
 namespace duo::hardware_bridge {

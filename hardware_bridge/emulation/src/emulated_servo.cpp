@@ -1,4 +1,4 @@
-#include "duo/hardware_bridge/emulated_servo.hpp"
+#include "duo/dynamixel_emulation/emulated_servo.hpp"
 
 #include <algorithm>
 #include <cmath>
