@@ -23,6 +23,44 @@ std::uint16_t u16(const Bytes& p, std::size_t at) {
   return static_cast<std::uint16_t>(p[at] | (p[at + 1] << 8));
 }
 
+//! A servo's status packet, its error byte carrying the alert bit when a hardware error is set.
+Bytes status_packet(const EmulatedServo& s, ErrorCode code, const Bytes& data = {}) {
+  return make_status(s.id(), s.status_error(code), data);
+}
+
+//! How many of the listed servos answer a Fast Sync Read: they answer in the listed order,
+//! each after the one before, and the chain stops at the first one that is missing (or
+//! silent by its Status Return Level).
+std::size_t fast_sync_chain_length(const std::vector<EmulatedServo*>& listed) {
+  std::size_t answered = 0;
+  while (answered < listed.size() && listed[answered] &&
+         listed[answered]->status_return_level() >= 1) {
+    ++answered;
+  }
+  return answered;
+}
+
+//! Every listed servo's share of a Fast Sync Read reply; a missing servo's is zeros (the
+//! caller cuts the reply before it).
+std::vector<FastSyncEntry> fast_sync_entries(const std::vector<EmulatedServo*>& listed,
+                                             std::uint16_t address, std::uint16_t length,
+                                             std::chrono::nanoseconds now) {
+  std::vector<FastSyncEntry> entries;
+  for (auto* s : listed) {
+    FastSyncEntry e;
+    if (s) {
+      auto r = s->read(address, length, now);
+      e.id = s->id();
+      e.error = s->status_error(r.error);
+      e.data = r.error == ErrorCode::kNone ? std::move(r.data) : Bytes(length, 0);
+    } else {
+      e.data.assign(length, 0);
+    }
+    entries.push_back(std::move(e));
+  }
+  return entries;
+}
+
 }  // namespace
 
 EmulatedBus::EmulatedBus(EmulatedBusOptions options)
@@ -231,154 +269,165 @@ void EmulatedBus::reply_after(EmulatedServo& servo, std::chrono::nanoseconds rec
 }
 
 void EmulatedBus::handle(const Packet& packet, std::chrono::nanoseconds now) {
-  const Bytes& p = packet.params;
-  const bool broadcast = packet.id == kBroadcastId;
-  auto status = [](EmulatedServo& s, ErrorCode code, const Bytes& data = {}) {
-    return make_status(s.id(), s.status_error(code), data);
-  };
-
   switch (packet.instruction) {
-    case Instruction::kPing: {
-      auto answer = [&](EmulatedServo& s) {
-        s.note_instruction(now);
-        const auto model = static_cast<std::uint16_t>(s.table_value(xm430::kModelNumber, 2));
-        const Bytes data{static_cast<std::uint8_t>(model & 0xFF),
-                         static_cast<std::uint8_t>(model >> 8),
-                         static_cast<std::uint8_t>(s.table_value(xm430::kFirmwareVersion, 1))};
-        reply_after(s, now, status(s, ErrorCode::kNone, data));
-      };
-      if (broadcast) {
-        for (std::uint8_t id = 0; id <= kMaxServoId; ++id) {
-          if (auto* s = find(id)) answer(*s);
-        }
-      } else if (auto* s = find(packet.id)) {
-        answer(*s);
-      }
-      return;
-    }
-    case Instruction::kRead: {
-      auto* s = broadcast ? nullptr : find(packet.id);
-      if (!s) return;
-      s->note_instruction(now);
-      if (s->status_return_level() < 1) return;
-      if (p.size() != 4) {
-        reply_after(*s, now, status(*s, ErrorCode::kDataLength));
-        return;
-      }
-      const auto r = s->read(u16(p, 0), u16(p, 2), now);
-      reply_after(*s, now, status(*s, r.error, r.data));
-      return;
-    }
-    case Instruction::kWrite: {
-      auto* s = broadcast ? nullptr : find(packet.id);
-      if (!s) return;
-      s->note_instruction(now);
-      const ErrorCode e = p.size() < 3 ? ErrorCode::kDataLength
-                                       : s->write(u16(p, 0), std::span(p).subspan(2), now);
-      if (s->status_return_level() >= 2) reply_after(*s, now, status(*s, e));
-      return;
-    }
-    case Instruction::kReboot: {
-      auto* s = broadcast ? nullptr : find(packet.id);
-      if (!s) return;
-      s->note_instruction(now);
-      if (s->status_return_level() >= 2) reply_after(*s, now, status(*s, ErrorCode::kNone));
-      s->reboot(now);
-      return;
-    }
+    case Instruction::kPing:
+      return handle_ping(packet, now);
+    case Instruction::kRead:
+      return handle_read(packet, now);
+    case Instruction::kWrite:
+      return handle_write(packet, now);
+    case Instruction::kReboot:
+      return handle_reboot(packet, now);
     case Instruction::kSyncRead:
-    case Instruction::kFastSyncRead: {
-      if (!broadcast || p.size() < 5) return;
-      const std::uint16_t address = u16(p, 0);
-      const std::uint16_t length = u16(p, 2);
-      std::vector<EmulatedServo*> listed;
-      for (std::size_t i = 4; i < p.size(); ++i) listed.push_back(find(p[i]));
-      for (auto* s : listed) {
-        if (s) s->note_instruction(now);
-      }
-      if (packet.instruction == Instruction::kSyncRead) {
-        for (auto* s : listed) {
-          if (!s || s->status_return_level() < 1) continue;
-          const auto r = s->read(address, length, now);
-          reply_after(*s, now, status(*s, r.error, r.data));
-        }
-        return;
-      }
-      // Fast Sync Read: servos without it answer an instruction error; the rest say nothing,
-      // since the shared reply cannot be built.
-      bool all_support = true;
-      for (auto* s : listed) {
-        if (s && !s->supports_fast_sync_read()) {
-          all_support = false;
-          reply_after(*s, now, status(*s, ErrorCode::kInstruction));
-        }
-      }
-      if (!all_support) return;
-      // Servos answer in the listed order, each after the one before; the chain stops at the
-      // first one that is missing (or silent by its Status Return Level).
-      std::size_t answered = 0;
-      while (answered < listed.size() && listed[answered] &&
-             listed[answered]->status_return_level() >= 1) {
-        ++answered;
-      }
-      if (answered == 0) return;
-      std::vector<FastSyncEntry> entries;
-      for (auto* s : listed) {
-        FastSyncEntry e;
-        if (s) {
-          auto r = s->read(address, length, now);
-          e.id = s->id();
-          e.error = s->status_error(r.error);
-          e.data = r.error == ErrorCode::kNone ? std::move(r.data) : Bytes(length, 0);
-        } else {
-          e.data.assign(length, 0);
-        }
-        entries.push_back(std::move(e));
-      }
-      Bytes wire = make_fast_sync_status(length, entries);
-      if (answered < entries.size()) {
-        // A missing servo breaks the chain: the reply stops where its share would start.
-        wire.resize(kHeaderSize + 1 + answered * (length + 4u));
-      }
-      reply_after(*listed.front(), now, wire);
-      return;
+    case Instruction::kFastSyncRead:
+      return handle_sync_read(packet, now);
+    case Instruction::kSyncWrite:
+      return handle_sync_write(packet, now);
+    case Instruction::kBulkRead:
+      return handle_bulk_read(packet, now);
+    default:
+      return handle_unsupported(packet, now);
+  }
+}
+
+EmulatedServo* EmulatedBus::addressed_servo(const Packet& packet, std::chrono::nanoseconds now) {
+  if (packet.id == kBroadcastId) return nullptr;
+  auto* s = find(packet.id);
+  if (s) s->note_instruction(now);
+  return s;
+}
+
+void EmulatedBus::handle_ping(const Packet& packet, std::chrono::nanoseconds now) {
+  if (packet.id == kBroadcastId) {
+    // Every servo answers a broadcast ping; on a real bus they take turns in ID order.
+    for (std::uint8_t id = 0; id <= kMaxServoId; ++id) {
+      if (auto* s = find(id)) answer_ping(*s, now);
     }
-    case Instruction::kSyncWrite: {
-      if (!broadcast || p.size() < 4) return;
-      const std::uint16_t address = u16(p, 0);
-      const std::uint16_t length = u16(p, 2);
-      if (length == 0 || (p.size() - 4) % (length + 1u) != 0) return;
-      for (std::size_t i = 4; i + length < p.size() + 1; i += length + 1u) {
-        if (auto* s = find(p[i])) {
-          s->note_instruction(now);
-          s->write(address, std::span(p).subspan(i + 1, length), now);
-        }
-      }
-      return;
+  } else if (auto* s = find(packet.id)) {
+    answer_ping(*s, now);
+  }
+}
+
+void EmulatedBus::answer_ping(EmulatedServo& s, std::chrono::nanoseconds now) {
+  s.note_instruction(now);
+  const auto model = static_cast<std::uint16_t>(s.table_value(xm430::kModelNumber, 2));
+  const Bytes data{static_cast<std::uint8_t>(model & 0xFF), static_cast<std::uint8_t>(model >> 8),
+                   static_cast<std::uint8_t>(s.table_value(xm430::kFirmwareVersion, 1))};
+  reply_after(s, now, status_packet(s, ErrorCode::kNone, data));
+}
+
+void EmulatedBus::handle_read(const Packet& packet, std::chrono::nanoseconds now) {
+  auto* s = addressed_servo(packet, now);
+  if (!s || s->status_return_level() < 1) return;
+  const Bytes& p = packet.params;
+  if (p.size() != 4) {
+    reply_after(*s, now, status_packet(*s, ErrorCode::kDataLength));
+    return;
+  }
+  const auto r = s->read(u16(p, 0), u16(p, 2), now);
+  reply_after(*s, now, status_packet(*s, r.error, r.data));
+}
+
+void EmulatedBus::handle_write(const Packet& packet, std::chrono::nanoseconds now) {
+  auto* s = addressed_servo(packet, now);
+  if (!s) return;
+  const Bytes& p = packet.params;
+  const ErrorCode e = p.size() < 3 ? ErrorCode::kDataLength
+                                   : s->write(u16(p, 0), std::span(p).subspan(2), now);
+  if (s->status_return_level() >= 2) reply_after(*s, now, status_packet(*s, e));
+}
+
+void EmulatedBus::handle_reboot(const Packet& packet, std::chrono::nanoseconds now) {
+  auto* s = addressed_servo(packet, now);
+  if (!s) return;
+  // The acknowledgement leaves before the servo restarts, as on the real one.
+  if (s->status_return_level() >= 2) reply_after(*s, now, status_packet(*s, ErrorCode::kNone));
+  s->reboot(now);
+}
+
+void EmulatedBus::handle_sync_read(const Packet& packet, std::chrono::nanoseconds now) {
+  const Bytes& p = packet.params;
+  if (packet.id != kBroadcastId || p.size() < 5) return;
+  const std::uint16_t address = u16(p, 0);
+  const std::uint16_t length = u16(p, 2);
+  // One entry per listed ID, in the packet's order; null where no servo answers to it.
+  std::vector<EmulatedServo*> listed;
+  for (std::size_t i = 4; i < p.size(); ++i) listed.push_back(find(p[i]));
+  for (auto* s : listed) {
+    if (s) s->note_instruction(now);
+  }
+  if (packet.instruction == Instruction::kSyncRead) {
+    answer_sync_read(listed, address, length, now);
+  } else {
+    answer_fast_sync_read(listed, address, length, now);
+  }
+}
+
+void EmulatedBus::answer_sync_read(const std::vector<EmulatedServo*>& listed,
+                                   std::uint16_t address, std::uint16_t length,
+                                   std::chrono::nanoseconds now) {
+  for (auto* s : listed) {
+    if (!s || s->status_return_level() < 1) continue;
+    const auto r = s->read(address, length, now);
+    reply_after(*s, now, status_packet(*s, r.error, r.data));
+  }
+}
+
+void EmulatedBus::answer_fast_sync_read(const std::vector<EmulatedServo*>& listed,
+                                        std::uint16_t address, std::uint16_t length,
+                                        std::chrono::nanoseconds now) {
+  // Servos without it answer an instruction error; the rest say nothing, since the shared
+  // reply cannot be built.
+  bool all_support = true;
+  for (auto* s : listed) {
+    if (s && !s->supports_fast_sync_read()) {
+      all_support = false;
+      reply_after(*s, now, status_packet(*s, ErrorCode::kInstruction));
     }
-    case Instruction::kBulkRead: {
-      if (!broadcast || p.empty() || p.size() % 5 != 0) return;
-      for (std::size_t i = 0; i < p.size(); i += 5) {
-        auto* s = find(p[i]);
-        if (!s) continue;
-        s->note_instruction(now);
-        if (s->status_return_level() < 1) continue;
-        const auto r = s->read(u16(p, i + 1), u16(p, i + 3), now);
-        reply_after(*s, now, status(*s, r.error, r.data));
-      }
-      return;
+  }
+  if (!all_support) return;
+  const std::size_t answered = fast_sync_chain_length(listed);
+  if (answered == 0) return;
+  Bytes wire = make_fast_sync_status(length, fast_sync_entries(listed, address, length, now));
+  if (answered < listed.size()) {
+    // A missing servo breaks the chain: the reply stops where its share would start.
+    wire.resize(kHeaderSize + 1 + answered * (length + 4u));
+  }
+  reply_after(*listed.front(), now, wire);
+}
+
+void EmulatedBus::handle_sync_write(const Packet& packet, std::chrono::nanoseconds now) {
+  const Bytes& p = packet.params;
+  if (packet.id != kBroadcastId || p.size() < 4) return;
+  const std::uint16_t address = u16(p, 0);
+  const std::uint16_t length = u16(p, 2);
+  if (length == 0 || (p.size() - 4) % (length + 1u) != 0) return;
+  for (std::size_t i = 4; i + length < p.size() + 1; i += length + 1u) {
+    if (auto* s = find(p[i])) {
+      s->note_instruction(now);
+      s->write(address, std::span(p).subspan(i + 1, length), now);
     }
-    default: {
-      // An instruction these servos do not implement.
-      if (broadcast) return;
-      if (auto* s = find(packet.id)) {
-        s->note_instruction(now);
-        if (s->status_return_level() >= 2) {
-          reply_after(*s, now, status(*s, ErrorCode::kInstruction));
-        }
-      }
-      return;
-    }
+  }
+}
+
+void EmulatedBus::handle_bulk_read(const Packet& packet, std::chrono::nanoseconds now) {
+  const Bytes& p = packet.params;
+  if (packet.id != kBroadcastId || p.empty() || p.size() % 5 != 0) return;
+  for (std::size_t i = 0; i < p.size(); i += 5) {
+    auto* s = find(p[i]);
+    if (!s) continue;
+    s->note_instruction(now);
+    if (s->status_return_level() < 1) continue;
+    const auto r = s->read(u16(p, i + 1), u16(p, i + 3), now);
+    reply_after(*s, now, status_packet(*s, r.error, r.data));
+  }
+}
+
+void EmulatedBus::handle_unsupported(const Packet& packet, std::chrono::nanoseconds now) {
+  // An instruction these servos do not implement.
+  auto* s = addressed_servo(packet, now);
+  if (s && s->status_return_level() >= 2) {
+    reply_after(*s, now, status_packet(*s, ErrorCode::kInstruction));
   }
 }
 

@@ -88,7 +88,24 @@ class EmulatedBus {
   void open_pty();
   void close_pty();
   void serve();
+  // One instruction packet, answered as the servos on a real bus would.
   void handle(const Packet& packet, std::chrono::nanoseconds now);
+  void handle_ping(const Packet& packet, std::chrono::nanoseconds now);
+  void answer_ping(EmulatedServo& servo, std::chrono::nanoseconds now);
+  void handle_read(const Packet& packet, std::chrono::nanoseconds now);
+  void handle_write(const Packet& packet, std::chrono::nanoseconds now);
+  void handle_reboot(const Packet& packet, std::chrono::nanoseconds now);
+  void handle_sync_read(const Packet& packet, std::chrono::nanoseconds now);  // also Fast
+  void answer_sync_read(const std::vector<EmulatedServo*>& listed, std::uint16_t address,
+                        std::uint16_t length, std::chrono::nanoseconds now);
+  void answer_fast_sync_read(const std::vector<EmulatedServo*>& listed, std::uint16_t address,
+                             std::uint16_t length, std::chrono::nanoseconds now);
+  void handle_sync_write(const Packet& packet, std::chrono::nanoseconds now);
+  void handle_bulk_read(const Packet& packet, std::chrono::nanoseconds now);
+  void handle_unsupported(const Packet& packet, std::chrono::nanoseconds now);
+  // The servo a unicast packet is for, its instruction noted (Bus Watchdog); null for a
+  // broadcast or when no servo answers to the ID.
+  EmulatedServo* addressed_servo(const Packet& packet, std::chrono::nanoseconds now);
   EmulatedServo* find(std::uint8_t id);
   void send(const Bytes& bytes);
   void reply_after(EmulatedServo& servo, std::chrono::nanoseconds received, const Bytes& bytes);
