@@ -1,5 +1,5 @@
 // duo-sim SCENARIO [--speed X|max] [--pty-dir DIR] [--net-length M] [--trace FILE]
-//         [--duration S]
+//         [--duration S] [--config FILE] [--robot-description FILE] [--print-config]
 // The simulator as a program: the physics of tetherduo::sim, an emulated XM430 pair per robot
 // on a pseudo-terminal for duo-bridge, and the ground truth on DDS (topics.md): each robot's
 // /duo/<robot>/pose at 100 Hz and /duo/sim/objects at 10 Hz, both of simulated time.
@@ -17,6 +17,7 @@
 #include "duo/common/app.hpp"
 #include "duo/common/config.hpp"
 #include "duo/common/log.hpp"
+#include "duo/common/robot_description.hpp"
 #include "duo/services/node.hpp"
 #include "duo/services/time.hpp"
 #include "duo/sim/pacer.hpp"
@@ -56,124 +57,163 @@ duo_msgs::msg::ObjectStates to_objects_msg(const std::vector<duo::sim::ObjectSta
   return msg;
 }
 
-struct ProgramConfig {
-  duo::sim::SimParams physics;
-  double pose_rate{100.0};
-  double objects_rate{10.0};
-  double trace_rate{50.0};
-};
-
-ProgramConfig read_config(const std::string& file) {
-  ProgramConfig c;
-  auto doc = duo::config::load_section_file(file);
-  auto physics = doc.section("physics");
-  duo::sim::read_params(physics, c.physics);
-  auto rates = doc.section("rates");
-  rates.read("pose", c.pose_rate);
-  rates.read("objects", c.objects_rate);
-  rates.read("trace", c.trace_rate);
-  rates.finish();
-  doc.finish();
-  return c;
-}
-
-}  // namespace
-
-int main(int argc, char** argv) {
-  CLI::App app{"duo-sim: both robots, the net and the objects in physics, with emulated XM430 "
-               "servos on pseudo-terminals",
-               "duo-sim"};
-  duo::app::CommonOptions common;
-  duo::app::add_common_options(app, common);
+//! The command line beyond the common options.
+struct Args {
   std::string scenario_file;
   std::string speed_text = "1";
   std::string pty_dir;
   std::optional<double> net_length;
   std::string trace;
   std::optional<double> duration;
-  app.add_option("SCENARIO", scenario_file, "the scenario file (scenario.md)")->required();
-  app.add_option("--speed", speed_text,
+  std::string robot_description;
+};
+
+void add_options(CLI::App& app, Args& args) {
+  // Not CLI11-required: --print-config needs no scenario (main refuses its absence otherwise).
+  app.add_option("SCENARIO", args.scenario_file, "the scenario file (scenario.md)");
+  app.add_option("--speed", args.speed_text,
                  "simulated seconds per wall second, or \"max\" (default 1: real time)");
-  app.add_option("--pty-dir", pty_dir, "write a symlink per robot (DIR/left, DIR/right) to its pty");
-  app.add_option("--net-length", net_length,
+  app.add_option("--pty-dir", args.pty_dir,
+                 "write a symlink per robot (DIR/left, DIR/right) to its pty");
+  app.add_option("--net-length", args.net_length,
                  "net length in metres (the plan's; needed when the scenario says auto)");
-  app.add_option("--trace", trace, "write every body at 50 Hz to FILE (JSON lines)");
-  app.add_option("--duration", duration, "stop after this many simulated seconds");
+  app.add_option("--trace", args.trace, "write every body at 50 Hz to FILE (JSON lines)");
+  app.add_option("--duration", args.duration, "stop after this many simulated seconds");
+  duo::app::add_robot_description_option(app, args.robot_description);
+}
 
-  return duo::app::run(app, argc, argv, common, [&]() -> int {
-    auto log = duo::log::get("sim");
-    duo::app::install_signal_handlers();
-    const ProgramConfig config = read_config(common.config);
+//! What the simulation runs with: the sim's config file and the robot description.
+struct Inputs {
+  duo::sim::SimConfig config;
+  duo::RobotDescription robot;
+};
 
-    duo::core::Scenario scenario;
-    try {
-      scenario = duo::core::load_scenario(scenario_file);
-    } catch (const duo::core::ScenarioError& e) {
-      std::cerr << e.what() << "\n";  // the reader's one line (scenario.md)
-      return duo::app::kExitBadInput;
+//! Both files, each refused with its one line (config::ConfigError) before anything starts.
+Inputs load_inputs(const duo::app::CommonOptions& common, const Args& args) {
+  Inputs in;
+  in.config = duo::config::read_file<duo::sim::SimConfig>(common.config);
+  in.robot = duo::load_robot_description(args.robot_description);
+  return in;
+}
+
+std::string effective_config(const Inputs& in) {
+  return duo::config::to_yaml(in.config) + duo::config::to_yaml(in.robot, "robot");
+}
+
+duo::sim::SimulationOptions make_options(const Args& args, const duo::sim::SimConfig& config) {
+  duo::sim::SimulationOptions options;
+  options.speed = duo::sim::parse_speed(args.speed_text);
+  options.pty_dir = args.pty_dir;
+  options.trace = args.trace;
+  options.rates = config.rates;
+  options.duration = args.duration;
+  if (!args.trace.empty()) {
+    const auto parent = std::filesystem::absolute(args.trace).parent_path();
+    if (!std::filesystem::is_directory(parent)) {
+      throw std::invalid_argument("--trace " + args.trace + ": the directory " + parent.string() +
+                                  " does not exist");
     }
-    duo::sim::SimulationOptions options;
-    options.speed = duo::sim::parse_speed(speed_text);
-    options.pty_dir = pty_dir;
-    options.trace = trace;
-    options.pose_rate = config.pose_rate;
-    options.objects_rate = config.objects_rate;
-    options.trace_rate = config.trace_rate;
-    options.duration = duration;
-    const double length = duo::sim::choose_net_length(scenario, net_length);
-    if (!trace.empty()) {
-      const auto parent = std::filesystem::absolute(trace).parent_path();
-      if (!std::filesystem::is_directory(parent)) {
-        throw std::invalid_argument("--trace " + trace + ": the directory " + parent.string() +
-                                    " does not exist");
-      }
-    }
+  }
+  return options;
+}
 
-    duo::services::Node node("sim", "/duo", duo::app::resolve_domain(common.domain));
-    auto qos = duo::services::QosProfile::sensor();
-    std::array<std::shared_ptr<duo::services::Publisher<geometry_msgs::msg::PoseStamped>>, 2>
-        pose_pubs{node.create_publisher<geometry_msgs::msg::PoseStamped>("left/pose", qos),
-                  node.create_publisher<geometry_msgs::msg::PoseStamped>("right/pose", qos)};
-    auto objects_pub = node.create_publisher<duo_msgs::msg::ObjectStates>("/duo/sim/objects", qos);
+//! The topics of topics.md, stamped with the wall clock at the start plus simulated time (real
+//! time at --speed 1).
+class Publishers {
+ public:
+  explicit Publishers(duo::services::Node& node)
+      : pose_{node.create_publisher<geometry_msgs::msg::PoseStamped>("left/pose", qos()),
+              node.create_publisher<geometry_msgs::msg::PoseStamped>("right/pose", qos())},
+        objects_(node.create_publisher<duo_msgs::msg::ObjectStates>("/duo/sim/objects", qos())) {}
 
-    duo::sim::Simulation sim(scenario, length, config.physics, options);
-    for (Side side : duo::sim::kSides) {
-      // The program's output contract (docs/simulator.md): one line per robot, then "ready".
-      std::cout << "pty " << duo::sim::to_string(side) << " " << sim.device(side);
-      if (!pty_dir.empty()) std::cout << " " << sim.port(side);
-      std::cout << "\n";
-    }
-    std::cout << "ready" << std::endl;
-    log->info("{}: net {:.3f} m in {} links, {} objects, speed {}", scenario.name, length,
-              sim.world().net_links(), scenario.objects.size(), speed_text);
-    duo::app::notify_ready();
-
-    // Stamps: the wall clock at the start plus simulated time (real time at --speed 1).
+  duo::sim::SimulationOutputs outputs() {
     const double epoch = duo::services::to_seconds(duo::services::now_stamp());
-    duo::sim::SimulationOutputs outputs;
-    outputs.pose = [&](Side side, const duo::sim::RobotState& s, double t) {
-      pose_pubs[duo::sim::index(side)]->publish(
+    duo::sim::SimulationOutputs out;
+    out.pose = [this, epoch](Side side, const duo::sim::RobotState& s, double t) {
+      pose_[duo::sim::index(side)]->publish(
           to_pose_msg(s, duo::services::stamp_from_seconds(epoch + t)));
     };
-    outputs.objects = [&](const std::vector<duo::sim::ObjectState>& objects, double t) {
-      objects_pub->publish(to_objects_msg(objects, duo::services::stamp_from_seconds(epoch + t)));
+    out.objects = [this, epoch](const std::vector<duo::sim::ObjectState>& objects, double t) {
+      objects_->publish(to_objects_msg(objects, duo::services::stamp_from_seconds(epoch + t)));
     };
-    const duo::sim::RunStats stats =
-        sim.run([] { return !duo::app::shutdown_requested(); }, outputs);
-    duo::app::notify_stopping();
+    return out;
+  }
 
-    const duo::sim::ContactCounts c = sim.world().contacts();
-    nlohmann::json summary = {
-        {"sim_time", stats.sim_time},
-        {"wall_time", stats.wall_time},
-        {"real_time_factor", stats.real_time_factor()},
-        {"contacts",
-         {{"robot_robot", c.robot_robot},
-          {"robot_obstacle", c.robot_obstacle},
-          {"robot_object", c.robot_object}}}};
-    std::cout << "summary " << summary.dump() << std::endl;
-    log->info("stopped after {:.2f} s simulated in {:.2f} s ({:.1f}x real time)", stats.sim_time,
-              stats.wall_time, stats.real_time_factor());
-    return duo::app::kExitOk;
+ private:
+  static duo::services::QosProfile qos() { return duo::services::QosProfile::sensor(); }
+  std::array<std::shared_ptr<duo::services::Publisher<geometry_msgs::msg::PoseStamped>>, 2> pose_;
+  std::shared_ptr<duo::services::Publisher<duo_msgs::msg::ObjectStates>> objects_;
+};
+
+//! The program's output contract (docs/simulator.md): one line per robot, then "ready".
+void announce_ptys(const duo::sim::Simulation& sim, const Args& args) {
+  for (Side side : duo::sim::kSides) {
+    std::cout << "pty " << duo::sim::to_string(side) << " " << sim.device(side);
+    if (!args.pty_dir.empty()) std::cout << " " << sim.port(side);
+    std::cout << "\n";
+  }
+  std::cout << "ready" << std::endl;
+}
+
+void print_summary(const duo::sim::Simulation& sim, const duo::sim::RunStats& stats) {
+  const duo::sim::ContactCounts c = sim.world().contacts();
+  nlohmann::json summary = {{"sim_time", stats.sim_time},
+                            {"wall_time", stats.wall_time},
+                            {"real_time_factor", stats.real_time_factor()},
+                            {"contacts",
+                             {{"robot_robot", c.robot_robot},
+                              {"robot_obstacle", c.robot_obstacle},
+                              {"robot_object", c.robot_object}}}};
+  std::cout << "summary " << summary.dump() << std::endl;
+}
+
+//! Runs the simulation until SIGINT/SIGTERM or --duration.
+int simulate(const duo::app::CommonOptions& common, const Args& args, const Inputs& in,
+             const duo::core::Scenario& scenario) {
+  auto log = duo::log::get("sim");
+  const duo::sim::SimulationOptions options = make_options(args, in.config);
+  const double length = duo::sim::choose_net_length(scenario, args.net_length);
+  duo::services::Node node("sim", "/duo", duo::app::resolve_domain(common.domain));
+  Publishers publishers(node);
+  duo::sim::Simulation sim(scenario, length, in.config.physics, options, in.robot);
+  announce_ptys(sim, args);
+  log->info("{}: net {:.3f} m in {} links, {} objects, speed {}, robot {}", scenario.name, length,
+            sim.world().net_links(), scenario.objects.size(), args.speed_text, in.robot.model);
+  duo::app::notify_ready();
+  const duo::sim::RunStats stats =
+      sim.run([] { return !duo::app::shutdown_requested(); }, publishers.outputs());
+  duo::app::notify_stopping();
+  print_summary(sim, stats);
+  log->info("stopped after {:.2f} s simulated in {:.2f} s ({:.1f}x real time)", stats.sim_time,
+            stats.wall_time, stats.real_time_factor());
+  return duo::app::kExitOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "duo-sim: both robots, the net and the objects in physics, with emulated XM430 "
+      "servos on pseudo-terminals",
+      "duo-sim"};
+  duo::app::CommonOptions common;
+  duo::app::add_common_options(app, common);
+  Args args;
+  add_options(app, args);
+  return duo::app::run(app, argc, argv, common, [&]() -> int {
+    duo::app::install_signal_handlers();
+    const Inputs in = load_inputs(common, args);
+    if (duo::app::print_config(app, common, effective_config(in))) return duo::app::kExitOk;
+    if (args.scenario_file.empty()) {
+      throw std::invalid_argument("duo-sim: SCENARIO is required (the scenario file to run)");
+    }
+    duo::core::Scenario scenario;
+    try {
+      scenario = duo::core::load_scenario(args.scenario_file);
+    } catch (const duo::core::ScenarioError& e) {
+      std::cerr << duo::app::error_line(e.what()) << "\n";  // the reader's one line
+      return duo::app::kExitBadInput;
+    }
+    return simulate(common, args, in, scenario);
   });
 }

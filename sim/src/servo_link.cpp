@@ -12,8 +12,11 @@ ServoLink::ServoLink(Side side, std::shared_ptr<SimClock> clock, const ServoLink
     }
   }
   hardware_bridge::EmulatedBusOptions bus;
-  bus.servos = {hardware_bridge::EmulatedServoOptions{.id = options.left.id},
-                hardware_bridge::EmulatedServoOptions{.id = options.right.id}};
+  // The emulator's torque constant is the robot's: the torque the bridge commands comes out.
+  bus.servos = {hardware_bridge::EmulatedServoOptions{.id = options.left.id,
+                                                      .torque_constant = options.torque_constant},
+                hardware_bridge::EmulatedServoOptions{.id = options.right.id,
+                                                      .torque_constant = options.torque_constant}};
   bus.link = options.link;
   bus.clock = clock_;
   bus_ = std::make_unique<hardware_bridge::EmulatedBus>(std::move(bus));

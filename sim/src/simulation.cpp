@@ -20,17 +20,8 @@ std::uint64_t every(double rate, double step) {
 
 }  // namespace
 
-void SimulationOptions::validate(double step) const {
-  for (const auto& [name, rate] : {std::pair{"pose_rate", pose_rate},
-                                   std::pair{"objects_rate", objects_rate},
-                                   std::pair{"trace_rate", trace_rate}}) {
-    if (!std::isfinite(rate) || rate <= 0.0) {
-      throw std::invalid_argument(std::string(name) + " must be a positive rate");
-    }
-    if (rate * step > 1.0 + 1e-9) {
-      throw std::invalid_argument(std::string(name) + " is faster than the physics step");
-    }
-  }
+void SimulationOptions::validate(const SimParams& physics) const {
+  config::validate(SimConfig{physics, rates}, "simulation options");
   if (speed && !(*speed > 0.0 && std::isfinite(*speed))) {
     throw std::invalid_argument("speed must be a positive number");
   }
@@ -39,13 +30,12 @@ void SimulationOptions::validate(double step) const {
   }
 }
 
-Simulation::Simulation(const core::Scenario& scenario, double net_length,
-                       const SimParams& params, const SimulationOptions& options)
+Simulation::Simulation(const core::Scenario& scenario, double net_length, const SimParams& params,
+                       const SimulationOptions& options, const RobotDescription& robot)
     : params_(params), options_(options), scenario_name_(scenario.name) {
-  params_.validate();
-  options_.validate(params_.step);
+  options_.validate(params_);
   const WorldSetup setup = setup_from_scenario(scenario, net_length, params_.objects);
-  world_ = std::make_unique<World>(setup, params_);
+  world_ = std::make_unique<World>(setup, params_, robot);
   clock_ = std::make_shared<SimClock>(options_.speed);
   if (options_.servos) {
     if (!options_.pty_dir.empty()) {
@@ -57,9 +47,10 @@ Simulation::Simulation(const core::Scenario& scenario, double net_length,
       }
     }
     for (Side side : kSides) {
-      ServoLinkOptions link;
-      if (!options_.pty_dir.empty()) link.link = options_.pty_dir / to_string(side);
-      links_[index(side)] = std::make_unique<ServoLink>(side, clock_, link);
+      const auto link =
+          options_.pty_dir.empty() ? std::filesystem::path() : options_.pty_dir / to_string(side);
+      links_[index(side)] = std::make_unique<ServoLink>(
+          side, clock_, ServoLinkOptions::of(world_->sim_robot(), link));
     }
   }
   if (!options_.trace.empty()) {
@@ -86,9 +77,9 @@ RunStats Simulation::run(const std::function<bool()>& keep_running,
                          const SimulationOutputs& outputs) {
   auto log = log::get("sim");
   const double dt = params_.step;
-  const std::uint64_t pose_every = every(options_.pose_rate, dt);
-  const std::uint64_t objects_every = every(options_.objects_rate, dt);
-  const std::uint64_t trace_every = every(options_.trace_rate, dt);
+  const std::uint64_t pose_every = every(options_.rates.pose, dt);
+  const std::uint64_t objects_every = every(options_.rates.objects, dt);
+  const std::uint64_t trace_every = every(options_.rates.trace, dt);
   const std::uint64_t last_step =
       options_.duration ? static_cast<std::uint64_t>(std::llround(*options_.duration / dt)) : 0;
 

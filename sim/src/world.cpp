@@ -83,14 +83,14 @@ const char* to_string(Side side) { return side == Side::kLeft ? "left" : "right"
 
 class World::Impl {
  public:
-  Impl(const WorldSetup& setup, const SimParams& params);
+  Impl(const WorldSetup& setup, const SimParams& params, const RobotDescription& robot);
 
   void step();
   RobotState robot_state(Side side) const;
   std::vector<core::Vec2> net_points() const;
   core::Vec2 anchor(Side side) const {
-    return from_b2(robots_[index(side)].body->GetWorldPoint(
-        b2Vec2(float(params_.robot.footprint_back * S), 0.0f)));
+    return from_b2(
+        robots_[index(side)].body->GetWorldPoint(b2Vec2(float(robot_.footprint_back * S), 0.0f)));
   }
 
   struct Robot {
@@ -105,6 +105,7 @@ class World::Impl {
   };
 
   SimParams params_;
+  SimRobot robot_;                     // body and wheels of the description, tyres of params_
   b2World world_{b2Vec2(0.0f, 0.0f)};  // top-down: no gravity in the plane
   ContactCounter counter_;
   b2Body* ground_{nullptr};
@@ -129,8 +130,9 @@ class World::Impl {
   void integrate_wheels(Robot& robot);
 };
 
-World::Impl::Impl(const WorldSetup& setup, const SimParams& params) : params_(params) {
-  params_.validate();
+World::Impl::Impl(const WorldSetup& setup, const SimParams& params, const RobotDescription& robot)
+    : params_(params), robot_(make_sim_robot(robot, params.robot)) {
+  config::validate(params_, "sim config", "physics");
   world_.SetContactListener(&counter_);
   b2BodyDef ground_def;
   ground_ = world_.CreateBody(&ground_def);
@@ -145,7 +147,7 @@ void World::Impl::add_static_box(b2Body* body, const core::Vec2& center, const c
   shape.SetAsBox(float(size.x() / 2 * S), float(size.y() / 2 * S), to_b2(center), 0.0f);
   b2FixtureDef fixture;
   fixture.shape = &shape;
-  fixture.friction = float(params_.robot.body_friction);
+  fixture.friction = float(robot_.body_friction);
   fixture.filter.categoryBits = kWall;
   body->CreateFixture(&fixture);
   boxes_.push_back({center, size});
@@ -174,7 +176,7 @@ void World::Impl::build_map(const core::OccupancyGrid& grid) {
 }
 
 b2Body* World::Impl::make_robot(const core::Pose2& pose) {
-  const RobotParams& rp = params_.robot;
+  const SimRobot& rp = robot_;
   b2BodyDef def;
   def.type = b2_dynamicBody;
   def.position = to_b2(pose.position());
@@ -314,7 +316,7 @@ double centroidal_inverse_inertia(const b2Body* body) {
 }  // namespace
 
 void World::Impl::drive(Robot& robot) {
-  const RobotParams& rp = params_.robot;
+  const SimRobot& rp = robot_;
   const double dt = params_.step;
   b2Body* body = robot.body;
   const double weight = rp.mass * params_.gravity;
@@ -373,7 +375,7 @@ void World::Impl::damp_joints() {
 }
 
 void World::Impl::integrate_wheels(Robot& robot) {
-  const RobotParams& rp = params_.robot;
+  const SimRobot& rp = robot_;
   const b2Body* body = robot.body;
   const double v = from_b2(body->GetLinearVelocityFromLocalPoint(b2Vec2(0, 0)))
                        .dot(from_b2(body->GetWorldVector(b2Vec2(float(S), 0))));
@@ -423,8 +425,8 @@ std::vector<core::Vec2> World::Impl::net_points() const {
 
 // --- World ----------------------------------------------------------------------------------
 
-World::World(const WorldSetup& setup, const SimParams& params)
-    : impl_(std::make_unique<Impl>(setup, params)) {}
+World::World(const WorldSetup& setup, const SimParams& params, const RobotDescription& robot)
+    : impl_(std::make_unique<Impl>(setup, params, robot)) {}
 World::~World() = default;
 
 void World::set_wheel_torques(Side side, double left, double right) {
@@ -438,6 +440,7 @@ void World::step() { impl_->step(); }
 double World::time() const { return double(impl_->steps_) * impl_->params_.step; }
 std::uint64_t World::steps() const { return impl_->steps_; }
 double World::step_size() const { return impl_->params_.step; }
+const SimRobot& World::sim_robot() const { return impl_->robot_; }
 RobotState World::robot(Side side) const { return impl_->robot_state(side); }
 
 std::vector<ObjectState> World::objects() const {

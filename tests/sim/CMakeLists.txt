@@ -7,7 +7,7 @@ duo_add_test(NAME sim_runtime_test SOURCES test_pacer_clock.cpp test_servo_link.
              test_setup_and_trace.cpp LIBS duo_sim duo_test_support nlohmann_json::nlohmann_json
              LABELS sim)
 duo_add_test(NAME sim_program_test SOURCES test_duo_sim_program.cpp
-             LIBS duo_core duo_services duo_test_support LABELS sim TIMEOUT 120)
+             LIBS duo_sim duo_core duo_services duo_test_support LABELS sim TIMEOUT 120)
 add_dependencies(sim_program_test duo-sim)
 duo_add_test(NAME sim_bridge_test SOURCES test_bridge_on_sim.cpp
              LIBS duo_sim duo_services duo_test_support LABELS sim TIMEOUT 120)

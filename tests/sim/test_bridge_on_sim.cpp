@@ -119,7 +119,7 @@ TEST(BridgeOnSimTest, AFixedTorqueMovesTheRobotAsTheDynamicsPredict) {
     b(i) = window[i].x;
   }
   const Eigen::Vector3d fit = A.colPivHouseholderQr().solve(b);
-  const RobotParams rp;
+  const SimRobot rp = make_sim_robot(RobotDescription{}, RobotParams{});  // duo-sim's defaults
   const NetParams np;
   // m a = 2 tau / r - C_rr m g - F_net, where the slack net's drag F_net lies between 0 and
   // its links' whole floor friction (25 x 2 g x 0.2 x g = 0.1 N, about 4 % of the push).

@@ -10,9 +10,12 @@
 #include <mutex>
 #include <vector>
 
+#include "duo/common/config.hpp"
+#include "duo/common/robot_description.hpp"
 #include "duo/core/scenario.hpp"
 #include "duo/services/node.hpp"
 #include "duo/services/time.hpp"
+#include "duo/sim/params.hpp"
 #include "duo/test/domain.hpp"
 #include "duo/test/process.hpp"
 #include "duo/test/wait.hpp"
@@ -82,14 +85,52 @@ TEST(DuoSimProgramTest, RefusesBadOptionsWithExitTwo) {
   }
 }
 
-TEST(DuoSimProgramTest, RefusesAConfigWithAnUnknownKey) {
+TEST(DuoSimProgramTest, ABadConfigIsRefusedWithOneLineAndExitTwo) {
   const fs::path dir = scratch("config");
-  std::ofstream(dir / "bad.yaml") << "physics:\n  robot: {mass: 1.43, wheel_radus: 0.033}\n";
+  const std::string file = (dir / "bad.yaml").string();
+  for (const auto& [yaml, expected] : std::vector<std::pair<std::string, std::string>>{
+           {"physics:\n  robot: {rolling_resistance: 0.03, rolling_resistanse: 0.03}\n",
+            "physics.robot.rolling_resistanse: unknown key (did you mean 'rolling_resistance'?)"},
+           {"physics:\n  robot: {wheel_radius: 0.033}\n",  // the description's now
+            "physics.robot.wheel_radius: unknown key"},
+           {"rates: {pose: 5000}\n", "rates.pose: must be at most 1 / physics.step (1000 Hz)"},
+           {"physics: {step: 0}\n", "physics.step: must be in (0, 0.01] s, got 0"}}) {
+    std::ofstream(file) << yaml;
+    const auto r = test::run({test::bin("duo-sim"), kLab8.string(), "--net-length", "1.45",
+                              "--duration", "0.01", "--config", file},
+                             20s);
+    EXPECT_EQ(r.exit_code, 2) << yaml;
+    EXPECT_EQ(r.err, "error: " + file + ": " + expected + "\n");
+  }
+  std::ofstream(dir / "robot.yaml") << "robot: {mass: -1}\n";
   const auto r = test::run({test::bin("duo-sim"), kLab8.string(), "--net-length", "1.45",
-                            "--duration", "0.01", "--config", (dir / "bad.yaml").string()},
+                            "--robot-description", (dir / "robot.yaml").string()},
                            20s);
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("physics.robot.wheel_radus"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err,
+            "error: " + (dir / "robot.yaml").string() + ": robot.mass: must be > 0 kg, got -1\n");
+  fs::remove_all(dir);
+}
+
+TEST(DuoSimProgramTest, PrintConfigPrintsTheSimConfigAndTheRobotAndExitsZero) {
+  const fs::path dir = scratch("print");
+  std::ofstream(dir / "sim.yaml") << "physics: {robot: {rolling_resistance: 0.04}}\n";
+  std::ofstream(dir / "robot.yaml") << "robot: {wheel_separation: 0.3}\n";
+  const auto r =
+      test::run({test::bin("duo-sim"), "--print-config", "--config", (dir / "sim.yaml").string(),
+                 "--robot-description", (dir / "robot.yaml").string()},
+                20s);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  const auto robot_at = r.out.find("\nrobot:\n");
+  ASSERT_NE(robot_at, std::string::npos) << r.out;
+  // Each part is a valid file of its own: the sim's config, then the robot description.
+  const auto sim = config::read_text<SimConfig>(r.out.substr(0, robot_at + 1), "printed");
+  EXPECT_DOUBLE_EQ(sim.physics.robot.rolling_resistance, 0.04);
+  const auto robot =
+      config::read_text<RobotDescription>(r.out.substr(robot_at + 1), "printed", "robot");
+  EXPECT_DOUBLE_EQ(robot.wheel_separation, 0.3);
+  EXPECT_DOUBLE_EQ(robot.mass, 1.43);
   fs::remove_all(dir);
 }
 

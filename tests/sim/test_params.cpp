@@ -1,62 +1,121 @@
+// The simulator's config (field lists read, refused, validated and printed by the config
+// library) and the simulated robot built from the robot description.
 #include <gtest/gtest.h>
 
 #include "duo/common/config.hpp"
+#include "duo/common/robot_description.hpp"
 #include "duo/sim/params.hpp"
 
 namespace duo::sim {
 namespace {
 
-TEST(SimParamsTest, DefaultsAreThePapersTableI) {
-  const SimParams p;
-  EXPECT_NO_THROW(p.validate());
-  EXPECT_DOUBLE_EQ(p.robot.mass, 1.43);
-  EXPECT_DOUBLE_EQ(p.robot.inertia, 0.146);
-  EXPECT_DOUBLE_EQ(p.robot.wheel_radius, 0.033);
-  EXPECT_DOUBLE_EQ(p.robot.wheel_separation, 0.288);
-  EXPECT_DOUBLE_EQ(p.robot.com_offset, 0.02);
-  EXPECT_DOUBLE_EQ(p.net.link_mass, 0.002);
-  EXPECT_DOUBLE_EQ(p.net.joint_damping, 1e-3);
-  EXPECT_DOUBLE_EQ(p.net.floor_friction, 0.2);
-  EXPECT_DOUBLE_EQ(p.objects.default_mass, 0.025);
-  EXPECT_DOUBLE_EQ(p.step, 0.001);
-}
-
-TEST(SimParamsTest, ValidateNamesTheBadField) {
-  SimParams p;
-  p.robot.mass = -1.0;
+std::string refusal(const std::string& yaml) {
   try {
-    p.validate();
-    FAIL() << "a negative mass was accepted";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("robot.mass"), std::string::npos);
-  }
-  SimParams q;
-  q.step = 0.05;
-  EXPECT_THROW(q.validate(), std::invalid_argument);
-}
-
-TEST(SimParamsTest, ReadsTheConfigSection) {
-  auto doc = config::load_section_text("robot: {mass: 2.0}\nnet: {link_mass: 0.004}\nstep: 0.002\n",
-                               "test.yaml");
-  SimParams p;
-  read_params(doc, p);
-  EXPECT_DOUBLE_EQ(p.robot.mass, 2.0);
-  EXPECT_DOUBLE_EQ(p.net.link_mass, 0.004);
-  EXPECT_DOUBLE_EQ(p.step, 0.002);
-  EXPECT_DOUBLE_EQ(p.robot.inertia, 0.146);  // untouched default
-}
-
-TEST(SimParamsTest, RefusesUnknownKeysAndBadValuesNamingThem) {
-  auto misspelt = config::load_section_text("robot: {mas: 2.0}\n", "test.yaml");
-  SimParams p;
-  try {
-    read_params(misspelt, p);
-    FAIL() << "a misspelt key was accepted";
+    config::read_text<SimConfig>(yaml, "duo-sim.yaml");
   } catch (const config::ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("robot.mas"), std::string::npos) << e.what();
+    return e.what();
   }
-  auto negative = config::load_section_text("net: {link_length: -0.1}\n", "test.yaml");
-  EXPECT_THROW(read_params(negative, p), config::ConfigError);
+  return "accepted";
+}
+
+TEST(SimParamsTest, DefaultsAreThePapersTableI) {
+  const SimConfig c;
+  EXPECT_NO_THROW(config::validate(c, "defaults"));
+  EXPECT_DOUBLE_EQ(c.physics.robot.rolling_resistance, 0.03);
+  EXPECT_DOUBLE_EQ(c.physics.net.link_mass, 0.002);
+  EXPECT_DOUBLE_EQ(c.physics.net.joint_damping, 1e-3);
+  EXPECT_DOUBLE_EQ(c.physics.net.floor_friction, 0.2);
+  EXPECT_DOUBLE_EQ(c.physics.objects.default_mass, 0.025);
+  EXPECT_DOUBLE_EQ(c.physics.step, 0.001);
+  EXPECT_DOUBLE_EQ(c.rates.pose, 100.0);
+}
+
+TEST(SimParamsTest, TheRobotIsTheDescriptionsWithTheSimsTyres) {
+  RobotDescription d;
+  d.mass = 2.0;
+  d.left.servo_id = 7;
+  RobotParams tyres;
+  tyres.rolling_resistance = 0.05;
+  const SimRobot r = make_sim_robot(d, tyres);
+  EXPECT_DOUBLE_EQ(r.mass, 2.0);
+  EXPECT_DOUBLE_EQ(r.inertia, 0.146);
+  EXPECT_DOUBLE_EQ(r.wheel_radius, 0.033);
+  EXPECT_DOUBLE_EQ(r.wheel_separation, 0.287);  // the TurtleBot3's own
+  EXPECT_DOUBLE_EQ(r.com_offset, 0.02);
+  EXPECT_DOUBLE_EQ(r.footprint_back, -0.205);
+  EXPECT_DOUBLE_EQ(r.rolling_resistance, 0.05);
+  EXPECT_DOUBLE_EQ(r.torque_constant, 3.0 / 2.3);
+  EXPECT_EQ(r.left.id, 7);
+  EXPECT_EQ(r.left.mounting, +1);
+  EXPECT_EQ(r.right.id, 2);
+  EXPECT_EQ(r.right.mounting, -1);  // mounted mirrored: the description's reverse
+  d.inertia = 1e-4;                 // below m d^2: refused by the description's own rule
+  EXPECT_THROW(make_sim_robot(d, tyres), config::ConfigError);
+}
+
+TEST(SimParamsTest, ReadsTheConfigFileOverTheDefaults) {
+  const auto c = config::read_text<SimConfig>(
+      "physics:\n  robot: {rolling_resistance: 0.04}\n  net: {link_mass: 0.004}\n"
+      "  step: 0.002\nrates: {pose: 50}\n",
+      "test.yaml");
+  EXPECT_DOUBLE_EQ(c.physics.robot.rolling_resistance, 0.04);
+  EXPECT_DOUBLE_EQ(c.physics.net.link_mass, 0.004);
+  EXPECT_DOUBLE_EQ(c.physics.step, 0.002);
+  EXPECT_DOUBLE_EQ(c.rates.pose, 50.0);
+  EXPECT_DOUBLE_EQ(c.physics.robot.body_friction, 0.5);  // untouched default
+}
+
+TEST(SimParamsTest, RefusesUnknownKeysWithASuggestion) {
+  EXPECT_EQ(refusal("physics: {net: {link_mas: 0.002}}"),
+            "error: duo-sim.yaml: physics.net.link_mas: unknown key (did you mean 'link_mass'?)");
+  EXPECT_EQ(refusal("rate: {pose: 10}"),
+            "error: duo-sim.yaml: rate: unknown key (did you mean 'rates'?)");
+  // The body is the robot description's now: the sim's config no longer takes it.
+  EXPECT_EQ(refusal("physics: {robot: {mass: 1.43}}"),
+            "error: duo-sim.yaml: physics.robot.mass: unknown key");
+}
+
+TEST(SimParamsTest, RefusesValuesOutOfTheirRange) {
+  EXPECT_EQ(refusal("physics: {step: 0.05}"),
+            "error: duo-sim.yaml: physics.step: must be in (0, 0.01] s, got 0.05");
+  EXPECT_EQ(refusal("physics: {net: {link_length: -0.1}}"),
+            "error: duo-sim.yaml: physics.net.link_length: must be > 0 m, got -0.1");
+  EXPECT_EQ(refusal("physics: {velocity_iterations: 0}"),
+            "error: duo-sim.yaml: physics.velocity_iterations: must be >= 1, got 0");
+}
+
+TEST(SimParamsTest, RefusesARateFasterThanTheStep) {
+  EXPECT_EQ(refusal("physics: {step: 0.01}\nrates: {pose: 200}"),
+            "error: duo-sim.yaml: rates.pose: must be at most 1 / physics.step (100 Hz)");
+  EXPECT_EQ(refusal("physics: {step: 0.01}\nrates: {pose: 100, objects: 10, trace: 100}"),
+            "accepted");
+}
+
+TEST(SimParamsTest, ValidateAppliesTheSameRulesToParamsBuiltInCode) {
+  SimParams p;
+  p.robot.traction_friction = -1.0;
+  try {
+    config::validate(p, "code", "physics");
+    FAIL() << "a negative friction was accepted";
+  } catch (const config::ConfigError& e) {
+    EXPECT_STREQ(e.what(), "error: code: physics.robot.traction_friction: must be >= 0, got -1");
+  }
+}
+
+TEST(SimParamsTest, ThePrintedConfigReadsBackToTheSameValues) {
+  SimConfig c;
+  c.physics.step = 0.002;
+  c.physics.net.joint_damping = 0.005;
+  c.rates.trace = 25;
+  const std::string yaml = config::to_yaml(c);
+  EXPECT_NE(yaml.find("  step: 0.002  # fixed physics step [s] (in (0, 0.01]; default 0.001)"),
+            std::string::npos)
+      << yaml;
+  const auto back = config::read_text<SimConfig>(yaml, "printed");
+  EXPECT_DOUBLE_EQ(back.physics.step, 0.002);
+  EXPECT_DOUBLE_EQ(back.physics.net.joint_damping, 0.005);
+  EXPECT_DOUBLE_EQ(back.rates.trace, 25.0);
+  EXPECT_EQ(config::to_yaml(back), yaml);
 }
 
 }  // namespace

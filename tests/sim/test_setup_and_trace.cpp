@@ -56,20 +56,21 @@ TEST(ScenarioSetupTest, TheNetLengthComesFromTheFlagElseTheScenario) {
 }
 
 TEST(SimulationOptionsTest, ValidateNamesTheBadField) {
+  const SimParams physics;
   SimulationOptions o;
-  EXPECT_NO_THROW(o.validate(0.001));
-  o.pose_rate = 2000.0;  // faster than a 1 kHz step
-  EXPECT_THROW(o.validate(0.001), std::invalid_argument);
+  EXPECT_NO_THROW(o.validate(physics));
+  o.rates.pose = 2000.0;  // faster than a 1 kHz step
+  EXPECT_THROW(o.validate(physics), config::ConfigError);
   o = SimulationOptions{};
   o.duration = 0.0;
-  EXPECT_THROW(o.validate(0.001), std::invalid_argument);
+  EXPECT_THROW(o.validate(physics), std::invalid_argument);
   o = SimulationOptions{};
-  o.objects_rate = -1.0;
+  o.rates.objects = -1.0;
   try {
-    o.validate(0.001);
+    o.validate(physics);
     FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("objects_rate"), std::string::npos);
+  } catch (const config::ConfigError& e) {
+    EXPECT_STREQ(e.what(), "error: simulation options: rates.objects: must be > 0 Hz, got -1");
   }
 }
 

@@ -34,7 +34,7 @@ TEST_F(WorldMotionTest, EqualTorquesDriveStraightWithTheModelsAcceleration) {
   world.set_wheel_torques(Side::kLeft, tau, tau);
   run(world, 2.0);
   const RobotState s = world.robot(Side::kLeft);
-  const RobotParams& rp = params_.robot;
+  const SimRobot& rp = world.sim_robot();
   // m a = 2 tau / r - C_rr m g (both wheels' rolling resistance)
   const double a = (2 * tau / rp.wheel_radius - rp.rolling_resistance * rp.mass * kG) / rp.mass;
   ASSERT_GT(a, 0.0);
@@ -51,7 +51,7 @@ TEST_F(WorldMotionTest, OppositeTorquesSpinInPlaceAtTheModelsRate) {
   world.set_wheel_torques(Side::kLeft, -tau, tau);  // right wheel forward: turn left
   run(world, 1.0);
   const RobotState s = world.robot(Side::kLeft);
-  const RobotParams& rp = params_.robot;
+  const SimRobot& rp = world.sim_robot();
   const double R = rp.wheel_separation / 2;
   // J dw/dt = 2 R tau / r - R C_rr m g, J about the axle midpoint (Eq. 13's M33).
   const double alpha = (2 * R * tau / rp.wheel_radius - R * rp.rolling_resistance * rp.mass * kG) /
@@ -94,8 +94,9 @@ TEST_F(WorldMotionTest, WheelAnglesIntegrateTheDistanceRolled) {
   const RobotState s = world.robot(Side::kLeft);
   const double rolled = s.pose.x - 3.0;
   for (int i = 0; i < 2; ++i) {
-    EXPECT_NEAR(s.wheels[i].angle, rolled / params_.robot.wheel_radius, 1e-3 * rolled / 0.033);
-    EXPECT_NEAR(s.wheels[i].velocity, s.v / params_.robot.wheel_radius, 1e-3);
+    const double r = world.sim_robot().wheel_radius;
+    EXPECT_NEAR(s.wheels[i].angle, rolled / r, 1e-3 * rolled / 0.033);
+    EXPECT_NEAR(s.wheels[i].velocity, s.v / r, 1e-3);
     EXPECT_DOUBLE_EQ(s.wheels[i].torque, 0.01);
   }
 }
@@ -104,7 +105,7 @@ TEST_F(WorldMotionTest, TractionLimitsTheForceAWheelCanPutDown) {
   World world(setup_, params_);
   world.set_wheel_torques(Side::kLeft, 3.0, 3.0);  // the XM430's stall torque: far past grip
   run(world, 0.5);
-  const RobotParams& rp = params_.robot;
+  const SimRobot& rp = world.sim_robot();
   const double a_max = (rp.traction_friction - rp.rolling_resistance) * kG;
   EXPECT_NEAR(world.robot(Side::kLeft).v, a_max * 0.5, 0.01 * a_max * 0.5);
 }

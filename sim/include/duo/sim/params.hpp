@@ -1,33 +1,38 @@
 #pragma once
-// Every physical constant of the simulator, with its source (docs/simulator.md has the table).
-// Value types with defaults (the paper's Table I and the TurtleBot3 Waffle Pi) and validate().
+// The simulator's own constants, with their sources (docs/simulator.md has the table): what
+// only a simulation needs (tyre and floor friction, the net, the objects, the step, the
+// solver). The robot's body, wheels and servos are the robot description's
+// (duo::RobotDescription); make_sim_robot is the one place the two meet.
+//
+// Each struct lists its fields once (describe); the config library reads, validates and
+// prints them from that list.
 
-#include <stdexcept>
-#include <string>
+#include <cstdint>
 
-namespace duo::config {
-class Section;
-}
+#include "duo/common/config/fields.hpp"
+#include "duo/common/robot_description.hpp"
 
 namespace duo::sim {
 
-//! One TurtleBot3 Waffle Pi. Body frame: origin at the wheel-axle midpoint (base_footprint),
-//! x forward, y to the left.
+//! How the simulated tyres and body meet the floor and the world (the paper gives none).
 struct RobotParams {
-  double mass{1.43};               // m [kg], Table I
-  double inertia{0.146};           // J about the axle midpoint [kg m^2], Table I (Eq. 13: M33)
-  double wheel_radius{0.033};      // r [m], Table I
-  double wheel_separation{0.288};  // 2R [m], Table I (R = 0.144; the URDF says 0.287)
-  double com_offset{0.02};         // d [m], CoM ahead of the axle, Table I
-  // Footprint rectangle in the body frame (TurtleBot3 Waffle Pi, 281 x 306 mm) [m].
-  double footprint_back{-0.205};
-  double footprint_front{0.077};
-  double footprint_half_width{0.153};
-  double traction_friction{1.0};   // mu of rubber on floor: longitudinal force limit mu*N
-  double lateral_friction{1.0};    // mu of the lateral grip that keeps the no-side-slip rule
-  double rolling_resistance{0.03}; // C_rr: drag C_rr*N per wheel (tyre, casters, gearbox)
-  double body_friction{0.5};       // contact friction of the body against walls and objects
-  void validate() const;
+  double traction_friction{1.0};    // mu of rubber on floor: longitudinal force limit mu*N
+  double lateral_friction{1.0};     // mu of the lateral grip that keeps the no-side-slip rule
+  double rolling_resistance{0.03};  // C_rr: drag C_rr*N per wheel (tyre, casters, gearbox)
+  double body_friction{0.5};        // contact friction of the body against walls and objects
+
+  template <typename Archive>
+  void describe(Archive& a) {
+    using config::Rule;
+    a.field("traction_friction", traction_friction, "", Rule::non_negative(),
+            "tyre grip along the heading (force limit mu * load)");
+    a.field("lateral_friction", lateral_friction, "", Rule::non_negative(),
+            "tyre grip sideways (the no-side-slip constraint)");
+    a.field("rolling_resistance", rolling_resistance, "", Rule::non_negative(),
+            "C_rr per wheel: tyre, casters and gearbox drag");
+    a.field("body_friction", body_friction, "", Rule::non_negative(),
+            "body against walls and objects");
+  }
 };
 
 //! The net: a chain of cuboid links between the backs of the two robots (Table I).
@@ -37,7 +42,18 @@ struct NetParams {
   double link_mass{0.002};     // [kg]
   double joint_damping{1e-3};  // viscous torque per relative rate [N m s/rad]
   double floor_friction{0.2};  // mu1 = mu2 = 0.2 of Table I, against the floor and objects
-  void validate() const;
+
+  template <typename Archive>
+  void describe(Archive& a) {
+    using config::Rule;
+    a.field("link_length", link_length, "m", Rule::positive(),
+            "nominal; the count is round(length / link_length)");
+    a.field("link_width", link_width, "m", Rule::positive(), "top-down thickness, Table I");
+    a.field("link_mass", link_mass, "kg", Rule::positive(), "Table I");
+    a.field("joint_damping", joint_damping, "N m s/rad", Rule::non_negative(), "Table I");
+    a.field("floor_friction", floor_friction, "", Rule::non_negative(),
+            "mu1 = mu2 of Table I, against the floor and objects");
+  }
 };
 
 //! The objects: cubes (size and mass per object come from the scenario).
@@ -45,24 +61,111 @@ struct ObjectParams {
   double default_mass{0.025};  // [kg], Table I
   double floor_friction{0.5};  // cardboard/wood on a lab floor (the paper gives none)
   double contact_friction{0.5};
-  void validate() const;
+
+  template <typename Archive>
+  void describe(Archive& a) {
+    using config::Rule;
+    a.field("default_mass", default_mass, "kg", Rule::positive(),
+            "when the scenario gives none, Table I");
+    a.field("floor_friction", floor_friction, "", Rule::non_negative(),
+            "cardboard or wood on a lab floor");
+    a.field("contact_friction", contact_friction, "", Rule::non_negative(),
+            "against the net, the robots and each other");
+  }
 };
 
 struct SimParams {
-  double step{0.001};         // fixed physics step [s] (1 kHz)
-  double gravity{9.81};       // only for the normal loads of floor friction [m/s^2]
+  double step{0.001};    // fixed physics step [s] (1 kHz)
+  double gravity{9.81};  // only for the normal loads of floor friction [m/s^2]
   int velocity_iterations{8};
   int position_iterations{3};
   double wall_thickness{0.5};  // of the closed border outside the map [m]
   RobotParams robot;
   NetParams net;
   ObjectParams objects;
-  //! Throws std::invalid_argument naming the first bad field.
-  void validate() const;
+
+  template <typename Archive>
+  void describe(Archive& a) {
+    using config::Rule;
+    // Above 10 ms the light net links (2 g) no longer hold together.
+    a.field("step", step, "s", Rule::above_up_to(0, 0.01), "fixed physics step");
+    a.field("gravity", gravity, "m/s^2", Rule::positive(), "for the floor's normal loads");
+    a.field("velocity_iterations", velocity_iterations, "", Rule::at_least(1),
+            "Box2D solver iterations per step");
+    a.field("position_iterations", position_iterations, "", Rule::at_least(1),
+            "Box2D position iterations per step");
+    a.field("wall_thickness", wall_thickness, "m", Rule::positive(),
+            "the closed border outside the map");
+    a.section("robot", robot, "tyres and body surface (the body is the robot description's)");
+    a.section("net", net, "Table I");
+    a.section("objects", objects, "the cubes to gather");
+  }
 };
 
-//! Reads the `physics` keys of deploy/config/duo-sim.yaml onto `params` (unknown keys are
-//! errors, through config::Section) and validates the result.
-void read_params(config::Section& section, SimParams& params);
+//! What the program publishes and traces, in Hz of simulated time.
+struct OutputRates {
+  double pose{100.0};    // /duo/<robot>/pose
+  double objects{10.0};  // /duo/sim/objects
+  double trace{50.0};    // --trace FILE
+
+  template <typename Archive>
+  void describe(Archive& a) {
+    using config::Rule;
+    a.field("pose", pose, "Hz", Rule::positive(), "/duo/<robot>/pose");
+    a.field("objects", objects, "Hz", Rule::positive(), "/duo/sim/objects");
+    a.field("trace", trace, "Hz", Rule::positive(), "--trace FILE");
+  }
+};
+
+//! duo-sim's config file (deploy/config/duo-sim.yaml): `physics:` and `rates:`.
+struct SimConfig {
+  SimParams physics;
+  OutputRates rates;
+
+  template <typename Archive>
+  void describe(Archive& a) {
+    a.section("physics", physics, "the simulation's own constants (docs/simulator.md)");
+    a.section("rates", rates, "Hz of simulated time");
+    // An output happens on a step: none can be faster than the physics.
+    const std::string at_most =
+        "must be at most 1 / physics.step (" + config::format_number(1.0 / physics.step) + " Hz)";
+    const double fastest = 1.0 / physics.step * (1.0 + 1e-9);
+    a.check(rates.pose <= fastest, "rates.pose", at_most);
+    a.check(rates.objects <= fastest, "rates.objects", at_most);
+    a.check(rates.trace <= fastest, "rates.trace", at_most);
+  }
+};
+
+//! How a wheel's servo is mounted: its ID and the sign from the wheel's forward rotation to the
+//! shaft's counter-clockwise rotation seen from the horn. On a TurtleBot3 both horns face
+//! outwards, so the left shaft turns CCW when rolling forward (+1), the right one CW (-1).
+struct WheelServo {
+  std::uint8_t id{1};
+  int mounting{1};  // +1 | -1
+};
+
+//! The robot as the simulator builds it: body, wheels and servos from the robot description,
+//! tyres and body surface from the sim's config.
+struct SimRobot {
+  double mass{0};
+  double inertia{0};  // about the axle midpoint
+  double com_offset{0};
+  double wheel_radius{0};
+  double wheel_separation{0};
+  double footprint_back{0};
+  double footprint_front{0};
+  double footprint_half_width{0};
+  double traction_friction{0};
+  double lateral_friction{0};
+  double rolling_resistance{0};
+  double body_friction{0};
+  WheelServo left;
+  WheelServo right;
+  double torque_constant{0};  // [N m/A] of the emulated servos
+};
+
+//! The one place the description and the sim's config become the simulated robot. Validates
+//! both (config::ConfigError naming the key).
+SimRobot make_sim_robot(const RobotDescription& description, const RobotParams& tyres);
 
 }  // namespace duo::sim

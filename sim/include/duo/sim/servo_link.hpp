@@ -14,18 +14,16 @@
 
 namespace duo::sim {
 
-//! How a wheel's servo is mounted: its ID and the sign from the wheel's forward rotation to the
-//! shaft's counter-clockwise rotation seen from the horn. On a TurtleBot3 both horns face
-//! outwards, so the left shaft turns CCW when rolling forward (+1), the right one CW (-1).
-struct WheelServo {
-  std::uint8_t id{1};
-  int mounting{1};  // +1 | -1
-};
-
+//! The servos of one robot as make_sim_robot sets them up from the robot description.
 struct ServoLinkOptions {
-  WheelServo left{1, +1};
-  WheelServo right{2, -1};
+  WheelServo left;  // id and mounting (WheelServo, params.hpp)
+  WheelServo right;
+  double torque_constant{0};   // [N m/A], the description's
   std::filesystem::path link;  // a symlink to the pty (e.g. <pty-dir>/left); empty: none
+
+  static ServoLinkOptions of(const SimRobot& robot, std::filesystem::path link = {}) {
+    return {robot.left, robot.right, robot.torque_constant, std::move(link)};
+  }
 };
 
 class ServoLink {

@@ -25,14 +25,13 @@ class TraceWriter;
 struct SimulationOptions {
   std::optional<double> speed{1.0};  // nullopt: --speed max
   std::filesystem::path pty_dir;     // a symlink per robot (<dir>/left, <dir>/right); empty: none
-  std::filesystem::path trace;       // JSON lines at trace_rate; empty: none
+  std::filesystem::path trace;       // JSON lines at rates.trace; empty: none
   bool servos{true};                 // emulated servos on ptys (off: torques set by the caller)
-  double pose_rate{100.0};           // [Hz of simulated time]
-  double objects_rate{10.0};
-  double trace_rate{50.0};
+  OutputRates rates;                 // the config's `rates:`
   std::optional<double> duration;    // stop at this simulated time [s]
-  //! Throws std::invalid_argument naming the bad field.
-  void validate(double step) const;
+  //! Throws config::ConfigError for rates that break their rules with `physics` (the fields of
+  //! SimConfig) and std::invalid_argument for a bad speed or duration.
+  void validate(const SimParams& physics) const;
 };
 
 //! What the program does with the simulation's output; each runs on the simulation's thread.
@@ -51,10 +50,12 @@ struct RunStats {
 
 class Simulation {
  public:
-  //! Builds the world and opens the ptys. Throws std::invalid_argument (a setup the world
-  //! refuses, bad options) or std::runtime_error (a pty, a link or the trace cannot be made).
+  //! Builds the world of two `robot`s (default: the built-in TurtleBot3 Waffle Pi) and opens
+  //! the ptys. Throws std::invalid_argument (a setup the world refuses, bad options),
+  //! config::ConfigError (a parameter or rate out of its rule) or std::runtime_error (a pty, a
+  //! link or the trace cannot be made).
   Simulation(const core::Scenario& scenario, double net_length, const SimParams& params,
-             const SimulationOptions& options);
+             const SimulationOptions& options, const RobotDescription& robot = {});
   //! Releases the servos' clock, then closes the ptys and removes their links.
   ~Simulation();
   Simulation(const Simulation&) = delete;

@@ -63,9 +63,11 @@ struct ContactCounts {
 
 class World {
  public:
-  //! Throws std::invalid_argument when the setup cannot be built (a net shorter than the
-  //! robots' anchor distance, a bad parameter).
-  World(const WorldSetup& setup, const SimParams& params);
+  //! Both robots are `robot` (default: the built-in TurtleBot3 Waffle Pi, as
+  //! load_robot_description("") gives it) with the tyres of `params.robot`. Throws
+  //! std::invalid_argument when the setup cannot be built (a net shorter than the robots'
+  //! anchor distance) and config::ConfigError on a bad parameter.
+  World(const WorldSetup& setup, const SimParams& params, const RobotDescription& robot = {});
   ~World();
   World(const World&) = delete;
   World& operator=(const World&) = delete;
@@ -79,6 +81,8 @@ class World {
   double time() const;              // simulated seconds since the start
   std::uint64_t steps() const;
   double step_size() const;
+  //! The robot both bodies are built from (make_sim_robot).
+  const SimRobot& sim_robot() const;
 
   RobotState robot(Side side) const;
   std::vector<ObjectState> objects() const;
