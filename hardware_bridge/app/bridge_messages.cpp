@@ -7,11 +7,11 @@
 namespace duo::hardware_bridge::app {
 
 sensor_msgs::msg::JointState to_joint_state(const BridgeSample& sample,
-                                            const BridgeConfig& config) {
+                                            const WheelDriverConfig& driver) {
   sensor_msgs::msg::JointState m;
   m.header().stamp() = duo::services::now_stamp();
   for (std::size_t i = 0; i < 2; ++i) {
-    m.name().push_back(config.driver.wheels[i].joint);
+    m.name().push_back(driver.wheels[i].joint);
     m.position().push_back(sample.wheels[i].angle);
     m.velocity().push_back(sample.wheels[i].velocity);
     m.effort().push_back(sample.wheels[i].torque);
@@ -36,7 +36,9 @@ nav_msgs::msg::Odometry to_odometry(const BridgeSample& sample, const BridgeConf
 
 duo_msgs::msg::BridgeStatus to_bridge_status(const BridgeStatusSnapshot& s,
                                              const duo::common::LoopStats& loop,
-                                             const BridgeConfig& config) {
+                                             const Bridge& bridge) {
+  const auto& config = bridge.config();
+  const auto& wheels = bridge.driver_config().wheels;
   duo_msgs::msg::BridgeStatus m;
   m.stamp() = duo::services::now_stamp();
   m.robot(config.robot);
@@ -59,8 +61,8 @@ duo_msgs::msg::BridgeStatus to_bridge_status(const BridgeStatusSnapshot& s,
   m.bytes_per_cycle(s.bytes_per_cycle);
   for (std::size_t i = 0; i < 2; ++i) {
     duo_msgs::msg::ServoStatus servo;
-    servo.id(config.driver.wheels[i].id);
-    servo.joint(config.driver.wheels[i].joint);
+    servo.id(wheels[i].id);
+    servo.joint(wheels[i].joint);
     servo.temperature_c(s.servos[i].temperature);
     servo.voltage_v(s.servos[i].voltage);
     servo.current_a(s.current[i]);

@@ -7,14 +7,16 @@
 
 namespace duo::hardware_bridge::app {
 
-//! sensor_msgs/JointState: position [rad], velocity [rad/s], effort [N·m], + forward.
-sensor_msgs::msg::JointState to_joint_state(const BridgeSample& sample, const BridgeConfig& config);
+//! sensor_msgs/JointState: position [rad], velocity [rad/s], effort [N·m], + forward; the
+//! joint names are the robot description's.
+sensor_msgs::msg::JointState to_joint_state(const BridgeSample& sample,
+                                            const WheelDriverConfig& driver);
 
 //! nav_msgs/Odometry in frame "<robot>/odom", child "<robot>/base_footprint".
 nav_msgs::msg::Odometry to_odometry(const BridgeSample& sample, const BridgeConfig& config);
 
 duo_msgs::msg::BridgeStatus to_bridge_status(const BridgeStatusSnapshot& status,
                                              const duo::common::LoopStats& loop,
-                                             const BridgeConfig& config);
+                                             const Bridge& bridge);
 
 }  // namespace duo::hardware_bridge::app

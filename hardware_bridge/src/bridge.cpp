@@ -11,6 +11,12 @@ namespace duo::hardware_bridge {
 namespace {
 auto logger() { return duo::log::get("bridge"); }
 
+// The bridge config is checked before anything is built from it (members in order).
+BridgeConfig checked(BridgeConfig config) {
+  duo::config::validate(config, "bridge config", "bridge");
+  return config;
+}
+
 std::chrono::steady_clock::duration seconds(double s) {
   return std::chrono::duration_cast<std::chrono::steady_clock::duration>(
       std::chrono::duration<double>(s));
@@ -29,11 +35,13 @@ std::string to_string(BridgeState state) {
 }
 
 Bridge::Bridge(BridgeConfig config)
-    : config_(std::move(config)),
+    : Bridge(std::move(config), RobotDescription{}) {}
+
+Bridge::Bridge(BridgeConfig config, const RobotDescription& robot)
+    : config_(checked(std::move(config))),
+      driver_config_(hardware_bridge::driver_config(config_, robot)),
       backoff_(seconds(config_.reconnect_backoff_min)),
-      odometry_(config_.odometry) {
-  config_.validate();
-}
+      odometry_(odometry_config(robot)) {}
 
 Bridge::~Bridge() { shutdown(); }
 
@@ -94,14 +102,14 @@ void Bridge::try_connect(Clock::time_point now) {
       bus_ = std::make_unique<DynamixelBus>(
           std::move(port), std::chrono::duration_cast<std::chrono::microseconds>(
                                std::chrono::duration<double>(config_.reply_margin)));
-      driver_ = std::make_unique<WheelDriver>(*bus_, config_.driver);
+      driver_ = std::make_unique<WheelDriver>(*bus_, driver_config_);
     }
     driver_->initialize();
   } catch (const SerialError& e) {
     lose_connection(now, e.what());
     return;
   } catch (const DriverError& e) {
-    const auto& wheels = config_.driver.wheels;
+    const auto& wheels = driver_config_.wheels;
     const std::size_t i = e.id() == wheels[1].id ? 1 : 0;
     if (e.hardware_error() != 0 && config_.reboot_on_hardware_error &&
         reboots_[i] < config_.max_reboots) {
@@ -140,7 +148,7 @@ void Bridge::check_health(Clock::time_point now) {
   driver_->read_health(phase);
   status_.servos = driver_->health();
   if (phase != 0) return;
-  const auto& wheels = config_.driver.wheels;
+  const auto& wheels = driver_config_.wheels;
   for (std::size_t i = 0; i < 2; ++i) {
     const auto& h = driver_->health()[i];
     if (!h.valid) continue;
@@ -178,7 +186,8 @@ void Bridge::check_health(Clock::time_point now) {
       ++status_.counters.servo_watchdog_trips;
       logger()->warn("servo ID {} ({}): its Bus Watchdog tripped (the bus was quiet for over {} "
                      "ms): re-arming it",
-                     wheels[i].id, wheels[i].joint, std::lround(config_.driver.bus_watchdog * 1000));
+                     wheels[i].id, wheels[i].joint,
+                     std::lround(config_.servos.bus_watchdog * 1000));
       driver_->rearm_watchdog(i);
     }
   }

@@ -29,31 +29,9 @@ constexpr std::chrono::milliseconds kSetupWait{20};
 
 }  // namespace
 
-void WheelDriverConfig::validate() const {
-  auto fail = [](const std::string& what) { throw std::invalid_argument(what); };
-  for (const auto& w : wheels) {
-    if (w.id > kMaxServoId) fail("wheel " + w.joint + ": id " + std::to_string(w.id) + " > 252");
-    if (w.joint.empty()) fail("a wheel has an empty joint name");
-  }
-  if (wheels[0].id == wheels[1].id) {
-    fail("both wheels have servo ID " + std::to_string(wheels[0].id));
-  }
-  if (!(torque_constant > 0) || !std::isfinite(torque_constant)) {
-    fail("torque_constant must be > 0 N·m/A");
-  }
-  if (!(max_current > 0) || max_current > 1193 * x::kCurrentUnitA + 1e-9) {
-    fail("max_current must be in (0, 3.209] A (the XM430-W210 Current Limit range)");
-  }
-  const double units = bus_watchdog / x::kBusWatchdogUnitS;
-  if (!(units >= 1 - 1e-9) || units > 127 + 1e-9) {
-    fail("bus_watchdog must be in [0.02, 2.54] s (1..127 units of 20 ms)");
-  }
-  if (init_retries < 0) fail("init_retries must be >= 0");
-}
-
 WheelDriver::WheelDriver(DynamixelBus& bus, WheelDriverConfig config)
     : bus_(bus), config_(std::move(config)) {
-  config_.validate();
+  duo::config::validate(config_, "wheel driver");
 }
 
 std::string WheelDriver::where(const WheelConfig& wheel) const {
@@ -63,7 +41,7 @@ std::string WheelDriver::where(const WheelConfig& wheel) const {
 
 std::optional<Status> WheelDriver::transact_retry(const Bytes& packet, const WheelConfig& wheel,
                                                   std::size_t reply_data) {
-  for (int attempt = 0; attempt <= config_.init_retries; ++attempt) {
+  for (int attempt = 0; attempt <= config_.servos.init_retries; ++attempt) {
     if (auto status = bus_.transact(packet, wheel.id, reply_data, kSetupWait)) return status;
   }
   return std::nullopt;
@@ -144,7 +122,7 @@ void WheelDriver::initialize() {
   const auto ours = static_cast<std::int32_t>(std::floor(config_.max_current / x::kCurrentUnitA));
   limit_units_ = static_cast<std::int16_t>(std::clamp(std::min(servo_limit, ours), 0, 1193));
   const auto watchdog =
-      static_cast<std::uint32_t>(std::lround(config_.bus_watchdog / x::kBusWatchdogUnitS));
+      static_cast<std::uint32_t>(std::lround(config_.servos.bus_watchdog / x::kBusWatchdogUnitS));
   for (const auto& w : config_.wheels) {
     // The mode change set Goal Current to Current Limit: zero it before torque on.
     write_checked(w, x::kGoalCurrent, 0, 2, "Goal Current = 0");
@@ -338,7 +316,7 @@ void WheelDriver::read_health(int phase) {
 void WheelDriver::rearm_watchdog(std::size_t wheel) {
   const auto& w = config_.wheels.at(wheel);
   const auto units =
-      static_cast<std::uint32_t>(std::lround(config_.bus_watchdog / x::kBusWatchdogUnitS));
+      static_cast<std::uint32_t>(std::lround(config_.servos.bus_watchdog / x::kBusWatchdogUnitS));
   write_checked(w, x::kBusWatchdog, 0, 1, "Bus Watchdog = 0 (clear a trip)");
   write_checked(w, x::kBusWatchdog, units, 1, "Bus Watchdog");
   health_[wheel].watchdog_tripped = false;

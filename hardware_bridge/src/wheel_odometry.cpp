@@ -2,20 +2,12 @@
 
 #include <cmath>
 #include <numbers>
-#include <stdexcept>
 
 namespace duo::hardware_bridge {
 
-void OdometryConfig::validate() const {
-  if (!(wheel_radius > 0) || !std::isfinite(wheel_radius)) {
-    throw std::invalid_argument("wheel_radius must be > 0 m");
-  }
-  if (!(wheel_separation > 0) || !std::isfinite(wheel_separation)) {
-    throw std::invalid_argument("wheel_separation must be > 0 m");
-  }
+WheelOdometry::WheelOdometry(OdometryConfig config) : config_(config) {
+  duo::config::validate(config_, "odometry");
 }
-
-WheelOdometry::WheelOdometry(OdometryConfig config) : config_(config) { config_.validate(); }
 
 void WheelOdometry::update(double left_angle, double right_angle, double left_velocity,
                            double right_velocity) {

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <numbers>
 
 #include <gmock/gmock.h>
@@ -161,9 +162,9 @@ TEST(Bridge, AnAlertIsPublishedAndTheBridgeStaysInFaultWhenRebootsAreOff) {
 
 TEST(Bridge, AWrongIdIsAClearFaultAndItKeepsTrying) {
   EmulatedBus emulator;
-  auto config = config_for(emulator);
-  config.driver.wheels[1].id = 3;
-  Bridge bridge(config);
+  RobotDescription robot;
+  robot.right.servo_id = 3;
+  Bridge bridge(config_for(emulator), robot);
   test::BridgeRunner runner(bridge);
   ASSERT_TRUE(wait_until([&] { return runner.status().state == BridgeState::kFault && runner.status().counters.retries >= 2; }, 5s));
   EXPECT_THAT(runner.status().reason, HasSubstr("no reply from servo ID 3"));
@@ -198,38 +199,91 @@ TEST(Bridge, OdometryFollowsTheWheels) {
   EXPECT_NEAR(runner.sample().odometry.theta, 0.0, 1e-9);
 }
 
-TEST(BridgeConfig, LoadsTheDeployedDefaultsAndRefusesUnknownKeys) {
-  const auto c = load_bridge_config(std::string(DUO_SOURCE_DIR) + "/deploy/config/duo-bridge.yaml");
-  const BridgeConfig defaults;
-  EXPECT_EQ(c.baud, defaults.baud);
-  EXPECT_EQ(c.command_timeout, defaults.command_timeout);
-  EXPECT_EQ(c.driver.wheels[1].reverse, true);
-  EXPECT_EQ(c.odometry.wheel_separation, 0.287);
-  const auto path = temp_link("bad.yaml");
-  {
-    std::ofstream out(path);
-    out << "bridge:\n  comand_timeout: 0.05\n";
-  }
+//! The refusal of a `bridge:` section given as YAML text, or "accepted".
+std::string refusal(const std::string& bridge_yaml) {
   try {
-    load_bridge_config(path.string());
-    FAIL();
-  } catch (const std::exception& e) {
-    EXPECT_THAT(e.what(), HasSubstr("bridge.comand_timeout"));
+    duo::config::read_text<BridgeConfig>("bridge: " + bridge_yaml + "\n", "b.yaml", "bridge");
+  } catch (const duo::config::ConfigError& e) {
+    return e.what();
   }
-  std::filesystem::remove(path);
+  return "accepted";
 }
 
-TEST(BridgeConfig, RefusesATimeoutLongerThanTheBusWatchdog) {
+TEST(BridgeConfig, TheDeployedFileIsTheDefaultsAndHoldsNoRobotNumbers) {
+  const std::string file = std::string(DUO_SOURCE_DIR) + "/deploy/config/duo-bridge.yaml";
+  const auto c = load_bridge_config(file);
+  EXPECT_EQ(duo::config::to_yaml(c, "bridge"), duo::config::to_yaml(BridgeConfig{}, "bridge"));
+  std::ifstream in(file);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const char* key : {"wheel_radius", "wheel_separation", "torque_constant", "max_current",
+                          "model_number", "joint:", "reverse:", "id:"}) {
+    EXPECT_EQ(text.find(key), std::string::npos) << key << " belongs to the robot description";
+  }
+}
+
+TEST(BridgeConfig, AnUnknownKeyIsRefusedWithASuggestion) {
+  EXPECT_EQ(refusal("{comand_timeout: 0.05}"),
+            "error: b.yaml: bridge.comand_timeout: unknown key (did you mean 'command_timeout'?)");
+  EXPECT_EQ(refusal("{servos: {bus_watchdg: 0.1}}"),
+            "error: b.yaml: bridge.servos.bus_watchdg: unknown key (did you mean "
+            "'bus_watchdog'?)");
+  // The robot's numbers moved to the robot description: the bridge's file refuses them.
+  EXPECT_THAT(refusal("{odometry: {wheel_radius: 0.033}}"),
+              HasSubstr("error: b.yaml: bridge.odometry: unknown key"));
+}
+
+TEST(BridgeConfig, AValueOutOfRangeIsRefusedWithItsRange) {
+  EXPECT_EQ(refusal("{cycle_rate: 5}"),
+            "error: b.yaml: bridge.cycle_rate: must be in [10, 2000] Hz, got 5");
+  EXPECT_EQ(refusal("{servos: {bus_watchdog: 0.001}}"),
+            "error: b.yaml: bridge.servos.bus_watchdog: must be in [0.02, 2.54] s, got 0.001");
+  EXPECT_EQ(refusal("{baud: 1234}"),
+            "error: b.yaml: bridge.baud: must be a standard rate between 9600 and 4000000, "
+            "got 1234");
+}
+
+TEST(BridgeConfig, RulesAcrossFieldsAreRefusedAtTheirKey) {
+  EXPECT_EQ(refusal("{command_timeout: 0.2}"),
+            "error: b.yaml: bridge.command_timeout: must be shorter than servos.bus_watchdog "
+            "(0.1 s)");
+  EXPECT_EQ(refusal("{cycle_rate: 50, odom_rate: 100}"),
+            "error: b.yaml: bridge.odom_rate: must be at most cycle_rate");
+  EXPECT_EQ(refusal("{reconnect_backoff_min: 3}"),
+            "error: b.yaml: bridge.reconnect_backoff_max: must be at least reconnect_backoff_min");
+  // The same rules hold for a config built in code.
   BridgeConfig c;
   c.command_timeout = 0.2;
-  EXPECT_THROW(c.validate(), std::invalid_argument);
-  c = {};
-  c.baud = 1234;
-  EXPECT_THROW(c.validate(), std::invalid_argument);
+  EXPECT_THROW(Bridge{c}, duo::config::ConfigError);
+}
+
+TEST(BridgeConfig, TheDriverAndOdometryComeFromTheRobotDescription) {
+  RobotDescription robot;
+  robot.left.servo_id = 7;
+  robot.right.joint = "starboard";
+  robot.wheel_radius = 0.05;
+  BridgeConfig bridge;
+  bridge.servos.init_retries = 5;
+  const auto d = driver_config(bridge, robot);
+  EXPECT_EQ(d.wheels[0].id, 7);
+  EXPECT_EQ(d.wheels[1].joint, "starboard");
+  EXPECT_TRUE(d.wheels[1].reverse);
+  EXPECT_EQ(d.torque_constant, robot.torque_constant);
+  EXPECT_EQ(d.model_number, 1030);
+  EXPECT_EQ(d.servos.init_retries, 5);
+  EXPECT_EQ(odometry_config(robot).wheel_radius, 0.05);
+  // The XM430's Current Limit range is the driver's rule, refused at the description's key.
+  robot.max_current = 5;
+  try {
+    (void)driver_config(bridge, robot, "robot.yaml");
+    FAIL();
+  } catch (const duo::config::ConfigError& e) {
+    EXPECT_STREQ(e.what(), "error: robot.yaml: robot.max_current: must be in (0, 3.20917] A, "
+                           "got 5");
+  }
 }
 
 TEST(WheelOdometry, DrivesAnArcAndSpinsInPlace) {
-  WheelOdometry odom;
+  WheelOdometry odom(odometry_config(RobotDescription{}));
   odom.update(0, 0, 0, 0);
   // Spin in place: left back, right forward by the same angle -> theta = 2 r a / b.
   odom.update(-1.0, 1.0, -1.0, 1.0);
@@ -238,7 +292,7 @@ TEST(WheelOdometry, DrivesAnArcAndSpinsInPlace) {
   EXPECT_NEAR(odom.state().angular, 2 * 0.033 / 0.287, 1e-12);
   EXPECT_NEAR(odom.state().linear, 0.0, 1e-12);
   // A quarter circle of radius R in 100 steps ends at (R, R) relative to its start frame.
-  WheelOdometry arc;
+  WheelOdometry arc(odometry_config(RobotDescription{}));
   arc.update(0, 0, 0, 0);
   const double R = 1.0, b = 0.287, r = 0.033;
   const double quarter = std::numbers::pi / 2;

@@ -14,6 +14,7 @@
 
 #include "duo/hardware_bridge/emulated_bus.hpp"
 #include "duo/services/node.hpp"
+#include "duo/hardware_bridge/bridge_config.hpp"  // reads --print-config back
 #include "duo/services/time.hpp"
 #include "duo/test/domain.hpp"
 #include "duo/test/process.hpp"
@@ -197,21 +198,66 @@ TEST_F(DuoBridgeTest, SigtermReleasesTheWheelsAndExitsZero) {
   EXPECT_TRUE(wait_until([&] { return emulator->servo(1).table_value(x::kTorqueEnable, 1) == 0; }, 2s));
 }
 
+//! Writes `text` to a file named after this process and `name`; removed by the caller.
+std::filesystem::path write_file(const std::string& name, const std::string& text) {
+  const auto path = temp_path(name);
+  std::ofstream(path) << text;
+  return path;
+}
+
 TEST(DuoBridgeUsage, BadArgumentsAndConfigsExitWithCode2) {
   auto r = duo::test::run({duo::test::bin("duo-bridge"), "--robot", "middle"}, 10s);
   EXPECT_EQ(r.exit_code, 2) << r.err;
   r = duo::test::run({duo::test::bin("duo-bridge"), "--robot", "left", "--baud", "1234"}, 10s);
   EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_THAT(r.err, HasSubstr("1234"));
-  const auto config = temp_path("typo.yaml");
-  {
-    std::ofstream out(config);
-    out << "bridge:\n  servos:\n    torque_konstant: 1.3\n";
-  }
-  r = duo::test::run({duo::test::bin("duo-bridge"), "--robot", "left", "--config", config.string()}, 10s);
+  EXPECT_EQ(r.err, "error: command line: bridge.baud: must be a standard rate between 9600 and "
+                   "4000000, got 1234\n");
+}
+
+TEST(DuoBridgeUsage, ABadConfigIsOneLinePrefixedOnce) {
+  const auto config = write_file("typo.yaml", "bridge:\n  comand_timeout: 0.05\n");
+  const auto r = duo::test::run(
+      {duo::test::bin("duo-bridge"), "--robot", "left", "--config", config.string()}, 10s);
   EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_THAT(r.err, HasSubstr("bridge.servos.torque_konstant"));
+  EXPECT_EQ(r.err, "error: " + config.string() +
+                       ": bridge.comand_timeout: unknown key (did you mean 'command_timeout'?)\n");
   std::filesystem::remove(config);
+}
+
+TEST(DuoBridgeUsage, ARobotTheDriverCannotServeIsRefusedByItsFile) {
+  const auto robot = write_file("robot.yaml", "robot:\n  max_current: 5\n");
+  const auto r = duo::test::run({duo::test::bin("duo-bridge"), "--robot", "left",
+                                 "--robot-description", robot.string()},
+                                10s);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(r.err, "error: " + robot.string() +
+                       ": robot.max_current: must be in (0, 3.20917] A, got 5\n");
+  std::filesystem::remove(robot);
+}
+
+TEST(DuoBridgeUsage, PrintConfigShowsTheEffectiveConfigAndRobotAndReadsBack) {
+  const auto config = write_file("print.yaml", "bridge:\n  odom_rate: 50\n");
+  const auto robot = write_file("print-robot.yaml", "robot:\n  wheel_radius: 0.05\n");
+  const auto r = duo::test::run(
+      {duo::test::bin("duo-bridge"), "--robot", "right", "--config", config.string(),
+       "--robot-description", robot.string(), "--port", "/dev/ttyUSB7", "--print-config"},
+      10s);
+  std::filesystem::remove(config);
+  std::filesystem::remove(robot);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("# --robot right: topics under /duo/right\n"));
+  // The bridge's part reads back as a --config file, the robot's as a --robot-description.
+  const auto split = r.out.find("\nrobot:\n");
+  ASSERT_NE(split, std::string::npos) << r.out;
+  const auto bridge = duo::config::read_text<BridgeConfig>(r.out.substr(0, split), "printed",
+                                                           "bridge");
+  EXPECT_EQ(bridge.port, "/dev/ttyUSB7");
+  EXPECT_EQ(bridge.odom_rate, 50);
+  EXPECT_EQ(bridge.cycle_rate, BridgeConfig{}.cycle_rate);
+  const auto description = duo::config::read_text<RobotDescription>(r.out.substr(split + 1),
+                                                                     "printed", "robot");
+  EXPECT_EQ(description.wheel_radius, 0.05);
+  EXPECT_EQ(description.right.servo_id, 2);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 
 #include "duo/hardware_bridge/emulated_bus.hpp"
 #include "duo/hardware_bridge/wheel_driver.hpp"
+#include "duo/hardware_bridge/bridge_config.hpp"  // driver_config(): the built-in robot
 
 namespace duo::hardware_bridge {
 namespace {
@@ -21,7 +22,7 @@ struct Rig {
   explicit Rig(EmulatedBusOptions options = {}, int baud = 1'000'000)
       : emulator(std::move(options)),
         bus(std::make_unique<SerialPort>(emulator.port(), baud), std::chrono::milliseconds(5)),
-        driver(bus, WheelDriverConfig{}) {}
+        driver(bus, driver_config({}, {})) {}  // the built-in robot
   EmulatedBus emulator;
   DynamixelBus bus;
   WheelDriver driver;
@@ -217,16 +218,28 @@ TEST(WheelDriver, HealthReadsVoltageTemperatureAndAWatchdogTrip) {
   EXPECT_GT(rig.emulator.servo(1).output_torque(clock->now()), 0.0);
 }
 
+std::string refusal(const WheelDriverConfig& c) {
+  try {
+    duo::config::validate(c, "test");
+  } catch (const duo::config::ConfigError& e) {
+    return e.what();
+  }
+  return "accepted";
+}
+
 TEST(WheelDriverConfig, RefusesNonsense) {
-  WheelDriverConfig c;
+  const WheelDriverConfig good = driver_config({}, {});
+  EXPECT_EQ(refusal(good), "accepted");
+  auto c = good;
   c.wheels[1].id = 1;
-  EXPECT_THROW(c.validate(), std::invalid_argument);
-  c = {};
-  c.bus_watchdog = 0.001;
-  EXPECT_THROW(c.validate(), std::invalid_argument);
-  c = {};
+  EXPECT_EQ(refusal(c), "error: test: right.servo_id: must differ from left.servo_id");
+  c = good;
+  c.servos.bus_watchdog = 0.001;
+  EXPECT_EQ(refusal(c), "error: test: servos.bus_watchdog: must be in [0.02, 2.54] s, got 0.001");
+  c = good;
   c.max_current = 5;
-  EXPECT_THROW(c.validate(), std::invalid_argument);
+  EXPECT_EQ(refusal(c), "error: test: max_current: must be in (0, 3.20917] A, got 5");
+  EXPECT_EQ(refusal(WheelDriverConfig{}), "error: test: left.joint: must not be empty");
 }
 
 TEST(SerialPort, RefusesANonStandardBaudAndAMissingDevice) {

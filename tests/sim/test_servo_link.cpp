@@ -9,6 +9,7 @@
 #include <mutex>
 #include <thread>
 
+#include "duo/hardware_bridge/bridge_config.hpp"
 #include "duo/hardware_bridge/dynamixel_bus.hpp"
 #include "duo/hardware_bridge/serial_port.hpp"
 #include "duo/hardware_bridge/wheel_driver.hpp"
@@ -70,7 +71,7 @@ class RunningSimulation {
 struct Driver {
   explicit Driver(const std::string& port)
       : bus(std::make_unique<hb::SerialPort>(port, 1'000'000), 50ms),  // timing is not under test
-        wheels(bus, hb::WheelDriverConfig{}) {
+        wheels(bus, hb::driver_config({}, {})) {  // the built-in robot
     wheels.initialize();
   }
   hb::DynamixelBus bus;

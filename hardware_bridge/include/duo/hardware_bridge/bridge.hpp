@@ -59,6 +59,9 @@ class Bridge {
  public:
   using Clock = std::chrono::steady_clock;
 
+  //! Throws duo::config::ConfigError when the config or the robot breaks a rule.
+  Bridge(BridgeConfig config, const RobotDescription& robot);
+  //! With the built-in robot description (the TurtleBot3 Waffle Pi).
   explicit Bridge(BridgeConfig config);
   ~Bridge();
   Bridge(const Bridge&) = delete;
@@ -77,6 +80,8 @@ class Bridge {
 
   BridgeStatusSnapshot status() const;
   const BridgeConfig& config() const { return config_; }
+  //! The servos as driven: the robot description's with the bridge's servo settings.
+  const WheelDriverConfig& driver_config() const { return driver_config_; }
 
  private:
   void try_connect(Clock::time_point now);
@@ -86,6 +91,7 @@ class Bridge {
   void set_state(BridgeState state, const std::string& reason);
 
   BridgeConfig config_;
+  WheelDriverConfig driver_config_;
   std::unique_ptr<DynamixelBus> bus_;
   std::unique_ptr<WheelDriver> driver_;
   bool initialized_{false};

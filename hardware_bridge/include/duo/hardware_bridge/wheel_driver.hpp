@@ -10,28 +10,69 @@
 #include <stdexcept>
 #include <string>
 
+#include "duo/common/config/fields.hpp"
 #include "duo/hardware_bridge/control_table.hpp"
 #include "duo/hardware_bridge/dynamixel_bus.hpp"
+#include "duo/hardware_bridge/protocol.hpp"
 
 namespace duo::hardware_bridge {
 
+//! One wheel's servo. The values come from the robot description (driver_config() in
+//! bridge_config.hpp); the keys are the description's, so a refusal names the right one.
 struct WheelConfig {
-  std::uint8_t id{1};
-  std::string joint{"left_wheel"};
+  std::uint8_t id{0};
+  std::string joint;
   bool reverse{false};  // Drive Mode bit 0: the mirrored (right) wheel, so + drives forward
+
+  template <typename Archive>
+  void describe(Archive& a) {
+    using duo::config::Rule;
+    a.field("servo_id", id, "", Rule::in(0, kMaxServoId), "Dynamixel ID on the bus");
+    a.field("joint", joint, "", Rule::non_empty(), "name in joint_states");
+    a.field("reverse", reverse, "", {}, "mounted mirrored: Drive Mode bit 0");
+  }
 };
 
-struct WheelDriverConfig {
-  std::array<WheelConfig, 2> wheels{WheelConfig{1, "left_wheel", false},
-                                    WheelConfig{2, "right_wheel", true}};
-  double torque_constant{xm430::kTorqueConstantNmPerA};  // [N·m/A]
-  //! The bridge never commands more than this [A]; also held to the servo's Current Limit.
-  double max_current{xm430::kStallCurrentA};
+//! What the bridge itself decides about the servos (not the robot's): `bridge.servos`.
+struct ServoSettings {
   double bus_watchdog{0.1};  // [s], set in 20 ms units (1..127)
-  std::uint16_t model_number{xm430::kModelXm430W210};
   int init_retries{2};       // retries of each start-up exchange on a timeout
-  //! Throws std::invalid_argument naming the field.
-  void validate() const;
+
+  template <typename Archive>
+  void describe(Archive& a) {
+    using duo::config::Rule;
+    a.field("bus_watchdog", bus_watchdog, "s",
+            Rule::in(0.02, 2.54),  // 1..127 units of 20 ms
+            "the servos stop by themselves this long after the bridge's last instruction");
+    a.field("init_retries", init_retries, "", Rule::non_negative(),
+            "retries of each start-up exchange on a timeout");
+  }
+};
+
+//! The driver's whole configuration. Built in one place, driver_config(), from the robot
+//! description and the bridge config: it holds no robot numbers of its own.
+struct WheelDriverConfig {
+  std::array<WheelConfig, 2> wheels{};
+  double torque_constant{0};  // [N·m/A]
+  //! The bridge never commands more than this [A]; also held to the servo's Current Limit.
+  double max_current{0};
+  std::uint16_t model_number{0};
+  ServoSettings servos;
+
+  template <typename Archive>
+  void describe(Archive& a) {
+    using duo::config::Rule;
+    a.section("left", wheels[0], "the left wheel");
+    a.section("right", wheels[1], "the right wheel");
+    a.field("servo_model_number", model_number, "", {}, "Dynamixel model number expected");
+    a.field("torque_constant", torque_constant, "N m/A", Rule::positive(),
+            "wheel torque per ampere");
+    // The XM430-W210's Current Limit range, 1193 units of 2.69 mA: the servo refuses more.
+    a.field("max_current", max_current, "A", Rule::above_up_to(0, 3.20917),
+            "most current the bridge commands");
+    a.section("servos", servos, "the bridge's servo settings");
+    a.check(wheels[0].id != wheels[1].id, "right.servo_id", "must differ from left.servo_id");
+  }
 };
 
 //! A start-up or reinitialisation failure: what() names the port and the servo ID.

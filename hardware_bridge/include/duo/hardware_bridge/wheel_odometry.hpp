@@ -1,14 +1,23 @@
 #pragma once
-// Differential-drive odometry from the two wheel angles (TurtleBot3 Waffle Pi: radius
-// 0.033 m, separation 0.287 m, from the config).
+// Differential-drive odometry from the two wheel angles. The wheel radius and separation are
+// the robot description's (odometry_config() in bridge_config.hpp).
+
+#include "duo/common/config/fields.hpp"
 
 namespace duo::hardware_bridge {
 
+//! Built from the robot description: it holds no robot numbers of its own.
 struct OdometryConfig {
-  double wheel_radius{0.033};      // [m]
-  double wheel_separation{0.287};  // [m], between the wheels' contact points
-  //! Throws std::invalid_argument naming the field.
-  void validate() const;
+  double wheel_radius{0};      // [m]
+  double wheel_separation{0};  // [m], between the wheels' contact points
+
+  template <typename Archive>
+  void describe(Archive& a) {
+    using duo::config::Rule;
+    a.field("wheel_radius", wheel_radius, "m", Rule::positive(), "r");
+    a.field("wheel_separation", wheel_separation, "m", Rule::positive(),
+            "2R, between the wheels' contact points");
+  }
 };
 
 struct OdometryState {
@@ -19,7 +28,8 @@ struct OdometryState {
 
 class WheelOdometry {
  public:
-  explicit WheelOdometry(OdometryConfig config = {});
+  //! Throws duo::config::ConfigError when the config breaks its rules.
+  explicit WheelOdometry(OdometryConfig config);
 
   //! Integrates the motion since the previous call: each step is an exact circular arc.
   //! Velocities come from the wheel velocities (not from differencing angles).
