@@ -148,6 +148,202 @@ std::string describe_waypoint(int k, int m) {
   return "circle " + std::to_string(k - 1);
 }
 
+// Every cell's clearance, and the cells a leg may enter: those with the minimum clearance.
+SearchGrid make_search_grid(const core::OccupancyGrid& grid, const core::DistanceField& field,
+                            const CenterlineOptions& options) {
+  SearchGrid g;
+  g.grid = &grid;
+  g.width = grid.width();
+  g.height = grid.height();
+  g.clearance.resize(static_cast<std::size_t>(g.width) * g.height);
+  g.allowed.resize(g.clearance.size());
+  for (int iy = 0; iy < g.height; ++iy) {
+    for (int ix = 0; ix < g.width; ++ix) {
+      const double c = field.distance(grid.cell_center(ix, iy));
+      g.clearance[g.id(ix, iy)] = c;
+      g.allowed[g.id(ix, iy)] = c >= options.clearance_min ? 1 : 0;
+    }
+  }
+  return g;
+}
+
+// The waypoints: start midpoint, circle centres, goal midpoint (numbered 0..M+1), and their
+// cells.
+struct Waypoints {
+  std::vector<core::Vec2> points;
+  std::vector<int> cells;
+  int m{0};  // circles
+};
+
+// Each waypoint's cell is opened in `g`: a waypoint's own cell may always be entered and
+// left, even where it lacks the clearance, so that every waypoint can end a leg.
+Waypoints locate_waypoints(const core::Scenario& scenario, SearchGrid& g) {
+  Waypoints w;
+  w.m = static_cast<int>(scenario.circles.size());
+  w.points.push_back(0.5 * (scenario.start_left.position() + scenario.start_right.position()));
+  for (const core::Circle& c : scenario.circles) w.points.push_back(c.center);
+  w.points.push_back(0.5 * (scenario.goal_left.position() + scenario.goal_right.position()));
+  for (std::size_t k = 0; k < w.points.size(); ++k) {
+    const Eigen::Vector2i c = g.grid->cell_of(w.points[k]);
+    if (!g.inside(c.x(), c.y())) {
+      throw NoPathError("centerline: " + describe_waypoint(static_cast<int>(k), w.m) +
+                        " lies outside the map");
+    }
+    w.cells.push_back(g.id(c.x(), c.y()));
+    g.allowed[w.cells.back()] = 1;
+  }
+  return w;
+}
+
+// One search from every waypoint but the goal, and the leg costs they give.
+struct LegSearches {
+  std::vector<Dijkstra> from;             // from waypoint a, for every a but the goal
+  std::vector<std::vector<double>> cost;  // (M+2)x(M+2), for order_visits
+};
+
+// One search from every waypoint but the goal gives all leg costs (symmetric: the goal's row
+// is filled from the others' searches). Throws NoPathError for a waypoint the start cannot
+// reach, before the visit order is searched on infinite costs.
+LegSearches search_legs(const SearchGrid& g, const Waypoints& w, const CenterlineOptions& options) {
+  LegSearches legs;
+  const std::vector<int>& cells = w.cells;
+  const std::size_t count = cells.size();
+  legs.cost.assign(count, std::vector<double>(count, 0.0));
+  for (std::size_t a = 0; a + 1 < count; ++a) {
+    legs.from.push_back(run_dijkstra(g, cells[a], options));
+    for (std::size_t b = 0; b < count; ++b) {
+      if (b == a) continue;
+      const double d = legs.from[a].dist[cells[b]];
+      legs.cost[a][b] = d;
+      if (b == count - 1) legs.cost[b][a] = d;
+    }
+  }
+  for (std::size_t k = 1; k < count; ++k) {
+    if (legs.cost[0][k] == kInf) {
+      std::ostringstream msg;
+      msg << "centerline: no path from the start midpoint to "
+          << describe_waypoint(static_cast<int>(k), w.m) << " with clearance "
+          << options.clearance_min << " m";
+      throw NoPathError(msg.str());
+    }
+  }
+  return legs;
+}
+
+// The waypoints in visit order, each circle's pulled toward the line through its neighbours
+// by at most waypoint_slack from the centre: the net spans the centre from there (the
+// baseline widens to cover the whole circle), and the path loses the zigzag a wide net does
+// not need. A pull that would leave the minimum clearance is halved until it does not.
+std::vector<core::Vec2> slacken_waypoints(const std::vector<core::Vec2>& points,
+                                          const std::vector<int>& sequence,
+                                          const core::DistanceField& field,
+                                          const CenterlineOptions& options) {
+  std::vector<core::Vec2> via;
+  for (int k : sequence) via.push_back(points[static_cast<std::size_t>(k)]);
+  if (options.waypoint_slack > 0) {
+    for (int round = 0; round < 30; ++round) {
+      for (std::size_t s = 1; s + 1 < via.size(); ++s) {
+        const core::Vec2 centre = points[static_cast<std::size_t>(sequence[s])];
+        core::Vec2 v = 0.5 * (via[s - 1] + via[s + 1]) - centre;
+        if (v.norm() > options.waypoint_slack) v *= options.waypoint_slack / v.norm();
+        for (int shrink = 0; shrink < 6; ++shrink, v *= 0.5) {
+          if (field.distance(centre + v) >= options.clearance_min) {
+            via[s] = centre + v;
+            break;
+          }
+        }
+      }
+    }
+  }
+  return via;
+}
+
+// Joins the legs between the (slackened) waypoints in visit order. What the legs share: the
+// grid (a moved waypoint's cell is opened in it, for the legs after it too), the searches
+// from each waypoint, and where the path must pass.
+struct LegJoiner {
+  SearchGrid& g;
+  const LegSearches& legs;
+  const Waypoints& w;
+  const std::vector<int>& sequence;    // waypoint numbers in visit order, start to goal
+  const std::vector<core::Vec2>& via;  // where the path passes each of them
+  const core::DistanceField& field;
+  const CenterlineOptions& options;
+
+  // Each leg is shortened on its own so the path still passes through its waypoints.
+  std::vector<core::Vec2> join() {
+    std::vector<core::Vec2> joined = {via[0]};
+    for (std::size_t s = 0; s + 1 < via.size(); ++s) {
+      const std::vector<core::Vec2> shortened =
+          shortcut(leg(s), field, options.clearance_preferred, g.grid->resolution());
+      joined.insert(joined.end(), shortened.begin() + 1, shortened.end());
+    }
+    return joined;
+  }
+
+  // The grid path of leg s, from via[s] to via[s + 1]. The search from waypoint a (never the
+  // goal: the goal is always last) holds the leg to b; a moved waypoint needs its own search.
+  std::vector<core::Vec2> leg(std::size_t s) {
+    const core::OccupancyGrid& grid = *g.grid;
+    const int a = sequence[s], b = sequence[s + 1];
+    const bool moved = (via[s] - w.points[static_cast<std::size_t>(a)]).norm() > 1e-9 ||
+                       (via[s + 1] - w.points[static_cast<std::size_t>(b)]).norm() > 1e-9;
+    Dijkstra own;
+    int source_cell = w.cells[static_cast<std::size_t>(a)];
+    int target_cell = w.cells[static_cast<std::size_t>(b)];
+    const Dijkstra* search = &legs.from[static_cast<std::size_t>(a)];
+    if (moved) {
+      const Eigen::Vector2i ca = grid.cell_of(via[s]), cb = grid.cell_of(via[s + 1]);
+      source_cell = g.id(ca.x(), ca.y());
+      target_cell = g.id(cb.x(), cb.y());
+      g.allowed[source_cell] = 1;
+      g.allowed[target_cell] = 1;
+      own = run_dijkstra(g, source_cell, options);
+      search = &own;
+    }
+    // Walk the parents back from b, then turn round.
+    std::vector<core::Vec2> path;
+    for (int cell = target_cell; cell >= 0; cell = search->parent[cell]) {
+      path.push_back(grid.cell_center(cell % g.width, cell / g.width));
+    }
+    if (search->dist[target_cell] == kInf) {
+      throw NoPathError("centerline: no path from " + describe_waypoint(a, w.m) + " to " +
+                        describe_waypoint(b, w.m));
+    }
+    std::reverse(path.begin(), path.end());
+    if (path.size() < 2) path.push_back(via[s + 1]);  // a and b share a cell
+    path.front() = via[s];
+    path.back() = via[s + 1];
+    return path;
+  }
+};
+
+// Leave the start along the start heading and arrive along the goal heading (a straight
+// lead of up to lead_length, shortened where an obstacle is near), so the duo does not
+// have to turn on the spot at either end.
+std::vector<core::Vec2> add_leads(const std::vector<core::Vec2>& joined,
+                                  const std::vector<core::Vec2>& points,
+                                  const core::Scenario& scenario, const core::DistanceField& field,
+                                  const CenterlineOptions& options) {
+  const double res = scenario.grid.resolution();
+  const double h_start = scenario.start_left.phi, h_goal = scenario.goal_left.phi;
+  auto lead = [&](const core::Vec2& from, const core::Vec2& dir) {
+    for (double a = options.lead_length; a > 0.05; a *= 0.5) {
+      const core::Vec2 p = from + a * dir;
+      if (segment_clearance(field, from, p, res) >= options.clearance_min) return p;
+    }
+    return from;
+  };
+  const core::Vec2 lead_in = lead(points.front(), core::Vec2(std::cos(h_start), std::sin(h_start)));
+  const core::Vec2 lead_out = lead(points.back(), -core::Vec2(std::cos(h_goal), std::sin(h_goal)));
+  std::vector<core::Vec2> with_leads = {joined.front()};
+  if ((lead_in - joined.front()).norm() > 1e-9) with_leads.push_back(lead_in);
+  with_leads.insert(with_leads.end(), joined.begin() + 1, joined.end() - 1);
+  if ((lead_out - joined.back()).norm() > 1e-9) with_leads.push_back(lead_out);
+  with_leads.push_back(joined.back());
+  return with_leads;
+}
+
 }  // namespace
 
 void CenterlineOptions::validate() const {
@@ -172,136 +368,21 @@ double polyline_length(const std::vector<core::Vec2>& polyline) {
 Centerline build_centerline(const core::Scenario& scenario, const core::DistanceField& field,
                             const CenterlineOptions& options) {
   options.validate();
-  const core::OccupancyGrid& grid = scenario.grid;
-  SearchGrid g;
-  g.grid = &grid;
-  g.width = grid.width();
-  g.height = grid.height();
-  g.clearance.resize(static_cast<std::size_t>(g.width) * g.height);
-  g.allowed.resize(g.clearance.size());
-  for (int iy = 0; iy < g.height; ++iy) {
-    for (int ix = 0; ix < g.width; ++ix) {
-      const double c = field.distance(grid.cell_center(ix, iy));
-      g.clearance[g.id(ix, iy)] = c;
-      g.allowed[g.id(ix, iy)] = c >= options.clearance_min ? 1 : 0;
-    }
-  }
-  // Waypoints: start midpoint, circle centres, goal midpoint.
-  std::vector<core::Vec2> points;
-  points.push_back(0.5 * (scenario.start_left.position() + scenario.start_right.position()));
-  for (const core::Circle& c : scenario.circles) points.push_back(c.center);
-  points.push_back(0.5 * (scenario.goal_left.position() + scenario.goal_right.position()));
-  const int m = static_cast<int>(scenario.circles.size());
-  std::vector<int> cells;
-  for (std::size_t k = 0; k < points.size(); ++k) {
-    const Eigen::Vector2i c = grid.cell_of(points[k]);
-    if (!g.inside(c.x(), c.y())) {
-      throw NoPathError("centerline: " + describe_waypoint(static_cast<int>(k), m) + " lies outside the map");
-    }
-    cells.push_back(g.id(c.x(), c.y()));
-    g.allowed[cells.back()] = 1;  // a waypoint's own cell may always be entered and left
-  }
-  // One search from every waypoint but the goal gives all leg costs (symmetric).
-  std::vector<Dijkstra> searches;
-  const std::size_t count = points.size();
-  std::vector<std::vector<double>> cost(count, std::vector<double>(count, 0.0));
-  for (std::size_t a = 0; a + 1 < count; ++a) {
-    searches.push_back(run_dijkstra(g, cells[a], options));
-    for (std::size_t b = 0; b < count; ++b) {
-      if (b == a) continue;
-      const double d = searches[a].dist[cells[b]];
-      cost[a][b] = d;
-      if (b == count - 1) cost[b][a] = d;
-    }
-  }
-  for (std::size_t k = 1; k < count; ++k) {
-    if (cost[0][k] == kInf) {
-      std::ostringstream msg;
-      msg << "centerline: no path from the start midpoint to " << describe_waypoint(static_cast<int>(k), m)
-          << " with clearance " << options.clearance_min << " m";
-      throw NoPathError(msg.str());
-    }
-  }
+  SearchGrid g = make_search_grid(scenario.grid, field, options);
+  const Waypoints w = locate_waypoints(scenario, g);
+  const LegSearches legs = search_legs(g, w, options);
+  // The visit order of the circles, between the fixed start (0) and goal (M+1).
   Centerline out;
-  const std::vector<int> order = order_visits(cost, options.exact_order_max);
+  const std::vector<int> order = order_visits(legs.cost, options.exact_order_max);
   std::vector<int> sequence = {0};
   sequence.insert(sequence.end(), order.begin(), order.end());
-  sequence.push_back(m + 1);
+  sequence.push_back(w.m + 1);
   for (int k : order) out.visit_order.push_back(k - 1);
-  // Pull each circle's waypoint toward the line through its neighbours, by at most
-  // waypoint_slack from the centre: the net spans the centre from there (the baseline widens
-  // to cover the whole circle), and the path loses the zigzag a wide net does not need.
-  std::vector<core::Vec2> via;
-  for (int k : sequence) via.push_back(points[static_cast<std::size_t>(k)]);
-  if (options.waypoint_slack > 0) {
-    for (int round = 0; round < 30; ++round) {
-      for (std::size_t s = 1; s + 1 < via.size(); ++s) {
-        const core::Vec2 centre = points[static_cast<std::size_t>(sequence[s])];
-        core::Vec2 v = 0.5 * (via[s - 1] + via[s + 1]) - centre;
-        if (v.norm() > options.waypoint_slack) v *= options.waypoint_slack / v.norm();
-        for (int shrink = 0; shrink < 6; ++shrink, v *= 0.5) {
-          if (field.distance(centre + v) >= options.clearance_min) {
-            via[s] = centre + v;
-            break;
-          }
-        }
-      }
-    }
-  }
-  // Join the legs; each leg is shortened on its own so it still passes through its waypoints.
-  std::vector<core::Vec2> joined = {via[0]};
-  for (std::size_t s = 0; s + 1 < via.size(); ++s) {
-    const int a = sequence[s], b = sequence[s + 1];
-    const bool moved = (via[s] - points[static_cast<std::size_t>(a)]).norm() > 1e-9 ||
-                       (via[s + 1] - points[static_cast<std::size_t>(b)]).norm() > 1e-9;
-    // The search from a (never the goal: the goal is always last) holds the leg to b; a
-    // moved waypoint needs its own search. Walk the parents back from b, then turn round.
-    Dijkstra own;
-    int source_cell = cells[static_cast<std::size_t>(a)], target_cell = cells[static_cast<std::size_t>(b)];
-    const Dijkstra* search = &searches[static_cast<std::size_t>(a)];
-    if (moved) {
-      const Eigen::Vector2i ca = grid.cell_of(via[s]), cb = grid.cell_of(via[s + 1]);
-      source_cell = g.id(ca.x(), ca.y());
-      target_cell = g.id(cb.x(), cb.y());
-      g.allowed[source_cell] = 1;
-      g.allowed[target_cell] = 1;
-      own = run_dijkstra(g, source_cell, options);
-      search = &own;
-    }
-    std::vector<core::Vec2> leg;
-    for (int cell = target_cell; cell >= 0; cell = search->parent[cell]) {
-      leg.push_back(grid.cell_center(cell % g.width, cell / g.width));
-    }
-    if (search->dist[target_cell] == kInf) {
-      throw NoPathError("centerline: no path from " + describe_waypoint(a, m) + " to " + describe_waypoint(b, m));
-    }
-    std::reverse(leg.begin(), leg.end());
-    if (leg.size() < 2) leg.push_back(via[s + 1]);  // a and b share a cell
-    leg.front() = via[s];
-    leg.back() = via[s + 1];
-    const std::vector<core::Vec2> shortened =
-        shortcut(leg, field, options.clearance_preferred, grid.resolution());
-    joined.insert(joined.end(), shortened.begin() + 1, shortened.end());
-  }
-  // Leave the start along the start heading and arrive along the goal heading (a straight
-  // lead of up to lead_length, shortened where an obstacle is near), so the duo does not
-  // have to turn on the spot at either end.
-  const double h_start = scenario.start_left.phi, h_goal = scenario.goal_left.phi;
-  auto lead = [&](const core::Vec2& from, const core::Vec2& dir) {
-    for (double a = options.lead_length; a > 0.05; a *= 0.5) {
-      const core::Vec2 p = from + a * dir;
-      if (segment_clearance(field, from, p, grid.resolution()) >= options.clearance_min) return p;
-    }
-    return from;
-  };
-  const core::Vec2 lead_in = lead(points.front(), core::Vec2(std::cos(h_start), std::sin(h_start)));
-  const core::Vec2 lead_out = lead(points.back(), -core::Vec2(std::cos(h_goal), std::sin(h_goal)));
-  std::vector<core::Vec2> with_leads = {joined.front()};
-  if ((lead_in - joined.front()).norm() > 1e-9) with_leads.push_back(lead_in);
-  with_leads.insert(with_leads.end(), joined.begin() + 1, joined.end() - 1);
-  if ((lead_out - joined.back()).norm() > 1e-9) with_leads.push_back(lead_out);
-  with_leads.push_back(joined.back());
-  out.polyline = round_corners(with_leads, field, options, grid.resolution());
+  const std::vector<core::Vec2> via = slacken_waypoints(w.points, sequence, field, options);
+  const std::vector<core::Vec2> joined =
+      LegJoiner{g, legs, w, sequence, via, field, options}.join();
+  out.polyline = round_corners(add_leads(joined, w.points, scenario, field, options), field,
+                               options, scenario.grid.resolution());
   out.length = polyline_length(out.polyline);
   return out;
 }
