@@ -106,8 +106,32 @@ class OffsetSearch {
   Result run(const std::vector<SpanWindow>& windows, const std::vector<char>& relaxed) const;
 
  private:
+  // The bins each stage allows: the separation band (right = left - [sep_lo, sep_hi]) and
+  // the span requirements (left >= lo_left, right <= hi_right).
+  struct BinBounds {
+    int sep_lo{0}, sep_hi{0};
+    std::vector<int> lo_left, hi_right;
+  };
+  // The dynamic programme's tables over (left, right) bin pairs, cell a * b_ + b: the best
+  // cost of a profile up to the previous and the current stage, the move into each cell at
+  // every stage (for the trace back), and the first, separable half of the predecessor
+  // search.
+  struct Sweep {
+    std::vector<float> prev, cur;
+    std::vector<std::vector<std::uint16_t>> back;
+    std::vector<float> row_best;
+    std::vector<std::uint8_t> row_move;
+  };
+  using MoveCosts = std::array<float, kMoves>;
+
   void build_stages(const std::vector<core::Pose2>& centerline, const core::DistanceField& field,
                     const std::vector<core::Circle>& circles);
+  BinBounds bin_bounds(const std::vector<SpanWindow>& windows) const;
+  MoveCosts move_costs() const;
+  void best_right_moves(const MoveCosts& move_cost, Sweep& sw) const;
+  bool advance(std::size_t s, bool soft, const BinBounds& bounds, const MoveCosts& move_cost,
+               Sweep& sw) const;
+  Result trace_back(const Sweep& sw) const;
   double preferred(std::size_t stage) const {
     const double f = stages_.back().arc > 0 ? stages_[stage].arc / stages_.back().arc : 0.0;
     return (1.0 - f) * o_.half_separation_start + f * o_.half_separation_goal;
@@ -157,117 +181,250 @@ void OffsetSearch::build_stages(const std::vector<core::Pose2>& centerline, cons
   }
 }
 
-OffsetSearch::Result OffsetSearch::run(const std::vector<SpanWindow>& windows, const std::vector<char>& relaxed) const {
+// Every stage in turn: the best profile into each bin pair from the stage before. The costs
+// are floats (the tables are b_^2 per stage, kept for the trace back).
+OffsetSearch::Result OffsetSearch::run(const std::vector<SpanWindow>& windows,
+                                       const std::vector<char>& relaxed) const {
   const std::size_t cells = static_cast<std::size_t>(b_) * static_cast<std::size_t>(b_);
-  const int sep_lo = static_cast<int>(std::ceil(o_.separation_min / o_.bin - 1e-9));
-  const int sep_hi = static_cast<int>(std::floor(o_.separation_max / o_.bin + 1e-9));
-  std::vector<float> prev(cells, kInf), cur(cells, kInf);
-  std::vector<std::vector<std::uint16_t>> back(stages_.size(), std::vector<std::uint16_t>(cells, kStay));
-  std::vector<float> row_best(cells, kInf);
-  std::vector<std::uint8_t> row_move(cells, kMaxMove);
-  std::array<float, kMoves> move_cost{};
-  for (int m = -kMaxMove; m <= kMaxMove; ++m) {
-    move_cost[static_cast<std::size_t>(m + kMaxMove)] = static_cast<float>(o_.move_weight * m * m);
-  }
-  // Per stage, the bin bounds the span requirements impose: left >= lo_left, right <= hi_right.
-  std::vector<int> lo_left(stages_.size(), 0), hi_right(stages_.size(), b_ - 1);
-  for (const SpanWindow& w : windows) {
-    for (int k = w.first; k <= w.last; ++k) {
-      const double across = w.across[static_cast<std::size_t>(k - w.first)];
-      const int above = static_cast<int>(std::floor(across / o_.bin)) + k_ + 1;  // first bin > across
-      const int below = static_cast<int>(std::ceil(across / o_.bin)) + k_ - 1;   // last bin < across
-      lo_left[static_cast<std::size_t>(k)] = std::max(lo_left[static_cast<std::size_t>(k)], above);
-      hi_right[static_cast<std::size_t>(k)] = std::min(hi_right[static_cast<std::size_t>(k)], below);
-    }
-  }
-  const double end_weight = 1e4;
-  const double l0 = o_.half_separation_start, l1 = o_.half_separation_goal;
-  Result result;
+  const BinBounds bounds = bin_bounds(windows);
+  const MoveCosts move_cost = move_costs();
+  Sweep sw;
+  sw.prev.assign(cells, kInf);
+  sw.cur.assign(cells, kInf);
+  sw.back.assign(stages_.size(), std::vector<std::uint16_t>(cells, kStay));
+  sw.row_best.assign(cells, kInf);
+  sw.row_move.assign(cells, kMaxMove);
   for (std::size_t s = 0; s < stages_.size(); ++s) {
-    const Stage& st = stages_[s];
-    const double l = preferred(s);
-    const double ds = s == 0 ? o_.bin / o_.slope : st.arc - stages_[s - 1].arc;
-    std::fill(cur.begin(), cur.end(), kInf);
-    if (s > 0) {
-      // The best predecessor is separable: first the right offset's move within each row of
-      // the left offset, then the left offset's move (2 x 25 candidates instead of 625).
-      for (int pa = 0; pa < b_; ++pa) {
-        for (int b = 0; b < b_; ++b) {
-          float best = kInf;
-          std::uint8_t arg = kMaxMove;
-          for (int db = -kMaxMove; db <= kMaxMove; ++db) {
-            const int pb = b + db;
-            if (pb < 0 || pb >= b_) continue;
-            const float v = prev[static_cast<std::size_t>(pa) * b_ + pb] + move_cost[static_cast<std::size_t>(db + kMaxMove)];
-            if (v < best) best = v, arg = static_cast<std::uint8_t>(db + kMaxMove);
-          }
-          row_best[static_cast<std::size_t>(pa) * b_ + b] = best;
-          row_move[static_cast<std::size_t>(pa) * b_ + b] = arg;
-        }
-      }
-    }
-    bool any = false;
-    const bool soft = relaxed[s] != 0;
-    for (int a = std::max(lo_left[s], 0); a < b_; ++a) {
-      const bool a_ok = st.robot_ok[static_cast<std::size_t>(a)];
-      if (!a_ok && !soft) continue;
-      const double oa = offset(a);
-      for (int b = std::max(0, a - sep_hi); b <= std::min(hi_right[s], a - sep_lo); ++b) {
-        const bool b_ok = st.robot_ok[static_cast<std::size_t>(b)];
-        const bool chord_ok =
-            st.blocked_before[static_cast<std::size_t>(a) + 1] == st.blocked_before[static_cast<std::size_t>(b)];
-        if (!soft && (!b_ok || !chord_ok)) continue;  // a robot on something, or an obstacle on the chord
-        const double ob = offset(b);
-        double here = ds * ((oa - l) * (oa - l) + (ob + l) * (ob + l));
-        if (soft) {
-          // Standing on an object is much worse than grazing an obstacle's margin: the one
-          // loses the object, the other is what the optimiser repairs best.
-          const int circles_hit = st.on_circle[static_cast<std::size_t>(a)] + st.on_circle[static_cast<std::size_t>(b)];
-          here += kRelaxedPenalty * ((a_ok ? 0 : 1) + (b_ok ? 0 : 1) + (chord_ok ? 0 : 1) + 10 * circles_hit);
-        }
-        if (st.arc <= o_.hold_ends) here += end_weight * ((oa - l0) * (oa - l0) + (ob + l0) * (ob + l0));
-        if (st.arc >= stages_.back().arc - o_.hold_ends) {
-          here += end_weight * ((oa - l1) * (oa - l1) + (ob + l1) * (ob + l1));
-        }
-        float best = s == 0 ? 0.0f : kInf;
-        std::uint16_t code = kStay;
-        if (s > 0) {
-          for (int da = -kMaxMove; da <= kMaxMove; ++da) {
-            const int pa = a + da;
-            if (pa < 0 || pa >= b_) continue;
-            const std::size_t via = static_cast<std::size_t>(pa) * b_ + b;
-            const float v = row_best[via] + move_cost[static_cast<std::size_t>(da + kMaxMove)];
-            if (v < best) {
-              best = v;
-              code = static_cast<std::uint16_t>((da + kMaxMove) * kMoves + row_move[via]);
-            }
-          }
-        }
-        if (best == kInf) continue;
-        const std::size_t cell = static_cast<std::size_t>(a) * b_ + b;
-        cur[cell] = best + static_cast<float>(here);
-        back[s][cell] = code;
-        any = true;
-      }
-    }
-    if (!any) {
+    if (!advance(s, relaxed[s] != 0, bounds, move_cost, sw)) {
+      Result result;
       result.dead_stage = static_cast<int>(s);
       return result;
     }
-    std::swap(prev, cur);
+    std::swap(sw.prev, sw.cur);
   }
-  const std::size_t end = static_cast<std::size_t>(std::min_element(prev.begin(), prev.end()) - prev.begin());
+  return trace_back(sw);
+}
+
+OffsetSearch::BinBounds OffsetSearch::bin_bounds(const std::vector<SpanWindow>& windows) const {
+  BinBounds bounds;
+  bounds.sep_lo = static_cast<int>(std::ceil(o_.separation_min / o_.bin - 1e-9));
+  bounds.sep_hi = static_cast<int>(std::floor(o_.separation_max / o_.bin + 1e-9));
+  // Per stage, the bin bounds the span requirements impose: left >= lo_left, right <= hi_right.
+  bounds.lo_left.assign(stages_.size(), 0);
+  bounds.hi_right.assign(stages_.size(), b_ - 1);
+  for (const SpanWindow& w : windows) {
+    for (int k = w.first; k <= w.last; ++k) {
+      const std::size_t sk = static_cast<std::size_t>(k);
+      const double across = w.across[static_cast<std::size_t>(k - w.first)];
+      const int above = static_cast<int>(std::floor(across / o_.bin)) + k_ + 1;  // first bin > across
+      const int below = static_cast<int>(std::ceil(across / o_.bin)) + k_ - 1;   // last bin < across
+      bounds.lo_left[sk] = std::max(bounds.lo_left[sk], above);
+      bounds.hi_right[sk] = std::min(bounds.hi_right[sk], below);
+    }
+  }
+  return bounds;
+}
+
+// A move of m bins between stages costs move_weight m^2, by the move's index m + kMaxMove.
+OffsetSearch::MoveCosts OffsetSearch::move_costs() const {
+  MoveCosts move_cost{};
+  for (int m = -kMaxMove; m <= kMaxMove; ++m) {
+    move_cost[static_cast<std::size_t>(m + kMaxMove)] = static_cast<float>(o_.move_weight * m * m);
+  }
+  return move_cost;
+}
+
+// The best predecessor is separable: first the right offset's move within each row of the
+// left offset (here), then the left offset's move (in advance): 2 x 25 candidates instead of
+// 625.
+void OffsetSearch::best_right_moves(const MoveCosts& move_cost, Sweep& sw) const {
+  for (int pa = 0; pa < b_; ++pa) {
+    for (int b = 0; b < b_; ++b) {
+      float best = kInf;
+      std::uint8_t arg = kMaxMove;
+      for (int db = -kMaxMove; db <= kMaxMove; ++db) {
+        const int pb = b + db;
+        if (pb < 0 || pb >= b_) continue;
+        const float v = sw.prev[static_cast<std::size_t>(pa) * b_ + pb] +
+                        move_cost[static_cast<std::size_t>(db + kMaxMove)];
+        if (v < best) best = v, arg = static_cast<std::uint8_t>(db + kMaxMove);
+      }
+      sw.row_best[static_cast<std::size_t>(pa) * b_ + b] = best;
+      sw.row_move[static_cast<std::size_t>(pa) * b_ + b] = arg;
+    }
+  }
+}
+
+// Fills sw.cur and sw.back[s] for stage s from sw.prev: each allowed pair costs its distance
+// from the preferred offsets (Eq. 1) over the stage's length, plus the best predecessor and
+// its move. A relaxed (soft) stage allows every pair in the band, at a penalty for what it
+// stands on. Returns false when no pair is reachable: the search dies here.
+bool OffsetSearch::advance(std::size_t s, bool soft, const BinBounds& bounds,
+                           const MoveCosts& move_cost, Sweep& sw) const {
+  const double end_weight = 1e4;
+  const double l0 = o_.half_separation_start, l1 = o_.half_separation_goal;
+  const Stage& st = stages_[s];
+  const double l = preferred(s);
+  const double ds = s == 0 ? o_.bin / o_.slope : st.arc - stages_[s - 1].arc;
+  std::fill(sw.cur.begin(), sw.cur.end(), kInf);
+  if (s > 0) best_right_moves(move_cost, sw);
+  bool any = false;
+  for (int a = std::max(bounds.lo_left[s], 0); a < b_; ++a) {
+    const bool a_ok = st.robot_ok[static_cast<std::size_t>(a)];
+    if (!a_ok && !soft) continue;
+    const double oa = offset(a);
+    const int b_hi = std::min(bounds.hi_right[s], a - bounds.sep_lo);
+    for (int b = std::max(0, a - bounds.sep_hi); b <= b_hi; ++b) {
+      const bool b_ok = st.robot_ok[static_cast<std::size_t>(b)];
+      const bool chord_ok = st.blocked_before[static_cast<std::size_t>(a) + 1] ==
+                            st.blocked_before[static_cast<std::size_t>(b)];
+      // A robot on something, or an obstacle on the chord.
+      if (!soft && (!b_ok || !chord_ok)) continue;
+      const double ob = offset(b);
+      double here = ds * ((oa - l) * (oa - l) + (ob + l) * (ob + l));
+      if (soft) {
+        // Standing on an object is much worse than grazing an obstacle's margin: the one
+        // loses the object, the other is what the optimiser repairs best.
+        const int circles_hit =
+            st.on_circle[static_cast<std::size_t>(a)] + st.on_circle[static_cast<std::size_t>(b)];
+        here += kRelaxedPenalty *
+                ((a_ok ? 0 : 1) + (b_ok ? 0 : 1) + (chord_ok ? 0 : 1) + 10 * circles_hit);
+      }
+      if (st.arc <= o_.hold_ends) {
+        here += end_weight * ((oa - l0) * (oa - l0) + (ob + l0) * (ob + l0));
+      }
+      if (st.arc >= stages_.back().arc - o_.hold_ends) {
+        here += end_weight * ((oa - l1) * (oa - l1) + (ob + l1) * (ob + l1));
+      }
+      // The left offset's move, on top of the best right move of its row.
+      float best = s == 0 ? 0.0f : kInf;
+      std::uint16_t code = kStay;
+      if (s > 0) {
+        for (int da = -kMaxMove; da <= kMaxMove; ++da) {
+          const int pa = a + da;
+          if (pa < 0 || pa >= b_) continue;
+          const std::size_t via = static_cast<std::size_t>(pa) * b_ + b;
+          const float v = sw.row_best[via] + move_cost[static_cast<std::size_t>(da + kMaxMove)];
+          if (v < best) {
+            best = v;
+            code = static_cast<std::uint16_t>((da + kMaxMove) * kMoves + sw.row_move[via]);
+          }
+        }
+      }
+      if (best == kInf) continue;
+      const std::size_t cell = static_cast<std::size_t>(a) * b_ + b;
+      sw.cur[cell] = best + static_cast<float>(here);
+      sw.back[s][cell] = code;
+      any = true;
+    }
+  }
+  return any;
+}
+
+// The cheapest pair at the last stage, and the moves back from it to the first.
+OffsetSearch::Result OffsetSearch::trace_back(const Sweep& sw) const {
+  Result result;
+  const std::vector<float>& last = sw.prev;  // run() swapped the last stage in
+  const std::size_t end =
+      static_cast<std::size_t>(std::min_element(last.begin(), last.end()) - last.begin());
   int a = static_cast<int>(end) / b_, b = static_cast<int>(end) % b_;
   result.left.assign(stages_.size(), 0);
   result.right.assign(stages_.size(), 0);
   for (std::size_t s = stages_.size(); s-- > 0;) {
     result.left[s] = a;
     result.right[s] = b;
-    const std::uint16_t code = back[s][static_cast<std::size_t>(a) * b_ + b];
+    const std::uint16_t code = sw.back[s][static_cast<std::size_t>(a) * b_ + b];
     a += code / kMoves - kMaxMove;
     b += code % kMoves - kMaxMove;
   }
   return result;
+}
+
+// Runs the search, and where it dies, first drops the requirement of each circle whose
+// window holds that stage (recorded in profile->unspanned, for the cover detour); where none
+// does, relaxes the stages around it (profile->relaxed_spots). Gives up (nullopt) after
+// kRelaxRoundsMax rounds.
+std::optional<OffsetSearch::Result> search_until_through(const OffsetSearch& search,
+                                                         const std::vector<core::Circle>& circles,
+                                                         OffsetProfile* profile) {
+  std::vector<SpanWindow> windows = span_windows(search.stages(), circles, &profile->unspanned);
+  std::vector<char> relaxed(search.stages().size(), 0);
+  OffsetSearch::Result r = search.run(windows, relaxed);
+  for (int round = 0; r.left.empty(); ++round) {
+    const Stage& st = search.stages()[static_cast<std::size_t>(r.dead_stage)];
+    if (round == kRelaxRoundsMax) {
+      duo::log::get("planner")->debug(
+          "offset profile: the duo fits nowhere near ({:.2f}, {:.2f}), {:.2f} m along", st.c.x(),
+          st.c.y(), st.arc);
+      return std::nullopt;
+    }
+    const auto before = windows.size();
+    std::erase_if(windows, [&](const SpanWindow& w) {
+      const bool blamed = w.first <= r.dead_stage + 1 && r.dead_stage <= w.last + 1;
+      if (blamed) profile->unspanned.push_back(w.circle);
+      return blamed;
+    });
+    if (windows.size() == before) {
+      const int lo = std::max(0, r.dead_stage - kRelaxedHalfWidth);
+      const int hi =
+          std::min(static_cast<int>(relaxed.size()) - 1, r.dead_stage + kRelaxedHalfWidth);
+      for (int k = lo; k <= hi; ++k) relaxed[static_cast<std::size_t>(k)] = 1;
+      ++profile->relaxed_spots;
+      duo::log::get("planner")->debug(
+          "offset profile: relaxed near ({:.2f}, {:.2f}), {:.2f} m along", st.c.x(), st.c.y(),
+          st.arc);
+    }
+    r = search.run(windows, relaxed);
+  }
+  std::sort(profile->unspanned.begin(), profile->unspanned.end());
+  return r;
+}
+
+// Offsets at every pose from the search's bins: linear in arc length between stages.
+void interpolate_offsets(const std::vector<core::Pose2>& centerline, const OffsetSearch& search,
+                         const OffsetSearch::Result& r, OffsetProfile* profile) {
+  const std::vector<Stage>& stages = search.stages();
+  profile->left.resize(centerline.size());
+  profile->right.resize(centerline.size());
+  std::size_t s = 0;
+  double arc = 0.0;
+  for (std::size_t i = 0; i < centerline.size(); ++i) {
+    if (i > 0) arc += (centerline[i].position() - centerline[i - 1].position()).norm();
+    while (s + 2 < stages.size() && stages[s + 1].arc <= arc) ++s;
+    const double a0 = stages[s].arc, a1 = stages[std::min(s + 1, stages.size() - 1)].arc;
+    const double f = a1 > a0 ? std::clamp((arc - a0) / (a1 - a0), 0.0, 1.0) : 0.0;
+    const std::size_t s1 = std::min(s + 1, stages.size() - 1);
+    profile->left[i] = (1 - f) * search.offset(r.left[s]) + f * search.offset(r.left[s1]);
+    profile->right[i] = (1 - f) * search.offset(r.right[s]) + f * search.offset(r.right[s1]);
+  }
+}
+
+// The grid's offsets change slope abruptly at stage boundaries, which would turn a robot
+// by atan(slope) in one point; a triangular average (two box passes) over +-smoothing
+// rounds those corners and moves no offset by more than a bin or two.
+void smooth_offsets(const std::vector<core::Pose2>& centerline, double smoothing,
+                    OffsetProfile* profile) {
+  std::vector<double> arcs(centerline.size(), 0.0);
+  for (std::size_t i = 1; i < centerline.size(); ++i) {
+    arcs[i] = arcs[i - 1] + (centerline[i].position() - centerline[i - 1].position()).norm();
+  }
+  auto box = [&](std::vector<double>& v) {
+    const std::vector<double> src = v;
+    std::size_t lo = 0, hi = 0;
+    double sum = 0.0;
+    for (std::size_t i = 0; i < src.size(); ++i) {
+      while (hi < src.size() && arcs[hi] <= arcs[i] + 0.5 * smoothing) sum += src[hi++];
+      while (arcs[lo] < arcs[i] - 0.5 * smoothing) sum -= src[lo++];
+      v[i] = sum / static_cast<double>(hi - lo);
+    }
+  };
+  for (std::vector<double>* v : {&profile->left, &profile->right}) {
+    const double first = v->front(), last = v->back();
+    box(*v);
+    box(*v);
+    v->front() = first;  // the ends stay the scenario's
+    v->back() = last;
+  }
 }
 
 }  // namespace
@@ -294,79 +451,15 @@ std::optional<OffsetProfile> plan_offsets(const std::vector<core::Pose2>& center
                                           const std::vector<core::Circle>& circles,
                                           const OffsetProfileOptions& options) {
   options.validate();
-  if (centerline.size() < 2) throw std::invalid_argument("offset profile: the centerline needs 2 poses");
+  if (centerline.size() < 2) {
+    throw std::invalid_argument("offset profile: the centerline needs 2 poses");
+  }
   const OffsetSearch search(centerline, field, circles, options);
   OffsetProfile profile;
-  std::vector<SpanWindow> windows = span_windows(search.stages(), circles, &profile.unspanned);
-  std::vector<char> relaxed(search.stages().size(), 0);
-  OffsetSearch::Result r = search.run(windows, relaxed);
-  // Where the search dies, first drop the requirement of each circle whose window holds
-  // that stage; where none does, relax the stages around it. Give up after a few rounds.
-  for (int round = 0; r.left.empty(); ++round) {
-    const Stage& st = search.stages()[static_cast<std::size_t>(r.dead_stage)];
-    if (round == kRelaxRoundsMax) {
-      duo::log::get("planner")->debug("offset profile: the duo fits nowhere near ({:.2f}, {:.2f}), {:.2f} m along",
-                                      st.c.x(), st.c.y(), st.arc);
-      return std::nullopt;
-    }
-    const auto before = windows.size();
-    std::erase_if(windows, [&](const SpanWindow& w) {
-      const bool blamed = w.first <= r.dead_stage + 1 && r.dead_stage <= w.last + 1;
-      if (blamed) profile.unspanned.push_back(w.circle);
-      return blamed;
-    });
-    if (windows.size() == before) {
-      const int lo = std::max(0, r.dead_stage - kRelaxedHalfWidth);
-      const int hi = std::min(static_cast<int>(relaxed.size()) - 1, r.dead_stage + kRelaxedHalfWidth);
-      for (int k = lo; k <= hi; ++k) relaxed[static_cast<std::size_t>(k)] = 1;
-      ++profile.relaxed_spots;
-      duo::log::get("planner")->debug("offset profile: relaxed near ({:.2f}, {:.2f}), {:.2f} m along", st.c.x(),
-                                      st.c.y(), st.arc);
-    }
-    r = search.run(windows, relaxed);
-  }
-  std::sort(profile.unspanned.begin(), profile.unspanned.end());
-  // Offsets at every pose: linear in arc length between stages.
-  const std::vector<Stage>& stages = search.stages();
-  profile.left.resize(centerline.size());
-  profile.right.resize(centerline.size());
-  std::size_t s = 0;
-  double arc = 0.0;
-  for (std::size_t i = 0; i < centerline.size(); ++i) {
-    if (i > 0) arc += (centerline[i].position() - centerline[i - 1].position()).norm();
-    while (s + 2 < stages.size() && stages[s + 1].arc <= arc) ++s;
-    const double a0 = stages[s].arc, a1 = stages[std::min(s + 1, stages.size() - 1)].arc;
-    const double f = a1 > a0 ? std::clamp((arc - a0) / (a1 - a0), 0.0, 1.0) : 0.0;
-    const std::size_t s1 = std::min(s + 1, stages.size() - 1);
-    profile.left[i] = (1 - f) * search.offset(r.left[s]) + f * search.offset(r.left[s1]);
-    profile.right[i] = (1 - f) * search.offset(r.right[s]) + f * search.offset(r.right[s1]);
-  }
-  // The grid's offsets change slope abruptly at stage boundaries, which would turn a robot
-  // by atan(slope) in one point; a triangular average (two box passes) over +-smoothing
-  // rounds those corners and moves no offset by more than a bin or two.
-  if (options.smoothing > 0) {
-    std::vector<double> arcs(centerline.size(), 0.0);
-    for (std::size_t i = 1; i < centerline.size(); ++i) {
-      arcs[i] = arcs[i - 1] + (centerline[i].position() - centerline[i - 1].position()).norm();
-    }
-    auto box = [&](std::vector<double>& v) {
-      const std::vector<double> src = v;
-      std::size_t lo = 0, hi = 0;
-      double sum = 0.0;
-      for (std::size_t i = 0; i < src.size(); ++i) {
-        while (hi < src.size() && arcs[hi] <= arcs[i] + 0.5 * options.smoothing) sum += src[hi++];
-        while (arcs[lo] < arcs[i] - 0.5 * options.smoothing) sum -= src[lo++];
-        v[i] = sum / static_cast<double>(hi - lo);
-      }
-    };
-    for (std::vector<double>* v : {&profile.left, &profile.right}) {
-      const double first = v->front(), last = v->back();
-      box(*v);
-      box(*v);
-      v->front() = first;  // the ends stay the scenario's
-      v->back() = last;
-    }
-  }
+  const std::optional<OffsetSearch::Result> r = search_until_through(search, circles, &profile);
+  if (!r) return std::nullopt;
+  interpolate_offsets(centerline, search, *r, &profile);
+  if (options.smoothing > 0) smooth_offsets(centerline, options.smoothing, &profile);
   return profile;
 }
 
