@@ -20,6 +20,131 @@ namespace {
 // Rounds of "solve, then add the object pairs and chord samples that became violated".
 constexpr int kActivationRounds = 3;
 
+// What every half-step of a run shares: the scenario's costs and limits, with the margins
+// that keep the optimiser's hard rows inside plan.md's checks.
+internal::HalfStepSettings half_step_settings(const core::Scenario& scenario,
+                                              const core::DistanceField& field,
+                                              const ExpansionParams& expansion,
+                                              const OptimizerMargins& m) {
+  const core::PlannerOptions& po = scenario.planner;
+  internal::HalfStepSettings hs;
+  hs.field = &field;
+  hs.circles = scenario.circles;
+  hs.objects = scenario.objects;
+  hs.weights = po.weights;
+  hs.smoothness = {po.weights.b1, po.weights.b2, po.weights.b3};
+  hs.distance = {po.weights.t1, po.weights.t2, 1e-3};
+  hs.expansion = expansion;
+  hs.step_length_max = po.step_length_max * m.step_length_factor;
+  hs.step_turn_max = po.step_turn_max * m.step_turn_factor;
+  hs.sin_heading_tolerance = std::sin(m.heading_tolerance);
+  hs.clearance_min = std::max(po.safety_margin, scenario.robot_radius) + m.clearance_extra;
+  hs.chord_clearance_min = m.chord_clearance;
+  hs.chord_sample_spacing = m.chord_sample_spacing;
+  hs.object_clearance = scenario.robot_radius;
+  // An object with too little room between it and an obstacle gets its row moved in.
+  for (const core::ObjectSpec& o : scenario.objects) {
+    const double room =
+        field.distance(o.position) - (hs.object_clearance + o.size / std::sqrt(2.0));
+    hs.object_slack.push_back(room < hs.clearance_min + 0.005 ? m.object_slack : 0.0);
+  }
+  hs.separation_margin = m.separation;
+  return hs;
+}
+
+// The best path so far by (infeasibility, cost), when the caller can score paths; the
+// baseline is the first candidate.
+class BestPath {
+ public:
+  BestPath(const DuoPath& baseline, const RunControl& control)
+      : control_(control),
+        best_(baseline),
+        score_(control.infeasibility ? control.infeasibility(baseline) : 0.0) {}
+
+  // Offers the run's current path, the result of half-step `step` at `cost`.
+  void consider(OptimizerResult& result, int step, double cost) {
+    if (!control_.infeasibility) return;
+    const double score = control_.infeasibility(result.path);
+    if (score < score_ || (score == score_ && cost < cost_)) {
+      best_ = result.path;
+      score_ = score;
+      cost_ = cost;
+      result.best_half_step = step;
+    }
+  }
+  const DuoPath& path() const { return best_; }
+
+ private:
+  const RunControl& control_;
+  DuoPath best_;
+  double score_;
+  double cost_{std::numeric_limits<double>::infinity()};
+};
+
+void log_worst_row(const internal::HalfStepProblem& problem, const char* label) {
+  if (const auto [row, amount] = problem.worst_row(); row >= 0 && amount > 1e-4) {
+    const auto& r = problem.rows()[static_cast<std::size_t>(row)];
+    duo::log::get("planner")->debug("  {}: {} at point {} by {:.3g}", label,
+                                    internal::to_string(r.kind), r.i, amount);
+  }
+}
+
+// Solves the half-step, then adds the rows that became violated and solves again, at most
+// kActivationRounds times: rows start active only near their bounds (a small KKT system),
+// and a solve may cross a bound it did not see. Counts the Ipopt iterations into `result`.
+internal::HalfStepOutcome solve_with_activation(internal::HalfStepProblem& problem,
+                                                const internal::IpoptSettings& ipopt,
+                                                const RunControl& control,
+                                                OptimizerResult* result) {
+  internal::HalfStepOutcome outcome;
+  for (int round = 0; round < kActivationRounds; ++round) {
+    outcome =
+        internal::solve_half_step(problem, ipopt, control.should_stop, [&](int iter, double cost) {
+          if (control.on_iteration) control.on_iteration(result->ipopt_iterations + iter, cost);
+        });
+    result->ipopt_iterations += outcome.iterations;
+    if (outcome.status == internal::HalfStepOutcome::Status::kStopped) break;
+    if (problem.activate_violated() == 0) break;
+  }
+  return outcome;
+}
+
+// A solved half-step, judged.
+struct HalfStepVerdict {
+  internal::HalfStepOutcome outcome;
+  double cost_after{0.0};
+  bool accept{false};
+};
+
+// Solves one half-step from the problem's start and judges it: keep the new path when it is
+// no less feasible and Ipopt converged or lowered the cost, or when it is strictly less
+// infeasible.
+HalfStepVerdict solve_and_judge(int step, bool left, internal::HalfStepProblem& problem,
+                                const internal::IpoptSettings& ipopt, const RunControl& control,
+                                OptimizerResult* result) {
+  const double violation_before = problem.max_violation();
+  log_worst_row(problem, "worst before");
+  const double cost_before = problem.objective();
+  HalfStepVerdict v;
+  v.outcome = solve_with_activation(problem, ipopt, control, result);
+  ++result->half_steps;
+  result->last_status = v.outcome.message;
+  const double violation_after = problem.max_violation();
+  v.cost_after = problem.objective();
+  const bool converged = v.outcome.status == internal::HalfStepOutcome::Status::kSolved ||
+                         v.outcome.status == internal::HalfStepOutcome::Status::kAcceptable;
+  const bool feasible_enough = violation_after <= std::max(violation_before, 1e-5);
+  v.accept = (feasible_enough && (converged || v.cost_after < cost_before)) ||
+             violation_after < violation_before - 1e-9;
+  duo::log::get("planner")->debug(
+      "half-step {} ({}): {} after {} iterations, cost {:.1f} -> {:.1f}, violation {:.2e} -> "
+      "{:.2e}{}",
+      step, left ? "left" : "right", v.outcome.message, v.outcome.iterations, cost_before,
+      v.cost_after, violation_before, violation_after, v.accept ? "" : ", refused");
+  log_worst_row(problem, "worst");
+  return v;
+}
+
 }  // namespace
 
 void OptimizerSettings::validate() const {
@@ -79,49 +204,17 @@ TrajectoryOptimizer::TrajectoryOptimizer(const core::Scenario& scenario, const c
   settings_.validate();
 }
 
+// Algorithm 1: alternate half-steps, left robot first, each warm-started from the path the
+// previous one left.
 OptimizerResult TrajectoryOptimizer::run(const DuoPath& baseline, const RunControl& control) const {
-  auto log = duo::log::get("planner");
-  const core::PlannerOptions& po = scenario_.planner;
   const OptimizerMargins& m = settings_.margins;
-  internal::HalfStepSettings hs;
-  hs.field = &field_;
-  hs.circles = scenario_.circles;
-  hs.objects = scenario_.objects;
-  hs.weights = po.weights;
-  hs.smoothness = {po.weights.b1, po.weights.b2, po.weights.b3};
-  hs.distance = {po.weights.t1, po.weights.t2, 1e-3};
-  hs.expansion = expansion_.params();
-  hs.step_length_max = po.step_length_max * m.step_length_factor;
-  hs.step_turn_max = po.step_turn_max * m.step_turn_factor;
-  hs.sin_heading_tolerance = std::sin(m.heading_tolerance);
-  hs.clearance_min = std::max(po.safety_margin, scenario_.robot_radius) + m.clearance_extra;
-  hs.chord_clearance_min = m.chord_clearance;
-  hs.chord_sample_spacing = m.chord_sample_spacing;
-  hs.object_clearance = scenario_.robot_radius;
-  for (const core::ObjectSpec& o : scenario_.objects) {
-    const double room = field_.distance(o.position) - (hs.object_clearance + o.size / std::sqrt(2.0));
-    hs.object_slack.push_back(room < hs.clearance_min + 0.005 ? m.object_slack : 0.0);
-  }
-  hs.separation_margin = m.separation;
+  internal::HalfStepSettings hs = half_step_settings(scenario_, field_, expansion_.params(), m);
   internal::IpoptSettings ipopt;
   ipopt.max_iterations = settings_.ipopt_max_iterations;
 
   OptimizerResult result;
   result.path = baseline;
-  // The best path so far by (infeasibility, cost), when the caller can score paths.
-  DuoPath best = baseline;
-  double best_score = control.infeasibility ? control.infeasibility(baseline) : 0.0;
-  double best_cost = std::numeric_limits<double>::infinity();
-  auto consider = [&](int step, double cost) {
-    if (!control.infeasibility) return;
-    const double score = control.infeasibility(result.path);
-    if (score < best_score || (score == best_score && cost < best_cost)) {
-      best = result.path;
-      best_score = score;
-      best_cost = cost;
-      result.best_half_step = step;
-    }
-  };
+  BestPath best(baseline, control);
   for (int step = 1; step <= settings_.iterations; ++step) {
     const bool left = step % 2 == 1;
     RobotPath& mine = left ? result.path.left : result.path.right;
@@ -132,53 +225,20 @@ OptimizerResult TrajectoryOptimizer::run(const DuoPath& baseline, const RunContr
     // Coverage is elastic except in the last two half-steps (one per robot).
     hs.coverage_hard = step > settings_.iterations - 2;
     internal::HalfStepProblem problem(mine, other, left, hs, assignment);
-    const double violation_before = problem.max_violation();
-    if (const auto [row, amount] = problem.worst_row(); row >= 0 && amount > 1e-4) {
-      const auto& r = problem.rows()[static_cast<std::size_t>(row)];
-      log->debug("  worst before: {} at point {} by {:.3g}", internal::to_string(r.kind), r.i, amount);
-    }
-    const double cost_before = problem.objective();
-    internal::HalfStepOutcome outcome;
-    for (int round = 0; round < kActivationRounds; ++round) {
-      outcome = internal::solve_half_step(
-          problem, ipopt, control.should_stop, [&](int iter, double cost) {
-            if (control.on_iteration) control.on_iteration(result.ipopt_iterations + iter, cost);
-          });
-      result.ipopt_iterations += outcome.iterations;
-      if (outcome.status == internal::HalfStepOutcome::Status::kStopped) break;
-      if (problem.activate_violated() == 0) break;
-    }
-    ++result.half_steps;
-    result.last_status = outcome.message;
-    const double violation_after = problem.max_violation();
-    const double cost_after = problem.objective();
-    const bool converged = outcome.status == internal::HalfStepOutcome::Status::kSolved ||
-                           outcome.status == internal::HalfStepOutcome::Status::kAcceptable;
-    // Keep the new path when it is no less feasible and Ipopt converged or lowered the cost,
-    // or when it is strictly less infeasible.
-    const bool feasible_enough = violation_after <= std::max(violation_before, 1e-5);
-    const bool accept = (feasible_enough && (converged || cost_after < cost_before)) ||
-                        violation_after < violation_before - 1e-9;
-    log->debug("half-step {} ({}): {} after {} iterations, cost {:.1f} -> {:.1f}, violation {:.2e} -> {:.2e}{}",
-               step, left ? "left" : "right", outcome.message, outcome.iterations, cost_before, cost_after,
-               violation_before, violation_after, accept ? "" : ", refused");
-    if (const auto [row, amount] = problem.worst_row(); row >= 0 && amount > 1e-4) {
-      const auto& r = problem.rows()[static_cast<std::size_t>(row)];
-      log->debug("  worst: {} at point {} by {:.3g}", internal::to_string(r.kind), r.i, amount);
-    }
-    if (accept) {
+    const HalfStepVerdict v = solve_and_judge(step, left, problem, ipopt, control, &result);
+    if (v.accept) {
       mine = problem.path();
-      consider(step, cost_after);
+      best.consider(result, step, v.cost_after);
     } else {
-      result.notes.push_back("half-step " + std::to_string(step) + " (" + (left ? "left" : "right") +
-                             "): " + outcome.message);
+      result.notes.push_back("half-step " + std::to_string(step) + " (" +
+                             (left ? "left" : "right") + "): " + v.outcome.message);
     }
-    if (outcome.status == internal::HalfStepOutcome::Status::kStopped) {
+    if (v.outcome.status == internal::HalfStepOutcome::Status::kStopped) {
       result.stopped = true;
       break;
     }
   }
-  if (control.infeasibility) result.path = best;
+  if (control.infeasibility) result.path = best.path();
   return result;
 }
 
