@@ -146,12 +146,130 @@ std::vector<core::Vec2> densify(const std::vector<core::Vec2>& poly, double spac
   return out;
 }
 
+// A detour: where it leaves the path, which robot covers, and the two robots' targets.
 struct Candidate {
   double cost{kInf};
   std::size_t at{0};
   bool left_covers{true};
   core::Vec2 cover, partner;
 };
+
+// The search for one circle's detour, over cover points round it, partner points along the
+// line through its centre and the place and roles along the path.
+struct DetourSearch {
+  const DuoPath& fine;
+  const FreeCells& cells;
+  const core::DistanceField& field;
+  const CoverDetourOptions& o;
+
+  // The detour whose longer drive is shortest; cost kInf when none is possible.
+  Candidate best_for(const core::Circle& circle) const {
+    const double rp = circle.radius + o.circle_pad;
+    Candidate best;
+    for (int k = 0; k < o.directions; ++k) {
+      const double a = 2.0 * std::numbers::pi * k / o.directions;
+      const core::Vec2 u(std::cos(a), std::sin(a));
+      const core::Vec2 cover = circle.center + rp * u;
+      if (!cells.point_free(cover)) continue;
+      const std::vector<double> to_cover = cells.distances_from(cover);
+      for (int s = 0; s < o.partner_steps; ++s) {
+        // Partner points beyond the circle on the other side, within the net.
+        const double t_lo = std::max(rp, o.separation_min - rp), t_hi = o.separation_max - rp;
+        if (t_hi < t_lo) break;
+        const double frac =
+            o.partner_steps == 1 ? 0.0 : static_cast<double>(s) / (o.partner_steps - 1);
+        const double t = t_lo + (t_hi - t_lo) * frac;
+        const core::Vec2 partner = circle.center - t * u;
+        if (!cells.point_free(partner) || !chord_clear(cover, partner)) continue;
+        const std::vector<double> to_partner = cells.distances_from(partner);
+        best_leave(cover, partner, to_cover, to_partner, &best);
+      }
+    }
+    return best;
+  }
+
+  // The net's chord between the two targets keeps the clearance from obstacles.
+  bool chord_clear(const core::Vec2& cover, const core::Vec2& partner) const {
+    bool clear = true;
+    for (double f = 0; f <= 1.0 && clear; f += 0.02) {
+      clear = field.distance(cover + f * (partner - cover)) >= o.chord_clearance;
+    }
+    return clear;
+  }
+
+  // Leave the path where the two drives together are shortest (every 5th point), with
+  // either robot as the coverer; improves `best`.
+  void best_leave(const core::Vec2& cover, const core::Vec2& partner,
+                  const std::vector<double>& to_cover, const std::vector<double>& to_partner,
+                  Candidate* best) const {
+    for (std::size_t i = 1; i + 1 < fine.left.size(); i += 5) {
+      for (const bool left_covers : {true, false}) {
+        const State& c_robot = left_covers ? fine.left[i] : fine.right[i];
+        const State& p_robot = left_covers ? fine.right[i] : fine.left[i];
+        // The coverer stays on its side of the chord's line: left is +90 degrees from
+        // the direction right -> left, so the chord keeps its orientation.
+        const core::Vec2 leftp = left_covers ? cover : partner,
+                         rightp = left_covers ? partner : cover;
+        const core::Vec2 before = fine.left[i].head<2>() - fine.right[i].head<2>();
+        if (before.dot(leftp - rightp) < 0) continue;
+        // The robots drive at once: the longer drive is the time the detour takes.
+        const double dc = cells.distance_at(to_cover, c_robot.head<2>());
+        const double dp = cells.distance_at(to_partner, p_robot.head<2>());
+        const double cost = std::max(dc, dp) + 0.1 * std::min(dc, dp);
+        if (cost < best->cost) *best = {cost, i, left_covers, cover, partner};
+      }
+    }
+  }
+};
+
+// A robot's drive from `from` to `target` and back, 1 cm apart.
+std::vector<core::Vec2> round_trip(const FreeCells& cells, const State& from,
+                                   const core::Vec2& target) {
+  const std::vector<double> d = cells.distances_from(target);
+  std::vector<core::Vec2> way = densify(cells.path_to_source(d, from.head<2>(), target), 0.01);
+  std::vector<core::Vec2> back(way.rbegin() + 1, way.rend());
+  way.insert(way.end(), back.begin(), back.end());
+  return way;
+}
+
+// The interior points of a drive stretched to n points (ends excluded): the shorter drive
+// gets the longer one's number of points (it drives slower; the retiming gives both their
+// time).
+RobotPath stretched(const std::vector<core::Vec2>& w, std::size_t n) {
+  RobotPath out;
+  for (std::size_t q = 1; q + 1 < n; ++q) {
+    const double f =
+        static_cast<double>(q) * static_cast<double>(w.size() - 1) / static_cast<double>(n - 1);
+    const std::size_t lo = std::min(static_cast<std::size_t>(f), w.size() - 2);
+    const core::Vec2 p = w[lo] + (f - static_cast<double>(lo)) * (w[lo + 1] - w[lo]);
+    out.emplace_back(p.x(), p.y(), 0.0);
+  }
+  return out;
+}
+
+// Inserts the detour `best` into both robots' paths after point best.at; moves the tips
+// found so far that lie behind it and adds this detour's.
+void splice_detour(DuoPath& fine, const Candidate& best, const FreeCells& cells,
+                   CoverDetours* result) {
+  RobotPath& coverer = best.left_covers ? fine.left : fine.right;
+  RobotPath& partner = best.left_covers ? fine.right : fine.left;
+  const std::vector<core::Vec2> a = round_trip(cells, coverer[best.at], best.cover);
+  const std::vector<core::Vec2> b = round_trip(cells, partner[best.at], best.partner);
+  const std::size_t n = std::max(a.size(), b.size());
+  const RobotPath da = stretched(a, n), db = stretched(b, n);
+  const auto at = static_cast<std::ptrdiff_t>(best.at) + 1;
+  // Both robots return to point `at`, so it appears again after the detour.
+  RobotPath ca = da, cb = db;
+  ca.push_back(coverer[best.at]);
+  cb.push_back(partner[best.at]);
+  coverer.insert(coverer.begin() + at, ca.begin(), ca.end());
+  partner.insert(partner.begin() + at, cb.begin(), cb.end());
+  for (std::size_t& tip : result->tips) {
+    if (tip >= static_cast<std::size_t>(at)) tip += ca.size();
+  }
+  // Both drives reach their targets half-way through (a round trip each).
+  result->tips.push_back(static_cast<std::size_t>(at) + (n - 1) / 2 - 1);
+}
 
 }  // namespace
 
@@ -172,89 +290,15 @@ CoverDetours insert_cover_detours(DuoPath& fine, const std::vector<int>& circles
   }
   const FreeCells cells(field, circles, o.robot_clearance);
   CoverDetours result;
+  // One circle at a time: each detour is searched on the path with the earlier ones in it.
   for (int j : circles_to_cover) {
-    const core::Circle& circle = circles.at(static_cast<std::size_t>(j));
-    const double rp = circle.radius + o.circle_pad;
-    Candidate best;
-    for (int k = 0; k < o.directions; ++k) {
-      const double a = 2.0 * std::numbers::pi * k / o.directions;
-      const core::Vec2 u(std::cos(a), std::sin(a));
-      const core::Vec2 cover = circle.center + rp * u;
-      if (!cells.point_free(cover)) continue;
-      const std::vector<double> to_cover = cells.distances_from(cover);
-      for (int s = 0; s < o.partner_steps; ++s) {
-        // Partner points beyond the circle on the other side, within the net.
-        const double t_lo = std::max(rp, o.separation_min - rp), t_hi = o.separation_max - rp;
-        if (t_hi < t_lo) break;
-        const double t = t_lo + (t_hi - t_lo) * (o.partner_steps == 1 ? 0.0 : static_cast<double>(s) / (o.partner_steps - 1));
-        const core::Vec2 partner = circle.center - t * u;
-        if (!cells.point_free(partner)) continue;
-        bool chord_clear = true;
-        for (double f = 0; f <= 1.0 && chord_clear; f += 0.02) {
-          chord_clear = field.distance(cover + f * (partner - cover)) >= o.chord_clearance;
-        }
-        if (!chord_clear) continue;
-        const std::vector<double> to_partner = cells.distances_from(partner);
-        // Leave the path where the two drives together are shortest (every 5th point).
-        for (std::size_t i = 1; i + 1 < fine.left.size(); i += 5) {
-          for (const bool left_covers : {true, false}) {
-            const State& c_robot = left_covers ? fine.left[i] : fine.right[i];
-            const State& p_robot = left_covers ? fine.right[i] : fine.left[i];
-            // The coverer stays on its side of the chord's line: left is +90 degrees from
-            // the direction right -> left, so the chord keeps its orientation.
-            const core::Vec2 leftp = left_covers ? cover : partner, rightp = left_covers ? partner : cover;
-            const core::Vec2 before = fine.left[i].head<2>() - fine.right[i].head<2>();
-            if (before.dot(leftp - rightp) < 0) continue;
-            // The robots drive at once: the longer drive is the time the detour takes.
-            const double dc = cells.distance_at(to_cover, c_robot.head<2>());
-            const double dp = cells.distance_at(to_partner, p_robot.head<2>());
-            const double cost = std::max(dc, dp) + 0.1 * std::min(dc, dp);
-            if (cost < best.cost) best = {cost, i, left_covers, cover, partner};
-          }
-        }
-      }
-    }
+    const Candidate best =
+        DetourSearch{fine, cells, field, o}.best_for(circles.at(static_cast<std::size_t>(j)));
     if (!std::isfinite(best.cost)) {
       result.missed.push_back(j);
       continue;
     }
-    // Each robot's drive there and back, 1 cm apart; the shorter one is stretched to the
-    // longer one's number of points (it drives slower; the retiming gives both their time).
-    auto round_trip = [&](const State& from, const core::Vec2& target) {
-      const std::vector<double> d = cells.distances_from(target);
-      std::vector<core::Vec2> way = densify(cells.path_to_source(d, from.head<2>(), target), 0.01);
-      std::vector<core::Vec2> back(way.rbegin() + 1, way.rend());
-      way.insert(way.end(), back.begin(), back.end());
-      return way;
-    };
-    RobotPath& coverer = best.left_covers ? fine.left : fine.right;
-    RobotPath& partner = best.left_covers ? fine.right : fine.left;
-    const std::vector<core::Vec2> a = round_trip(coverer[best.at], best.cover);
-    const std::vector<core::Vec2> b = round_trip(partner[best.at], best.partner);
-    const std::size_t n = std::max(a.size(), b.size());
-    auto stretched = [n](const std::vector<core::Vec2>& w) {
-      RobotPath out;
-      for (std::size_t q = 1; q + 1 < n; ++q) {
-        const double f = static_cast<double>(q) * static_cast<double>(w.size() - 1) / static_cast<double>(n - 1);
-        const std::size_t lo = std::min(static_cast<std::size_t>(f), w.size() - 2);
-        const core::Vec2 p = w[lo] + (f - static_cast<double>(lo)) * (w[lo + 1] - w[lo]);
-        out.emplace_back(p.x(), p.y(), 0.0);
-      }
-      return out;
-    };
-    const RobotPath da = stretched(a), db = stretched(b);
-    const auto at = static_cast<std::ptrdiff_t>(best.at) + 1;
-    // Both robots return to point `at`, so it appears again after the detour.
-    RobotPath ca = da, cb = db;
-    ca.push_back(coverer[best.at]);
-    cb.push_back(partner[best.at]);
-    coverer.insert(coverer.begin() + at, ca.begin(), ca.end());
-    partner.insert(partner.begin() + at, cb.begin(), cb.end());
-    for (std::size_t& tip : result.tips) {
-      if (tip >= static_cast<std::size_t>(at)) tip += ca.size();
-    }
-    // Both drives reach their targets half-way through (a round trip each).
-    result.tips.push_back(static_cast<std::size_t>(at) + (n - 1) / 2 - 1);
+    splice_detour(fine, best, cells, &result);
   }
   return result;
 }
