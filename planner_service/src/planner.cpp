@@ -21,6 +21,7 @@
 #include "duo/planner/offset_profile.hpp"
 #include "duo/planner/trajectory_optimizer.hpp"
 #include "duo/common/log.hpp"
+#include "retime.hpp"
 
 namespace duo::planner {
 namespace {
@@ -86,12 +87,29 @@ class PlanRun {
     std::vector<double> picks;       // the N points, as fractional indices into `fine`
     std::vector<std::size_t> keep;   // fine points that must be points of the plan (detour tips)
   };
+  // The plans of every net length tried by the net search, in the order tried.
+  struct NetSearchLog {
+    std::vector<core::Plan> plans;
+    std::vector<StageTimes> times;
+    std::mutex mutex;
+  };
   Route route_for(double net_length) const;
+  CenterlineOptions centerline_options(double net_length) const;
+  DuoPath place_duo(const std::vector<core::Pose2>& fine, double net_length,
+                    std::vector<std::size_t>* keep) const;
+  std::vector<std::size_t> detour_unspanned(DuoPath& fine, const OffsetProfile& profile,
+                                            const OffsetProfileOptions& offsets,
+                                            double net_length) const;
+  int point_count(double centerline_length, const internal::DuoProgress& progress) const;
   DuoPath baseline_for(const Route& route, double net_length) const;
   core::Plan plan_for_length(double net_length, StageTimes* times) const;
+  core::Plan search_net(StageTimes* total) const;
+  std::vector<NetTrial> evaluate_batch(const std::vector<double>& lengths, NetSearchLog* log) const;
+  double shortest_net() const;
   BaselineOptions baseline_options(double net_length) const;
   OffsetProfileOptions offset_options(double net_length) const;
   core::FeasibilityReport check_path(const DuoPath& path, double net_length) const;
+  core::Plan error_plan(const std::string& message) const;
 
   const core::Scenario& scenario_;
   const PlanRequestOptions& options_;
@@ -101,7 +119,28 @@ class PlanRun {
   core::DistanceField field_;
 };
 
+// Stages 1 and 2 for one net length: the centerline, both robots placed along it on a fine
+// (1 cm) resampling, and where the plan's N points sit on that.
 PlanRun::Route PlanRun::route_for(double net_length) const {
+  Route r;
+  // NoPathError names the leg.
+  r.centerline = build_centerline(scenario_, field_, centerline_options(net_length));
+  const int fine_n = std::max(50, static_cast<int>(std::ceil(r.centerline.length / 0.01)) + 1);
+  std::vector<core::Pose2> fine =
+      resample(r.centerline.polyline, fine_n, scenario_.start_left.phi, scenario_.goal_left.phi);
+  smooth_headings(fine, kNormalSmoothing);
+  r.fine = place_duo(fine, net_length, &r.keep);
+  const double turn_scale = scenario_.planner.step_length_max / scenario_.planner.step_turn_max;
+  const internal::DuoProgress progress = internal::duo_progress(r.fine, turn_scale);
+  const int n = point_count(r.centerline.length, progress);
+  r.picks = internal::retime(progress.progress, n, r.keep);
+  duo::log::get("planner")->debug(
+      "centerline for net {:.3f} m: {:.2f} m through {} circles, N = {}", net_length,
+      r.centerline.length, scenario_.circles.size(), n);
+  return r;
+}
+
+CenterlineOptions PlanRun::centerline_options(double net_length) const {
   CenterlineOptions co;
   co.clearance_min = std::max(scenario_.planner.safety_margin, scenario_.robot_radius);
   co.clearance_preferred = co.clearance_min + core::separation_min(net_length, scenario_.robot_radius) / 2.0;
@@ -111,93 +150,72 @@ PlanRun::Route PlanRun::route_for(double net_length) const {
   double widest = 0.0;
   for (const core::Circle& c : scenario_.circles) widest = std::max(widest, c.radius);
   co.waypoint_slack = std::clamp(std::min(0.3 * net_length, 0.45 * net_length - widest - 0.02), 0.0, 0.5);
-  Route r;
-  r.centerline = build_centerline(scenario_, field_, co);  // NoPathError names the leg
-  // Stage 2 runs on a fine (1 cm) resampling: the offsets of the robots along each normal
-  // (Eqs. 1-3 as the preference and requirement of one search, offset_profile.hpp), then
-  // the robots' own headings.
-  const int fine_n = std::max(50, static_cast<int>(std::ceil(r.centerline.length / 0.01)) + 1);
-  std::vector<core::Pose2> fine =
-      resample(r.centerline.polyline, fine_n, scenario_.start_left.phi, scenario_.goal_left.phi);
-  smooth_headings(fine, kNormalSmoothing);
+  return co;
+}
+
+// Stage 2 on the fine resampling: the offsets of the robots along each normal (Eqs. 1-3 as
+// the preference and requirement of one search, offset_profile.hpp) and the robots' own
+// headings, with detours for the circles no offset spans (their tips go to `keep`); where
+// the search finds no profile at all, Eqs. 1-3 point by point.
+DuoPath PlanRun::place_duo(const std::vector<core::Pose2>& fine, double net_length,
+                           std::vector<std::size_t>* keep) const {
   const OffsetProfileOptions offsets = offset_options(net_length);
   const std::optional<OffsetProfile> profile = plan_offsets(fine, field_, scenario_.circles, offsets);
-  if (profile) {
-    r.fine = place_robots(fine, scenario_.circles, *profile, scenario_.start_left.phi, scenario_.start_right.phi,
-                          scenario_.goal_left.phi, scenario_.goal_right.phi);
-    if (profile->relaxed_spots > 0) {
-      duo::log::get("planner")->debug("baseline for net {:.3f} m: the duo fits side by side nowhere at {} spot(s); "
-                                      "relaxed there for the optimiser to repair", net_length, profile->relaxed_spots);
-    }
-    if (!profile->unspanned.empty()) {
-      // Circles no offset could span: both robots detour so the chord passes over them.
-      CoverDetourOptions co_detour;
-      co_detour.robot_clearance = offsets.robot_clearance;
-      co_detour.separation_min = offsets.separation_min;
-      co_detour.separation_max = offsets.separation_max;
-      const CoverDetours detours =
-          insert_cover_detours(r.fine, profile->unspanned, scenario_.circles, field_, co_detour);
-      duo::log::get("planner")->debug("baseline for net {:.3f} m: {} circle(s) no offset spans, {} detour(s), {} missed",
-                                      net_length, profile->unspanned.size(), detours.tips.size(), detours.missed.size());
-      r.keep = detours.tips;
-      set_headings_from_motion(r.fine.left, scenario_.start_left.phi, scenario_.goal_left.phi, kHeadingLookahead);
-      set_headings_from_motion(r.fine.right, scenario_.start_right.phi, scenario_.goal_right.phi, kHeadingLookahead);
-    }
-  } else {
+  if (!profile) {
     // The duo does not fit side by side somewhere: Eqs. 1-3 point by point, for the
     // optimiser to repair.
-    r.fine = build_baseline(fine, scenario_.circles, baseline_options(net_length));
+    DuoPath fallback = build_baseline(fine, scenario_.circles, baseline_options(net_length));
     duo::log::get("planner")->debug("baseline for net {:.3f} m: no offset profile, Eqs. 1-3 point by point",
                                     net_length);
+    return fallback;
   }
-  // Resample by the duo's own progress, not the centerline's: each fine step counts as the
-  // longest of the two robots' steps and their turns (scaled to a length), so the outer
-  // robot of a turn gets as many points as it travels, and a robot turning on the spot as
-  // many as it turns.
-  const double turn_scale = scenario_.planner.step_length_max / scenario_.planner.step_turn_max;
-  const std::size_t fine_points = r.fine.left.size();
-  std::vector<double> progress(fine_points, 0.0);
-  double turn = 0.0;
-  for (std::size_t k = 1; k < fine_points; ++k) {
-    const double dl = (r.fine.left[k].head<2>() - r.fine.left[k - 1].head<2>()).norm();
-    const double dr = (r.fine.right[k].head<2>() - r.fine.right[k - 1].head<2>()).norm();
-    const double tl = std::abs(r.fine.left[k][2] - r.fine.left[k - 1][2]);
-    const double tr = std::abs(r.fine.right[k][2] - r.fine.right[k - 1][2]);
-    progress[k] = progress[k - 1] + std::max({dl, dr, tl * turn_scale, tr * turn_scale});
-    turn += std::max(tl, tr);
+  DuoPath placed =
+      place_robots(fine, scenario_.circles, *profile, scenario_.start_left.phi,
+                   scenario_.start_right.phi, scenario_.goal_left.phi, scenario_.goal_right.phi);
+  if (profile->relaxed_spots > 0) {
+    duo::log::get("planner")->debug(
+        "baseline for net {:.3f} m: the duo fits side by side nowhere at {} spot(s); "
+        "relaxed there for the optimiser to repair",
+        net_length, profile->relaxed_spots);
   }
+  if (!profile->unspanned.empty()) *keep = detour_unspanned(placed, *profile, offsets, net_length);
+  return placed;
+}
+
+// Circles no offset could span: both robots detour so the chord passes over them. The
+// detours drive both ways, so the headings are set again from the motion. Returns the tips.
+std::vector<std::size_t> PlanRun::detour_unspanned(DuoPath& fine, const OffsetProfile& profile,
+                                                   const OffsetProfileOptions& offsets,
+                                                   double net_length) const {
+  CoverDetourOptions co_detour;
+  co_detour.robot_clearance = offsets.robot_clearance;
+  co_detour.separation_min = offsets.separation_min;
+  co_detour.separation_max = offsets.separation_max;
+  const CoverDetours detours =
+      insert_cover_detours(fine, profile.unspanned, scenario_.circles, field_, co_detour);
+  duo::log::get("planner")->debug(
+      "baseline for net {:.3f} m: {} circle(s) no offset spans, {} detour(s), {} missed",
+      net_length, profile.unspanned.size(), detours.tips.size(), detours.missed.size());
+  set_headings_from_motion(fine.left, scenario_.start_left.phi, scenario_.goal_left.phi,
+                           kHeadingLookahead);
+  set_headings_from_motion(fine.right, scenario_.start_right.phi, scenario_.goal_right.phi,
+                           kHeadingLookahead);
+  return detours.tips;
+}
+
+// N: the scenario's, or enough for the path's length and turning (auto_point_count); a
+// path needing more than the caller's limit is refused.
+int PlanRun::point_count(double centerline_length, const internal::DuoProgress& progress) const {
   const int n = scenario_.planner.N ? *scenario_.planner.N
-                                    : auto_point_count(scenario_, r.centerline.length, progress.back(), turn);
+                                    : auto_point_count(scenario_, centerline_length,
+                                                       progress.progress.back(), progress.turn);
   if (n > options_.limits.max_N) {
     throw StageError(Stage::kCenterline, "the path needs N = " + std::to_string(n) +
                                              " points, more than the limit of " +
                                              std::to_string(options_.limits.max_N));
   }
   if (n < 5) throw StageError(Stage::kCenterline, "N must be at least 5, got " + std::to_string(n));
-  // Point i sits at progress i / (n - 1) of the total, interpolated between fine points: a
-  // fine step that turns a robot more than a point may (a cusp) is spread over several.
-  r.picks.resize(static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i) {
-    const double target = progress.back() * i / (n - 1);
-    const auto it = std::lower_bound(progress.begin(), progress.end(), target);
-    const std::size_t k = static_cast<std::size_t>(std::clamp<long>(it - progress.begin(), 1, static_cast<long>(fine_points) - 1));
-    const double span = progress[k] - progress[k - 1];
-    const double f = span > 0 ? std::clamp((target - progress[k - 1]) / span, 0.0, 1.0) : 1.0;
-    r.picks[static_cast<std::size_t>(i)] = static_cast<double>(k - 1) + f;
-  }
-  r.picks.front() = 0.0;
-  r.picks.back() = static_cast<double>(fine_points - 1);
-  // A detour's tip is the one instant its chord spans its circle: the nearest point moves
-  // onto it exactly (its neighbours' steps change by at most a fraction of a step).
-  for (std::size_t tip : r.keep) {
-    const auto nearest = std::min_element(r.picks.begin() + 1, r.picks.end() - 1, [&](double a, double b) {
-      return std::abs(a - static_cast<double>(tip)) < std::abs(b - static_cast<double>(tip));
-    });
-    if (nearest != r.picks.end() - 1) *nearest = static_cast<double>(tip);
-  }
-  duo::log::get("planner")->debug("centerline for net {:.3f} m: {:.2f} m through {} circles, N = {}", net_length,
-                                  r.centerline.length, scenario_.circles.size(), n);
-  return r;
+  return n;
 }
 
 BaselineOptions PlanRun::baseline_options(double net_length) const {
@@ -329,97 +347,12 @@ core::Plan PlanRun::plan_for_length(double net_length, StageTimes* times) const 
 }
 
 core::Plan PlanRun::run() {
-  auto log = duo::log::get("planner");
-  core::Plan best;
-  best.scenario = scenario_.name;
-  best.step_time = scenario_.planner.step_time;
   try {
     options_.limits.validate();
     field_ = core::DistanceField(scenario_.grid);
     StageTimes total;
-    if (scenario_.net.length) {
-      best = plan_for_length(*scenario_.net.length, &total);
-    } else {
-      // Stage 4: the net-length estimate; each batch of lengths is planned in parallel.
-      std::vector<core::Plan> plans;
-      std::vector<StageTimes> times;
-      std::mutex plans_mutex;
-      const unsigned cores = options_.limits.max_threads > 0 ? static_cast<unsigned>(options_.limits.max_threads)
-                                                            : std::max(1u, std::thread::hardware_concurrency());
-      const double widest = [&] {
-        double w = 0.0;
-        for (const core::Circle& c : scenario_.circles) w = std::max(w, 2.0 * c.radius);
-        return w;
-      }();
-      auto evaluate_batch = [&](const std::vector<double>& lengths) {
-        std::vector<core::Plan> got(lengths.size());
-        std::vector<StageTimes> ts(lengths.size());
-        std::vector<std::exception_ptr> errors(lengths.size());
-        std::atomic<std::size_t> next{0};
-        auto worker = [&] {
-          for (std::size_t k = next++; k < lengths.size(); k = next++) {
-            try {
-              // Too short to plan at all: narrower than the widest circle, or so short that
-              // d_rest = 2 d_max / pi falls below d_min = 2 r (no U-shape band left).
-              const double shortest = std::max({widest, 1.02 * std::numbers::pi * scenario_.robot_radius,
-                                                2.0 * scenario_.robot_radius});
-              if (lengths[k] <= shortest) {
-                got[k].net_length = lengths[k];
-                got[k].status = core::PlanStatus::kInfeasible;
-                got[k].message = "net too short for this task";
-                continue;
-              }
-              got[k] = plan_for_length(lengths[k], &ts[k]);
-            } catch (...) {
-              errors[k] = std::current_exception();
-            }
-          }
-        };
-        std::vector<std::thread> pool;
-        for (unsigned t = 1; t < std::min<unsigned>(cores, static_cast<unsigned>(lengths.size())); ++t) {
-          pool.emplace_back(worker);
-        }
-        worker();
-        for (std::thread& t : pool) t.join();
-        for (const auto& e : errors) {
-          if (e) std::rethrow_exception(e);
-        }
-        std::vector<NetTrial> trials;
-        std::lock_guard lock(plans_mutex);
-        for (std::size_t k = 0; k < lengths.size(); ++k) {
-          const bool planned = got[k].status == core::PlanStatus::kOk || !got[k].left.empty();
-          trials.push_back({lengths[k], planned ? got[k].cost.total : std::numeric_limits<double>::infinity(),
-                            got[k].status == core::PlanStatus::kOk,
-                            planned ? infeasibility(got[k].violations) : std::numeric_limits<double>::infinity()});
-          report(Stage::kNetSearch, static_cast<int>(plans.size()), trials.back().total, lengths[k]);
-          log->info("net length {:.3f} m: {} (total cost {:.1f})", lengths[k], core::to_string(got[k].status),
-                    got[k].cost.total);
-          plans.push_back(std::move(got[k]));
-          times.push_back(ts[k]);
-        }
-        return trials;
-      };
-      // Search from the shortest plannable length (no sweep point is wasted below it).
-      const double shortest = std::max({widest, 1.02 * std::numbers::pi * scenario_.robot_radius,
-                                        2.0 * scenario_.robot_radius});
-      const double lo = std::max(scenario_.net.search_min, std::min(1.01 * shortest, scenario_.net.search_max - 0.05));
-      const std::vector<NetTrial> trials =
-          search_net_length(lo, scenario_.net.search_max, NetSearchOptions{}, evaluate_batch);
-      const int b = best_trial(trials);
-      best = plans[static_cast<std::size_t>(b)];
-      // Stage times are summed over every length tried (CPU-side work, not wall time).
-      for (const StageTimes& t : times) {
-        total.centerline += t.centerline;
-        total.baseline += t.baseline;
-        total.optimize += t.optimize;
-      }
-      for (std::size_t k = 0; k < trials.size(); ++k) {
-        best.net_search.push_back({trials[k].net_length, plans[k].cost.total, plans[k].cost.dist, trials[k].feasible});
-      }
-      std::sort(best.net_search.begin(), best.net_search.end(),
-                [](const core::NetSearchEntry& a, const core::NetSearchEntry& c) { return a.net_length < c.net_length; });
-      if (best.left.empty()) throw StageError(Stage::kNetSearch, "no net length in the range could be planned");
-    }
+    core::Plan best =
+        scenario_.net.length ? plan_for_length(*scenario_.net.length, &total) : search_net(&total);
     best.timing.centerline = total.centerline;
     best.timing.baseline = total.baseline;
     best.timing.optimize = total.optimize;
@@ -427,22 +360,120 @@ core::Plan PlanRun::run() {
     report(Stage::kCheck, 0, best.cost.total, best.net_length);
     return best;
   } catch (const StopRequested& e) {
-    best = core::Plan{};
-    best.scenario = scenario_.name;
-    best.status = core::PlanStatus::kError;
-    best.message = cancelled_ ? std::string("cancelled")
-                              : "planning time limit of " + std::to_string(options_.limits.max_planning_time_s) +
-                                    " s exceeded in stage " + e.what();
+    return error_plan(cancelled_ ? std::string("cancelled")
+                                 : "planning time limit of " +
+                                       std::to_string(options_.limits.max_planning_time_s) +
+                                       " s exceeded in stage " + e.what());
   } catch (const std::exception& e) {
-    best = core::Plan{};
-    best.scenario = scenario_.name;
-    best.status = core::PlanStatus::kError;
-    best.message = e.what();
+    return error_plan(e.what());
   }
-  best.step_time = scenario_.planner.step_time;
-  best.timing.total = seconds_since(started_);
-  log->debug("plan failed: {}", best.message);
+}
+
+// Status error: no trajectories, the message says why.
+core::Plan PlanRun::error_plan(const std::string& message) const {
+  core::Plan plan;
+  plan.scenario = scenario_.name;
+  plan.status = core::PlanStatus::kError;
+  plan.message = message;
+  plan.step_time = scenario_.planner.step_time;
+  plan.timing.total = seconds_since(started_);
+  duo::log::get("planner")->debug("plan failed: {}", plan.message);
+  return plan;
+}
+
+// Stage 4, `net.length: auto`: the net-length search, each batch of lengths planned in
+// parallel. Returns the chosen length's plan with every tried length in its net_search.
+core::Plan PlanRun::search_net(StageTimes* total) const {
+  NetSearchLog log;
+  // Search from the shortest plannable length (no sweep point is wasted below it).
+  const double shortest = shortest_net();
+  const double lo = std::max(scenario_.net.search_min,
+                             std::min(1.01 * shortest, scenario_.net.search_max - 0.05));
+  const std::vector<NetTrial> trials = search_net_length(
+      lo, scenario_.net.search_max, NetSearchOptions{},
+      [&](const std::vector<double>& lengths) { return evaluate_batch(lengths, &log); });
+  const int b = best_trial(trials);
+  core::Plan best = log.plans[static_cast<std::size_t>(b)];
+  // Stage times are summed over every length tried (CPU-side work, not wall time).
+  for (const StageTimes& t : log.times) {
+    total->centerline += t.centerline;
+    total->baseline += t.baseline;
+    total->optimize += t.optimize;
+  }
+  for (std::size_t k = 0; k < trials.size(); ++k) {
+    best.net_search.push_back({trials[k].net_length, log.plans[k].cost.total,
+                               log.plans[k].cost.dist, trials[k].feasible});
+  }
+  std::sort(best.net_search.begin(), best.net_search.end(),
+            [](const core::NetSearchEntry& a, const core::NetSearchEntry& c) {
+              return a.net_length < c.net_length;
+            });
+  if (best.left.empty()) {
+    throw StageError(Stage::kNetSearch, "no net length in the range could be planned");
+  }
   return best;
+}
+
+// Too short to plan at all: narrower than the widest circle, or so short that
+// d_rest = 2 d_max / pi falls below d_min = 2 r (no U-shape band left).
+double PlanRun::shortest_net() const {
+  double widest = 0.0;
+  for (const core::Circle& c : scenario_.circles) widest = std::max(widest, 2.0 * c.radius);
+  return std::max(
+      {widest, 1.02 * std::numbers::pi * scenario_.robot_radius, 2.0 * scenario_.robot_radius});
+}
+
+// Plans a batch of lengths on a pool of threads (the first error is rethrown once all are
+// done) and records them in `log` in the batch's order, so the plans stay deterministic.
+std::vector<NetTrial> PlanRun::evaluate_batch(const std::vector<double>& lengths,
+                                              NetSearchLog* log) const {
+  const unsigned cores = options_.limits.max_threads > 0
+                             ? static_cast<unsigned>(options_.limits.max_threads)
+                             : std::max(1u, std::thread::hardware_concurrency());
+  const double shortest = shortest_net();
+  std::vector<core::Plan> got(lengths.size());
+  std::vector<StageTimes> ts(lengths.size());
+  std::vector<std::exception_ptr> errors(lengths.size());
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    for (std::size_t k = next++; k < lengths.size(); k = next++) {
+      try {
+        if (lengths[k] <= shortest) {
+          got[k].net_length = lengths[k];
+          got[k].status = core::PlanStatus::kInfeasible;
+          got[k].message = "net too short for this task";
+          continue;
+        }
+        got[k] = plan_for_length(lengths[k], &ts[k]);
+      } catch (...) {
+        errors[k] = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < std::min<unsigned>(cores, static_cast<unsigned>(lengths.size())); ++t) {
+    pool.emplace_back(worker);
+  }
+  worker();
+  for (std::thread& t : pool) t.join();
+  for (const auto& e : errors) {
+    if (e) std::rethrow_exception(e);
+  }
+  std::vector<NetTrial> trials;
+  std::lock_guard lock(log->mutex);
+  for (std::size_t k = 0; k < lengths.size(); ++k) {
+    const bool planned = got[k].status == core::PlanStatus::kOk || !got[k].left.empty();
+    trials.push_back(
+        {lengths[k], planned ? got[k].cost.total : std::numeric_limits<double>::infinity(),
+         got[k].status == core::PlanStatus::kOk,
+         planned ? infeasibility(got[k].violations) : std::numeric_limits<double>::infinity()});
+    report(Stage::kNetSearch, static_cast<int>(log->plans.size()), trials.back().total, lengths[k]);
+    duo::log::get("planner")->info("net length {:.3f} m: {} (total cost {:.1f})", lengths[k],
+                                   core::to_string(got[k].status), got[k].cost.total);
+    log->plans.push_back(std::move(got[k]));
+    log->times.push_back(ts[k]);
+  }
+  return trials;
 }
 
 }  // namespace
