@@ -14,6 +14,18 @@ execute_process(
 if(NOT rc EQUAL 0 OR NOT EXISTS ${tmp}/${stem}.h)
   message(FATAL_ERROR "fastddsgen failed on ${IDL}:\n${out}\n${err}")
 endif()
+# The message header includes <fastrtps/utils/fixed_size_string.hpp> whether or not the type
+# has a bounded string: drop the include when it is unused, so a message struct (and so the
+# middleware's public headers, which include them) reaches no Fast DDS header. A bounded string
+# would need it back, and with it Fast DDS in every user of the messages: refuse it here.
+file(READ ${tmp}/${stem}.h header)
+set(fixed_string_include "#include <fastrtps/utils/fixed_size_string.hpp>")
+string(REPLACE "${fixed_string_include}" "" stripped "${header}")
+if(stripped MATCHES "fixed_string|fastrtps|fastdds")
+  message(FATAL_ERROR "${IDL}: its generated header needs Fast DDS (a bounded string?); the "
+                      "message types must stay DDS-free (docs/middleware.md)")
+endif()
+file(WRITE ${tmp}/${stem}.h "${stripped}")
 foreach(suffix .h .cxx PubSubTypes.h PubSubTypes.cxx)
   file(COPY_FILE ${tmp}/${stem}${suffix} ${OUT_ROOT}/${rel_dir}/${stem}${suffix}
        ONLY_IF_DIFFERENT)

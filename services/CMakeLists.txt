@@ -6,7 +6,11 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/node.cpp)
   add_library(duo_services ${duo_services_sources} src/node.cpp)
   target_include_directories(duo_services PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                         PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-  target_link_libraries(duo_services PUBLIC duo_common tetherduo::msgs fastrtps fastcdr)
+  # Fast DDS is an implementation detail: no public header includes it (tested by
+  # services.PublicHeadersIncludeNoFastDds), so it and the type supports link privately. The
+  # message structs are part of the API.
+  target_link_libraries(duo_services PUBLIC duo_common tetherduo::msgs
+                                     PRIVATE tetherduo::msgs_typesupport fastrtps fastcdr)
   add_library(tetherduo::services ALIAS duo_services)
 endif()
 

@@ -70,13 +70,13 @@ QosProfile Node::service_qos() {
 }
 
 std::shared_ptr<WriterEndpoint> Node::make_writer(const std::string& dds_topic,
-                                                  eprosima::fastdds::dds::TypeSupport type,
+                                                  const TypeSupportHandle& type,
                                                   const QosProfile& qos) {
   return std::make_shared<WriterEndpoint>(core_, dds_topic, type, qos);
 }
 
 std::shared_ptr<ReaderEndpoint> Node::make_reader(const std::string& dds_topic,
-                                                  eprosima::fastdds::dds::TypeSupport type,
+                                                  const TypeSupportHandle& type,
                                                   const QosProfile& qos,
                                                   ReaderEndpoint::SampleHandler handler) {
   return std::make_shared<ReaderEndpoint>(core_, dds_topic, type, qos, std::move(handler));

@@ -1,6 +1,6 @@
 duo_add_test(NAME services_common_test SOURCES test_common.cpp LIBS duo_common)
 duo_add_test(NAME services_messages_test SOURCES test_message_roundtrip.cpp
-             LIBS duo_services duo_test_support)
+             LIBS duo_services tetherduo::msgs_typesupport duo_test_support)
 duo_add_test(NAME services_qos_test SOURCES test_qos_events.cpp
              LIBS duo_services duo_test_support)
 duo_add_test(NAME services_service_test SOURCES test_service.cpp

@@ -3,6 +3,7 @@
 
 #include <fastdds/rtps/common/SerializedPayload.h>
 
+#include "duo/msgs/typesupport.hpp"
 #include "duo/services/node.hpp"
 #include "duo/test/domain.hpp"
 #include "duo/test/wait.hpp"

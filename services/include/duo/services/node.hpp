@@ -5,14 +5,13 @@
 #include <memory>
 #include <string>
 
-#include <fastdds/dds/topic/TypeSupport.hpp>
-
 #include "duo/msgs/all.hpp"
 #include "duo/services/graph.hpp"
 #include "duo/services/publisher.hpp"
 #include "duo/services/qos.hpp"
 #include "duo/services/service.hpp"
 #include "duo/services/subscription.hpp"
+#include "duo/services/type_support.hpp"
 
 namespace duo::services {
 
@@ -49,7 +48,7 @@ class Node {
                                                  const QosProfile& qos) {
     const std::string ros = resolve(topic);
     return std::make_shared<Publisher<T>>(
-        ros, make_writer(topic_to_dds(ros), type_support<T>(), qos));
+        ros, make_writer(topic_to_dds(ros), type_support_for<T>(), qos));
   }
 
   //! `callback` runs on a DDS thread, once per sample; keep it short and thread-safe.
@@ -59,7 +58,7 @@ class Node {
       typename Subscription<T>::Callback callback = {}) {
     const std::string ros = resolve(topic);
     auto sub = std::shared_ptr<Subscription<T>>(new Subscription<T>(ros, std::move(callback)));
-    sub->attach(make_reader(topic_to_dds(ros), type_support<T>(), qos, sub->sample_handler()));
+    sub->attach(make_reader(topic_to_dds(ros), type_support_for<T>(), qos, sub->sample_handler()));
     return sub;
   }
 
@@ -69,8 +68,8 @@ class Node {
     const std::string ros = resolve(service);
     auto server = std::shared_ptr<ServiceServer<Req, Rep>>(
         new ServiceServer<Req, Rep>(ros, std::move(handler)));
-    server->attach(make_writer(service_reply_topic(ros), type_support<Rep>(), service_qos()),
-                   make_reader(service_request_topic(ros), type_support<Req>(), service_qos(),
+    server->attach(make_writer(service_reply_topic(ros), type_support_for<Rep>(), service_qos()),
+                   make_reader(service_request_topic(ros), type_support_for<Req>(), service_qos(),
                                server->sample_handler()));
     return server;
   }
@@ -79,8 +78,8 @@ class Node {
   std::shared_ptr<ServiceClient<Req, Rep>> create_client(const std::string& service) {
     const std::string ros = resolve(service);
     auto client = std::shared_ptr<ServiceClient<Req, Rep>>(new ServiceClient<Req, Rep>(ros));
-    client->attach(make_writer(service_request_topic(ros), type_support<Req>(), service_qos()),
-                   make_reader(service_reply_topic(ros), type_support<Rep>(), service_qos(),
+    client->attach(make_writer(service_request_topic(ros), type_support_for<Req>(), service_qos()),
+                   make_reader(service_reply_topic(ros), type_support_for<Rep>(), service_qos(),
                                client->sample_handler()));
     return client;
   }
@@ -92,15 +91,11 @@ class Node {
   static QosProfile service_qos();
 
  private:
-  template <typename T>
-  static eprosima::fastdds::dds::TypeSupport type_support() {
-    return eprosima::fastdds::dds::TypeSupport(new typename msgs::PubSubTypeOf<T>::type());
-  }
   std::shared_ptr<WriterEndpoint> make_writer(const std::string& dds_topic,
-                                              eprosima::fastdds::dds::TypeSupport type,
+                                              const TypeSupportHandle& type,
                                               const QosProfile& qos);
   std::shared_ptr<ReaderEndpoint> make_reader(const std::string& dds_topic,
-                                              eprosima::fastdds::dds::TypeSupport type,
+                                              const TypeSupportHandle& type,
                                               const QosProfile& qos,
                                               ReaderEndpoint::SampleHandler handler);
 

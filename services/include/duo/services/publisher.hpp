@@ -16,7 +16,7 @@ class Publisher {
       : topic_(std::move(topic)), endpoint_(std::move(endpoint)) {}
 
   //! Publishes one message; false when DDS refused it (already logged).
-  bool publish(const T& message) { return endpoint_->write(const_cast<T*>(&message)); }
+  bool publish(const T& message) { return endpoint_->write(&message); }
   //! The ROS name, e.g. "/duo/left/odom".
   const std::string& topic() const { return topic_; }
   std::size_t subscriber_count() const { return endpoint_->matches().count(); }

@@ -40,8 +40,8 @@ struct CallResult {
 
 //! Identifies one request at the server, to reply to it later (from any thread).
 struct RequestHandle {
-  eprosima::fastrtps::rtps::SampleIdentity request;
-  eprosima::fastrtps::rtps::GUID_t client_reply_reader;
+  SampleId request;
+  Guid client_reply_reader;
 };
 
 namespace detail {
@@ -65,9 +65,7 @@ class ServiceServer {
     // The client saw our writer before it called, but discovery is not symmetric in time: our
     // writer may not have matched its reader yet. Wait (bounded) so the reply is not lost.
     replies_->matches().wait_for_peer(handle.client_reply_reader, detail::kReplyMatchWait);
-    eprosima::fastrtps::rtps::WriteParams params;
-    params.related_sample_identity(handle.request);
-    return replies_->write(const_cast<Rep*>(&response), params);
+    return replies_->write(&response, handle.request);
   }
 
   const std::string& name() const { return name_; }
@@ -82,8 +80,8 @@ class ServiceServer {
       : name_(std::move(name)), handler_(std::move(handler)) {}
 
   ReaderEndpoint::SampleHandler sample_handler() {
-    return [this](void* sample, const eprosima::fastdds::dds::SampleInfo& info) {
-      RequestHandle handle{info.sample_identity, info.related_sample_identity.writer_guid()};
+    return [this](void* sample, const SampleMeta& meta) {
+      RequestHandle handle{meta.identity, meta.related.writer};
       handler_(handle, *static_cast<const Req*>(sample));
     };
   }
@@ -135,14 +133,15 @@ class ServiceClient {
       // are serialised so sequence numbers register in order, and a reply that overtakes its
       // registration waits in early_.
       std::lock_guard write_lock(write_mutex_);
-      eprosima::fastrtps::rtps::WriteParams params;
-      params.related_sample_identity().writer_guid(replies_->guid());
-      if (!requests_->write(const_cast<Req*>(&request), params)) {
+      SampleId related;  // only its writer: our reply reader, for the server to wait for
+      related.writer = replies_->guid();
+      SampleId written;
+      if (!requests_->write(&request, related, &written)) {
         result.error = CallError::kSendFailed;
         result.message = "could not send the request to " + name_;
         return result;
       }
-      key = params.sample_identity().sequence_number().to64long();
+      key = written.sequence;
       std::lock_guard lock(mutex_);
       registered_up_to_ = key;
       if (auto early = early_.find(key); early != early_.end()) {
@@ -182,14 +181,11 @@ class ServiceClient {
   explicit ServiceClient(std::string name) : name_(std::move(name)) {}
 
   ReaderEndpoint::SampleHandler sample_handler() {
-    return [this](void* sample, const eprosima::fastdds::dds::SampleInfo& info) {
+    return [this](void* sample, const SampleMeta& meta) {
       std::lock_guard lock(mutex_);
       // Replies to other clients share the topic: keep only those to our request writer.
-      if (!requests_ready_.load() ||
-          info.related_sample_identity.writer_guid() != requests_->guid()) {
-        return;
-      }
-      const auto key = info.related_sample_identity.sequence_number().to64long();
+      if (!requests_ready_.load() || meta.related.writer != requests_->guid()) return;
+      const auto key = meta.related.sequence;
       const auto it = pending_.find(key);
       if (it == pending_.end()) {
         // Either the reply overtook the registration of its call, or it is a late reply to a

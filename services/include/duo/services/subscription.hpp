@@ -50,7 +50,7 @@ class Subscription {
       : topic_(std::move(topic)), callback_(std::move(callback)) {}
 
   ReaderEndpoint::SampleHandler sample_handler() {
-    return [this](void* sample, const eprosima::fastdds::dds::SampleInfo&) {
+    return [this](void* sample, const SampleMeta&) {
       const T& message = *static_cast<const T*>(sample);
       {
         std::lock_guard lock(mutex_);

@@ -1,0 +1,128 @@
+// ReaderEndpoint: one DataReader, and the listener that takes its samples, counts its matches
+// and logs its QoS events (private to the middleware, so no public header needs Fast DDS).
+#include <mutex>
+#include <stdexcept>
+
+#include <fastdds/dds/core/status/StatusMask.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+
+#include "convert.hpp"
+#include "duo/services/endpoint.hpp"
+#include "node_core.hpp"
+#include "qos_policies.hpp"
+#include "type_support_impl.hpp"
+
+namespace duo::services {
+
+namespace dds = eprosima::fastdds::dds;
+namespace rtps = eprosima::fastrtps::rtps;
+
+class ReaderEndpoint::Impl : public dds::DataReaderListener {
+ public:
+  Impl(std::shared_ptr<NodeCore> core, const std::string& dds_topic, dds::TypeSupport type,
+       const QosProfile& qos, SampleHandler handler)
+      : core_(std::move(core)), topic_(dds_topic), qos_(qos), type_(type),
+        handler_(std::move(handler)) {
+    dds_topic_ = core_->acquire_topic(dds_topic, type);
+    dds::DataReaderQos rq = core_->subscriber()->get_default_datareader_qos();
+    apply_profile(rq, qos);
+    reader_ = core_->subscriber()->create_datareader(dds_topic_, rq, this, dds::StatusMask::all());
+    if (reader_ == nullptr) {
+      core_->release_topic(dds_topic_);
+      throw std::runtime_error("could not create a DDS reader on " + dds_topic);
+    }
+    guid_ = to_guid(reader_->guid());
+  }
+
+  ~Impl() override {
+    close();
+    core_->subscriber()->delete_datareader(reader_);
+    core_->release_topic(dds_topic_);
+    if (sample_ != nullptr) type_.delete_data(sample_);
+  }
+
+  void close() {
+    reader_->set_listener(nullptr);
+    std::lock_guard lock(handler_mutex_);  // waits for a handler that is running
+    closed_ = true;
+  }
+
+  void on_data_available(dds::DataReader* reader) override {
+    std::lock_guard lock(handler_mutex_);
+    if (closed_) return;
+    if (sample_ == nullptr) sample_ = type_.create_data();  // one buffer, reused for every take
+    dds::SampleInfo info;
+    while (reader->take_next_sample(sample_, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      try {
+        handler_(sample_, SampleMeta{to_sample_id(info.sample_identity),
+                                     to_sample_id(info.related_sample_identity)});
+      } catch (const std::exception& e) {
+        // No exception may escape into the DDS thread.
+        core_->log().error("handler of {} threw: {}", topic_, e.what());
+      }
+    }
+  }
+
+  void on_subscription_matched(dds::DataReader*,
+                               const dds::SubscriptionMatchedStatus& status) override {
+    matches_.on_change(to_guid(rtps::iHandle2GUID(status.last_publication_handle)),
+                       status.current_count_change > 0);
+  }
+
+  void on_requested_incompatible_qos(dds::DataReader*,
+                                     const dds::RequestedIncompatibleQosStatus& status) override {
+    core_->log().warn(
+        "incompatible QoS on {}: our reader ({}) asks for more {} than writer {} offers", topic_,
+        qos_.describe(), policy_name(status.last_policy_id), core_->describe_peers(topic_, true));
+  }
+
+  void on_requested_deadline_missed(dds::DataReader*,
+                                    const dds::RequestedDeadlineMissedStatus& status) override {
+    core_->log().warn("deadline missed on {}: no sample for {} ms from {} ({} times)", topic_,
+                      qos_.deadline ? qos_.deadline->count() : 0,
+                      core_->describe_peers(topic_, true), status.total_count);
+  }
+
+  void on_sample_lost(dds::DataReader*, const dds::SampleLostStatus& status) override {
+    core_->log().debug("{} samples lost on {}", status.total_count_change, topic_);
+  }
+
+  const std::string& topic() const { return topic_; }
+  const Guid& guid() const { return guid_; }
+  MatchTracker& matches() { return matches_; }
+
+ private:
+  std::shared_ptr<NodeCore> core_;
+  std::string topic_;
+  QosProfile qos_;
+  dds::TypeSupport type_;
+  dds::Topic* dds_topic_{nullptr};
+  dds::DataReader* reader_{nullptr};
+  Guid guid_;
+  SampleHandler handler_;
+  void* sample_{nullptr};     // the take buffer, guarded by handler_mutex_
+  std::mutex handler_mutex_;  // held while a handler runs, so close() waits for it
+  bool closed_{false};
+  MatchTracker matches_;
+};
+
+ReaderEndpoint::ReaderEndpoint(std::shared_ptr<NodeCore> core, const std::string& dds_topic,
+                               const TypeSupportHandle& type, const QosProfile& qos,
+                               SampleHandler handler)
+    : impl_(std::make_unique<Impl>(std::move(core), dds_topic, type.impl().type, qos,
+                                   std::move(handler))) {}
+
+ReaderEndpoint::~ReaderEndpoint() = default;
+
+const std::string& ReaderEndpoint::topic() const { return impl_->topic(); }
+Guid ReaderEndpoint::guid() const { return impl_->guid(); }
+const MatchTracker& ReaderEndpoint::matches() const { return impl_->matches(); }
+MatchTracker& ReaderEndpoint::matches() { return impl_->matches(); }
+void ReaderEndpoint::close() { impl_->close(); }
+
+}  // namespace duo::services
