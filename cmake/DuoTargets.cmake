@@ -23,3 +23,6 @@ function(duo_add_test)
     DISCOVERY_TIMEOUT 60
     PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS "${ARG_LABELS}" ${serial})
 endfunction()
+
+# duo_dds_free(target): the DDS-free libraries stay DDS-free (enforced; see the file).
+include(${CMAKE_CURRENT_LIST_DIR}/DdsFree.cmake)

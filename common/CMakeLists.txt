@@ -12,3 +12,4 @@ target_link_libraries(duo_common PUBLIC spdlog::spdlog yaml-cpp CLI11::CLI11 Thr
                                  PRIVATE PkgConfig::SYSTEMD)
 target_compile_definitions(duo_common PRIVATE DUO_VERSION="${PROJECT_VERSION}")
 add_library(tetherduo::common ALIAS duo_common)
+duo_dds_free(duo_common)

@@ -16,6 +16,7 @@ add_library(duo_controller
 target_include_directories(duo_controller PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(duo_controller PUBLIC Eigen3::Eigen duo_common)
 add_library(tetherduo::controller ALIAS duo_controller)
+duo_dds_free(duo_controller)
 
 # The thin DDS program.
 if(TARGET duo_services)

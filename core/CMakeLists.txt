@@ -6,3 +6,4 @@ target_include_directories(duo_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(duo_core PUBLIC Eigen3::Eigen duo_common
                                PRIVATE nlohmann_json::nlohmann_json PNG::PNG PkgConfig::CAIRO)
 add_library(tetherduo::core ALIAS duo_core)
+duo_dds_free(duo_core)

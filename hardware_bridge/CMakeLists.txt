@@ -6,6 +6,7 @@ target_include_directories(duo_hardware_bridge PUBLIC ${CMAKE_CURRENT_SOURCE_DIR
                                                PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(duo_hardware_bridge PUBLIC duo_common Threads::Threads PRIVATE util)
 add_library(tetherduo::hardware_bridge ALIAS duo_hardware_bridge)
+duo_dds_free(duo_hardware_bridge)
 
 if(TARGET duo_services AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/duo_bridge.cpp)
   add_executable(duo-bridge app/duo_bridge.cpp app/bridge_messages.cpp)

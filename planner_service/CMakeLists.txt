@@ -8,6 +8,7 @@ target_include_directories(duo_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/includ
 target_link_libraries(duo_planner PUBLIC duo_core duo_common Eigen3::Eigen
                                   PRIVATE PkgConfig::IPOPT Threads::Threads)
 add_library(tetherduo::planner ALIAS duo_planner)
+duo_dds_free(duo_planner)
 
 # The planning service program comes with its own issue (app/).
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/CMakeLists.txt)

@@ -7,6 +7,7 @@ target_include_directories(duo_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(duo_sim PUBLIC duo_core duo_common duo_hardware_bridge
                               PRIVATE box2d::box2d nlohmann_json::nlohmann_json)
 add_library(tetherduo::sim ALIAS duo_sim)
+duo_dds_free(duo_sim)
 
 if(TARGET duo_services)
   add_executable(duo-sim app/duo_sim.cpp)

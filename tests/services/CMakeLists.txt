@@ -14,3 +14,10 @@ set_target_properties(services_silent_server PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 add_dependencies(services_service_test services_silent_server)
 add_dependencies(services_processes_test duo-example-talker duo-example-listener)
+
+# No public header of the middleware reaches Fast DDS, directly or through another header
+# (ours or a generated message header), with the include path a user of duo_services gets.
+file(GLOB_RECURSE services_public_headers CONFIGURE_DEPENDS
+     ${DUO_SOURCE_DIR}/services/include/*.hpp)
+duo_add_include_check(NAME services.PublicHeadersIncludeNoFastDds TARGET duo_services INTERFACE
+                      FILES ${services_public_headers} FORBID "${DUO_FAST_DDS_HEADERS}")

@@ -1,0 +1,60 @@
+# cmake -P helper of duo_add_include_check (cmake/DdsFree.cmake): preprocesses each file with
+# the compiler's include tree on (-H) and fails when any file it includes, directly or not,
+# has a path matching the forbidden regex, printing the chain of includes that reached it.
+# Input: ARGS, the file written at generate time (compiler, standard, includes, defines,
+# options, files, forbid).
+include(${ARGS})
+set(flags -std=c++${standard} -x c++ -E -H -w -o /dev/null)
+list(REMOVE_DUPLICATES includes)
+list(REMOVE_ITEM includes "")
+list(REMOVE_ITEM defines "")
+foreach(dir IN LISTS includes)
+  list(APPEND flags -I${dir})
+endforeach()
+foreach(def IN LISTS defines)
+  list(APPEND flags -D${def})
+endforeach()
+# Of the compile options only those that change what the preprocessor sees (pkg-config puts
+# some -D and -I there); warnings and code generation do not matter here.
+foreach(option IN LISTS options)
+  if(option MATCHES "^-[DUI].")
+    list(APPEND flags ${option})
+  endif()
+endforeach()
+
+set(failures 0)
+foreach(file IN LISTS files)
+  execute_process(COMMAND ${compiler} ${flags} ${file}
+                  RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE tree)
+  if(NOT rc EQUAL 0)
+    string(REGEX REPLACE "(^|\n)\\.+ [^\n]*" "" errors "${tree}")  # just the errors
+    message(SEND_ERROR "${file}: the preprocessor failed:\n${errors}")
+    math(EXPR failures "${failures} + 1")
+    continue()
+  endif()
+  # -H prints one line per header opened, as dots (its depth) and its path.
+  string(REPLACE "\n" ";" lines "${tree}")
+  set(stack)
+  foreach(line IN LISTS lines)
+    if(NOT line MATCHES "^(\\.+) (.*)$")
+      continue()
+    endif()
+    string(LENGTH "${CMAKE_MATCH_1}" depth)
+    set(path "${CMAKE_MATCH_2}")
+    cmake_path(NORMAL_PATH path)
+    math(EXPR keep "${depth} - 1")
+    list(SUBLIST stack 0 ${keep} stack)
+    list(APPEND stack "${path}")
+    if(path MATCHES "${forbid}")
+      list(JOIN stack "\n  includes " chain)
+      message(SEND_ERROR "${file}\n  includes ${chain}")
+      math(EXPR failures "${failures} + 1")
+      break()
+    endif()
+  endforeach()
+endforeach()
+list(LENGTH files n)
+if(failures GREATER 0)
+  message(FATAL_ERROR "${failures} of ${n} files include what they must not (${forbid})")
+endif()
+message(STATUS "${n} files checked: none includes anything matching ${forbid}")
