@@ -6,6 +6,7 @@ add_library(duo_hardware_bridge ${duo_hardware_bridge_sources})
 target_include_directories(duo_hardware_bridge PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(duo_hardware_bridge PUBLIC duo_common Threads::Threads)
 add_library(tetherduo::hardware_bridge ALIAS duo_hardware_bridge)
+duo_dds_free(duo_hardware_bridge)
 
 add_subdirectory(emulation)
 
