@@ -12,7 +12,8 @@ add_library(duo_controller
   src/model_based_controller.cpp
   src/mrac_controller.cpp
   src/agent_config.cpp
-  src/agent.cpp)
+  src/agent.cpp
+  src/control_loop.cpp)
 target_include_directories(duo_controller PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(duo_controller PUBLIC Eigen3::Eigen duo_common)
 add_library(tetherduo::controller ALIAS duo_controller)

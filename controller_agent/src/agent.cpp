@@ -35,12 +35,14 @@ bool active(AgentState s) {
 }
 }  // namespace
 
-Agent::Agent(AgentConfig config) : config_(std::move(config)) {
-  config_.validate();
-  if (config_.controller == "mrac") {
-    controller_ = std::make_unique<MracController>(config_.mrac);
+Agent::Agent(AgentConfig config, const duo::RobotDescription& robot)
+    : config_(std::move(config)), model_(config_.model_of(robot)) {
+  duo::config::validate(config_, "controller config");
+  config_.check_names();
+  if (config_.controller.kind == ControllerKind::kMrac) {
+    controller_ = std::make_unique<MracController>(config_.mrac_config(robot));
   } else {
-    controller_ = std::make_unique<ModelBasedController>(config_.model_based);
+    controller_ = std::make_unique<ModelBasedController>(config_.model_based_config(robot));
   }
   status_.controller = controller_->name();
   status_.reason = "no plan yet";
@@ -168,7 +170,7 @@ std::optional<std::string> Agent::safety_fault(Clock::time_point now, double pla
     return velocity_time_ ? "stale velocity: no wheel odometry for " + ms(velocity_age)
                           : std::string("stale velocity: no wheel odometry yet");
   }
-  if (config_.require_partner) {
+  if (config_.controller.require_partner) {
     const std::string partner = config_.partner_name();
     const double partner_age = age(partner_time_, now);
     if (partner_age > s.partner_timeout) {
@@ -253,7 +255,7 @@ AgentOutput Agent::step(Clock::time_point now, double wall_now) {
   // Pose extrapolated to now with the wheel velocity: the pose may be up to one pose
   // period old (>= 30 Hz), the velocity is fresher (100-500 Hz).
   const double dt_pose = std::min(age(pose_time_, now), config_.safety.pose_timeout);
-  const Vec3 q = *pose_ + pose_rate(config_.mrac.model, *pose_, velocity_) * dt_pose;
+  const Vec3 q = *pose_ + pose_rate(model_, *pose_, velocity_) * dt_pose;
 
   ControlInput in;
   in.q = q;
@@ -262,8 +264,8 @@ AgentOutput Agent::step(Clock::time_point now, double wall_now) {
                                                                 : plan_time);
   // The adaptive laws integrate over the real interval (cycles follow the pose's arrivals).
   in.dt = previous_step ? std::clamp(std::chrono::duration<double>(now - *previous_step).count(),
-                                     0.0, 2.0 / config_.rate_hz)
-                        : 1.0 / config_.rate_hz;
+                                     0.0, 2.0 / config_.controller.rate_hz)
+                        : 1.0 / config_.controller.rate_hz;
   in.adapt = status_.state == AgentState::kTracking;
   const ControlOutput c = controller_->compute(in);
 

@@ -1,26 +1,11 @@
 #include "duo/controller/model_based_controller.hpp"
 
-#include <cmath>
-#include <stdexcept>
-#include <string>
-
 #include <Eigen/Dense>
 
 namespace duo::controller {
 
-void ModelBasedConfig::validate() const {
-  model.validate();
-  gains.validate();
-  if (!std::isfinite(torque_limit) || torque_limit <= 0.0) {
-    throw std::invalid_argument("torque_limit must be > 0, got " + std::to_string(torque_limit));
-  }
-  if (!velocity_feedback.allFinite() || (velocity_feedback.array() < 0.0).any()) {
-    throw std::invalid_argument("model.velocity_feedback must be >= 0");
-  }
-}
-
 ModelBasedController::ModelBasedController(const ModelBasedConfig& config) : config_(config) {
-  config_.validate();
+  duo::config::validate(config_, "model-based controller");
 }
 
 ControlOutput ModelBasedController::compute(const ControlInput& in) {

@@ -2,26 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
-#include <string>
 
 #include <Eigen/Dense>
 
 namespace duo::controller {
 
 namespace {
-void require_positive(const Vec2& v, const char* name) {
-  if (!v.allFinite() || (v.array() <= 0.0).any()) {
-    throw std::invalid_argument(std::string("mrac.") + name + " must be two numbers > 0");
-  }
-}
-void require_positive(double v, const char* name) {
-  if (!std::isfinite(v) || v <= 0.0) {
-    throw std::invalid_argument(std::string("mrac.") + name + " must be > 0, got " +
-                                std::to_string(v));
-  }
-}
-
 // Box projection: an update that would carry a parameter past its bound stops at the bound;
 // one pointing back inside passes. With the diagonal gains used here this keeps the
 // Lyapunov derivative non-positive (docs/control.md).
@@ -30,29 +16,8 @@ double project(double value, double rate, double dt, double bound) {
 }
 }  // namespace
 
-void MracConfig::validate() const {
-  model.validate();
-  gains.validate();
-  require_positive(torque_limit, "torque_limit");
-  require_positive(k, "k");
-  require_positive(q, "q");
-  require_positive(gamma_x, "gamma_x");
-  require_positive(gamma_m, "gamma_m");
-  require_positive(gamma_b, "gamma_b");
-  require_positive(bound_x, "bound_x");
-  require_positive(bound_m, "bound_m");
-  require_positive(bound_b, "bound_b");
-  if (!std::isfinite(sigma) || sigma < 0.0) {
-    throw std::invalid_argument("mrac.sigma must be >= 0, got " + std::to_string(sigma));
-  }
-  if (bound_m > 1.0) {
-    // Delta_m = -1 would cancel u_m entirely (a robot with no inertia): refuse it.
-    throw std::invalid_argument("mrac.bound_m must be <= 1, got " + std::to_string(bound_m));
-  }
-}
-
 MracController::MracController(const MracConfig& config) : config_(config) {
-  config_.validate();
+  duo::config::validate(config_, "mrac controller");
   k_ = config_.k.asDiagonal();
   // A_m = -K, so A_m^T P + P A_m = -Q has the diagonal solution P = Q / (2 K).
   p_ = Mat2::Zero();

@@ -1,22 +1,8 @@
 #include "duo/controller/tracking_law.hpp"
 
 #include <cmath>
-#include <stdexcept>
-#include <string>
 
 namespace duo::controller {
-
-void TrackingGains::validate() const {
-  const auto check = [](double k, const char* name) {
-    if (!std::isfinite(k) || k <= 0.0) {
-      throw std::invalid_argument(std::string("tracking.") + name + " must be > 0, got " +
-                                  std::to_string(k));
-    }
-  };
-  check(k1, "k1");
-  check(k2, "k2");
-  check(k3, "k3");
-}
 
 double TrackingErrors::position() const { return std::hypot(ex, ey); }
 

@@ -1,28 +1,21 @@
 # duo-controller defaults (installed as /etc/duo/duo-controller.yaml). Every key is listed
 # with its built-in default; unknown keys are refused. docs/control.md explains each gain.
+# The robot's mass, inertia, wheels, torque limit and joint names are not here: they come from
+# the robot description (/etc/duo/robot.yaml, --robot-description). `duo-controller
+# --print-config` prints the effective values of both.
 controller:
   kind: mrac              # mrac | model (--controller overrides)
   partner: ""             # the other agent; "" = the other of left/right
   require_partner: true   # stop when the partner's controller_status goes silent
-  rate_hz: 100            # the control loop (wheel_torque)
-  status_rate_hz: 10      # controller_status
+  rate_hz: 100            # the control loop (wheel_torque), 10-1000
+  status_rate_hz: 10      # controller_status, at most rate_hz
   realtime_priority: 0    # SCHED_FIFO priority of the loop thread, 1-99; 0 = normal
-
-robot:                    # paper Table I; P0 = pose point on the wheel axle, CoM ahead of it
-  mass: 1.43              # [kg]
-  inertia: 0.146          # [kg m^2] about P0
-  half_track: 0.144       # R [m]
-  wheel_radius: 0.033     # r [m]
-  com_offset: 0.02        # d [m], CoM ahead of P0
-  point_offset: 0.0       # P0 ahead of the axle midpoint [m]
+  point_offset: 0.0       # [m] the model's pose point P0 ahead of the wheel axle midpoint
 
 tracking:                 # Eq. 19
   k1: 3.0                 # [1/s]
   k2: 60.0                # [1/m^2]
   k3: 5.0                 # [1/s]
-
-limits:
-  torque: 1.5             # [N m] per wheel (XM430 stall is 3 N m at 12 V)
 
 mrac:                     # Eqs. 21-26; [nu channel, omega channel]
   k: [8.0, 8.0]           # reference model bandwidth K [1/s]
@@ -31,7 +24,7 @@ mrac:                     # Eqs. 21-26; [nu channel, omega channel]
   gamma_m: [50.0, 5.0]
   gamma_b: [400.0, 400.0]
   bound_x: 20.0
-  bound_m: 1.0
+  bound_m: 1.0            # at most 1
   bound_b: 10.0
   sigma: 0.1              # sigma-modification leak [1/s]
 
@@ -48,6 +41,4 @@ safety:
   hold_time: 2.0          # [s] holding the final pose before zero torque
 
 velocity:
-  source: odom            # odom (twist) | joint_states (wheel speeds)
-  left_joint: left_wheel
-  right_joint: right_wheel
+  source: odom            # odom (twist) | joint_states (the description's wheel joints)

@@ -18,10 +18,10 @@ constexpr double kWall0 = 1.8e9;  // a wall clock in 2027
 
 class ControllerAgentTest : public ::testing::Test {
  protected:
-  AgentConfig config(const std::string& kind = "mrac") {
+  AgentConfig config(ControllerKind kind = ControllerKind::kMrac) {
     AgentConfig c;
     c.robot = "left";
-    c.controller = kind;
+    c.controller.kind = kind;
     return c;
   }
   Clock::time_point at(double t) const {
@@ -208,7 +208,7 @@ TEST_F(ControllerAgentTest, APartnerNeverHeardBlocksTheStart) {
 
 TEST_F(ControllerAgentTest, RunsAloneWhenThePartnerIsNotRequired) {
   AgentConfig c = config();
-  c.require_partner = false;
+  c.controller.require_partner = false;
   Agent a(c);
   ASSERT_TRUE(a.offer_plan(straight_plan(0.01), kWall0, at(0)).accepted);
   a.on_pose(Vec3::Zero(), kWall0, at(0.02));
@@ -257,8 +257,9 @@ TEST_F(ControllerAgentTest, AWallClockJumpIsAStalePlan) {
 
 // The whole loop through the agent: a plant driven by the agent's torques.
 TEST_F(ControllerAgentTest, ExecutesAPlanHoldsThenGoesToZeroTorque) {
-  for (const std::string kind : {"mrac", "model"}) {
-    Agent a(config(kind));
+  for (const ControllerKind k : {ControllerKind::kMrac, ControllerKind::kModel}) {
+    const std::string kind = to_string(k);
+    Agent a(config(k));
     testing::FigureEight f;
     f.cruise = 0.2;  // a shorter run
     AgentPlan p;
@@ -295,19 +296,26 @@ TEST_F(ControllerAgentTest, ExecutesAPlanHoldsThenGoesToZeroTorque) {
 
 TEST_F(ControllerAgentTest, RejectsBadConfig) {
   AgentConfig c = config();
-  c.controller = "pid";
-  EXPECT_THROW(Agent{c}, std::invalid_argument);
-  c = config();
+  c.robot = "";
+  EXPECT_THROW(Agent{c}, std::invalid_argument);  // --robot missing
   c.robot = "alpha";
   EXPECT_THROW(Agent{c}, std::invalid_argument);  // no default partner
-  c.partner = "alpha";
+  c.controller.partner = "alpha";
   EXPECT_THROW(Agent{c}, std::invalid_argument);
   c = config();
-  c.realtime_priority = 100;
-  EXPECT_THROW(Agent{c}, std::invalid_argument);
+  c.controller.realtime_priority = 100;
+  EXPECT_THROW(Agent{c}, duo::config::ConfigError);
   c = config();
   c.safety.pose_timeout = 0;
-  EXPECT_THROW(Agent{c}, std::invalid_argument);
+  try {
+    Agent a{c};
+    FAIL();
+  } catch (const duo::config::ConfigError& e) {
+    EXPECT_EQ(e.key_path(), "safety.pose_timeout");
+  }
+  duo::RobotDescription no_torque;
+  no_torque.torque_limit = 0;  // the controllers' limit comes from the description
+  EXPECT_THROW((Agent{config(), no_torque}), duo::config::ConfigError);
 }
 
 }  // namespace

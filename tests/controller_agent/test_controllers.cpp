@@ -68,10 +68,10 @@ TEST(ControllerTrackingLaw, DerivativeMatchesFiniteDifferenceAlongAMotion) {
 TEST(ControllerTrackingLaw, RejectsNonPositiveGains) {
   TrackingGains g;
   g.k2 = 0;
-  EXPECT_THROW(g.validate(), std::invalid_argument);
+  EXPECT_THROW(duo::config::validate(g, "test", "tracking"), duo::config::ConfigError);
   g = {};
   g.k1 = NAN;
-  EXPECT_THROW(g.validate(), std::invalid_argument);
+  EXPECT_THROW(duo::config::validate(g, "test", "tracking"), duo::config::ConfigError);
 }
 
 TEST(ControllerSaturation, ScalesBothWheelsTogether) {
@@ -185,19 +185,33 @@ TEST(ControllerMrac, SigmaModificationLeaksEstimatesBackWhenTheErrorIsGone) {
   EXPECT_LT(std::abs(a.adaptive_state()->delta_b.x()), learned);
 }
 
-TEST(ControllerMrac, RejectsBadConfig) {
+TEST(ControllerMrac, RejectsBadConfigNamingTheKey) {
+  const auto refusal = [](const MracConfig& cfg) -> std::string {
+    try {
+      MracController c{cfg};
+    } catch (const duo::config::ConfigError& e) {
+      return e.key_path();
+    }
+    return "accepted";
+  };
   MracConfig cfg;
   cfg.k = {0.0, 1.0};
-  EXPECT_THROW(MracController{cfg}, std::invalid_argument);
+  EXPECT_EQ(refusal(cfg), "k");
   cfg = {};
   cfg.bound_m = 1.5;
-  EXPECT_THROW(MracController{cfg}, std::invalid_argument);
+  EXPECT_EQ(refusal(cfg), "bound_m");
   cfg = {};
   cfg.sigma = -1;
-  EXPECT_THROW(MracController{cfg}, std::invalid_argument);
+  EXPECT_EQ(refusal(cfg), "sigma");
   cfg = {};
   cfg.torque_limit = 0;
-  EXPECT_THROW(MracController{cfg}, std::invalid_argument);
+  EXPECT_EQ(refusal(cfg), "torque_limit");
+  cfg = {};
+  cfg.model.inertia = 0;
+  EXPECT_EQ(refusal(cfg), "robot.inertia");
+  cfg = {};
+  cfg.gains.k3 = -1;
+  EXPECT_EQ(refusal(cfg), "tracking.k3");
 }
 
 }  // namespace

@@ -217,15 +217,33 @@ TEST(ControllerPlant, MoreRightTorqueTurnsCounterClockwise) {
 }
 
 TEST(ControllerDynamics, RejectsBadParameters) {
-  RobotParams p;
+  RobotParams p = RobotParams::table_one();
   p.mass = 0;
-  EXPECT_THROW(p.validate(), std::invalid_argument);
-  p = RobotParams{};
+  EXPECT_THROW(p.validate(), duo::config::ConfigError);
+  p = RobotParams::table_one();
   p.wheel_radius = -1;
-  EXPECT_THROW(p.validate(), std::invalid_argument);
-  p = RobotParams{};
+  EXPECT_THROW(p.validate(), duo::config::ConfigError);
+  p = RobotParams::table_one();
   p.inertia = NAN;
-  EXPECT_THROW(p.validate(), std::invalid_argument);
+  EXPECT_THROW(p.validate(), duo::config::ConfigError);
+  EXPECT_THROW(RobotParams{}.validate(), duo::config::ConfigError);  // all zeros: build one
+}
+
+TEST(ControllerDynamics, ModelComesFromTheRobotDescription) {
+  const duo::RobotDescription d;
+  const RobotParams p = RobotParams::table_one();
+  EXPECT_EQ(p, robot_params(d));
+  EXPECT_EQ(p.mass, d.mass);
+  EXPECT_EQ(p.half_track, d.wheel_separation / 2);
+  EXPECT_EQ(p.wheel_radius, d.wheel_radius);
+  EXPECT_EQ(p.com_offset, d.com_offset);
+  EXPECT_EQ(p.inertia, d.inertia);
+  // P0 moved ahead of the axle: the CoM offset is from P0 and the inertia about P0, so the
+  // inertia about the axle (Mbar(1,1) with v = 0) is the description's whatever the choice.
+  const RobotParams moved = robot_params(d, 0.05);
+  EXPECT_DOUBLE_EQ(moved.com_offset, d.com_offset - 0.05);
+  const ReducedModel r = reduced_model(moved, Vec3::Zero(), Vec2::Zero());
+  EXPECT_NEAR(r.M_bar(1, 1), d.inertia, 1e-12);
 }
 
 }  // namespace

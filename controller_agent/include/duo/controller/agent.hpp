@@ -59,8 +59,9 @@ class Agent {
  public:
   using Clock = std::chrono::steady_clock;
 
-  //! Validates the config; throws std::invalid_argument naming the bad field.
-  explicit Agent(AgentConfig config);
+  //! Validates the config (duo::config::ConfigError naming the key; std::invalid_argument for
+  //! the robot's and partner's names) and models the described robot.
+  explicit Agent(AgentConfig config, const duo::RobotDescription& robot = {});
   ~Agent();
 
   //! A plan from /duo/plan at wall time `wall_now` [s]. Refused when it is not for this robot
@@ -90,6 +91,7 @@ class Agent {
   double age(std::optional<Clock::time_point> t, Clock::time_point now) const;
 
   AgentConfig config_;
+  RobotParams model_;
   std::unique_ptr<TrackingController> controller_;
   std::optional<Reference> reference_;
   std::optional<AgentPlan> plan_;

@@ -2,18 +2,38 @@
 // The model-based controller of Eq. 18: tau = Bbar^+ (Mbar v^d' + Cbar v^d), with v^d from
 // Eq. 19, on the known (nominal) parameters.
 
+#include "duo/common/config/eigen.hpp"
 #include "duo/controller/tracking_controller.hpp"
 
 namespace duo::controller {
 
-struct ModelBasedConfig {
-  RobotParams model;       // the parameters the controller believes (Table I)
-  TrackingGains gains;
-  double torque_limit{1.5};  // [N m] per wheel
+//! The model-based controller's own setting: the `model:` section of duo-controller.yaml.
+struct ModelBasedGains {
   //! Optional velocity feedback K_v (v^d - v) added to v^d' [1/s]. Zero (the default) is the
   //! paper's Eq. 18 exactly; see docs/control.md for why it is there.
   Vec2 velocity_feedback{Vec2::Zero()};
-  void validate() const;
+
+  template <typename Archive>
+  void describe(Archive& a) {
+    a.field("velocity_feedback", velocity_feedback, "1/s", duo::config::Rule::non_negative(),
+            "K_v [nu, omega]; 0 = the paper's Eq. 18 exactly");
+  }
+};
+
+//! Everything ModelBasedController needs; the agent fills the model, the gains and the limit
+//! from the robot description and its config.
+struct ModelBasedConfig : ModelBasedGains {
+  RobotParams model{RobotParams::table_one()};  // the parameters the controller believes
+  TrackingGains gains;
+  double torque_limit{duo::RobotDescription{}.torque_limit};  // [N m] per wheel
+
+  template <typename Archive>
+  void describe(Archive& a) {
+    a.section("robot", model, "the known model");
+    a.section("tracking", gains, "Eq. 19");
+    a.field("torque_limit", torque_limit, "N m", duo::config::Rule::positive(), "per wheel");
+    ModelBasedGains::describe(a);
+  }
 };
 
 class ModelBasedController final : public TrackingController {

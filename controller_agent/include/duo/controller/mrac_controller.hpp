@@ -10,14 +10,13 @@
 //                     Delta_b' =  Gb  (P e),      each with a sigma-modification leak
 //                     (- sigma Delta), projected onto a box, frozen while the torque saturates.
 
+#include "duo/common/config/eigen.hpp"
 #include "duo/controller/tracking_controller.hpp"
 
 namespace duo::controller {
 
-struct MracConfig {
-  RobotParams model;           // the known part of the dynamics (Table I)
-  TrackingGains gains;         // Eq. 19
-  double torque_limit{1.5};    // [N m] per wheel
+//! The adaptive laws' settings: the `mrac:` section of duo-controller.yaml.
+struct MracGains {
   Vec2 k{8.0, 8.0};            // K = diag(k): the reference model's bandwidth [1/s]
   Vec2 q{1.0, 1.0};            // Q = diag(q) of the Lyapunov equation
   Vec2 gamma_x{200.0, 200.0};  // adaptation gains per channel (nu row, omega row)
@@ -29,7 +28,37 @@ struct MracConfig {
   //! Sigma-modification leak [1/s]: without it, noise on the measured velocity correlates
   //! with itself in e X^T and drifts Delta_X and Delta_m to their bounds (docs/control.md).
   double sigma{0.1};
-  void validate() const;
+
+  template <typename Archive>
+  void describe(Archive& a) {
+    using duo::config::Rule;
+    a.field("k", k, "1/s", Rule::positive(), "reference model bandwidth K [nu, omega]");
+    a.field("q", q, "", Rule::positive(), "Q of the Lyapunov equation");
+    a.field("gamma_x", gamma_x, "", Rule::positive(), "adaptation gain of Delta_X per row");
+    a.field("gamma_m", gamma_m, "", Rule::positive(), "adaptation gain of Delta_m per row");
+    a.field("gamma_b", gamma_b, "", Rule::positive(), "adaptation gain of Delta_b per row");
+    a.field("bound_x", bound_x, "1/s", Rule::positive(), "projection box of Delta_X");
+    // Delta_m = -1 would cancel u_m entirely (a robot with no inertia): at most 1.
+    a.field("bound_m", bound_m, "", Rule::above_up_to(0, 1), "projection box of Delta_m");
+    a.field("bound_b", bound_b, "m/s^2", Rule::positive(), "projection box of Delta_b");
+    a.field("sigma", sigma, "1/s", Rule::non_negative(), "sigma-modification leak");
+  }
+};
+
+//! Everything MracController needs: the known model, Eq. 19's gains, the wheels' limit (the
+//! agent fills those three from the robot description) and the adaptive laws' settings.
+struct MracConfig : MracGains {
+  RobotParams model{RobotParams::table_one()};  // the known part of the dynamics (Table I)
+  TrackingGains gains;                          // Eq. 19
+  double torque_limit{duo::RobotDescription{}.torque_limit};  // [N m] per wheel
+
+  template <typename Archive>
+  void describe(Archive& a) {
+    a.section("robot", model, "the known model");
+    a.section("tracking", gains, "Eq. 19");
+    a.field("torque_limit", torque_limit, "N m", duo::config::Rule::positive(), "per wheel");
+    MracGains::describe(a);
+  }
 };
 
 class MracController final : public TrackingController {

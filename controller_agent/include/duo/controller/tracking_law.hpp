@@ -2,6 +2,7 @@
 // The kinematic tracking law of Eqs. 19-20: the desired velocity v^d that brings the robot
 // onto its reference, and its time derivative (which Eq. 18 and Eq. 25 both need).
 
+#include "duo/common/config/fields.hpp"
 #include "duo/controller/dynamics.hpp"
 #include "duo/controller/reference.hpp"
 
@@ -12,8 +13,14 @@ struct TrackingGains {
   double k1{3.0};
   double k2{60.0};
   double k3{5.0};
-  //! Throws std::invalid_argument naming the bad gain (each must be > 0).
-  void validate() const;
+
+  template <typename Archive>
+  void describe(Archive& a) {
+    using duo::config::Rule;
+    a.field("k1", k1, "1/s", Rule::positive(), "along-track gain");
+    a.field("k2", k2, "1/m^2", Rule::positive(), "cross-track gain (times nu^r)");
+    a.field("k3", k3, "1/s", Rule::positive(), "heading gain");
+  }
 };
 
 //! Eq. 20, expressed in the robot frame (as in [29] and Kanayama's law it builds on):
