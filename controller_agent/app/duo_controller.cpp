@@ -1,20 +1,19 @@
 // duo-controller: one robot's trajectory-tracking agent (issue 7, cli.md). A thin shell over
-// duo::controller::Agent: DDS in, the 100 Hz loop on its own thread, DDS out.
+// duo::controller::ControlLoop: DDS in, the loop on its own thread, DDS out.
 #include <pthread.h>
 #include <sched.h>
 
 #include <atomic>
 #include <cstring>
-#include <condition_variable>
-#include <mutex>
+#include <memory>
 #include <optional>
 #include <thread>
+#include <vector>
 
-#include "duo/controller/agent.hpp"
 #include "duo/common/app.hpp"
 #include "duo/common/log.hpp"
+#include "duo/controller/control_loop.hpp"
 #include "duo/services/node.hpp"
-#include "duo/common/rate_loop.hpp"
 #include "duo/services/time.hpp"
 #include "messages.hpp"
 
@@ -29,180 +28,186 @@ double wall_seconds() {
       .count();
 }
 
-int run_agent(const std::string& robot, const std::optional<std::string>& controller_kind,
-              const duo::app::CommonOptions& common) {
-  auto log = duo::log::get("controller");
-  duo::app::install_signal_handlers();
-  ctl::AgentConfig config = ctl::load_agent_config(duo::config::load_section_file(common.config));
-  config.robot = robot;
-  if (controller_kind) config.controller = *controller_kind;
-  ctl::Agent agent(config);  // validates: std::invalid_argument -> exit 2
-  const std::string partner = config.partner_name();
+struct Options {
+  std::string robot;
+  std::optional<std::string> controller;
+  std::string robot_description;
+};
 
-  duo::services::Node node("controller", "/duo/" + robot, duo::app::resolve_domain(common.domain));
-  auto torque_pub =
-      node.create_publisher<duo_msgs::msg::WheelTorque>("wheel_torque", QosProfile::reliable(1));
-  auto status_pub = node.create_publisher<duo_msgs::msg::ControllerStatus>(
-      "controller_status", QosProfile::reliable(1));
+std::vector<std::string> controller_names() {
+  std::vector<std::string> names;
+  for (const auto& [kind, name] : enum_table(ctl::ControllerKind{})) names.emplace_back(name);
+  return names;
+}
 
-  // Every call into the agent holds this lock; callbacks only hand their sample over.
-  std::mutex mutex;
-  std::condition_variable pose_arrived;
-  std::uint64_t pose_seq = 0;
-  duo::common::PeriodRecorder recorder;  // the control loop's periods
+//! defaults <- --config file <- --robot, --controller.
+ctl::AgentConfig load_config(const Options& options, const duo::app::CommonOptions& common) {
+  auto config = duo::config::read_file<ctl::AgentConfig>(common.config);
+  config.robot = options.robot;
+  if (options.controller) {
+    // CLI11 checked the name against the same table.
+    config.controller.kind =
+        *duo::config::enum_from_name<ctl::ControllerKind>(*options.controller);
+  }
+  return config;
+}
 
-  const auto publish_status = [&](const ctl::AgentStatus& s) {
-    status_pub->publish(ctl::app::to_message(s, robot, recorder.snapshot()));
-  };
+//! The agent's endpoints: the publishers, and the subscriptions feeding the loop.
+class AgentNode {
+ public:
+  AgentNode(ctl::ControlLoop& loop, const duo::RobotDescription& robot, int domain)
+      : loop_(loop),
+        robot_(robot),
+        name_(loop.config().robot),
+        node_("controller", "/duo/" + name_, domain) {
+    torque_pub_ = node_.create_publisher<duo_msgs::msg::WheelTorque>("wheel_torque",
+                                                                     QosProfile::reliable(1));
+    status_pub_ = node_.create_publisher<duo_msgs::msg::ControllerStatus>(
+        "controller_status", QosProfile::reliable(1));
+    subscribe_plan_and_stop();
+    subscribe_pose_and_velocity();
+    subscribe_partner();
+  }
 
-  auto plan_sub = node.create_subscription<duo_msgs::msg::DuoPlan>(
-      "/duo/plan", QosProfile::latched(1), [&](const duo_msgs::msg::DuoPlan& m) {
+  int domain_id() const { return node_.domain_id(); }
+
+  void publish_status(const ctl::AgentStatus& s) {
+    status_pub_->publish(ctl::app::to_message(s, name_, loop_.stats()));
+  }
+  void publish_torque(const ctl::AgentOutput& out, std::uint32_t seq) {
+    duo_msgs::msg::WheelTorque cmd;
+    cmd.stamp() = duo::services::now_stamp();
+    cmd.left(out.torque.left);
+    cmd.right(out.torque.right);
+    cmd.seq(seq);
+    if (out.from_pose) cmd.pose_stamp() = duo::services::stamp_from_seconds(out.pose_stamp);
+    torque_pub_->publish(cmd);
+  }
+
+ private:
+  void subscribe_plan_and_stop();
+  void subscribe_pose_and_velocity();
+  void subscribe_partner();
+
+  ctl::ControlLoop& loop_;
+  duo::RobotDescription robot_;
+  std::string name_;
+  duo::services::Node node_;
+  std::shared_ptr<duo::services::Publisher<duo_msgs::msg::WheelTorque>> torque_pub_;
+  std::shared_ptr<duo::services::Publisher<duo_msgs::msg::ControllerStatus>> status_pub_;
+  std::vector<std::shared_ptr<void>> subscriptions_;
+};
+
+void AgentNode::subscribe_plan_and_stop() {
+  subscriptions_.push_back(node_.create_subscription<duo_msgs::msg::DuoPlan>(
+      "/duo/plan", QosProfile::latched(1), [this](const duo_msgs::msg::DuoPlan& m) {
         try {
-          std::unique_lock lock(mutex);
-          const auto decision = agent.offer_plan(ctl::app::to_agent_plan(m), wall_seconds(),
-                                                 Clock::now());
-          if (!decision.accepted) {
-            // Refusals are reported at once, whatever the agent is doing.
-            ctl::AgentStatus s = agent.status();
-            s.reason = decision.reason;
-            lock.unlock();
-            publish_status(s);
+          const auto offer = loop_.offer_plan(ctl::app::to_agent_plan(m), wall_seconds(),
+                                              Clock::now());
+          if (offer.refusal_status) {
+            publish_status(*offer.refusal_status);
           } else {
-            log->info("{}", decision.reason);
+            duo::log::get("controller")->info("{}", offer.decision.reason);
           }
         } catch (const std::exception& e) {
-          log->error("plan {}: {}", m.plan_id(), e.what());
+          duo::log::get("controller")->error("plan {}: {}", m.plan_id(), e.what());
         }
-      });
-  auto pose_sub = node.create_subscription<geometry_msgs::msg::PoseStamped>(
-      "pose", QosProfile::sensor(), [&](const geometry_msgs::msg::PoseStamped& m) {
-        {
-          std::lock_guard lock(mutex);
-          agent.on_pose(ctl::app::to_pose(m), duo::services::to_seconds(m.header().stamp()),
-                        Clock::now());
-          ++pose_seq;
-        }
-        pose_arrived.notify_one();
-      });
-  std::shared_ptr<duo::services::Subscription<nav_msgs::msg::Odometry>> odom_sub;
-  std::shared_ptr<duo::services::Subscription<sensor_msgs::msg::JointState>> joint_sub;
-  if (config.velocity_source == "odom") {
-    odom_sub = node.create_subscription<nav_msgs::msg::Odometry>(
-        "odom", QosProfile::sensor(), [&](const nav_msgs::msg::Odometry& m) {
-          std::lock_guard lock(mutex);
-          agent.on_velocity(ctl::app::to_velocity(m), Clock::now());
-        });
-  } else {
-    joint_sub = node.create_subscription<sensor_msgs::msg::JointState>(
-        "joint_states", QosProfile::sensor(), [&](const sensor_msgs::msg::JointState& m) {
-          const auto v = ctl::app::to_velocity(m, config.left_joint, config.right_joint,
-                                               config.mrac.model);
-          if (!v) return;  // a sample without both wheels is ignored; staleness catches it
-          std::lock_guard lock(mutex);
-          agent.on_velocity(*v, Clock::now());
-        });
-  }
-  auto stop_sub = node.create_subscription<duo_msgs::msg::Stop>(
-      "/duo/stop", QosProfile::reliable(10), [&](const duo_msgs::msg::Stop& m) {
-        std::lock_guard lock(mutex);
-        agent.on_stop(m.engage(), m.who(), m.why(), Clock::now());
-      });
-  auto partner_sub = node.create_subscription<duo_msgs::msg::ControllerStatus>(
-      "/duo/" + partner + "/controller_status", QosProfile::reliable(1),
-      [&](const duo_msgs::msg::ControllerStatus& m) {
-        std::lock_guard lock(mutex);
-        agent.on_partner_status(m.state(), m.reason(), Clock::now());
-      });
+      }));
+  subscriptions_.push_back(node_.create_subscription<duo_msgs::msg::Stop>(
+      "/duo/stop", QosProfile::reliable(10), [this](const duo_msgs::msg::Stop& m) {
+        loop_.on_stop(m.engage(), m.who(), m.why(), Clock::now());
+      }));
+}
 
-  // The loop, on its own thread: one cycle per fresh pose, computed the moment the pose
-  // arrives (so the torque follows the pose by the computation, not by up to a period), and a
-  // cycle on the last pose extrapolated by the wheel odometry whenever no pose has come for a
-  // period (1.25 periods right after a pose, so a 100 Hz pose stream with jitter drives the
-  // loop by itself instead of racing it). A fixed-phase RateLoop would add up to a period of
-  // latency whenever the pose phase drifts across its slot boundary.
-  const auto period = std::chrono::duration_cast<Clock::duration>(
-      std::chrono::duration<double>(1.0 / config.rate_hz));
-  const auto status_period = std::chrono::duration_cast<Clock::duration>(
-      std::chrono::duration<double>(1.0 / config.status_rate_hz));
-  std::atomic<bool> stopping{false};
-  std::atomic<bool> loop_failed{false};
-  std::uint32_t seq = 0;
-  std::thread loop_thread([&] {
-    try {
-      std::uint64_t used_pose = 0;
-      auto deadline = Clock::now() + period;
-      auto last = Clock::time_point{};
-      auto next_status = Clock::now();
-      while (!stopping.load()) {
-        ctl::AgentOutput out;
-        std::optional<ctl::AgentStatus> status;
-        bool fresh = false;
-        Clock::time_point now;
-        {
-          std::unique_lock lock(mutex);
-          pose_arrived.wait_until(lock, deadline,
-                                  [&] { return pose_seq != used_pose || stopping.load(); });
-          if (stopping.load()) break;
-          fresh = pose_seq != used_pose;
-          used_pose = pose_seq;
-          now = Clock::now();
-          out = agent.step(now, wall_seconds());
-          if (now >= next_status) status = agent.status();
-        }
-        duo_msgs::msg::WheelTorque cmd;
-        cmd.stamp() = duo::services::now_stamp();
-        cmd.left(out.torque.left);
-        cmd.right(out.torque.right);
-        cmd.seq(seq++);
-        if (out.from_pose) cmd.pose_stamp() = duo::services::stamp_from_seconds(out.pose_stamp);
-        torque_pub->publish(cmd);
-        if (last != Clock::time_point{}) {
-          recorder.record(std::chrono::duration<double>(now - last).count());
-          if (now - last > 2 * period) recorder.count_overrun();
-        }
-        last = now;
-        deadline = now + (fresh ? period * 5 / 4 : period);
-        if (status) {
-          publish_status(*status);
-          duo::app::notify_watchdog();
-          next_status = now + status_period;
-        }
+void AgentNode::subscribe_pose_and_velocity() {
+  subscriptions_.push_back(node_.create_subscription<geometry_msgs::msg::PoseStamped>(
+      "pose", QosProfile::sensor(), [this](const geometry_msgs::msg::PoseStamped& m) {
+        loop_.on_pose(ctl::app::to_pose(m), duo::services::to_seconds(m.header().stamp()),
+                      Clock::now());
+      }));
+  if (loop_.config().velocity.source == ctl::VelocitySource::kOdom) {
+    subscriptions_.push_back(node_.create_subscription<nav_msgs::msg::Odometry>(
+        "odom", QosProfile::sensor(), [this](const nav_msgs::msg::Odometry& m) {
+          loop_.on_velocity(ctl::app::to_velocity(m), Clock::now());
+        }));
+    return;
+  }
+  subscriptions_.push_back(node_.create_subscription<sensor_msgs::msg::JointState>(
+      "joint_states", QosProfile::sensor(), [this](const sensor_msgs::msg::JointState& m) {
+        const auto v = ctl::app::to_velocity(m, robot_);
+        // A sample without both wheels is ignored; the staleness check catches a lasting gap.
+        if (v) loop_.on_velocity(*v, Clock::now());
+      }));
+}
+
+void AgentNode::subscribe_partner() {
+  subscriptions_.push_back(node_.create_subscription<duo_msgs::msg::ControllerStatus>(
+      "/duo/" + loop_.config().partner_name() + "/controller_status", QosProfile::reliable(1),
+      [this](const duo_msgs::msg::ControllerStatus& m) {
+        loop_.on_partner_status(m.state(), m.reason(), Clock::now());
+      }));
+}
+
+//! The loop thread: a cycle per fresh pose or deadline, published; the watchdog kicked with
+//! each status. Returns false when the loop failed (and asks for shutdown).
+bool run_loop(ctl::ControlLoop& loop, AgentNode& node) {
+  try {
+    while (const auto cycle = loop.wait_and_step(wall_seconds)) {
+      node.publish_torque(cycle->output, cycle->seq);
+      if (cycle->status) {
+        node.publish_status(*cycle->status);
+        duo::app::notify_watchdog();
       }
-    } catch (const std::exception& e) {
-      log->critical("control loop failed: {}", e.what());
-      loop_failed = true;
-      duo::app::request_shutdown();
     }
-  });
-
-  if (config.realtime_priority > 0) {
-    sched_param param{};
-    param.sched_priority = config.realtime_priority;
-    const int rc = pthread_setschedparam(loop_thread.native_handle(), SCHED_FIFO, &param);
-    if (rc != 0) {
-      log->warn("controller.realtime_priority {}: SCHED_FIFO refused ({}); running with normal "
-                "scheduling", config.realtime_priority, std::strerror(rc));
-    }
+    return true;
+  } catch (const std::exception& e) {
+    duo::log::get("controller")->critical("control loop failed: {}", e.what());
+    duo::app::request_shutdown();
+    return false;
   }
-  log->info("{} agent up ({} controller, partner {}, domain {})", robot, config.controller,
-            partner, node.domain_id());
+}
+
+//! SCHED_FIFO for the loop thread when the config asks for it; a refusal only warns.
+void set_realtime_priority(std::thread& thread, int priority) {
+  if (priority <= 0) return;
+  sched_param param{};
+  param.sched_priority = priority;
+  const int rc = pthread_setschedparam(thread.native_handle(), SCHED_FIFO, &param);
+  if (rc != 0) {
+    duo::log::get("controller")
+        ->warn("controller.realtime_priority {}: SCHED_FIFO refused ({}); running with normal "
+               "scheduling", priority, std::strerror(rc));
+  }
+}
+
+int run_agent(const Options& options, const duo::app::CommonOptions& common,
+              const CLI::App& app) {
+  const ctl::AgentConfig config = load_config(options, common);
+  const duo::RobotDescription robot = duo::load_robot_description(options.robot_description);
+  if (duo::app::print_config(app, common,
+                             duo::config::to_yaml(config) + duo::config::to_yaml(robot, "robot"))) {
+    return duo::app::kExitOk;
+  }
+  duo::app::install_signal_handlers();
+  ctl::ControlLoop loop(config, robot, Clock::now());  // validates: bad config -> exit 2
+  AgentNode node(loop, robot, duo::app::resolve_domain(common.domain));
+
+  std::atomic<bool> loop_ok{true};
+  std::thread loop_thread([&] { loop_ok = run_loop(loop, node); });
+  set_realtime_priority(loop_thread, config.controller.realtime_priority);
+  auto log = duo::log::get("controller");
+  log->info("{} agent up ({} controller, partner {}, domain {})", config.robot,
+            ctl::to_string(config.controller.kind), config.partner_name(), node.domain_id());
   duo::app::notify_ready();
   while (!duo::app::wait_for_shutdown(std::chrono::milliseconds(200))) {
   }
   duo::app::notify_stopping();
-  {
-    std::lock_guard lock(mutex);
-    stopping = true;
-  }
-  pose_arrived.notify_all();
+  loop.stop();
   loop_thread.join();
   // Leave the wheels with a zero command, whatever the last cycle sent.
-  duo_msgs::msg::WheelTorque zero;
-  zero.stamp() = duo::services::now_stamp();
-  zero.seq(seq);
-  torque_pub->publish(zero);
-  log->info("{} agent stopped", robot);
-  return loop_failed ? duo::app::kExitFailed : duo::app::kExitOk;
+  node.publish_torque(ctl::AgentOutput{}, loop.next_seq());
+  log->info("{} agent stopped", config.robot);
+  return loop_ok ? duo::app::kExitOk : duo::app::kExitFailed;
 }
 
 }  // namespace
@@ -212,10 +217,13 @@ int main(int argc, char** argv) {
                "duo-controller"};
   duo::app::CommonOptions common;
   duo::app::add_common_options(app, common);
-  std::string robot;
-  std::optional<std::string> controller;
-  app.add_option("--robot", robot, "the robot this agent drives (left|right)")->required();
-  app.add_option("--controller", controller, "mrac|model (default: the config's)")
-      ->check(CLI::IsMember({"mrac", "model"}));
-  return duo::app::run(app, argc, argv, common, [&] { return run_agent(robot, controller, common); });
+  Options options;
+  duo::app::add_robot_description_option(app, options.robot_description);
+  // Not CLI-required, so that --print-config works without it; the agent refuses to start
+  // without it (exit 2).
+  app.add_option("--robot", options.robot, "the robot this agent drives (left|right)");
+  app.add_option("--controller", options.controller,
+                 duo::config::enum_names<ctl::ControllerKind>() + " (default: the config's)")
+      ->check(CLI::IsMember(controller_names()));
+  return duo::app::run(app, argc, argv, common, [&] { return run_agent(options, common, app); });
 }

@@ -37,16 +37,16 @@ Vec2 to_velocity(const nav_msgs::msg::Odometry& m) {
   return {m.twist().twist().linear().x(), m.twist().twist().angular().z()};
 }
 
-std::optional<Vec2> to_velocity(const sensor_msgs::msg::JointState& m, const std::string& left,
-                                const std::string& right, const RobotParams& robot) {
+std::optional<Vec2> to_velocity(const sensor_msgs::msg::JointState& m,
+                                const duo::RobotDescription& robot) {
   std::optional<double> wl, wr;
   for (std::size_t i = 0; i < m.name().size() && i < m.velocity().size(); ++i) {
-    if (m.name()[i] == left) wl = m.velocity()[i];
-    if (m.name()[i] == right) wr = m.velocity()[i];
+    if (m.name()[i] == robot.left.joint) wl = m.velocity()[i];
+    if (m.name()[i] == robot.right.joint) wr = m.velocity()[i];
   }
   if (!wl || !wr) return std::nullopt;
   const double r = robot.wheel_radius;
-  return Vec2{0.5 * r * (*wr + *wl), r * (*wr - *wl) / (2.0 * robot.half_track)};
+  return Vec2{0.5 * r * (*wr + *wl), r * (*wr - *wl) / (2.0 * robot.half_track())};
 }
 
 duo_msgs::msg::ControllerStatus to_message(const AgentStatus& s, const std::string& robot,

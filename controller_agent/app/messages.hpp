@@ -16,9 +16,10 @@ AgentPlan to_agent_plan(const duo_msgs::msg::DuoPlan& m);
 Vec3 to_pose(const geometry_msgs::msg::PoseStamped& m);
 //! (nu, omega) of an Odometry's twist (base frame).
 Vec2 to_velocity(const nav_msgs::msg::Odometry& m);
-//! (nu, omega) from the two wheels' speeds [rad/s]; nullopt when a joint is missing.
-std::optional<Vec2> to_velocity(const sensor_msgs::msg::JointState& m, const std::string& left,
-                                const std::string& right, const RobotParams& robot);
+//! (nu, omega) from the two wheels' speeds [rad/s] under the description's joint names;
+//! nullopt when a joint is missing.
+std::optional<Vec2> to_velocity(const sensor_msgs::msg::JointState& m,
+                                const duo::RobotDescription& robot);
 
 duo_msgs::msg::ControllerStatus to_message(const AgentStatus& s, const std::string& robot,
                                            const duo::common::LoopStats& loop);

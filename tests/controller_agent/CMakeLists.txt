@@ -7,7 +7,8 @@ duo_add_test(NAME controller_closed_loop_test SOURCES test_closed_loop.cpp LIBS 
 target_include_directories(controller_closed_loop_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 duo_add_test(NAME controller_law_test SOURCES test_controllers.cpp LIBS duo_controller)
 target_include_directories(controller_law_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-duo_add_test(NAME controller_agent_test SOURCES test_agent.cpp test_agent_config.cpp
+duo_add_test(NAME controller_agent_test
+             SOURCES test_agent.cpp test_agent_config.cpp test_control_loop.cpp
              LIBS duo_controller)
 target_include_directories(controller_agent_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
@@ -17,7 +18,7 @@ if(TARGET duo_services AND TARGET duo-controller)
   target_link_libraries(duo-fake-duo PRIVATE duo_controller duo_services)
   set_target_properties(duo-fake-duo PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   duo_add_test(NAME controller_process_test SOURCES test_processes.cpp
-               LIBS duo_services duo_test_support TIMEOUT 60)
+               LIBS duo_controller duo_services duo_test_support TIMEOUT 60)
   add_dependencies(controller_process_test duo-controller duo-fake-duo)
   duo_add_test(NAME controller_messages_test
                SOURCES test_messages.cpp ${DUO_SOURCE_DIR}/controller_agent/app/messages.cpp

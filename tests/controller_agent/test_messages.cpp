@@ -32,13 +32,13 @@ TEST(ControllerMessages, VelocityFromWheelSpeedsByName) {
   sensor_msgs::msg::JointState m;
   m.name({"right_wheel", "left_wheel"});
   m.velocity({10.0, 6.0});
-  const RobotParams p;
-  const auto v = to_velocity(m, "left_wheel", "right_wheel", p);
+  const duo::RobotDescription robot;  // joints left_wheel, right_wheel
+  const auto v = to_velocity(m, robot);
   ASSERT_TRUE(v);
-  EXPECT_NEAR(v->x(), 0.033 * 8.0, 1e-12);
-  EXPECT_NEAR(v->y(), 0.033 * 4.0 / (2 * 0.144), 1e-12);
+  EXPECT_NEAR(v->x(), robot.wheel_radius * 8.0, 1e-12);
+  EXPECT_NEAR(v->y(), robot.wheel_radius * 4.0 / robot.wheel_separation, 1e-12);
   m.name({"right_wheel", "caster"});
-  EXPECT_FALSE(to_velocity(m, "left_wheel", "right_wheel", p));
+  EXPECT_FALSE(to_velocity(m, robot));
 }
 
 TEST(ControllerMessages, PlanKeepsRobotsStartAndPoints) {

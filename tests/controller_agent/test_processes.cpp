@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include "duo/controller/agent_config.hpp"
 #include "duo/services/node.hpp"
 #include "duo/services/time.hpp"
 #include "duo/test/domain.hpp"
@@ -277,7 +278,43 @@ TEST_F(ControllerProcessTest, BadUsageExitsWithCode2) {
                                    "--config", config_.string(), "--domain",
                                    std::to_string(lease_.id())}, 10s);
   EXPECT_EQ(bad.exit_code, 2);
-  EXPECT_NE(bad.err.find("mrac.gama_x"), std::string::npos) << bad.err;
+  // Exactly one line: the file, the key path, what is wrong and a suggestion.
+  EXPECT_EQ(bad.err, "error: " + config_.string() +
+                         ": mrac.gama_x: unknown key (did you mean 'gamma_x'?)\n");
+  std::ofstream(config_) << "controller: {rate_hz: 5}\n";
+  const auto range = duo::test::run({duo::test::bin("duo-controller"), "--robot", "left",
+                                     "--config", config_.string(), "--domain",
+                                     std::to_string(lease_.id())}, 10s);
+  EXPECT_EQ(range.exit_code, 2);
+  EXPECT_EQ(range.err, "error: " + config_.string() +
+                           ": controller.rate_hz: must be in [10, 1000] Hz, got 5\n");
+}
+
+TEST_F(ControllerProcessTest, PrintConfigShowsTheEffectiveConfigAndRobotAndReadsBack) {
+  std::ofstream(config_) << "controller: {kind: model}\nsafety: {hold_time: 0.5}\n";
+  const auto robot = config_.string() + ".robot.yaml";
+  std::ofstream(robot) << "robot: {mass: 1.7}\n";
+  const auto r = duo::test::run({duo::test::bin("duo-controller"), "--config", config_.string(),
+                                 "--robot-description", robot, "--print-config", "--domain",
+                                 std::to_string(lease_.id())}, 10s);
+  std::filesystem::remove(robot);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("kind: model"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("hold_time: 0.5"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("mass: 1.7"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("wheel_separation: 0.287"), std::string::npos) << r.out;
+  // Both parts read back: the controller's sections as a controller config, `robot:` as a
+  // robot description.
+  const std::string out = r.out;
+  const auto robot_at = out.find("\nrobot:\n");
+  ASSERT_NE(robot_at, std::string::npos) << out;
+  const auto cfg = duo::config::read_text<duo::controller::AgentConfig>(out.substr(0, robot_at),
+                                                                       "printed");
+  EXPECT_EQ(cfg.controller.kind, duo::controller::ControllerKind::kModel);
+  EXPECT_EQ(cfg.safety.hold_time, 0.5);
+  const auto desc = duo::config::read_text<duo::RobotDescription>(out.substr(robot_at),
+                                                                  "printed", "robot");
+  EXPECT_EQ(desc.mass, 1.7);
 }
 
 }  // namespace
