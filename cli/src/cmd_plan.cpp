@@ -59,8 +59,12 @@ void apply_overrides(const PlanArgs& args, core::Scenario& s) {
     s.planner.N = *args.N;
   }
   if (!args.expansion.empty()) {
-    const auto e = core::expansion_from_string(args.expansion);
-    if (!e) throw std::invalid_argument("--expansion: expected u_shape, none or fixed, got '" + args.expansion + "'");
+    const auto e = config::enum_from_name<core::ExpansionCost>(args.expansion);
+    if (!e) {
+      throw std::invalid_argument("--expansion: expected one of " +
+                                  config::enum_names<core::ExpansionCost>() + ", got '" +
+                                  args.expansion + "'");
+    }
     s.planner.expansion = *e;
   }
   core::validate_and_finish(s, s.source.filename().string());

@@ -1,19 +1,20 @@
 // Reading a scenario file (../shared/spec/scenario.md) into a Scenario. This file checks the
-// shape and type of every value; validate_and_finish (scenario_rules.cpp) then applies the
+// shape and type of every value, and the ranges of the robot, net and planner options through
+// their field lists (scenario.hpp); validate_and_finish (scenario_rules.cpp) then applies the
 // rules that relate values to each other and to the map.
 #include <fstream>
 #include <sstream>
 
+#include "duo/common/config/fields.hpp"
+#include "duo/common/log.hpp"
 #include "duo/core/map_image.hpp"
 #include "duo/core/scenario.hpp"
-#include "duo/common/log.hpp"
-#include "yaml_fields.hpp"
 
 namespace duo::core {
 namespace {
 
-using yaml::Field;
-using yaml::Mapping;
+using config::Field;
+using config::Mapping;
 
 constexpr std::size_t kMaxFileBytes = 4u * 1024u * 1024u;
 constexpr double kDefaultResolution = 0.05;  // [m] when a size-only map gives none
@@ -80,7 +81,7 @@ OccupancyGrid read_map(const Mapping& map, const std::filesystem::path& base_dir
   if (image) {
     ImageThresholds thresholds;
     if (const auto f = map.optional("negate")) {
-      const int v = f->integer();
+      const long long v = f->integer();
       if (v != 0 && v != 1) f->fail("must be 0 or 1, got " + f->render());
       thresholds.negate = v == 1;
     }
@@ -88,9 +89,8 @@ OccupancyGrid read_map(const Mapping& map, const std::filesystem::path& base_dir
     if (const auto f = map.optional("free_thresh")) thresholds.free_thresh = fraction(*f);
     if (!(thresholds.free_thresh < thresholds.occupied_thresh)) {
       throw ScenarioError(map.self().file, "map.free_thresh",
-                          "must be below map.occupied_thresh (" +
-                              fmt(thresholds.occupied_thresh) + "), got " +
-                              fmt(thresholds.free_thresh));
+                          "must be below map.occupied_thresh (" + fmt(thresholds.occupied_thresh) +
+                              "), got " + fmt(thresholds.free_thresh));
     }
     const std::string name = image->text();
     const std::filesystem::path path = base_dir / name;
@@ -144,38 +144,35 @@ OccupancyGrid read_map(const Mapping& map, const std::filesystem::path& base_dir
   return grid;
 }
 
-void read_planner(const Mapping& planner, PlannerOptions& options) {
-  if (const auto f = planner.optional("N")) {
-    if (f->is_auto()) {
-      options.N.reset();
-    } else {
-      if (!f->node.IsScalar()) f->fail("expected a whole number or auto, got " + f->render());
-      options.N = f->integer();
-    }
+// The range net.search has when a file gives none: NetSpec's own, kept above the robots' width
+// (scenario.md: search > 2 r) for robots so large that its lower end would not be.
+NetSpec default_net(double robot_radius) {
+  NetSpec net;
+  net.search_min = std::max(net.search_min, 2.0 * robot_radius + 0.05);
+  net.search_max = std::max(net.search_max, 2.0 * net.search_min);
+  return net;
+}
+
+void read_net(const Field& field, const std::string& display_name, Scenario& s) {
+  s.net = default_net(s.robot_radius);
+  config::read_into(field, s.net);
+  if (s.net.length && !field.child("search").absent()) {
+    log::get("core")->warn("{}: net.search is ignored: net.length is fixed at {} m", display_name,
+                           *s.net.length);
   }
-  if (const auto f = planner.optional("safety_margin")) options.safety_margin = f->number();
-  if (const auto f = planner.optional("step_length_max")) options.step_length_max = f->number();
-  if (const auto f = planner.optional("step_turn_max")) options.step_turn_max = f->number();
-  if (const auto f = planner.optional("step_time")) options.step_time = f->number();
-  if (const auto f = planner.optional("iterations")) options.iterations = f->integer();
-  if (const auto f = planner.optional("expansion_cost")) {
-    const auto e = expansion_from_string(f->text());
-    if (!e) f->fail("expected u_shape, none or fixed, got " + f->render());
-    options.expansion = *e;
+}
+
+std::vector<ObjectSpec> read_objects(const Field& objects) {
+  std::vector<ObjectSpec> out;
+  for (const Field& item : objects.items()) {
+    const Mapping object(item, {"position", "size", "mass"});
+    ObjectSpec o;
+    o.position = point(object.required("position"));
+    if (const auto f = object.optional("size")) o.size = f->number();
+    if (const auto f = object.optional("mass")) o.mass = f->number();
+    out.push_back(o);
   }
-  if (const auto f = planner.optional("weights")) {
-    const Mapping w(*f, {"t1", "t2", "K1", "K2", "K3", "kd1", "kd2", "b1", "b2", "b3", "a1",
-                         "a2", "a3", "a4"});
-    Weights& out = options.weights;
-    const std::pair<const char*, double*> keys[] = {
-        {"t1", &out.t1},   {"t2", &out.t2},   {"K1", &out.K1}, {"K2", &out.K2},
-        {"K3", &out.K3},   {"kd1", &out.kd1}, {"kd2", &out.kd2}, {"b1", &out.b1},
-        {"b2", &out.b2},   {"b3", &out.b3},   {"a1", &out.a1}, {"a2", &out.a2},
-        {"a3", &out.a3},   {"a4", &out.a4}};
-    for (const auto& [key, value] : keys) {
-      if (const auto v = w.optional(key)) *value = v->number();
-    }
-  }
+  return out;
 }
 
 }  // namespace
@@ -185,32 +182,22 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& display
   if (yaml_text.size() > kMaxFileBytes) {
     throw ScenarioError(display_name, "", "the file is larger than 4 MiB");
   }
-  const Field root = yaml::load(yaml_text, display_name);
-  if (!root.node || root.node.IsNull()) throw ScenarioError(display_name, "", "the file is empty");
+  const Field root = config::load_text(yaml_text, display_name);
+  if (root.absent()) throw ScenarioError(display_name, "", "the file is empty");
   const Mapping top(root, {"name", "map", "objects", "start", "goal", "robot", "net", "planner"});
 
   Scenario s;
   s.name = top.required("name").text();
 
-  if (const auto f = top.optional("robot")) {
-    const Mapping robot(*f, {"radius"});
-    if (const auto r = robot.optional("radius")) s.robot_radius = r->number();
-  }
+  RobotSpec robot;
+  config::read_into(top.self().child("robot"), robot);
+  s.robot_radius = robot.radius;
 
-  s.grid = read_map(Mapping(top.required("map"),
-                            {"image", "resolution", "origin", "negate", "occupied_thresh",
-                             "free_thresh", "size", "obstacles"}),
-                    base_dir, s.obstacles);
-
-  const Field objects = top.required("objects");
-  for (const Field& item : objects.items()) {
-    const Mapping object(item, {"position", "size", "mass"});
-    ObjectSpec o;
-    o.position = point(object.required("position"));
-    if (const auto f = object.optional("size")) o.size = f->number();
-    if (const auto f = object.optional("mass")) o.mass = f->number();
-    s.objects.push_back(o);
-  }
+  s.grid = read_map(
+      Mapping(top.required("map"), {"image", "resolution", "origin", "negate", "occupied_thresh",
+                                    "free_thresh", "size", "obstacles"}),
+      base_dir, s.obstacles);
+  s.objects = read_objects(top.required("objects"));
 
   for (const char* which : {"start", "goal"}) {
     const Mapping poses(top.required(which), {"left", "right"});
@@ -219,38 +206,9 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& display
     (start ? s.start_right : s.goal_right) = pose(poses.required("right"));
   }
 
-  bool search_given = false;
-  if (const auto f = top.optional("net")) {
-    const Mapping net(*f, {"length", "search"});
-    if (const auto length = net.optional("length")) {
-      if (!length->is_auto()) {
-        if (!length->node.IsScalar()) length->fail("expected a number or auto, got " + length->render());
-        s.net.length = length->number();
-      }
-    }
-    if (const auto search = net.optional("search")) {
-      const auto v = search->numbers(2, "[shortest, longest]");
-      s.net.search_min = v[0];
-      s.net.search_max = v[1];
-      search_given = true;
-      if (s.net.length) {
-        log::get("core")->warn("{}: net.search is ignored: net.length is fixed at {} m",
-                               display_name, *s.net.length);
-      }
-    }
-  }
-  if (!search_given) {
-    // The default range, kept above the robots' own width (scenario.md: search > 2 r).
-    s.net.search_min = std::max(0.6, 2.0 * s.robot_radius + 0.05);
-    s.net.search_max = std::max(4.0, 2.0 * s.net.search_min);
-  }
-
+  read_net(top.self().child("net"), display_name, s);
   s.planner.safety_margin = s.robot_radius;  // gamma defaults to robot.radius
-  if (const auto f = top.optional("planner")) {
-    read_planner(Mapping(*f, {"N", "safety_margin", "step_length_max", "step_turn_max",
-                              "step_time", "iterations", "expansion_cost", "weights"}),
-                 s.planner);
-  }
+  config::read_into(top.self().child("planner"), s.planner);
 
   validate_and_finish(s, display_name);
   return s;
@@ -260,9 +218,8 @@ Scenario load_scenario(const std::filesystem::path& file) {
   const std::string display = file.string();
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec)) {
-    throw ScenarioError(display, "",
-                        std::filesystem::exists(file, ec) ? "is not a regular file"
-                                                          : "no such file");
+    throw ScenarioError(
+        display, "", std::filesystem::exists(file, ec) ? "is not a regular file" : "no such file");
   }
   if (std::filesystem::file_size(file, ec) > kMaxFileBytes) {
     throw ScenarioError(display, "", "the file is larger than 4 MiB");

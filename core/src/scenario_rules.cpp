@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "duo/common/config/fields.hpp"
 #include "duo/core/obstacle_distance.hpp"
 #include "duo/core/scenario.hpp"
 
@@ -32,18 +33,15 @@ class Rules {
     finite(key, v);
     if (!(v > 0)) fail(key, "must be positive, got " + fmt(v));
   }
-  void non_negative(const std::string& key, double v) const {
-    finite(key, v);
-    if (v < 0) fail(key, "must not be negative, got " + fmt(v));
-  }
   void finite_point(const std::string& key, const Vec2& p) const {
-    if (!p.allFinite()) fail(key, "must be finite numbers, got [" + fmt(p.x()) + ", " + fmt(p.y()) + "]");
+    if (!p.allFinite())
+      fail(key, "must be finite numbers, got [" + fmt(p.x()) + ", " + fmt(p.y()) + "]");
   }
+  // A rule across sections (net and robot), so it is stated here rather than in a field list.
   void net_length(const std::string& key, double v) const {
-    positive(key, v);
     if (!(v > 2 * s_.robot_radius)) {
-      fail(key, "must exceed 2 * robot.radius = " + fmt(2 * s_.robot_radius) + " m, got " +
-                    fmt(v) + " m");
+      fail(key, "must exceed 2 * robot.radius = " + fmt(2 * s_.robot_radius) + " m, got " + fmt(v) +
+                    " m");
     }
   }
 
@@ -63,10 +61,11 @@ class Rules {
 
   void pose(const std::string& key, Pose2& p) const {
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.phi)) {
-      fail(key, "must be finite numbers, got [" + fmt(p.x) + ", " + fmt(p.y) + ", " + fmt(p.phi) +
-                    "]");
+      fail(key,
+           "must be finite numbers, got [" + fmt(p.x) + ", " + fmt(p.y) + ", " + fmt(p.phi) + "]");
     }
-    if (!s_.grid.contains(p.position())) fail(key, fmt(p.position()) + " lies outside the map " + bounds());
+    if (!s_.grid.contains(p.position()))
+      fail(key, fmt(p.position()) + " lies outside the map " + bounds());
     p.phi = wrap_angle(p.phi);
     const double margin = s_.planner.safety_margin;
     const ObstacleHit hit = nearest_obstacle(s_.grid, p.position(), margin);
@@ -81,7 +80,8 @@ class Rules {
 
   std::string bounds() const {
     const Vec2 lo = s_.grid.origin(), hi = s_.grid.origin() + s_.grid.size_m();
-    return "[" + fmt(lo.x()) + ", " + fmt(hi.x()) + "] x [" + fmt(lo.y()) + ", " + fmt(hi.y()) + "]";
+    return "[" + fmt(lo.x()) + ", " + fmt(hi.x()) + "] x [" + fmt(lo.y()) + ", " + fmt(hi.y()) +
+           "]";
   }
 
   static std::string objects_of(const Circle& c) {
@@ -110,39 +110,6 @@ bool valid_name(const std::string& name) {
 
 }  // namespace
 
-namespace {
-// The refusal is one line of stderr, whatever a file puts in its key names or values.
-std::string one_line(std::string s) {
-  for (auto& c : s) {
-    if (c == '\n' || c == '\r') c = ' ';
-  }
-  return s;
-}
-}  // namespace
-
-ScenarioError::ScenarioError(const std::string& file, const std::string& key_path,
-                             const std::string& what)
-    : std::runtime_error(one_line("error: " + file + (key_path.empty() ? "" : ": " + key_path) +
-                                  ": " + what)),
-      file_(file),
-      key_path_(key_path) {}
-
-const char* to_string(ExpansionCost e) {
-  switch (e) {
-    case ExpansionCost::kUShape: return "u_shape";
-    case ExpansionCost::kNone: return "none";
-    case ExpansionCost::kFixed: return "fixed";
-  }
-  return "?";
-}
-
-std::optional<ExpansionCost> expansion_from_string(const std::string& s) {
-  if (s == "u_shape") return ExpansionCost::kUShape;
-  if (s == "none") return ExpansionCost::kNone;
-  if (s == "fixed") return ExpansionCost::kFixed;
-  return std::nullopt;
-}
-
 void validate_and_finish(Scenario& s, const std::string& display_name) {
   const Rules rules(s, display_name);
   if (!valid_name(s.name)) {
@@ -150,35 +117,16 @@ void validate_and_finish(Scenario& s, const std::string& display_name) {
   }
   if (s.grid.width() <= 0 || s.grid.height() <= 0) rules.fail("map", "the map is empty");
 
-  rules.positive("robot.radius", s.robot_radius);
-
-  // Planner options (the YAML reader checked their types; these are their ranges).
+  // The ranges of the options (their field lists in scenario.hpp), as the reader applies them.
+  config::validate(RobotSpec{s.robot_radius}, display_name, "robot");
+  config::validate(s.net, display_name, "net");
+  config::validate(s.planner, display_name, "planner");
   const PlannerOptions& p = s.planner;
-  if (p.N && *p.N < 2) rules.fail("planner.N", "must be at least 2, got " + std::to_string(*p.N));
-  rules.positive("planner.safety_margin", p.safety_margin);
-  rules.positive("planner.step_length_max", p.step_length_max);
-  rules.positive("planner.step_turn_max", p.step_turn_max);
-  rules.positive("planner.step_time", p.step_time);
-  if (p.iterations < 1) {
-    rules.fail("planner.iterations", "must be at least 1, got " + std::to_string(p.iterations));
-  }
-  const Weights& w = p.weights;
-  const std::pair<const char*, double> weights[] = {
-      {"t1", w.t1}, {"t2", w.t2}, {"K1", w.K1}, {"K2", w.K2}, {"K3", w.K3},
-      {"kd1", w.kd1}, {"kd2", w.kd2}, {"b1", w.b1}, {"b2", w.b2}, {"b3", w.b3},
-      {"a1", w.a1}, {"a2", w.a2}, {"a3", w.a3}, {"a4", w.a4}};
-  for (const auto& [key, value] : weights) {
-    rules.non_negative(std::string("planner.weights.") + key, value);
-  }
 
-  // The net.
+  // The net spans more than the two robots side by side.
   if (s.net.length) rules.net_length("net.length", *s.net.length);
   rules.net_length("net.search", s.net.search_min);
   rules.net_length("net.search", s.net.search_max);
-  if (!(s.net.search_min < s.net.search_max)) {
-    rules.fail("net.search", "must be increasing, got [" + fmt(s.net.search_min) + ", " +
-                                 fmt(s.net.search_max) + "]");
-  }
 
   for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
     const std::string key = "map.obstacles[" + std::to_string(i) + "]";
@@ -215,9 +163,8 @@ void validate_and_finish(Scenario& s, const std::string& display_name) {
   const double span = s.net.length.value_or(s.net.search_max);
   for (const Circle& c : s.circles) {
     const std::string key = "objects[" + std::to_string(c.objects.front()) + "]";
-    const std::string who = c.objects.size() == 1
-                                ? "its circle"
-                                : "the circle of " + Rules::objects_of(c);
+    const std::string who =
+        c.objects.size() == 1 ? "its circle" : "the circle of " + Rules::objects_of(c);
     const ObstacleHit hit = nearest_obstacle(s.grid, c.center, c.radius);
     if (hit.distance <= c.radius) {
       rules.fail(key, who + " (centre " + fmt(c.center) + ", radius " + fmt(c.radius) +
@@ -225,8 +172,8 @@ void validate_and_finish(Scenario& s, const std::string& display_name) {
     }
     if (2 * c.radius > span) {
       rules.fail(s.net.length ? "net.length" : "net.search",
-                 "the net (" + fmt(span) + " m) cannot span the circle of " +
-                     Rules::objects_of(c) + " (" + fmt(2 * c.radius) + " m across)");
+                 "the net (" + fmt(span) + " m) cannot span the circle of " + Rules::objects_of(c) +
+                     " (" + fmt(2 * c.radius) + " m across)");
     }
   }
 }

@@ -113,6 +113,22 @@ TEST(ScenarioReader, DefaultsNetToAutoOverTheDefaultRange) {
   EXPECT_DOUBLE_EQ(a.net.search_max, 2.5);
 }
 
+TEST(ScenarioReader, DefaultsTheRadiusToTheRobotDescription) {
+  const Scenario s = parse_scenario(replace(kBase, "robot: {radius: 0.21}\n", ""), "t.yaml");
+  EXPECT_EQ(s.robot_radius, duo::RobotDescription{}.radius);
+  EXPECT_EQ(s.planner.safety_margin, s.robot_radius) << "gamma defaults to robot.radius";
+}
+
+TEST(ScenarioReader, KeepsTheDefaultSearchAboveALargeRobot) {
+  // 2 r = 0.8 m > 0.6 m: the range starts at 2 r + 0.05 and ends at least twice that.
+  const Scenario s = parse_scenario(
+      replace(replace(kBase, "robot: {radius: 0.21}", "robot: {radius: 0.4}"),
+              "net: {length: 1.45}", "planner: {safety_margin: 0.21}"),
+      "t.yaml");
+  EXPECT_DOUBLE_EQ(s.net.search_min, 0.85);
+  EXPECT_DOUBLE_EQ(s.net.search_max, 4.0);
+}
+
 TEST(ScenarioReader, WrapsHeadings) {
   const Scenario s =
       parse_scenario(replace(kBase, "left:  [4.4, 1.8, 0.0]", "left:  [4.4, 1.8, 6.5]"), "t.yaml");
@@ -174,7 +190,7 @@ INSTANTIATE_TEST_SUITE_P(
                "goal.left: (2.5, 2.4) lies 0.2 m from the obstacle map.obstacles[0]"},
         Broken{"left:  [4.4, 1.8, 0.0]", "left:  [2.5, 2.7, 0.0]",
                "goal.left: (2.5, 2.7) lies inside the obstacle map.obstacles[0]"},
-        Broken{"robot: {radius: 0.21}", "robot: {radius: -1}", "robot.radius: must be positive"},
+        Broken{"robot: {radius: 0.21}", "robot: {radius: -1}", "robot.radius: must be > 0 m, got -1"},
         Broken{"net: {length: 1.45}", "net: {length: 0.42}",
                "net.length: must exceed 2 * robot.radius = 0.42 m, got 0.42 m"},
         Broken{"net: {length: 1.45}", "net: {length: auto, search: [0.3, 2.0]}",
@@ -184,19 +200,19 @@ INSTANTIATE_TEST_SUITE_P(
         Broken{"net: {length: 1.45}", "net: {length: auto, search: [0.45, 0.48]}",
                "net.search: the net (0.48 m) cannot span the circle of objects[0]"},
         Broken{"net: {length: 1.45}", "net: {length: 1.45}\nplanner: {N: 1}",
-               "planner.N: must be at least 2"},
+               "planner.N: must be >= 2, got 1"},
         Broken{"net: {length: 1.45}", "net: {length: 1.45}\nplanner: {N: 2.5}",
                "planner.N: expected a whole number"},
         Broken{"net: {length: 1.45}", "net: {length: 1.45}\nplanner: {step_time: 0}",
-               "planner.step_time: must be positive"},
+               "planner.step_time: must be > 0 s, got 0"},
         Broken{"net: {length: 1.45}", "net: {length: 1.45}\nplanner: {iterations: 0}",
-               "planner.iterations: must be at least 1"},
+               "planner.iterations: must be >= 1, got 0"},
         Broken{"net: {length: 1.45}", "net: {length: 1.45}\nplanner: {expansion_cost: wide}",
-               "planner.expansion_cost: expected u_shape, none or fixed, got wide"},
+               "planner.expansion_cost: must be one of u_shape, none, fixed, got wide"},
         Broken{"net: {length: 1.45}", "net: {length: 1.45}\nplanner: {weights: {K4: 1}}",
                "planner.weights.K4: unknown key"},
         Broken{"net: {length: 1.45}", "net: {length: 1.45}\nplanner: {weights: {K1: -1}}",
-               "planner.weights.K1: must not be negative"},
+               "planner.weights.K1: must be >= 0, got -1"},
         Broken{"net: {length: 1.45}", "net: {length: 1.45}\nplanner: {safety_margin: .nan}",
                "planner.safety_margin: must be a finite number"},
         Broken{"{position: [1.6, 1.5]}", "{position: [2.5, 2.4]}",
@@ -350,6 +366,29 @@ TEST(ValidateAndFinish, RunsTheRulesOnAScenarioBuiltInMemory) {
   }
   Scenario empty;
   EXPECT_THROW(validate_and_finish(empty, "request"), ScenarioError);
+}
+
+TEST(ValidateAndFinish, AppliesTheOptionsFieldListsToAScenarioBuiltInMemory) {
+  const auto refused = [](Scenario s) -> std::string {
+    try {
+      validate_and_finish(s, "request");
+    } catch (const ScenarioError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  Scenario s = parse_scenario(kBase, "t.yaml");
+  s.planner.N = 1;
+  EXPECT_EQ(refused(s), "error: request: planner.N: must be >= 2, got 1");
+  s = parse_scenario(kBase, "t.yaml");
+  s.planner.weights.b2 = -3;
+  EXPECT_EQ(refused(s), "error: request: planner.weights.b2: must be >= 0, got -3");
+  s = parse_scenario(kBase, "t.yaml");
+  s.net.search_min = 5.0;
+  EXPECT_EQ(refused(s), "error: request: net.search: must be increasing, got [5, 4]");
+  s = parse_scenario(kBase, "t.yaml");
+  s.robot_radius = std::nan("");
+  EXPECT_THAT(refused(s), HasSubstr("error: request: robot.radius: must be a finite number"));
 }
 
 TEST(ValidateAndFinish, PaintsTheBoxesOfAScenarioBuiltInMemory) {

@@ -1,12 +1,15 @@
 #pragma once
 // A gathering task, as ../shared/spec/scenario.md defines it, once read and validated.
 
+#include <array>
 #include <filesystem>
 #include <optional>
-#include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "duo/common/config/fields.hpp"
+#include "duo/common/robot_description.hpp"
 #include "duo/core/geometry.hpp"
 #include "duo/core/grid.hpp"
 
@@ -33,8 +36,17 @@ struct Circle {
 };
 
 enum class ExpansionCost { kUShape, kNone, kFixed };
-const char* to_string(ExpansionCost e);  // "u_shape" | "none" | "fixed"
-std::optional<ExpansionCost> expansion_from_string(const std::string& s);
+//! The one list of the expansion costs' names (scenario.md's planner.expansion_cost).
+constexpr auto enum_table(ExpansionCost) {
+  return std::array{std::pair{ExpansionCost::kUShape, "u_shape"},  // the paper's Eq. 8
+                    std::pair{ExpansionCost::kNone, "none"},       // Baseline 1
+                    std::pair{ExpansionCost::kFixed, "fixed"}};    // Baseline 2
+}
+inline const char* to_string(ExpansionCost e) { return config::enum_name(e); }
+
+// The field lists below are the rules of scenario.md for the options a scenario file and a
+// planning request share: the scenario reader reads them (config::read_into) and the request
+// codec and validate_and_finish check them (config::validate), so each range is stated once.
 
 //! Weights of the paper's Eqs. 4-10 (defaults: Sec. IV-A).
 struct Weights {
@@ -43,23 +55,80 @@ struct Weights {
   double kd1{20}, kd2{15};
   double b1{110}, b2{110}, b3{1};
   double a1{1}, a2{1}, a3{1}, a4{1};
+
+  template <typename Archive>
+  void describe(Archive& a) {
+    // A negative weight would reward what it should penalise.
+    const auto w = config::Rule::non_negative();
+    a.field("t1", t1, "", w, "distance travelled, Eq. 4");
+    a.field("t2", t2, "", w, "distance travelled, Eq. 4");
+    a.field("K1", K1, "", w, "inside the inflated map, Eq. 5");
+    a.field("K2", K2, "", w, "inside an object circle, Eq. 6");
+    a.field("K3", K3, "", w, "net length outside its band, Eq. 8");
+    a.field("kd1", kd1, "", w, "net expansion, Eq. 8");
+    a.field("kd2", kd2, "", w, "net expansion, Eq. 8");
+    a.field("b1", b1, "", w, "smoothness (accelerations), Eq. 9");
+    a.field("b2", b2, "", w, "smoothness (accelerations), Eq. 9");
+    a.field("b3", b3, "", w, "smoothness (accelerations), Eq. 9");
+    a.field("a1", a1, "", w, "Eq. 10: the smoothness term");
+    a.field("a2", a2, "", w, "Eq. 10: the distance term");
+    a.field("a3", a3, "", w, "Eq. 10: the obstacle terms");
+    a.field("a4", a4, "", w, "Eq. 10: the expansion term");
+  }
 };
 
 struct PlannerOptions {
-  std::optional<int> N;         // points per trajectory; nullopt = "auto"
-  double safety_margin{0.21};   // gamma; defaults to robot.radius
-  double step_length_max{0.05}; // Delta L_max [m]
-  double step_turn_max{0.1};    // Delta phi_max [rad]
-  double step_time{0.2};        // [s]
-  int iterations{8};            // N_total of Algorithm 1
+  std::optional<int> N;                             // points per trajectory; nullopt = "auto"
+  double safety_margin{RobotDescription{}.radius};  // gamma; a scenario defaults it to its radius
+  double step_length_max{0.05};                     // Delta L_max [m]
+  double step_turn_max{0.1};                        // Delta phi_max [rad]
+  double step_time{0.2};                            // [s]
+  int iterations{8};                                // N_total of Algorithm 1
   ExpansionCost expansion{ExpansionCost::kUShape};
   Weights weights;
+
+  template <typename Archive>
+  void describe(Archive& a) {
+    using config::Rule;
+    a.field("N", N, "", Rule::at_least(2), "points per robot trajectory; auto sizes it");
+    a.field("safety_margin", safety_margin, "m", Rule::positive(), "gamma");
+    a.field("step_length_max", step_length_max, "m", Rule::positive(), "Delta L_max per step");
+    a.field("step_turn_max", step_turn_max, "rad", Rule::positive(), "Delta phi_max per step");
+    a.field("step_time", step_time, "s", Rule::positive(), "between consecutive points");
+    a.field("iterations", iterations, "", Rule::at_least(1), "N_total of Algorithm 1");
+    a.field("expansion_cost", expansion, "", {}, "u_shape (Eq. 8), none or fixed (Baselines)");
+    a.section("weights", weights, "the paper's Eqs. 4-10");
+  }
 };
 
 struct NetSpec {
   std::optional<double> length;  // d_max [m]; nullopt = "auto"
   double search_min{0.6};        // with auto: the range the estimate may choose from [m]
   double search_max{4.0};
+
+  template <typename Archive>
+  void describe(Archive& a) {
+    using config::Rule;
+    a.field("length", length, "m", Rule::positive(), "d_max, or auto: the planner estimates it");
+    // The file writes the range as one list [shortest, longest]; the struct keeps its ends.
+    std::array<double, 2> search{search_min, search_max};
+    a.field("search", search, "m", Rule::positive(), "with auto: the lengths it may choose from");
+    search_min = search[0];
+    search_max = search[1];
+    a.check(search_min < search_max, "search",
+            "must be increasing, got [" + config::format_number(search_min) + ", " +
+                config::format_number(search_max) + "]");
+  }
+};
+
+//! The `robot:` section of a scenario: only the robot's size matters to a task.
+struct RobotSpec {
+  double radius{RobotDescription{}.radius};  // the one default: the robot description's
+
+  template <typename Archive>
+  void describe(Archive& a) {
+    a.field("radius", radius, "m", config::Rule::positive(), "circumscribed radius of one robot");
+  }
 };
 
 struct Scenario {
@@ -68,25 +137,17 @@ struct Scenario {
   OccupancyGrid grid;            // image and/or size, with the boxes painted on
   std::vector<Box> obstacles;    // the boxes as written (the grid already holds them)
   std::vector<ObjectSpec> objects;
-  std::vector<Circle> circles;   // merged, as scenario.md says
+  std::vector<Circle> circles;  // merged, as scenario.md says
   Pose2 start_left, start_right, goal_left, goal_right;
-  double robot_radius{0.21};
+  double robot_radius{RobotSpec{}.radius};
   NetSpec net;
   PlannerOptions planner;
 };
 
 //! A refused scenario: what() is the one line of scenario.md,
-//! "error: <file>: <key path>: <what is wrong>".
-class ScenarioError : public std::runtime_error {
- public:
-  ScenarioError(const std::string& file, const std::string& key_path, const std::string& what);
-  const std::string& file() const { return file_; }
-  const std::string& key_path() const { return key_path_; }
-
- private:
-  std::string file_;
-  std::string key_path_;
-};
+//! "error: <file>: <key path>: <what is wrong>" -- the refusal of every reader, so one catch
+//! serves a scenario and a config file alike.
+using ScenarioError = config::ConfigError;
 
 //! Reads and validates a scenario file (images are resolved relative to it).
 //! Throws ScenarioError naming the file, the key path and the fault.
