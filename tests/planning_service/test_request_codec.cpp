@@ -77,8 +77,8 @@ TEST(RequestCodec, NonFiniteNumbersAreRefusedByField) {
   b.start_left().phi(std::numeric_limits<double>::infinity());
   expect_refused(b, "start_left.phi");
   auto c = encode_request(lab8(), "x");
-  c.weights()[5] = nan;
-  expect_refused(c, "weights[5]");
+  c.weights()[5] = nan;  // kd1, refused by the field list a scenario's planner: follows
+  expect_refused(c, "error: request x: planner.weights.kd1: must be a finite number");
   auto d = encode_request(lab8(), "x");
   d.grid_resolution(nan);
   expect_refused(d, "grid_resolution");
@@ -97,6 +97,25 @@ TEST(RequestCodec, HugeNAndIterationsAreRefused) {
   auto d = encode_request(lab8(), "x");
   d.expansion("wobbly");
   expect_refused(d, "expansion");
+}
+
+TEST(RequestCodec, PlannerNetAndRobotFollowTheScenarioFileFieldLists) {
+  auto a = encode_request(lab8(), "x");
+  a.n_points(1);
+  expect_refused(a, "error: request x: planner.N: must be >= 2, got 1");
+  auto b = encode_request(lab8(), "x");
+  b.step_time(0);
+  expect_refused(b, "error: request x: planner.step_time: must be > 0 s, got 0");
+  auto c = encode_request(lab8(), "x");
+  c.weights()[13] = -1;
+  expect_refused(c, "error: request x: planner.weights.a4: must be >= 0, got -1");
+  auto d = encode_request(lab8(), "x");
+  d.net_search_min(3.5);
+  d.net_search_max(1.0);
+  expect_refused(d, "error: request x: net.search: must be increasing, got [3.5, 1]");
+  auto e = encode_request(lab8(), "x");
+  e.robot_radius(-0.2);
+  expect_refused(e, "error: request x: robot.radius: must be > 0 m, got -0.2");
 }
 
 TEST(RequestCodec, ScenarioRulesApplyToRequestsToo) {

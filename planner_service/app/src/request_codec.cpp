@@ -1,13 +1,26 @@
 #include "duo/planner_service/request_codec.hpp"
 
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <string>
+#include <tuple>
+#include <utility>
+#include <vector>
+
+#include "duo/common/config/fields.hpp"
 
 namespace duo::planner_service {
 namespace {
 
-// The order of PlanTask_Request.weights.
-constexpr int kWeightCount = 14;
+// The order of PlanTask_Request.weights (PlanTask.idl), for encoding and decoding alike.
+template <typename W>  // core::Weights or const core::Weights
+auto weight_slots(W& w) {
+  return std::array{&w.t1, &w.t2, &w.K1, &w.K2, &w.K3, &w.kd1, &w.kd2,
+                    &w.b1, &w.b2, &w.b3, &w.a1, &w.a2, &w.a3,  &w.a4};
+}
+using WeightSlots = decltype(weight_slots(std::declval<core::Weights&>()));
+constexpr std::size_t kWeightCount = std::tuple_size_v<WeightSlots>;
 
 void check_finite(double v, const std::string& field) {
   if (!std::isfinite(v)) throw BadRequest(field + ": must be a finite number");
@@ -29,33 +42,177 @@ duo_msgs::msg::Pose2D pose_msg(const core::Pose2& p) {
 }
 
 std::vector<double> weights_vector(const core::Weights& w) {
-  return {w.t1, w.t2, w.K1, w.K2, w.K3, w.kd1, w.kd2, w.b1, w.b2, w.b3, w.a1, w.a2, w.a3, w.a4};
+  std::vector<double> out;
+  for (const double* v : weight_slots(w)) out.push_back(*v);
+  return out;
 }
 
-core::Weights weights_struct(const std::vector<double>& v) {
-  core::Weights w;
-  double* out[] = {&w.t1, &w.t2, &w.K1, &w.K2, &w.K3, &w.kd1, &w.kd2,
-                   &w.b1, &w.b2, &w.b3, &w.a1, &w.a2, &w.a3, &w.a4};
-  for (int i = 0; i < kWeightCount; ++i) {
-    check_finite(v[i], "weights[" + std::to_string(i) + "]");
-    *out[i] = v[i];
+// --- the steps of decode_request, in the order they run -------------------------------------
+
+// Sizes and the service's limits: nothing the request asks for is allocated before this.
+void check_grid_size(const duo_msgs::srv::PlanTask_Request& r, const RequestLimits& limits) {
+  const auto& info = r.grid().info();
+  const std::uint64_t cells = static_cast<std::uint64_t>(info.width()) * info.height();
+  if (info.width() == 0 || info.height() == 0) {
+    throw BadRequest("grid: width and height must be positive");
   }
-  return w;
+  if (cells > static_cast<std::uint64_t>(limits.max_grid_cells)) {
+    throw BadRequest("grid: " + std::to_string(info.width()) + "x" + std::to_string(info.height()) +
+                     " = " + std::to_string(cells) + " cells exceeds the service's limit of " +
+                     std::to_string(limits.max_grid_cells));
+  }
+  if (r.grid().data().size() != cells) {
+    throw BadRequest("grid.data: " + std::to_string(r.grid().data().size()) +
+                     " cells, but width x height is " + std::to_string(cells));
+  }
+}
+
+void check_counts(const duo_msgs::srv::PlanTask_Request& r, const RequestLimits& limits) {
+  if (r.objects().size() > static_cast<std::size_t>(limits.max_objects)) {
+    throw BadRequest("objects: " + std::to_string(r.objects().size()) +
+                     " exceeds the service's limit of " + std::to_string(limits.max_objects));
+  }
+  if (r.obstacles().size() > static_cast<std::size_t>(limits.max_obstacles)) {
+    throw BadRequest("obstacles: " + std::to_string(r.obstacles().size()) +
+                     " exceeds the service's limit of " + std::to_string(limits.max_obstacles));
+  }
+  if (r.n_points() < 0 || r.n_points() > limits.max_N) {
+    throw BadRequest("n_points: " + std::to_string(r.n_points()) + " is outside [0, " +
+                     std::to_string(limits.max_N) + "] (0 = auto)");
+  }
+  if (r.iterations() < 1 || r.iterations() > limits.max_iterations) {
+    throw BadRequest("iterations: " + std::to_string(r.iterations()) + " is outside [1, " +
+                     std::to_string(limits.max_iterations) + "]");
+  }
+  if (r.weights().size() != kWeightCount) {
+    throw BadRequest("weights: expected " + std::to_string(kWeightCount) + " values, got " +
+                     std::to_string(r.weights().size()));
+  }
+  if (r.max_time() < 0 || !std::isfinite(r.max_time())) {
+    throw BadRequest("max_time: must be a finite number >= 0");
+  }
+}
+
+// The options a scenario's robot:, net: and planner: sections hold, checked by the same field
+// lists as a file's (scenario.hpp). Throws config::ConfigError.
+core::PlannerOptions decode_planner(const duo_msgs::srv::PlanTask_Request& r,
+                                    const std::string& where) {
+  core::PlannerOptions p;
+  if (r.n_points() > 0) p.N = r.n_points();
+  p.safety_margin = r.safety_margin();
+  p.step_length_max = r.step_length_max();
+  p.step_turn_max = r.step_turn_max();
+  p.step_time = r.step_time();
+  p.iterations = r.iterations();
+  const auto expansion = config::enum_from_name<core::ExpansionCost>(r.expansion());
+  if (!expansion) {
+    throw BadRequest("expansion: must be one of " + config::enum_names<core::ExpansionCost>() +
+                     ", got '" + r.expansion() + "'");
+  }
+  p.expansion = *expansion;
+  const auto slots = weight_slots(p.weights);
+  for (std::size_t i = 0; i < kWeightCount; ++i) *slots[i] = r.weights()[i];
+  config::validate(p, where, "planner");
+  return p;
+}
+
+core::NetSpec decode_net(const duo_msgs::srv::PlanTask_Request& r, const std::string& where) {
+  core::NetSpec net;
+  if (!r.net_auto()) net.length = r.net_length();
+  net.search_min = r.net_search_min();
+  net.search_max = r.net_search_max();
+  config::validate(net, where, "net");
+  return net;
+}
+
+double decode_robot_radius(const duo_msgs::srv::PlanTask_Request& r, const std::string& where) {
+  const core::RobotSpec robot{r.robot_radius()};
+  config::validate(robot, where, "robot");
+  return robot.radius;
+}
+
+core::OccupancyGrid decode_grid(const duo_msgs::srv::PlanTask_Request& r) {
+  const auto& info = r.grid().info();
+  const double res = r.grid_resolution();
+  check_finite(res, "grid_resolution");
+  check_finite(info.origin().position().x(), "grid.info.origin.position.x");
+  check_finite(info.origin().position().y(), "grid.info.origin.position.y");
+  if (!(res > 0)) throw BadRequest("grid_resolution: must be positive");
+  core::OccupancyGrid grid;
+  try {
+    grid = core::OccupancyGrid(static_cast<int>(info.width()), static_cast<int>(info.height()), res,
+                               {info.origin().position().x(), info.origin().position().y()});
+  } catch (const std::invalid_argument& e) {
+    throw BadRequest(std::string("grid: ") + e.what());
+  }
+  for (std::uint32_t iy = 0; iy < info.height(); ++iy) {
+    for (std::uint32_t ix = 0; ix < info.width(); ++ix) {
+      // ROS 2 occupancy: 0 free, 100 occupied, -1 unknown; as map_server, unknown is an
+      // obstacle to us (scenario.md), and so is anything above zero.
+      const auto v = r.grid().data()[static_cast<std::size_t>(iy) * info.width() + ix];
+      if (v != 0) grid.set_occupied(static_cast<int>(ix), static_cast<int>(iy), true);
+    }
+  }
+  return grid;
+}
+
+std::vector<core::Box> decode_obstacles(const duo_msgs::srv::PlanTask_Request& r) {
+  std::vector<core::Box> boxes;
+  for (std::size_t i = 0; i < r.obstacles().size(); ++i) {
+    const auto& b = r.obstacles()[i];
+    const std::string f = "obstacles[" + std::to_string(i) + "]";
+    check_finite(b.center_x(), f + ".center_x");
+    check_finite(b.center_y(), f + ".center_y");
+    check_finite(b.width(), f + ".width");
+    check_finite(b.height(), f + ".height");
+    boxes.push_back({{b.center_x(), b.center_y()}, {b.width(), b.height()}});
+  }
+  return boxes;
+}
+
+std::vector<core::ObjectSpec> decode_objects(const duo_msgs::srv::PlanTask_Request& r) {
+  std::vector<core::ObjectSpec> objects;
+  for (std::size_t i = 0; i < r.objects().size(); ++i) {
+    const auto& o = r.objects()[i];
+    const std::string f = "objects[" + std::to_string(i) + "]";
+    check_finite(o.x(), f + ".x");
+    check_finite(o.y(), f + ".y");
+    check_finite(o.size(), f + ".size");
+    check_finite(o.mass(), f + ".mass");
+    core::ObjectSpec spec;
+    spec.position = {o.x(), o.y()};
+    spec.size = o.size();
+    if (o.mass() >= 0) spec.mass = o.mass();  // -1: the simulator's default
+    objects.push_back(spec);
+  }
+  return objects;
+}
+
+core::Scenario decode_scenario(const duo_msgs::srv::PlanTask_Request& r,
+                               const RequestLimits& limits) {
+  check_grid_size(r, limits);
+  check_counts(r, limits);
+  const std::string where = "request " + r.request_id();
+  core::Scenario s;
+  s.name = r.name();
+  s.robot_radius = decode_robot_radius(r, where);
+  s.net = decode_net(r, where);
+  s.planner = decode_planner(r, where);
+  s.grid = decode_grid(r);
+  s.obstacles = decode_obstacles(r);  // validate_and_finish paints them onto the grid
+  s.objects = decode_objects(r);
+  s.start_left = pose(r.start_left(), "start_left");
+  s.start_right = pose(r.start_right(), "start_right");
+  s.goal_left = pose(r.goal_left(), "goal_left");
+  s.goal_right = pose(r.goal_right(), "goal_right");
+  core::validate_and_finish(s, where);  // every rule of scenario.md, as for a file
+  return s;
 }
 
 }  // namespace
 
-void RequestLimits::validate() const {
-  if (max_grid_cells == 0) throw std::invalid_argument("max_grid_cells must be positive");
-  if (max_objects <= 0) throw std::invalid_argument("max_objects must be positive");
-  if (max_obstacles < 0) throw std::invalid_argument("max_obstacles must be >= 0");
-  if (max_N < 3) throw std::invalid_argument("max_N must be at least 3");
-  if (max_iterations < 1) throw std::invalid_argument("max_iterations must be at least 1");
-  if (!(max_planning_time_s > 0)) throw std::invalid_argument("max_planning_time_s must be > 0");
-}
-
 duo_msgs::srv::PlanTask_Request encode_request(const core::Scenario& s,
-                                              const std::string& request_id, double max_time_s) {
+                                               const std::string& request_id, double max_time_s) {
   duo_msgs::srv::PlanTask_Request r;
   r.request_id(request_id);
   r.name(s.name);
@@ -113,125 +270,11 @@ duo_msgs::srv::PlanTask_Request encode_request(const core::Scenario& s,
 
 core::Scenario decode_request(const duo_msgs::srv::PlanTask_Request& r,
                               const RequestLimits& limits) {
-  // Sizes and limits first: nothing the request asks for is allocated before it is checked.
-  const auto& info = r.grid().info();
-  const std::uint64_t cells = static_cast<std::uint64_t>(info.width()) * info.height();
-  if (info.width() == 0 || info.height() == 0) throw BadRequest("grid: width and height must be positive");
-  if (cells > limits.max_grid_cells) {
-    throw BadRequest("grid: " + std::to_string(info.width()) + "x" + std::to_string(info.height()) +
-                     " = " + std::to_string(cells) + " cells exceeds the service's limit of " +
-                     std::to_string(limits.max_grid_cells));
-  }
-  if (r.grid().data().size() != cells) {
-    throw BadRequest("grid.data: " + std::to_string(r.grid().data().size()) +
-                     " cells, but width x height is " + std::to_string(cells));
-  }
-  if (r.objects().size() > static_cast<std::size_t>(limits.max_objects)) {
-    throw BadRequest("objects: " + std::to_string(r.objects().size()) +
-                     " exceeds the service's limit of " + std::to_string(limits.max_objects));
-  }
-  if (r.obstacles().size() > static_cast<std::size_t>(limits.max_obstacles)) {
-    throw BadRequest("obstacles: " + std::to_string(r.obstacles().size()) +
-                     " exceeds the service's limit of " + std::to_string(limits.max_obstacles));
-  }
-  if (r.n_points() < 0 || r.n_points() > limits.max_N) {
-    throw BadRequest("n_points: " + std::to_string(r.n_points()) + " is outside [0, " +
-                     std::to_string(limits.max_N) + "] (0 = auto)");
-  }
-  if (r.iterations() < 1 || r.iterations() > limits.max_iterations) {
-    throw BadRequest("iterations: " + std::to_string(r.iterations()) + " is outside [1, " +
-                     std::to_string(limits.max_iterations) + "]");
-  }
-  if (r.weights().size() != kWeightCount) {
-    throw BadRequest("weights: expected " + std::to_string(kWeightCount) + " values, got " +
-                     std::to_string(r.weights().size()));
-  }
-  if (r.max_time() < 0 || !std::isfinite(r.max_time())) {
-    throw BadRequest("max_time: must be a finite number >= 0");
-  }
-  const double res = r.grid_resolution();
-  check_finite(res, "grid_resolution");
-  check_finite(info.origin().position().x(), "grid.info.origin.position.x");
-  check_finite(info.origin().position().y(), "grid.info.origin.position.y");
-  if (!(res > 0)) throw BadRequest("grid_resolution: must be positive");
-
-  core::Scenario s;
-  s.name = r.name();
   try {
-    s.grid = core::OccupancyGrid(static_cast<int>(info.width()), static_cast<int>(info.height()),
-                                 res, {info.origin().position().x(), info.origin().position().y()});
-  } catch (const std::invalid_argument& e) {
-    throw BadRequest(std::string("grid: ") + e.what());
+    return decode_scenario(r, limits);
+  } catch (const config::ConfigError& e) {
+    throw BadRequest(e.what());  // the scenario reader's one line, naming the key
   }
-  for (std::uint32_t iy = 0; iy < info.height(); ++iy) {
-    for (std::uint32_t ix = 0; ix < info.width(); ++ix) {
-      // ROS 2 occupancy: 0 free, 100 occupied, -1 unknown; as map_server, unknown is an
-      // obstacle to us (scenario.md), and so is anything above zero.
-      const auto v = r.grid().data()[static_cast<std::size_t>(iy) * info.width() + ix];
-      if (v != 0) s.grid.set_occupied(static_cast<int>(ix), static_cast<int>(iy), true);
-    }
-  }
-  for (std::size_t i = 0; i < r.obstacles().size(); ++i) {
-    const auto& b = r.obstacles()[i];
-    const std::string f = "obstacles[" + std::to_string(i) + "]";
-    check_finite(b.center_x(), f + ".center_x");
-    check_finite(b.center_y(), f + ".center_y");
-    check_finite(b.width(), f + ".width");
-    check_finite(b.height(), f + ".height");
-    s.obstacles.push_back({{b.center_x(), b.center_y()}, {b.width(), b.height()}});
-    s.grid.paint_box(s.obstacles.back().center, s.obstacles.back().size);
-  }
-  for (std::size_t i = 0; i < r.objects().size(); ++i) {
-    const auto& o = r.objects()[i];
-    const std::string f = "objects[" + std::to_string(i) + "]";
-    check_finite(o.x(), f + ".x");
-    check_finite(o.y(), f + ".y");
-    check_finite(o.size(), f + ".size");
-    check_finite(o.mass(), f + ".mass");
-    core::ObjectSpec spec;
-    spec.position = {o.x(), o.y()};
-    spec.size = o.size();
-    if (o.mass() >= 0) spec.mass = o.mass();
-    s.objects.push_back(spec);
-  }
-  s.start_left = pose(r.start_left(), "start_left");
-  s.start_right = pose(r.start_right(), "start_right");
-  s.goal_left = pose(r.goal_left(), "goal_left");
-  s.goal_right = pose(r.goal_right(), "goal_right");
-  check_finite(r.robot_radius(), "robot_radius");
-  s.robot_radius = r.robot_radius();
-  check_finite(r.net_search_min(), "net_search_min");
-  check_finite(r.net_search_max(), "net_search_max");
-  s.net.search_min = r.net_search_min();
-  s.net.search_max = r.net_search_max();
-  if (!r.net_auto()) {
-    check_finite(r.net_length(), "net_length");
-    s.net.length = r.net_length();
-  }
-  if (r.n_points() > 0) s.planner.N = r.n_points();
-  check_finite(r.safety_margin(), "safety_margin");
-  check_finite(r.step_length_max(), "step_length_max");
-  check_finite(r.step_turn_max(), "step_turn_max");
-  check_finite(r.step_time(), "step_time");
-  s.planner.safety_margin = r.safety_margin();
-  s.planner.step_length_max = r.step_length_max();
-  s.planner.step_turn_max = r.step_turn_max();
-  s.planner.step_time = r.step_time();
-  s.planner.iterations = r.iterations();
-  const auto expansion = core::expansion_from_string(r.expansion());
-  if (!expansion) {
-    throw BadRequest("expansion: '" + r.expansion() + "' is not u_shape, none or fixed");
-  }
-  s.planner.expansion = *expansion;
-  s.planner.weights = weights_struct(r.weights());
-
-  // Every rule of scenario.md, as for a file.
-  try {
-    core::validate_and_finish(s, "request " + r.request_id());
-  } catch (const core::ScenarioError& e) {
-    throw BadRequest(e.what());
-  }
-  return s;
 }
 
 }  // namespace duo::planner_service
