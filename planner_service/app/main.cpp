@@ -40,9 +40,10 @@ Response error_reply(const std::string& id, const std::string& code, const std::
   return r;
 }
 
-int serve(const duo::app::CommonOptions& common) {
+int serve(const CLI::App& app, const duo::app::CommonOptions& common) {
   auto log = duo::log::get("planner_service");
   const auto config = duo::planner_service::load_service_config(common.config);
+  if (duo::app::print_config(app, common, duo::config::to_yaml(config))) return duo::app::kExitOk;
   duo::app::install_signal_handlers();
 
   duo::services::Node node("planner", "/duo", duo::app::resolve_domain(common.domain));
@@ -162,5 +163,5 @@ int main(int argc, char** argv) {
   CLI::App app{"TetherDuo planning service: plans PlanTask requests on /duo/plan", "duo-planner"};
   duo::app::CommonOptions common;
   duo::app::add_common_options(app, common);
-  return duo::app::run(app, argc, argv, common, [&] { return serve(common); });
+  return duo::app::run(app, argc, argv, common, [&] { return serve(app, common); });
 }

@@ -3,6 +3,7 @@
 
 #include <filesystem>
 
+#include "duo/common/config/fields.hpp"
 #include "duo/planner_service/planning_pool.hpp"
 #include "duo/planner_service/request_codec.hpp"
 
@@ -12,10 +13,23 @@ struct ServiceConfig {
   PoolConfig pool;
   RequestLimits limits;
   double progress_rate_hz{10.0};  // per request, at most
-  void validate() const;          // throws std::invalid_argument naming the field
+
+  template <typename Archive>
+  void describe(Archive& a) {
+    using config::Rule;
+    // The pool's settings sit at the top of the file, beside the service's own.
+    a.field("workers", pool.workers, "", Rule::non_negative(),
+            "planning workers; 0 = cores - 1, at least 1");
+    a.field("queue_limit", pool.queue_limit, "", Rule::non_negative(),
+            "requests that may wait beyond the running ones; more get busy");
+    a.field("progress_rate_hz", progress_rate_hz, "Hz", Rule::positive(),
+            "progress messages per request, at most");
+    a.section("limits", limits, "a request beyond any of these gets an error reply");
+  }
 };
 
-//! Reads a config file (empty path: defaults). Unknown keys are errors (config::ConfigError).
+//! Reads a config file (empty path: defaults). Unknown keys and values out of range are
+//! refused with the file and key path (config::ConfigError).
 ServiceConfig load_service_config(const std::filesystem::path& file);
 
 }  // namespace duo::planner_service

@@ -1,0 +1,96 @@
+// duo-planner's own config: its field list reads the shipped file, refuses with one line, and
+// --print-config prints what it would run with.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "duo/planner_service/service_config.hpp"
+#include "duo/test/process.hpp"
+
+namespace {
+
+using namespace std::chrono_literals;
+using duo::planner_service::load_service_config;
+using duo::planner_service::ServiceConfig;
+using ::testing::HasSubstr;
+
+const std::string kShipped = std::string(DUO_SOURCE_DIR) + "/deploy/config/duo-planner.yaml";
+
+// A config file in the temporary folder, removed at the end of the test.
+class ConfigFile {
+ public:
+  explicit ConfigFile(const std::string& text)
+      : path_(testing::TempDir() + "duo-planner-" +
+              testing::UnitTest::GetInstance()->current_test_info()->name() + ".yaml") {
+    std::ofstream(path_) << text;
+  }
+  ~ConfigFile() { std::remove(path_.c_str()); }
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
+TEST(ServiceConfig, TheShippedFileIsTheDefaults) {
+  const ServiceConfig c = load_service_config(kShipped);
+  const ServiceConfig d;
+  EXPECT_EQ(c.pool.workers, d.pool.workers);
+  EXPECT_EQ(c.pool.queue_limit, d.pool.queue_limit);
+  EXPECT_EQ(c.progress_rate_hz, d.progress_rate_hz);
+  EXPECT_EQ(c.limits.max_grid_cells, d.limits.max_grid_cells);
+  EXPECT_EQ(c.limits.max_objects, d.limits.max_objects);
+  EXPECT_EQ(c.limits.max_obstacles, d.limits.max_obstacles);
+  EXPECT_EQ(c.limits.max_N, d.limits.max_N);
+  EXPECT_EQ(c.limits.max_iterations, d.limits.max_iterations);
+  EXPECT_EQ(c.limits.max_planning_time_s, d.limits.max_planning_time_s);
+}
+
+TEST(ServiceConfig, RefusesByKeyPath) {
+  const auto refusal = [](const std::string& text) -> std::string {
+    const ConfigFile f(text);
+    try {
+      load_service_config(f.path());
+    } catch (const duo::config::ConfigError& e) {
+      return e.what();
+    }
+    return "accepted";
+  };
+  EXPECT_THAT(refusal("limits: {max_N: 1}\n"), HasSubstr(": limits.max_N: must be >= 3, got 1"));
+  EXPECT_THAT(refusal("workers: -1\n"), HasSubstr(": workers: must be >= 0, got -1"));
+  EXPECT_THAT(refusal("progress_rate: 5\n"),
+              HasSubstr(": progress_rate: unknown key (did you mean 'progress_rate_hz'?)"));
+  EXPECT_THAT(refusal("limits: {max_grid_cells: 0}\n"),
+              HasSubstr(": limits.max_grid_cells: must be > 0 cells, got 0"));
+}
+
+TEST(DuoPlannerProgram, PrintConfigPrintsWhatItReadsAndExitsZero) {
+  const ConfigFile f("queue_limit: 3\nlimits: {max_N: 500}\n");
+  const auto r =
+      duo::test::run({duo::test::bin("duo-planner"), "--config", f.path(), "--print-config"}, 20s);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("# duo-planner: effective configuration"));
+  const auto back = duo::config::read_text<ServiceConfig>(r.out, "printed");
+  EXPECT_EQ(back.pool.queue_limit, 3);
+  EXPECT_EQ(back.limits.max_N, 500);
+  EXPECT_EQ(back.limits.max_iterations, ServiceConfig{}.limits.max_iterations);
+}
+
+TEST(DuoPlannerProgram, ABadConfigIsOneLineAndExitTwo) {
+  const ConfigFile f("limits: {max_iterations: 0}\n");
+  const auto r = duo::test::run({duo::test::bin("duo-planner"), "--config", f.path()}, 20s);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "error: " + f.path() + ": limits.max_iterations: must be >= 1, got 0\n");
+}
+
+TEST(DuoProgram, PrintConfigPrintsTheCommonOptionsAndExitsZero) {
+  const auto r = duo::test::run(
+      {duo::test::bin("duo"), "--print-config", "--domain", "17", "--log-level", "warn"}, 20s);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("domain: 17\nlog_level: warn\n"));
+  const auto none = duo::test::run({duo::test::bin("duo")}, 20s);
+  EXPECT_EQ(none.exit_code, 2) << "a subcommand is still required without --print-config";
+  EXPECT_THAT(none.err, HasSubstr("error: duo: a subcommand is required"));
+}
+
+}  // namespace
