@@ -7,7 +7,6 @@ add_library(duo_common
   src/config/node.cpp
   src/config/rule.cpp
   src/config/print.cpp
-  src/config/section.cpp
   src/robot_description.cpp
   src/app.cpp
   src/rate_loop.cpp

@@ -1,4 +1,4 @@
-// The DDS-free half of the services library: config, domain resolution, loops.
+// The common library: domain resolution, logging, loops (config: test_config_fields.cpp).
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -9,47 +9,6 @@
 #include "duo/common/rate_loop.hpp"
 
 namespace {
-
-using duo::config::ConfigError;
-
-TEST(Config, ReadsKnownKeysAndKeepsDefaults) {
-  auto root = duo::config::load_section_text("rate: 250\nport: /dev/ttyUSB1\n", "bridge.yaml");
-  double rate = 500;
-  std::string port = "/dev/ttyUSB0";
-  int baud = 1000000;
-  root.read("rate", rate);
-  root.read("port", port);
-  root.read("baud", baud);
-  root.finish();
-  EXPECT_EQ(rate, 250);
-  EXPECT_EQ(port, "/dev/ttyUSB1");
-  EXPECT_EQ(baud, 1000000);
-}
-
-TEST(Config, UnknownKeyIsAnErrorNamingFileAndKeyPath) {
-  auto root = duo::config::load_section_text("loop:\n  rate: 100\n  rat: 3\n", "ctl.yaml");
-  auto loop = root.section("loop");
-  double rate = 0;
-  loop.read("rate", rate);
-  try {
-    loop.finish();
-    FAIL() << "unknown key accepted";
-  } catch (const ConfigError& e) {
-    EXPECT_STREQ(e.what(), "error: ctl.yaml: loop.rat: unknown key");
-  }
-}
-
-TEST(Config, WrongTypeAndNonFiniteNumbersAreErrors) {
-  double v = 0;
-  auto a = duo::config::load_section_text("gain: fast\n", "a.yaml");
-  EXPECT_THROW(a.read("gain", v), ConfigError);
-  auto b = duo::config::load_section_text("gain: .nan\n", "b.yaml");
-  EXPECT_THROW(b.read("gain", v), ConfigError);
-  EXPECT_THROW(duo::config::load_section_text("gain: [1,\n", "c.yaml"), ConfigError);
-  EXPECT_THROW(duo::config::load_section_file("/nonexistent/config.yaml"), ConfigError);
-  auto d = duo::config::load_section_text("k: 1\n", "d.yaml");
-  EXPECT_THROW(d.require<double>("missing"), ConfigError);
-}
 
 TEST(Domain, FlagThenDuoThenRosThenZero) {
   ::unsetenv("DUO_DOMAIN_ID");

@@ -37,6 +37,7 @@ struct Loop {
   std::string kind{"mrac"};
   std::array<double, 2> gains{1, 2};
   std::uint8_t small{3};
+  std::size_t big{5};
   Wheel wheel;
   template <typename A>
   void describe(A& a) {
@@ -48,6 +49,7 @@ struct Loop {
     a.field("kind", kind, "", Rule::one_of({"mrac", "model"}), "controller");
     a.field("gains", gains, "1/s", Rule::non_negative(), "two channels");
     a.field("small", small, "", {}, "a byte");
+    a.field("big", big, "", {}, "a size");
     a.section("wheel", wheel, "the wheel");
     a.check(timeout * rate >= 1, "timeout", "must last at least one cycle");
   }
@@ -65,7 +67,7 @@ std::string refusal(const std::string& yaml) {
 TEST(ConfigFields, ReadsGivenKeysOverTheDefaults) {
   const auto c = duo::config::read_text<Loop>(
       "loop: {rate: 250, n: 40, low_latency: false, source: joint_states, kind: model,\n"
-      "       gains: [3, 4], small: 200, wheel: {id: 7}}\n",
+      "       gains: [3, 4], small: 200, big: 4000000000, wheel: {id: 7}}\n",
       "t.yaml", "loop");
   EXPECT_EQ(c.rate, 250);
   EXPECT_EQ(c.timeout, 0.05);
@@ -75,6 +77,7 @@ TEST(ConfigFields, ReadsGivenKeysOverTheDefaults) {
   EXPECT_EQ(c.kind, "model");
   EXPECT_EQ(c.gains[1], 4);
   EXPECT_EQ(c.small, 200);
+  EXPECT_EQ(c.big, 4000000000u);
   EXPECT_EQ(c.wheel.id, 7);
   EXPECT_EQ(c.wheel.joint, "left_wheel");
   EXPECT_FALSE(duo::config::read_text<Loop>("loop: {n: auto}\n", "t.yaml", "loop").n);
@@ -103,6 +106,8 @@ TEST(ConfigFields, EachRefusalIsOneLineNamingFileKeyPathRuleAndValue) {
   EXPECT_EQ(refusal("loop: {n: 1.5}"), "error: t.yaml: loop.n: expected a whole number, got 1.5");
   EXPECT_EQ(refusal("loop: {small: 256}"),
             "error: t.yaml: loop.small: must be a whole number in [0, 255], got 256");
+  EXPECT_EQ(refusal("loop: {big: -1}"),
+            "error: t.yaml: loop.big: must be a whole number in [0, 18446744073709551615], got -1");
   EXPECT_EQ(refusal("loop: {low_latency: maybe}"),
             "error: t.yaml: loop.low_latency: expected true or false, got maybe");
   EXPECT_EQ(refusal("loop: {source: wheels}"),

@@ -7,4 +7,3 @@
 #include "duo/common/config/fields.hpp"
 #include "duo/common/config/node.hpp"
 #include "duo/common/config/rule.hpp"
-#include "duo/common/config/section.hpp"

@@ -42,7 +42,7 @@ struct Codec<T, std::enable_if_t<std::is_integral_v<T> && !std::is_same_v<T, boo
   static T decode(const Field& f) {
     const long long v = f.integer();
     using L = std::numeric_limits<T>;
-    if (v < static_cast<long long>(L::min()) || v > static_cast<long long>(L::max())) {
+    if (!std::in_range<T>(v)) {
       f.fail("must be a whole number in [" + std::to_string(L::min()) + ", " +
              std::to_string(L::max()) + "], got " + f.render());
     }
