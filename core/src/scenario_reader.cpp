@@ -59,6 +59,80 @@ int cells_along(const Field& f, double metres, double resolution) {
   return static_cast<int>(whole);
 }
 
+// The occupancy image of map.image, with map_server's thresholds, checked against map.size.
+OccupancyGrid grid_from_image_keys(const Mapping& map, const Field& image,
+                                   const std::filesystem::path& base_dir, double resolution,
+                                   const Vec2& origin) {
+  ImageThresholds thresholds;
+  if (const auto f = map.optional("negate")) {
+    const long long v = f->integer();
+    if (v != 0 && v != 1) f->fail("must be 0 or 1, got " + f->render());
+    thresholds.negate = v == 1;
+  }
+  if (const auto f = map.optional("occupied_thresh")) thresholds.occupied_thresh = fraction(*f);
+  if (const auto f = map.optional("free_thresh")) thresholds.free_thresh = fraction(*f);
+  if (!(thresholds.free_thresh < thresholds.occupied_thresh)) {
+    throw ScenarioError(map.self().file, "map.free_thresh",
+                        "must be below map.occupied_thresh (" + fmt(thresholds.occupied_thresh) +
+                            "), got " + fmt(thresholds.free_thresh));
+  }
+  const std::filesystem::path path = base_dir / image.text();
+  GrayImage picture;
+  try {
+    picture = read_map_image(path);
+  } catch (const MapImageError& e) {
+    image.fail("image '" + path.string() + "' " + e.what());
+  }
+  OccupancyGrid grid = grid_from_image(picture, resolution, origin, thresholds);
+  if (const auto size = map.optional("size")) {
+    const auto v = size->numbers(2, "[width, height]");
+    const Vec2 actual = grid.size_m();
+    if (std::abs(v[0] - actual.x()) > 0.5 * resolution ||
+        std::abs(v[1] - actual.y()) > 0.5 * resolution) {
+      size->fail("[" + fmt(v[0]) + ", " + fmt(v[1]) + "] does not match the image '" +
+                 path.string() + "' (" + std::to_string(grid.width()) + " x " +
+                 std::to_string(grid.height()) + " pixels = " + fmt(actual.x()) + " x " +
+                 fmt(actual.y()) + " m at " + fmt(resolution) + " m)");
+    }
+  }
+  return grid;
+}
+
+// An empty grid of map.size, a whole number of cells on each side.
+OccupancyGrid grid_from_size(const Mapping& map, const Field& size, double resolution,
+                             const Vec2& origin) {
+  for (const char* key : {"negate", "occupied_thresh", "free_thresh"}) {
+    if (const auto f = map.optional(key)) f->fail("only applies with map.image");
+  }
+  const auto v = size.numbers(2, "[width, height]");
+  if (!(v[0] > 0) || !(v[1] > 0)) size.fail("must be positive, got " + size.render());
+  const int w = cells_along(size, v[0], resolution);
+  const int h = cells_along(size, v[1], resolution);
+  if (static_cast<long>(w) * h > kMaxMapCells) {
+    size.fail("is too large: " + std::to_string(w) + " x " + std::to_string(h) +
+              " cells, more than " + std::to_string(kMaxMapCells));
+  }
+  return OccupancyGrid(w, h, resolution, origin);
+}
+
+// map.obstacles, painted onto the grid and kept as written.
+void paint_obstacles(const Mapping& map, OccupancyGrid& grid, std::vector<Box>& boxes) {
+  const auto f = map.optional("obstacles");
+  if (!f) return;
+  for (const Field& item : f->items()) {
+    const Mapping box(item, {"center", "size"});
+    Box b;
+    b.center = point(box.required("center"));
+    const Field size_field = box.required("size");
+    b.size = point(size_field);
+    if (!(b.size.x() > 0) || !(b.size.y() > 0)) {
+      size_field.fail("must be positive, got " + size_field.render());
+    }
+    grid.paint_box(b.center, b.size);
+    boxes.push_back(b);
+  }
+}
+
 OccupancyGrid read_map(const Mapping& map, const std::filesystem::path& base_dir,
                        std::vector<Box>& boxes) {
   const auto image = map.optional("image");
@@ -77,70 +151,9 @@ OccupancyGrid read_map(const Mapping& map, const std::filesystem::path& base_dir
     origin = {v[0], v[1]};
   }
 
-  OccupancyGrid grid;
-  if (image) {
-    ImageThresholds thresholds;
-    if (const auto f = map.optional("negate")) {
-      const long long v = f->integer();
-      if (v != 0 && v != 1) f->fail("must be 0 or 1, got " + f->render());
-      thresholds.negate = v == 1;
-    }
-    if (const auto f = map.optional("occupied_thresh")) thresholds.occupied_thresh = fraction(*f);
-    if (const auto f = map.optional("free_thresh")) thresholds.free_thresh = fraction(*f);
-    if (!(thresholds.free_thresh < thresholds.occupied_thresh)) {
-      throw ScenarioError(map.self().file, "map.free_thresh",
-                          "must be below map.occupied_thresh (" + fmt(thresholds.occupied_thresh) +
-                              "), got " + fmt(thresholds.free_thresh));
-    }
-    const std::string name = image->text();
-    const std::filesystem::path path = base_dir / name;
-    GrayImage picture;
-    try {
-      picture = read_map_image(path);
-    } catch (const MapImageError& e) {
-      image->fail("image '" + path.string() + "' " + e.what());
-    }
-    grid = grid_from_image(picture, resolution, origin, thresholds);
-    if (size) {
-      const auto v = size->numbers(2, "[width, height]");
-      const Vec2 actual = grid.size_m();
-      if (std::abs(v[0] - actual.x()) > 0.5 * resolution ||
-          std::abs(v[1] - actual.y()) > 0.5 * resolution) {
-        size->fail("[" + fmt(v[0]) + ", " + fmt(v[1]) + "] does not match the image '" +
-                   path.string() + "' (" + std::to_string(grid.width()) + " x " +
-                   std::to_string(grid.height()) + " pixels = " + fmt(actual.x()) + " x " +
-                   fmt(actual.y()) + " m at " + fmt(resolution) + " m)");
-      }
-    }
-  } else {
-    for (const char* key : {"negate", "occupied_thresh", "free_thresh"}) {
-      if (const auto f = map.optional(key)) f->fail("only applies with map.image");
-    }
-    const auto v = size->numbers(2, "[width, height]");
-    if (!(v[0] > 0) || !(v[1] > 0)) size->fail("must be positive, got " + size->render());
-    const int w = cells_along(*size, v[0], resolution);
-    const int h = cells_along(*size, v[1], resolution);
-    if (static_cast<long>(w) * h > kMaxMapCells) {
-      size->fail("is too large: " + std::to_string(w) + " x " + std::to_string(h) +
-                 " cells, more than " + std::to_string(kMaxMapCells));
-    }
-    grid = OccupancyGrid(w, h, resolution, origin);
-  }
-
-  if (const auto f = map.optional("obstacles")) {
-    for (const Field& item : f->items()) {
-      const Mapping box(item, {"center", "size"});
-      Box b;
-      b.center = point(box.required("center"));
-      const Field size_field = box.required("size");
-      b.size = point(size_field);
-      if (!(b.size.x() > 0) || !(b.size.y() > 0)) {
-        size_field.fail("must be positive, got " + size_field.render());
-      }
-      grid.paint_box(b.center, b.size);
-      boxes.push_back(b);
-    }
-  }
+  OccupancyGrid grid = image ? grid_from_image_keys(map, *image, base_dir, resolution, origin)
+                             : grid_from_size(map, *size, resolution, origin);
+  paint_obstacles(map, grid, boxes);
   return grid;
 }
 
