@@ -23,17 +23,6 @@ std::chrono::steady_clock::duration seconds(double s) {
 }
 }  // namespace
 
-std::string to_string(BridgeState state) {
-  switch (state) {
-    case BridgeState::kInitializing: return "initializing";
-    case BridgeState::kRunning: return "running";
-    case BridgeState::kStopped: return "stopped";
-    case BridgeState::kDisconnected: return "disconnected";
-    case BridgeState::kFault: return "fault";
-  }
-  return "unknown";
-}
-
 Bridge::Bridge(BridgeConfig config)
     : Bridge(std::move(config), RobotDescription{}) {}
 

@@ -8,6 +8,10 @@ duo_add_test(NAME test_hardware_bridge_emulator
   SOURCES test_emulated_servo.cpp test_emulated_bus.cpp
   LIBS duo_dynamixel_emulation duo_hardware_bridge
   LABELS hardware_bridge)
+duo_add_test(NAME test_hardware_bridge_state
+  SOURCES test_bridge_state.cpp
+  LIBS duo_hardware_bridge
+  LABELS hardware_bridge)
 duo_add_test(NAME test_hardware_bridge_driver
   SOURCES test_wheel_driver.cpp
   LIBS duo_hardware_bridge duo_dynamixel_emulation

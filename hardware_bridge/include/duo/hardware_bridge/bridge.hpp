@@ -18,15 +18,12 @@
 #include <string>
 
 #include "duo/hardware_bridge/bridge_config.hpp"
+#include "duo/hardware_bridge/bridge_state.hpp"
 #include "duo/hardware_bridge/dynamixel_bus.hpp"
 #include "duo/hardware_bridge/wheel_driver.hpp"
 #include "duo/hardware_bridge/wheel_odometry.hpp"
 
 namespace duo::hardware_bridge {
-
-enum class BridgeState { kInitializing, kRunning, kStopped, kDisconnected, kFault };
-//! The strings of BridgeStatus.state: initializing | running | stopped | disconnected | fault.
-std::string to_string(BridgeState state);
 
 //! What one step measured (when the wheels answered).
 struct BridgeSample {
