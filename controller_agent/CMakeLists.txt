@@ -12,6 +12,7 @@ add_library(duo_controller
   src/model_based_controller.cpp
   src/mrac_controller.cpp
   src/agent_config.cpp
+  src/agent_state.cpp
   src/agent.cpp
   src/control_loop.cpp)
 target_include_directories(duo_controller PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

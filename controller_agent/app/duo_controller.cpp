@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cstring>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <thread>
 #include <vector>
@@ -96,6 +97,8 @@ class AgentNode {
   std::shared_ptr<duo::services::Publisher<duo_msgs::msg::WheelTorque>> torque_pub_;
   std::shared_ptr<duo::services::Publisher<duo_msgs::msg::ControllerStatus>> status_pub_;
   std::vector<std::shared_ptr<void>> subscriptions_;
+  std::mutex unknown_mutex_;
+  std::string unknown_partner_state_;  // the last unknown partner state logged
 };
 
 void AgentNode::subscribe_plan_and_stop() {
@@ -144,7 +147,17 @@ void AgentNode::subscribe_partner() {
   subscriptions_.push_back(node_.create_subscription<duo_msgs::msg::ControllerStatus>(
       "/duo/" + loop_.config().partner_name() + "/controller_status", QosProfile::reliable(1),
       [this](const duo_msgs::msg::ControllerStatus& m) {
-        loop_.on_partner_status(m.state(), m.reason(), Clock::now());
+        const auto p = ctl::app::to_partner_status(m);
+        if (!p.known) {
+          std::lock_guard lock(unknown_mutex_);
+          if (m.state() != unknown_partner_state_) {  // once per new string, not per message
+            duo::log::get("controller")
+                ->warn("partner {} reports an unknown state '{}': taken as stopped",
+                       loop_.config().partner_name(), m.state());
+            unknown_partner_state_ = m.state();
+          }
+        }
+        loop_.on_partner_status(p.state, p.reason, Clock::now());
       }));
 }
 

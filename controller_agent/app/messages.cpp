@@ -49,6 +49,13 @@ std::optional<Vec2> to_velocity(const sensor_msgs::msg::JointState& m,
   return Vec2{0.5 * r * (*wr + *wl), r * (*wr - *wl) / (2.0 * robot.half_track())};
 }
 
+PartnerStatus to_partner_status(const duo_msgs::msg::ControllerStatus& m) {
+  if (const auto state = parse_agent_state(m.state())) return {*state, m.reason(), true};
+  return {AgentState::kStopped,
+          "unknown state '" + m.state() + "'" + (m.reason().empty() ? "" : ": " + m.reason()),
+          false};
+}
+
 duo_msgs::msg::ControllerStatus to_message(const AgentStatus& s, const std::string& robot,
                                            const duo::common::LoopStats& loop) {
   duo_msgs::msg::ControllerStatus m;

@@ -21,6 +21,16 @@ Vec2 to_velocity(const nav_msgs::msg::Odometry& m);
 std::optional<Vec2> to_velocity(const sensor_msgs::msg::JointState& m,
                                 const duo::RobotDescription& robot);
 
+//! The partner's controller_status as the agent takes it. A state string this build does not
+//! know (a newer or broken partner) is taken as `stopped` with a reason naming it: the net
+//! joins the robots, so a partner we cannot read is not one we keep tracking beside.
+struct PartnerStatus {
+  AgentState state{AgentState::kStopped};
+  std::string reason;
+  bool known{true};  // false: the state string was not one of ours (the program logs it)
+};
+PartnerStatus to_partner_status(const duo_msgs::msg::ControllerStatus& m);
+
 duo_msgs::msg::ControllerStatus to_message(const AgentStatus& s, const std::string& robot,
                                            const duo::common::LoopStats& loop);
 

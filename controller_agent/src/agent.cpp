@@ -11,18 +11,6 @@
 
 namespace duo::controller {
 
-const char* to_string(AgentState s) {
-  switch (s) {
-    case AgentState::kIdle: return "idle";
-    case AgentState::kWaiting: return "waiting";
-    case AgentState::kTracking: return "tracking";
-    case AgentState::kHolding: return "holding";
-    case AgentState::kDone: return "done";
-    case AgentState::kStopped: return "stopped";
-  }
-  return "unknown";
-}
-
 namespace {
 std::string ms(double seconds) {
   std::ostringstream os;
@@ -151,7 +139,7 @@ void Agent::on_stop(bool engage, const std::string& who, const std::string& why,
   }
 }
 
-void Agent::on_partner_status(const std::string& state, const std::string& reason,
+void Agent::on_partner_status(AgentState state, const std::string& reason,
                               Clock::time_point received) {
   partner_state_ = state;
   partner_reason_ = reason;
@@ -183,7 +171,7 @@ std::optional<std::string> Agent::safety_fault(Clock::time_point now, double pla
     // not be blocked by an echo of the old state.
     const bool echo = partner_reason_.rfind("stop from ", 0) == 0 ||
                       partner_reason_.rfind("partner ", 0) == 0;
-    if (partner_state_ == "stopped" && !echo) {
+    if (partner_state_ == AgentState::kStopped && !echo) {
       return "partner " + partner + " stopped: " + partner_reason_;
     }
   }

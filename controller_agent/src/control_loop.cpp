@@ -48,7 +48,7 @@ void ControlLoop::on_stop(bool engage, const std::string& who, const std::string
   agent_.on_stop(engage, who, why, now);
 }
 
-void ControlLoop::on_partner_status(const std::string& state, const std::string& reason,
+void ControlLoop::on_partner_status(AgentState state, const std::string& reason,
                                     Clock::time_point received) {
   std::lock_guard lock(mutex_);
   agent_.on_partner_status(state, reason, received);

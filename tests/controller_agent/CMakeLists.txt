@@ -8,7 +8,8 @@ target_include_directories(controller_closed_loop_test PRIVATE ${CMAKE_CURRENT_S
 duo_add_test(NAME controller_law_test SOURCES test_controllers.cpp LIBS duo_controller)
 target_include_directories(controller_law_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 duo_add_test(NAME controller_agent_test
-             SOURCES test_agent.cpp test_agent_config.cpp test_control_loop.cpp
+             SOURCES test_agent.cpp test_agent_config.cpp test_agent_state.cpp
+             test_control_loop.cpp
              LIBS duo_controller)
 target_include_directories(controller_agent_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 

@@ -41,7 +41,7 @@ class ControllerAgentTest : public ::testing::Test {
   }
   //! Feeds fresh inputs (pose at the plan's start, at rest) and the partner's status at t.
   void feed(Agent& a, double t, const Vec3& q = Vec3::Zero(), const Vec2& v = Vec2::Zero(),
-            const std::string& partner_state = "tracking") {
+            AgentState partner_state = AgentState::kTracking) {
     a.on_pose(q, kWall0 + t, at(t));
     a.on_velocity(v, at(t));
     a.on_partner_status(partner_state, "", at(t));
@@ -122,11 +122,11 @@ TEST_F(ControllerAgentTest, StalePoseStopsWithZeroTorqueAndSaysWhy) {
   // Velocity and partner stay fresh; the pose stops at 0.02.
   for (double t = 0.03; t < 0.12; t += 0.01) {
     a.on_velocity(Vec2::Zero(), at(t));
-    a.on_partner_status("tracking", "", at(t));
+    a.on_partner_status(AgentState::kTracking, "", at(t));
     EXPECT_TRUE(step(a, t).from_pose) << t;
   }
   a.on_velocity(Vec2::Zero(), at(0.13));
-  a.on_partner_status("tracking", "", at(0.13));
+  a.on_partner_status(AgentState::kTracking, "", at(0.13));
   const auto out = step(a, 0.13);
   EXPECT_EQ(a.status().state, AgentState::kStopped);
   EXPECT_NE(a.status().reason.find("stale pose"), std::string::npos) << a.status().reason;
@@ -149,7 +149,7 @@ TEST_F(ControllerAgentTest, StaleVelocityStops) {
   feed(a, 0.02);
   step(a, 0.02);
   a.on_pose(Vec3::Zero(), kWall0 + 0.2, at(0.2));
-  a.on_partner_status("tracking", "", at(0.2));
+  a.on_partner_status(AgentState::kTracking, "", at(0.2));
   step(a, 0.2);
   EXPECT_EQ(a.status().state, AgentState::kStopped);
   EXPECT_NE(a.status().reason.find("velocity"), std::string::npos) << a.status().reason;
@@ -220,14 +220,14 @@ TEST_F(ControllerAgentTest, RunsAloneWhenThePartnerIsNotRequired) {
 TEST_F(ControllerAgentTest, APartnersOwnFaultStopsUsButEchoesDoNot) {
   Agent a(config());
   ASSERT_TRUE(a.offer_plan(straight_plan(0.01), kWall0, at(0)).accepted);
-  feed(a, 0.02, Vec3::Zero(), Vec2::Zero(), "stopped");
-  a.on_partner_status("stopped", "partner left silent for 310 ms", at(0.02));
+  feed(a, 0.02, Vec3::Zero(), Vec2::Zero(), AgentState::kStopped);
+  a.on_partner_status(AgentState::kStopped, "partner left silent for 310 ms", at(0.02));
   step(a, 0.02);
   EXPECT_EQ(a.status().state, AgentState::kTracking) << a.status().reason;
-  a.on_partner_status("stopped", "stop from operator", at(0.03));
+  a.on_partner_status(AgentState::kStopped, "stop from operator", at(0.03));
   step(a, 0.03);
   EXPECT_EQ(a.status().state, AgentState::kTracking) << a.status().reason;
-  a.on_partner_status("stopped", "stale pose: none for 120 ms", at(0.04));
+  a.on_partner_status(AgentState::kStopped, "stale pose: none for 120 ms", at(0.04));
   step(a, 0.04);
   EXPECT_EQ(a.status().state, AgentState::kStopped);
   EXPECT_NE(a.status().reason.find("partner right stopped: stale pose"), std::string::npos);

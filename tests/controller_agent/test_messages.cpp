@@ -89,5 +89,21 @@ TEST(ControllerMessages, StatusCarriesTheAdaptedParametersRowMajor) {
   EXPECT_TRUE(to_message(s, "left", loop).delta_x().empty());  // "model": empty
 }
 
+TEST(ControllerMessages, PartnerStateIsParsedAndAnUnknownOneTakenAsStopped) {
+  duo_msgs::msg::ControllerStatus m;
+  m.state("holding");
+  m.reason("past the end");
+  const PartnerStatus known = to_partner_status(m);
+  EXPECT_TRUE(known.known);
+  EXPECT_EQ(known.state, AgentState::kHolding);
+  EXPECT_EQ(known.reason, "past the end");
+  // Not "stop from ..." nor "partner ...": the agent does not take it for an echo of its own.
+  m.state("paused");
+  const PartnerStatus unknown = to_partner_status(m);
+  EXPECT_FALSE(unknown.known);
+  EXPECT_EQ(unknown.state, AgentState::kStopped);
+  EXPECT_EQ(unknown.reason, "unknown state 'paused': past the end");
+}
+
 }  // namespace
 }  // namespace duo::controller::app

@@ -12,15 +12,11 @@
 #include <vector>
 
 #include "duo/controller/agent_config.hpp"
+#include "duo/controller/agent_state.hpp"
 #include "duo/controller/reference.hpp"
 #include "duo/controller/tracking_controller.hpp"
 
 namespace duo::controller {
-
-//! idle: no plan; waiting: a plan whose start is ahead; tracking; holding: past the plan's end,
-//! holding the final pose at rest; done: zero torque after the hold; stopped: the safe state.
-enum class AgentState { kIdle, kWaiting, kTracking, kHolding, kDone, kStopped };
-const char* to_string(AgentState s);
 
 //! A plan as the agent needs it (DuoPlan without the DDS types).
 struct AgentPlan {
@@ -73,8 +69,9 @@ class Agent {
   void on_velocity(const Vec2& v, Clock::time_point received);
   //! /duo/stop: engage -> safe state until a clear; a clear re-arms the current plan.
   void on_stop(bool engage, const std::string& who, const std::string& why, Clock::time_point now);
-  //! The partner agent's controller_status.
-  void on_partner_status(const std::string& state, const std::string& reason,
+  //! The partner agent's controller_status, its state already parsed (the program decides
+  //! what a state string it does not know means: see app/messages.hpp).
+  void on_partner_status(AgentState state, const std::string& reason,
                          Clock::time_point received);
 
   //! One control cycle.
@@ -101,7 +98,8 @@ class Agent {
   double pose_stamp_{0};
   std::optional<Clock::time_point> pose_time_, velocity_time_, partner_time_;
   Vec2 velocity_{Vec2::Zero()};
-  std::string partner_state_, partner_reason_;
+  std::optional<AgentState> partner_state_;  // none until the partner is heard
+  std::string partner_reason_;
   bool stop_engaged_{false};
   std::string stop_reason_;
   bool rearm_pending_{false};

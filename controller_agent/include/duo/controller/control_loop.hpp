@@ -54,7 +54,7 @@ class ControlLoop {
   void on_velocity(const Vec2& v, Clock::time_point received);
   void on_stop(bool engage, const std::string& who, const std::string& why,
                Clock::time_point now);
-  void on_partner_status(const std::string& state, const std::string& reason,
+  void on_partner_status(AgentState state, const std::string& reason,
                          Clock::time_point received);
 
   //! One cycle at `now`: steps the agent, records the interval since the previous cycle and

@@ -1,0 +1,19 @@
+#pragma once
+// The agent's state and the strings of ControllerStatus.state, apart from agent.hpp so that
+// readers of controller_status (duo demo, the partner agent) parse it with the same table.
+
+#include <optional>
+#include <string_view>
+
+namespace duo::controller {
+
+//! idle: no plan; waiting: a plan whose start is ahead; tracking; holding: past the plan's end,
+//! holding the final pose at rest; done: zero torque after the hold; stopped: the safe state.
+enum class AgentState { kIdle, kWaiting, kTracking, kHolding, kDone, kStopped };
+//! The strings of ControllerStatus.state: idle | waiting | tracking | holding | done | stopped.
+const char* to_string(AgentState s);
+//! The state a ControllerStatus.state string names; nullopt for any other string (a newer or
+//! broken sender), which the reader must handle itself.
+std::optional<AgentState> parse_agent_state(std::string_view text);
+
+}  // namespace duo::controller
