@@ -16,7 +16,8 @@ struct CheckArgs {
 };
 
 std::string describe(const core::Violation& v) {
-  std::string out = "check " + std::to_string(v.check) + " (" + v.name + ")";
+  std::string out = "check " + std::to_string(core::check_number(v.check)) + " (" +
+                    core::to_string(v.check) + ")";
   if (v.robot) out += " " + *v.robot;
   if (v.index >= 0) out += " [" + std::to_string(v.index) + "]";
   return out + ": " + v.detail;

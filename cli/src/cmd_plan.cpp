@@ -85,7 +85,8 @@ void print_summary(const core::Plan& p) {
     std::cout << "\n";
   }
   for (const auto& v : p.violations) {
-    std::cout << "  check " << v.check << " (" << v.name << ")" << (v.robot ? " " + *v.robot : "")
+    std::cout << "  check " << core::check_number(v.check) << " (" << core::to_string(v.check)
+              << ")" << (v.robot ? " " + *v.robot : "")
               << (v.index >= 0 ? " [" + std::to_string(v.index) + "]" : "") << ": " << v.detail << "\n";
   }
 }

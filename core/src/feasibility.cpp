@@ -94,9 +94,9 @@ class Checker {
   using Robot = std::pair<const char*, const Trajectory*>;
   std::array<Robot, 2> robots() const { return {Robot{"left", &p_.left}, Robot{"right", &p_.right}}; }
 
-  void add(int check, const char* name, std::optional<std::string> robot, long index,
+  void add(FeasibilityCheck check, std::optional<std::string> robot, long index,
            std::string detail) {
-    out_.push_back({check, name, std::move(robot), static_cast<int>(index), std::move(detail)});
+    out_.push_back({check, std::move(robot), static_cast<int>(index), std::move(detail)});
   }
 
   std::array<Vec2, 4> chord(std::size_t i) const {
@@ -115,7 +115,7 @@ class Checker {
         const double d = (pos(p) - ends[e].position()).norm();
         const double dphi = std::abs(wrap_angle(p.phi - ends[e].phi));
         if (d > kEndPosition || dphi > kEndHeading) {
-          add(1, "ends", name, static_cast<long>(at[e]),
+          add(FeasibilityCheck::kEnds, name, static_cast<long>(at[e]),
               "point " + std::to_string(at[e]) + " is " + fmt(d) + " m and " + fmt(dphi) +
                   " rad from the " + (e == 0 ? "start" : "goal") + " pose (allowed " +
                   fmt(kEndPosition) + " m, " + fmt(kEndHeading) + " rad)");
@@ -133,12 +133,12 @@ class Checker {
         const double len = (pos((*traj)[i + 1]) - pos((*traj)[i])).norm();
         const double turn = std::abs(wrap_angle((*traj)[i + 1].phi - (*traj)[i].phi));
         if (len > max_len) {
-          add(2, "steps", name, static_cast<long>(i),
+          add(FeasibilityCheck::kSteps, name, static_cast<long>(i),
               "step " + std::to_string(i) + " moves " + fmt(len, 4) + " m, more than " +
                   fmt(max_len, 4) + " m (step_length_max + 1 %)");
         }
         if (turn > max_turn) {
-          add(2, "steps", name, static_cast<long>(i),
+          add(FeasibilityCheck::kSteps, name, static_cast<long>(i),
               "step " + std::to_string(i) + " turns " + fmt(turn, 4) + " rad, more than " +
                   fmt(max_turn, 4) + " rad (step_turn_max + 1 %)");
         }
@@ -152,7 +152,7 @@ class Checker {
     for (std::size_t i = 0; i < n_; ++i) {
       const double d = (pos(p_.left[i]) - pos(p_.right[i])).norm();
       if (d < d_min - kSeparation || d > p_.net_length + kSeparation) {
-        add(3, "separation", std::nullopt, static_cast<long>(i),
+        add(FeasibilityCheck::kSeparation, std::nullopt, static_cast<long>(i),
             "the robots are " + fmt(d) + " m apart at point " + std::to_string(i) +
                 ", outside [" + fmt(d_min - kSeparation) + ", " +
                 fmt(p_.net_length + kSeparation) + "] m (d_min " + fmt(d_min) +
@@ -181,7 +181,7 @@ class Checker {
           }
         }
         if (worst < need) {
-          add(4, "clearance", name, static_cast<long>(i),
+          add(FeasibilityCheck::kClearance, name, static_cast<long>(i),
               (worst_f == 0 ? "point " + std::to_string(i)
                             : fmt(worst_f, 2) + " of the way from point " + std::to_string(i)) +
                   " is " + fmt(worst, 4) + " m from " +
@@ -204,7 +204,7 @@ class Checker {
           const double need = s_.robot_radius + o.size / std::sqrt(2.0) - kClearance;
           const double d = (pos((*traj)[i]) - o.position).norm();
           if (d < need) {
-            add(5, "objects", name, static_cast<long>(i),
+            add(FeasibilityCheck::kObjects, name, static_cast<long>(i),
                 "point " + std::to_string(i) + " is " + fmt(d, 4) + " m from the centre of objects[" +
                     std::to_string(j) + "] at " + fmt(o.position) + ", less than " + fmt(need, 4) +
                     " m: the robot runs it over");
@@ -222,7 +222,7 @@ class Checker {
         gathered = in_convex_hull(s_.objects[j].position, chord(i));
       }
       if (!gathered) {
-        add(6, "gathering", std::nullopt, static_cast<long>(j),
+        add(FeasibilityCheck::kGathering, std::nullopt, static_cast<long>(j),
             "objects[" + std::to_string(j) + "] at " + fmt(s_.objects[j].position) +
                 " is never under the net: no step's chord passes over it");
       }
@@ -252,7 +252,7 @@ class Checker {
         }
       }
       if (count > 0) {
-        add(7, "enclosure", std::nullopt, static_cast<long>(i),
+        add(FeasibilityCheck::kEnclosure, std::nullopt, static_cast<long>(i),
             "step " + std::to_string(i) + " encloses " + std::to_string(count) +
                 " obstacle cell" + (count > 1 ? "s" : "") + " in the net, the first at " +
                 fmt(first));
@@ -270,7 +270,7 @@ class Checker {
         const double off = std::abs(wrap_angle((*traj)[i].phi - motion));
         const double off_reversed = std::numbers::pi - off;  // backing up
         if (off > kHeading && off_reversed > kHeading) {
-          add(8, "heading", name, static_cast<long>(i),
+          add(FeasibilityCheck::kHeading, name, static_cast<long>(i),
               "heading " + fmt((*traj)[i].phi) + " rad at point " + std::to_string(i) +
                   " is " + fmt(std::min(off, off_reversed)) + " rad off its motion " +
                   fmt(motion) + " rad (allowed " + fmt(kHeading) + ", forwards or backwards)");

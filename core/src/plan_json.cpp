@@ -133,23 +133,7 @@ void check_trajectory(const Trajectory& t, double step_time, const std::string& 
   }
 }
 
-std::optional<PlanStatus> status_from_string(const std::string& s) {
-  if (s == "ok") return PlanStatus::kOk;
-  if (s == "infeasible") return PlanStatus::kInfeasible;
-  if (s == "error") return PlanStatus::kError;
-  return std::nullopt;
-}
-
 }  // namespace
-
-const char* to_string(PlanStatus s) {
-  switch (s) {
-    case PlanStatus::kOk: return "ok";
-    case PlanStatus::kInfeasible: return "infeasible";
-    case PlanStatus::kError: return "error";
-  }
-  return "error";
-}
 
 int exit_code(PlanStatus s) {
   switch (s) {
@@ -179,7 +163,10 @@ std::string plan_to_json(const Plan& plan) {
                  {"optimize", check_finite(plan.timing.optimize, "timing_s.optimize")}};
   json violations = json::array();
   for (const auto& v : plan.violations) {
-    json o = {{"check", v.check}, {"name", v.name}, {"index", v.index}, {"detail", v.detail}};
+    json o = {{"check", check_number(v.check)},
+              {"name", to_string(v.check)},
+              {"index", v.index},
+              {"detail", v.detail}};
     if (v.robot) o["robot"] = *v.robot;
     violations.push_back(std::move(o));
   }
@@ -225,7 +212,7 @@ Plan plan_from_json(const std::string& text, const std::string& display_name) {
                     "left", "right", "cost", "net_search", "timing_s", "checks"});
   Plan plan;
   plan.scenario = top.text("scenario");
-  const auto status = status_from_string(top.text("status"));
+  const auto status = parse_plan_status(top.text("status"));
   if (!status) fail(file, "status", "expected ok, infeasible or error, got " + render(top["status"]));
   plan.status = *status;
   plan.message = top.text("message");
@@ -279,11 +266,20 @@ Plan plan_from_json(const std::string& text, const std::string& display_name) {
     const Object v(violations[i], file, at, {"check", "name", "index", "detail"}, {"robot"});
     Violation out;
     const json& check = v["check"];
-    if (!check.is_number_integer() || check.get<long long>() < 1 || check.get<long long>() > 8) {
-      fail(file, at + ".check", "expected a check number 1..8, got " + render(check));
+    std::optional<FeasibilityCheck> known;
+    if (check.is_number_integer() && check.get<long long>() >= 1 && check.get<long long>() <= 8) {
+      known = feasibility_check_from_number(check.get<int>());
     }
-    out.check = check.get<int>();
-    out.name = v.text("name");
+    if (!known) fail(file, at + ".check", "expected a check number 1..8, got " + render(check));
+    out.check = *known;
+    // The name says the same as the number; a file where they differ was not written by us.
+    const std::string name = v.text("name");
+    const std::string expected = to_string(out.check);
+    if (name != expected) {
+      fail(file, at + ".name", "expected '" + expected + "' for check " +
+                                   std::to_string(check_number(out.check)) + ", got '" + name +
+                                   "'");
+    }
     const json& index = v["index"];
     if (!index.is_number_integer() || index.get<long long>() < -1 ||
         index.get<long long>() > 1'000'000'000) {

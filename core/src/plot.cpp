@@ -179,12 +179,15 @@ void draw_robot(cairo_t* cr, const Frame& f, const Pose2& p, double radius, cons
   cairo_stroke(cr);
 }
 
-// Objects that check 6 says are never under the net: a red ring around each.
+// Objects that check 6 (gathering) says are never under the net: a red ring around each.
 void draw_missed_objects(cairo_t* cr, const Frame& f, const Scenario& s, const Plan& plan) {
   set(cr, kBad);
   cairo_set_line_width(cr, 2.0);
   for (const Violation& v : plan.violations) {
-    if (v.check != 6 || v.index < 0 || static_cast<std::size_t>(v.index) >= s.objects.size()) continue;
+    if (v.check != FeasibilityCheck::kGathering || v.index < 0 ||
+        static_cast<std::size_t>(v.index) >= s.objects.size()) {
+      continue;
+    }
     const Vec2& c = s.objects[static_cast<std::size_t>(v.index)].position;
     cairo_new_sub_path(cr);
     cairo_arc(cr, f.x(c.x()), f.y(c.y()), 8, 0, 2 * M_PI);
@@ -211,11 +214,13 @@ void draw_plan(cairo_t* cr, const Frame& f, const Plan& plan, int every) {
     for (const auto& p : *traj) cairo_line_to(cr, f.x(p.x), f.y(p.y));
     cairo_stroke(cr);
   }
-  // Checks of the pair (3: separation at point i, 7: enclosure at step i): that chord in red.
+  // Checks of the pair (separation at point i, enclosure at step i): that chord in red.
   set(cr, kBad);
   cairo_set_line_width(cr, 1.5);
   for (const Violation& v : plan.violations) {
-    if (v.robot || (v.check != 3 && v.check != 7) || v.index < 0) continue;
+    const bool of_the_pair =
+        v.check == FeasibilityCheck::kSeparation || v.check == FeasibilityCheck::kEnclosure;
+    if (v.robot || !of_the_pair || v.index < 0) continue;
     const auto i = static_cast<std::size_t>(v.index);
     if (i >= n) continue;
     cairo_move_to(cr, f.x(plan.left[i].x), f.y(plan.left[i].y));

@@ -271,7 +271,9 @@ DuoPath PlanRun::baseline_for(const Route& route, double /*net_length*/) const {
 // better one to keep (Algorithm 1) and to search round (the net length).
 double infeasibility(const std::vector<core::Violation>& violations) {
   double score = 0.0;
-  for (const core::Violation& v : violations) score += v.check == 6 ? 100.0 : 1.0;
+  for (const core::Violation& v : violations) {
+    score += v.check == core::FeasibilityCheck::kGathering ? 100.0 : 1.0;
+  }
   return score;
 }
 
@@ -338,7 +340,7 @@ core::Plan PlanRun::plan_for_length(double net_length, StageTimes* times) const 
   if (!check.feasible) {
     std::ostringstream msg;
     msg << "optimize: the best plan for net length " << net_length << " m fails " << check.violations.size()
-        << " check(s), first: " << check.violations.front().name << " ("
+        << " check(s), first: " << core::to_string(check.violations.front().check) << " ("
         << check.violations.front().detail << ")";
     if (!r.notes.empty()) msg << "; " << r.notes.front();
     plan.message = msg.str();

@@ -70,8 +70,8 @@ void expect_only(const FeasibilityReport& r, int check, const char* name,
   EXPECT_FALSE(r.feasible);
   ASSERT_FALSE(r.violations.empty());
   for (const auto& v : r.violations) {
-    EXPECT_EQ(v.check, check) << v.name << ": " << v.detail;
-    EXPECT_EQ(v.name, name);
+    EXPECT_EQ(check_number(v.check), check) << to_string(v.check) << ": " << v.detail;
+    EXPECT_STREQ(to_string(v.check), name);
     EXPECT_EQ(v.robot, robot) << v.detail;
     EXPECT_FALSE(v.detail.empty());
   }
@@ -221,14 +221,14 @@ TEST(Feasibility, Check8AllowsBackingUpAndIgnoresTinySteps) {
     for (auto& pt : *t) pt.phi = std::numbers::pi;  // facing -x while moving +x
   }
   const FeasibilityReport r = check_plan(scenario(), p);
-  for (const auto& v : r.violations) EXPECT_NE(v.check, 8) << v.detail;
+  for (const auto& v : r.violations) EXPECT_NE(v.check, FeasibilityCheck::kHeading) << v.detail;
   // A robot standing still may face anywhere.
   Plan still = straight_plan();
   for (int i = 0; i < kN; ++i) still.left[i] = {0.2 * i, 0.5 + 0.05 * i, 2.0, 0.0};
   for (int i = 30; i < kN; ++i) still.right[i].x = still.right[29].x + 0.0001 * (i - 29);
   for (int i = 30; i < kN; ++i) still.right[i].phi = std::min(1.5, 0.1 * (i - 29));
   const FeasibilityReport rs = check_plan(scenario(), still);
-  for (const auto& v : rs.violations) EXPECT_NE(v.check, 8) << v.detail;
+  for (const auto& v : rs.violations) EXPECT_NE(v.check, FeasibilityCheck::kHeading) << v.detail;
 }
 
 TEST(Feasibility, ReportsInCheckOrder) {

@@ -4,6 +4,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <string_view>
+#include <utility>
 #include <nlohmann/json.hpp>
 
 #include "duo/core/plan.hpp"
@@ -31,8 +33,8 @@ Plan sample_plan() {
   p.net_search = {{1.2, 20.0, 4.0, true}, {1.45, 10.5, 3.0, false}};
   p.timing = {1.5, 0.25, 0.5, 0.75};
   p.feasible = false;
-  p.violations = {{3, "separation", std::nullopt, 2, "too far"},
-                  {8, "heading", std::string("left"), 1, "off"}};
+  p.violations = {{FeasibilityCheck::kSeparation, std::nullopt, 2, "too far"},
+                  {FeasibilityCheck::kHeading, std::string("left"), 1, "off"}};
   return p;
 }
 
@@ -65,6 +67,9 @@ TEST(PlanJson, WritesTheKeysOfPlanMd) {
   EXPECT_EQ(j["status"], "infeasible");
   EXPECT_EQ(j["left"][1], json({0.2, 0.55, 2.05, 0.1}));
   EXPECT_EQ(j["checks"]["violations"][0]["check"], 3);
+  EXPECT_EQ(j["checks"]["violations"][0]["name"], "separation");
+  EXPECT_EQ(j["checks"]["violations"][1]["check"], 8);
+  EXPECT_EQ(j["checks"]["violations"][1]["name"], "heading");
   EXPECT_FALSE(j["checks"]["violations"][0].contains("robot"));
   EXPECT_EQ(j["checks"]["violations"][1]["robot"], "left");
   EXPECT_EQ(j["cost"]["expansion"], 6.125);
@@ -121,6 +126,10 @@ TEST(PlanJson, RefusesNanAndWrongTypes) {
   j = sample_json();
   j["checks"]["violations"][0]["check"] = 9;
   EXPECT_THAT(refusal(j), HasSubstr("checks.violations[0].check: expected a check number 1..8"));
+  j = sample_json();
+  j["checks"]["violations"][0]["name"] = "heading";  // check 3 is separation
+  EXPECT_THAT(refusal(j), HasSubstr("checks.violations[0].name: expected 'separation' for check 3, "
+                                    "got 'heading'"));
   EXPECT_THAT([] {
     try { plan_from_json("{\"scenario\": ", "p.json"); } catch (const PlanFileError& e) { return std::string(e.what()); }
     return std::string();
@@ -161,6 +170,42 @@ TEST(PlanJson, SavesAndLoadsFiles) {
     EXPECT_EQ(std::string(e.what()), "error: " + file.string() + ": no such file");
   }
   EXPECT_THROW(save_plan(sample_plan(), "/nonexistent/dir/plan.json"), PlanFileError);
+}
+
+// The strings of plan.md's enumerations, both ways, for every value.
+TEST(PlanNames, EveryStatusRoundTripsThroughItsString) {
+  const std::pair<PlanStatus, std::string_view> expected[] = {
+      {PlanStatus::kOk, "ok"},
+      {PlanStatus::kInfeasible, "infeasible"},
+      {PlanStatus::kError, "error"}};
+  for (const auto& [status, name] : expected) {
+    EXPECT_EQ(to_string(status), name);
+    EXPECT_EQ(parse_plan_status(name), status) << name;
+  }
+  for (const char* text : {"", "OK", "ok ", "feasible", "failed"}) {
+    EXPECT_FALSE(parse_plan_status(text)) << "'" << text << "'";
+  }
+}
+
+TEST(PlanNames, EveryCheckRoundTripsThroughItsNameAndNumber) {
+  // plan.md "What makes a plan feasible", numbered and named as there.
+  const std::pair<FeasibilityCheck, std::string_view> expected[] = {
+      {FeasibilityCheck::kEnds, "ends"},           {FeasibilityCheck::kSteps, "steps"},
+      {FeasibilityCheck::kSeparation, "separation"}, {FeasibilityCheck::kClearance, "clearance"},
+      {FeasibilityCheck::kObjects, "objects"},     {FeasibilityCheck::kGathering, "gathering"},
+      {FeasibilityCheck::kEnclosure, "enclosure"}, {FeasibilityCheck::kHeading, "heading"}};
+  int number = 1;
+  for (const auto& [check, name] : expected) {
+    EXPECT_EQ(to_string(check), name);
+    EXPECT_EQ(check_number(check), number);
+    EXPECT_EQ(parse_feasibility_check(name), check) << name;
+    EXPECT_EQ(feasibility_check_from_number(number), check) << number;
+    ++number;
+  }
+  for (const char* text : {"", "Ends", "object", "clearance ", "3"}) {
+    EXPECT_FALSE(parse_feasibility_check(text)) << "'" << text << "'";
+  }
+  for (int n : {-1, 0, 9, 100}) EXPECT_FALSE(feasibility_check_from_number(n)) << n;
 }
 
 }  // namespace

@@ -32,7 +32,7 @@ Plan plan_for(const Scenario& s) {
     p.right.push_back({0.2 * i, s.start_right.x + f * (s.goal_right.x - s.start_right.x),
                        s.start_right.y, 0.0});
   }
-  p.violations = {{5, "objects", std::string("left"), 30, "x"}};
+  p.violations = {{FeasibilityCheck::kObjects, std::string("left"), 30, "x"}};
   return p;
 }
 

@@ -5,6 +5,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace duo::core {
@@ -18,6 +19,8 @@ using Trajectory = std::vector<TrajectoryPoint>;
 
 enum class PlanStatus { kOk, kInfeasible, kError };
 const char* to_string(PlanStatus s);  // "ok" | "infeasible" | "error"
+//! The status a plan file's or PlanTask reply's `status` names; nullopt for any other string.
+std::optional<PlanStatus> parse_plan_status(std::string_view text);
 //! Exit status of `duo plan` for a status: 0, 1, 2.
 int exit_code(PlanStatus s);
 
@@ -40,11 +43,30 @@ struct Timing {
   bool operator==(const Timing&) const = default;
 };
 
-//! One failed feasibility check (plan.md "What makes a plan feasible").
+//! The eight checks of plan.md "What makes a plan feasible", with their numbers there.
+enum class FeasibilityCheck {
+  kEnds = 1,
+  kSteps,
+  kSeparation,
+  kClearance,
+  kObjects,
+  kGathering,
+  kEnclosure,
+  kHeading
+};
+//! A violation's `name` in a plan file: "ends", "steps", "separation", "clearance",
+//! "objects", "gathering", "enclosure", "heading".
+const char* to_string(FeasibilityCheck c);
+//! A violation's `check` in a plan file: 1..8.
+int check_number(FeasibilityCheck c);
+//! The check of a name or a number; nullopt for any other.
+std::optional<FeasibilityCheck> parse_feasibility_check(std::string_view name);
+std::optional<FeasibilityCheck> feasibility_check_from_number(int number);
+
+//! One failed feasibility check (plan.md "What makes a plan feasible"). The file's `check`
+//! and `name` are both the check's: check_number(check) and to_string(check).
 struct Violation {
-  int check{0};              // 1..8
-  std::string name;          // "ends", "steps", "separation", "clearance", "objects",
-                             // "gathering", "enclosure", "heading"
+  FeasibilityCheck check{FeasibilityCheck::kEnds};
   std::optional<std::string> robot;  // "left" | "right" where it applies
   int index{-1};             // point, step or object index; -1 when none applies
   std::string detail;
