@@ -4,8 +4,10 @@
 // the service keeps serving.
 #include <chrono>
 #include <mutex>
+#include <optional>
 
 #include "duo/core/plan.hpp"
+#include "duo/planner_service/error_code.hpp"
 #include "duo/planner_service/request_codec.hpp"
 #include "duo/planner_service/service_config.hpp"
 #include "duo/common/app.hpp"
@@ -14,6 +16,7 @@
 
 namespace {
 
+using duo::planner_service::ErrorCode;
 using duo::planner_service::JobEnd;
 using duo::planner_service::PlanningPool;
 using Request = duo_msgs::srv::PlanTask_Request;
@@ -21,21 +24,23 @@ using Response = duo_msgs::srv::PlanTask_Response;
 using Server = duo::services::ServiceServer<Request, Response>;
 using Clock = std::chrono::steady_clock;
 
-Response reply_of(const std::string& id, const duo::core::Plan& plan, const std::string& code) {
+// `code` only for an error plan: ok and infeasible replies carry an empty error_code.
+Response reply_of(const std::string& id, const duo::core::Plan& plan,
+                  std::optional<ErrorCode> code) {
   Response r;
   r.request_id(id);
   r.status(duo::core::to_string(plan.status));
   r.message(plan.message);
-  r.error_code(code);
+  r.error_code(code ? to_string(*code) : "");
   if (plan.status != duo::core::PlanStatus::kError) r.plan_json(duo::core::plan_to_json(plan));
   return r;
 }
 
-Response error_reply(const std::string& id, const std::string& code, const std::string& msg) {
+Response error_reply(const std::string& id, ErrorCode code, const std::string& msg) {
   Response r;
   r.request_id(id);
-  r.status("error");
-  r.error_code(code);
+  r.status(duo::core::to_string(duo::core::PlanStatus::kError));
+  r.error_code(to_string(code));
   r.message(msg);
   return r;
 }
@@ -73,7 +78,7 @@ int serve(const duo::app::CommonOptions& common) {
       "/duo/plan", [&](const duo::services::RequestHandle& h, const Request& req) {
         const std::string id = req.request_id();
         if (id.empty()) {
-          send(h, error_reply(id, "bad_request", "request_id: must not be empty"));
+          send(h, error_reply(id, ErrorCode::kBadRequest, "request_id: must not be empty"));
           return;
         }
         duo::core::Scenario scenario;
@@ -81,7 +86,7 @@ int serve(const duo::app::CommonOptions& common) {
           scenario = duo::planner_service::decode_request(req, config.limits);
         } catch (const duo::planner_service::BadRequest& e) {
           log->warn("request {} refused: {}", id, e.what());
-          send(h, error_reply(id, "bad_request", e.what()));
+          send(h, error_reply(id, ErrorCode::kBadRequest, e.what()));
           return;
         }
         const auto accepted = Clock::now();
@@ -100,10 +105,18 @@ int serve(const duo::app::CommonOptions& common) {
           progress->publish(m);
         };
         callbacks.on_done = [&, h, id](const duo::core::Plan& plan, JobEnd end) {
-          const char* code = end == JobEnd::kCancelled      ? "cancelled"
-                             : end == JobEnd::kShuttingDown ? "shutting_down"
-                             : plan.status == duo::core::PlanStatus::kError ? "planning_failed"
-                                                                            : "";
+          // An error plan the planner returned (a leg with no path, its time limit) is about
+          // the task: planning_failed, not worth retrying as is. A planner that threw is a
+          // fault of the service: internal, worth reporting. A client tells them apart.
+          std::optional<ErrorCode> code;
+          switch (end) {
+            case JobEnd::kCancelled: code = ErrorCode::kCancelled; break;
+            case JobEnd::kShuttingDown: code = ErrorCode::kShuttingDown; break;
+            case JobEnd::kFailed: code = ErrorCode::kInternal; break;
+            case JobEnd::kPlanned:
+              if (plan.status == duo::core::PlanStatus::kError) code = ErrorCode::kPlanningFailed;
+              break;
+          }
           Response r = reply_of(id, plan, code);
           if (end == JobEnd::kShuttingDown) r.message("shutting down");
           send(h, r);
@@ -120,14 +133,15 @@ int serve(const duo::app::CommonOptions& common) {
           }
           case PlanningPool::Submit::kBusy:
             log->warn("request {} refused: busy", id);
-            send(h, error_reply(id, "busy", "busy: every worker is planning and the queue is "
-                                            "full; try again later"));
+            send(h, error_reply(id, ErrorCode::kBusy,
+                                "busy: every worker is planning and the queue is full; try "
+                                "again later"));
             break;
           case PlanningPool::Submit::kShuttingDown:
-            send(h, error_reply(id, "shutting_down", "shutting down"));
+            send(h, error_reply(id, ErrorCode::kShuttingDown, "shutting down"));
             break;
           case PlanningPool::Submit::kDuplicateId:
-            send(h, error_reply(id, "bad_request", "request_id: already being planned"));
+            send(h, error_reply(id, ErrorCode::kBadRequest, "request_id: already being planned"));
             break;
         }
       });

@@ -1,4 +1,4 @@
-duo_add_test(NAME planning_service_codec_test SOURCES test_request_codec.cpp
+duo_add_test(NAME planning_service_codec_test SOURCES test_request_codec.cpp test_error_code.cpp
              LIBS duo_planner_service)
 duo_add_test(NAME planning_service_test SOURCES test_planning_service.cpp
              LIBS duo_planner_service duo_test_support TIMEOUT 300)

@@ -127,10 +127,13 @@ void PlanningPool::work() {
     options.is_cancelled = [job] { return job->cancelled.load(); };
 
     core::Plan plan;
+    bool threw = false;
     try {
       plan = planner::plan(job->scenario, options);
     } catch (const std::exception& e) {  // plan() promises not to throw; be safe regardless
+      log->error("request {}: the planner threw: {}", job->id, e.what());
       plan = error_plan(job->scenario, std::string("planner failed: ") + e.what());
+      threw = true;
     }
     bool stopping = false;
     {
@@ -138,7 +141,7 @@ void PlanningPool::work() {
       running_.erase(job->id);
       stopping = stopping_;
     }
-    JobEnd end = JobEnd::kPlanned;
+    JobEnd end = threw ? JobEnd::kFailed : JobEnd::kPlanned;
     if (job->cancelled.load() && plan.status == core::PlanStatus::kError) {
       end = stopping ? JobEnd::kShuttingDown : JobEnd::kCancelled;
       plan = error_plan(job->scenario, stopping ? "shutting down" : "cancelled");

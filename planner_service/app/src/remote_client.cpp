@@ -8,6 +8,7 @@
 #include <random>
 #include <thread>
 
+#include "duo/planner_service/error_code.hpp"
 #include "duo/planner_service/request_codec.hpp"
 #include "duo/common/log.hpp"
 #include "duo/services/node.hpp"
@@ -17,6 +18,22 @@ namespace {
 
 using Request = duo_msgs::srv::PlanTask_Request;
 using Response = duo_msgs::srv::PlanTask_Response;
+
+// The message of the error plan for an error reply: what happened, by its code (kept in
+// brackets, so a script can still grep it), then the service's own message. A code this
+// client does not know (a newer service) is shown as it came and logged, never fatal.
+std::string describe_error(const std::string& error_code, const std::string& message) {
+  const std::string tag = error_code.empty() ? "" : " [" + error_code + "]";
+  const auto code = parse_error_code(error_code);
+  if (!code && !error_code.empty()) {
+    log::get("duo")->warn("the planning service sent an unknown error_code '{}'", error_code);
+  }
+  std::string what = "the planning service refused the request";
+  if (code == ErrorCode::kPlanningFailed) what = "the planning service could not plan the task";
+  if (code == ErrorCode::kInternal) what = "the planning service failed";
+  if (code == ErrorCode::kCancelled) what = "the request was cancelled on the planning service";
+  return what + tag + ": " + message;
+}
 
 }  // namespace
 
@@ -75,10 +92,13 @@ core::Plan plan_remote(const core::Scenario& scenario, const RemoteOptions& opti
   const auto result = call.get();
   if (!result.ok()) return error_plan(scenario, result.message);
   const auto& reply = *result.reply;
-  if (reply.status() == "error" || reply.plan_json().empty()) {
-    const std::string code = reply.error_code().empty() ? "" : " [" + reply.error_code() + "]";
-    return error_plan(scenario, "the planning service refused the request" + code + ": " +
-                                    reply.message());
+  const auto status = core::parse_plan_status(reply.status());
+  if (!status) {
+    return error_plan(scenario, "the planning service sent an unknown status '" +
+                                    reply.status() + "': " + reply.message());
+  }
+  if (*status == core::PlanStatus::kError || reply.plan_json().empty()) {
+    return error_plan(scenario, describe_error(reply.error_code(), reply.message()));
   }
   try {
     return core::plan_from_json(reply.plan_json(), "the reply to request " + id);

@@ -26,8 +26,9 @@ struct PoolConfig {
   int effective_workers() const;
 };
 
-//! Why a finished job has no plan of its own (for error replies).
-enum class JobEnd { kPlanned, kCancelled, kShuttingDown };
+//! Why a finished job has no plan of its own (for error replies). kFailed: the planner threw
+//! (it promises not to), as opposed to an error plan it returned, which is kPlanned.
+enum class JobEnd { kPlanned, kCancelled, kShuttingDown, kFailed };
 
 struct JobCallbacks {
   //! From a worker thread, never two at once for one job.
