@@ -4,7 +4,10 @@
 file(GLOB duo_demo_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/demo/*.cpp)
 add_library(duo_demo STATIC ${duo_demo_sources})
 target_include_directories(duo_demo PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+# duo_hardware_bridge and duo_controller for the state enums of bridge_status and
+# controller_status only (bridge_state.hpp, agent_state.hpp): the demo parses them as they come.
 target_link_libraries(duo_demo PUBLIC duo_common duo_core duo_services duo_planner_service
+                               duo_hardware_bridge duo_controller
                                PRIVATE nlohmann_json::nlohmann_json Threads::Threads)
 
 file(GLOB duo_cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)

@@ -23,7 +23,7 @@ TEST(DemoReportTest, HasEveryFieldOfCliMdInItsOrder) {
   r.robot_obstacle = 2;
   r.left = {0.012, 0.031};
   r.right = {0.011, 0.029};
-  r.plan_status = "ok";
+  r.plan_status = core::PlanStatus::kOk;
   r.plan_N = 200;
   r.plan_cost_total = 12.5;
   r.planning_s = 3.25;

@@ -1,4 +1,4 @@
-// BridgeStatus.state: every state's string (the wire contract of topics.md) and back.
+// BridgeStatus.state: every state's string (BridgeStatus.idl) and back.
 
 #include <utility>
 

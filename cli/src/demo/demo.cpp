@@ -143,7 +143,7 @@ int run_demo(const DemoOptions& options) {
 
   // 1. Plan on the planning service, as an operator's laptop would.
   const core::Plan plan = mission.plan(scenario);
-  report.plan_status = core::to_string(plan.status);
+  report.plan_status = plan.status;
   report.plan_N = static_cast<int>(plan.left.size());
   report.plan_cost_total = plan.cost.total;
   report.planning_s = plan.timing.total;
@@ -157,8 +157,9 @@ int run_demo(const DemoOptions& options) {
     }
   }
   if (plan.status != core::PlanStatus::kOk) {
-    report.failures.push_back(fmt::format("plan {}{}", report.plan_status, plan.message.empty() ? "" : ": " + plan.message));
-    mission.publish_final("failed", report.failures.back());
+    report.failures.push_back(fmt::format("plan {}{}", core::to_string(report.plan_status),
+                                          plan.message.empty() ? "" : ": " + plan.message));
+    mission.publish_final(MissionPhase::kFailed, report.failures.back());
     stack.stop(std::chrono::seconds(10));
     return finish(stack, report, out);
   }

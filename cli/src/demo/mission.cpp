@@ -19,13 +19,25 @@ using namespace std::chrono_literals;
 
 double wall_now() { return services::to_seconds(services::now_stamp()); }
 
-bool is_bridge_fault(const std::optional<std::string>& s) {
-  return s && (*s == "fault" || *s == "disconnected" || *s == "stopped");
+using hardware_bridge::BridgeState;
+using controller::AgentState;
+
+bool is_bridge_fault(std::optional<BridgeState> s) {
+  return s == BridgeState::kFault || s == BridgeState::kDisconnected || s == BridgeState::kStopped;
 }
+
+// A plan is accepted once the agent has left idle for it (and has not stopped).
+bool has_accepted(std::optional<AgentState> s) {
+  return s == AgentState::kWaiting || s == AgentState::kTracking || s == AgentState::kHolding ||
+         s == AgentState::kDone;
+}
+
+// A state for the progress lines: as received, "?" before the first.
+std::string shown(const std::string& received) { return received.empty() ? "?" : received; }
 
 // A controller fault seen on controller_status: the safe state, or a refused plan.
 std::optional<std::string> controller_fault(const std::string& robot, const RobotView& r) {
-  if (r.controller_state && *r.controller_state == "stopped") {
+  if (r.controller_state == AgentState::kStopped) {
     return fmt::format("controller-{} stopped: {}", robot, r.controller_reason);
   }
   if (r.controller_reason.find("refused") != std::string::npos) {
@@ -40,7 +52,7 @@ Mission::Mission(MissionMonitor& monitor, Stack& stack, int domain, std::string 
                  const DemoOptions& options)
     : monitor_(monitor), stack_(stack), domain_(domain), options_(options) {
   state_.scenario = std::move(scenario_name);
-  state_.state = "planning";
+  state_.state = MissionPhase::kPlanning;
   heartbeat_ = std::thread([this] { heartbeat(); });
 }
 
@@ -61,13 +73,13 @@ void Mission::heartbeat() {
   }
 }
 
-void Mission::set_state(const std::string& state, const std::string& message) {
+void Mission::set_state(MissionPhase state, const std::string& message) {
   std::lock_guard lock(mutex_);
   state_.state = state;
   state_.message = message;
 }
 
-void Mission::publish_final(const std::string& state, const std::string& message) {
+void Mission::publish_final(MissionPhase state, const std::string& message) {
   std::lock_guard lock(mutex_);
   state_.state = state;
   state_.message = message;
@@ -76,7 +88,7 @@ void Mission::publish_final(const std::string& state, const std::string& message
 
 core::Plan Mission::plan(const core::Scenario& scenario) {
   auto log = log::get("demo");
-  set_state("planning", "planning on the service");
+  set_state(MissionPhase::kPlanning, "planning on the service");
   core::Plan failed;
   failed.scenario = scenario.name;
   try {
@@ -122,7 +134,8 @@ std::string Mission::wait_for(const std::function<bool(const MonitorSnapshot&)>&
     if (auto ended = stack_.first_ended()) return *ended + " while waiting for " + what;
     for (const auto& [robot, r] : {std::pair{"left", s.left}, std::pair{"right", s.right}}) {
       if (is_bridge_fault(r.bridge_state)) {
-        return fmt::format("bridge-{} is {} ({}) while waiting for {}", robot, *r.bridge_state, r.bridge_reason, what);
+        return fmt::format("bridge-{} is {} ({}) while waiting for {}", robot, r.bridge_state_text,
+                           r.bridge_reason, what);
       }
       if (auto fault = controller_fault(robot, r)) return *fault;
     }
@@ -142,13 +155,13 @@ MissionOutcome Mission::execute(const std::filesystem::path& scenario_file, cons
     const bool interrupted = app::shutdown_requested();
     // Stop the wheels before the processes go: bridges zero them, controllers go safe.
     monitor_.publish_stop(why);
-    publish_final(interrupted ? "aborted" : "failed", why);
+    publish_final(interrupted ? MissionPhase::kAborted : MissionPhase::kFailed, why);
     log->error("{}", why);
     return outcome;
   };
 
   // 2. The simulator, then a bridge and a controller per robot on its serial lines.
-  set_state("starting", "starting the simulator, bridges and controllers");
+  set_state(MissionPhase::kStarting, "starting the simulator, bridges and controllers");
   try {
     stack_.start_sim(scenario_file, plan.net_length);
   } catch (const std::runtime_error& e) {
@@ -166,7 +179,8 @@ MissionOutcome Mission::execute(const std::filesystem::path& scenario_file, cons
     return fail(e.what());
   }
   const auto stack_up = [](const MonitorSnapshot& s) {
-    return s.left.bridge_state == "running" && s.right.bridge_state == "running" && s.left.controller_state &&
+    const auto running = [](const RobotView& r) { return r.bridge_state == BridgeState::kRunning; };
+    return running(s.left) && running(s.right) && s.left.controller_state &&
            s.right.controller_state;
   };
   if (auto why = wait_for(stack_up, 30, "bridges running and controllers reporting"); !why.empty()) return fail(why);
@@ -178,9 +192,7 @@ MissionOutcome Mission::execute(const std::filesystem::path& scenario_file, cons
   outcome.timing.started = true;
   const auto accepted = [&](const MonitorSnapshot& s) {
     for (const RobotView* r : {&s.left, &s.right}) {
-      if (r->plan_id != plan_id || !r->controller_state) return false;
-      const auto& st = *r->controller_state;
-      if (st != "waiting" && st != "tracking" && st != "holding" && st != "done") return false;
+      if (r->plan_id != plan_id || !has_accepted(r->controller_state)) return false;
     }
     return true;
   };
@@ -201,7 +213,7 @@ MissionOutcome Mission::execute(const std::filesystem::path& scenario_file, cons
     const MonitorSnapshot s = monitor_.snapshot();
     {
       std::lock_guard lock(mutex_);
-      state_.state = elapsed < 0 ? "starting" : "executing";
+      state_.state = elapsed < 0 ? MissionPhase::kStarting : MissionPhase::kExecuting;
       state_.message = "";
       state_.plan_id = plan_id;
       state_.elapsed = elapsed;
@@ -211,28 +223,31 @@ MissionOutcome Mission::execute(const std::filesystem::path& scenario_file, cons
     }
     if (now >= next_print) {
       std::cerr << fmt::format("demo: {:5.1f}/{:.1f} s  left {} err {:.3f} m (max {:.3f})  right {} err {:.3f} m (max {:.3f})  objects in net {}/{}\n",
-                               elapsed, duration, s.left.controller_state.value_or("?"), s.left.tracking_error,
-                               s.left.tracking_error_max, s.right.controller_state.value_or("?"),
+                               elapsed, duration, shown(s.left.controller_state_text),
+                               s.left.tracking_error,
+                               s.left.tracking_error_max, shown(s.right.controller_state_text),
                                s.right.tracking_error, s.right.tracking_error_max, s.objects_in_net, s.objects_total);
       next_print = now + 2.0;
     }
     if (auto ended = stack_.first_ended()) return fail(*ended + " during the mission");
     for (const auto& [robot, r] : {std::pair{"left", s.left}, std::pair{"right", s.right}}) {
       if (is_bridge_fault(r.bridge_state)) {
-        return fail(fmt::format("bridge-{} is {}: {}", robot, *r.bridge_state, r.bridge_reason));
+        return fail(
+            fmt::format("bridge-{} is {}: {}", robot, r.bridge_state_text, r.bridge_reason));
       }
       if (auto fault = controller_fault(robot, r)) return fail(*fault);
     }
     if (app::shutdown_requested()) return fail("interrupted");
-    if (s.left.controller_state == "done" && s.right.controller_state == "done") break;
+    const auto done = [](const RobotView& r) { return r.controller_state == AgentState::kDone; };
+    if (done(s.left) && done(s.right)) break;
     if (now >= end) {
       return fail(fmt::format("controllers not done {:.0f} s after the plan's end (left {}, right {})",
-                              options_.settle_s, s.left.controller_state.value_or("?"),
-                              s.right.controller_state.value_or("?")));
+                              options_.settle_s, shown(s.left.controller_state_text),
+                              shown(s.right.controller_state_text)));
     }
     app::wait_for_shutdown(100ms);
   }
-  publish_final("done", "plan complete");
+  publish_final(MissionPhase::kDone, "plan complete");
   log->info("mission done after {:.1f} s", outcome.duration_s);
   return outcome;
 }

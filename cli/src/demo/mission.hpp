@@ -43,10 +43,10 @@ class Mission {
   //! Steps 2-4 of the demo for an ok plan.
   MissionOutcome execute(const std::filesystem::path& scenario_file, const core::Plan& plan);
   //! Sets the final /duo/mission state and publishes it at once.
-  void publish_final(const std::string& state, const std::string& message);
+  void publish_final(MissionPhase state, const std::string& message);
 
  private:
-  void set_state(const std::string& state, const std::string& message);
+  void set_state(MissionPhase state, const std::string& message);
   void heartbeat();
   //! Waits for `ready` with a deadline, failing early on a dead process or an interrupt;
   //! returns an empty string when ready, else why not.

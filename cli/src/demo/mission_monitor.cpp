@@ -1,5 +1,10 @@
 #include "mission_monitor.hpp"
 
+#include <array>
+#include <cstddef>
+#include <utility>
+
+#include "duo/common/log.hpp"
 #include "duo/services/node.hpp"
 #include "duo/services/time.hpp"
 
@@ -22,7 +27,39 @@ std::vector<duo_msgs::msg::TrajectoryPoint> to_points(const core::Trajectory& in
   return out;
 }
 
+constexpr std::array<std::pair<MissionPhase, const char*>, 6> kPhaseNames{{
+    {MissionPhase::kPlanning, "planning"},
+    {MissionPhase::kStarting, "starting"},
+    {MissionPhase::kExecuting, "executing"},
+    {MissionPhase::kDone, "done"},
+    {MissionPhase::kFailed, "failed"},
+    {MissionPhase::kAborted, "aborted"},
+}};
+
+// A table lookup loses the switch's -Wswitch warning for a new phase; this keeps it honest.
+constexpr bool covers_every_phase() {
+  for (std::size_t i = 0; i < kPhaseNames.size(); ++i) {
+    if (static_cast<std::size_t>(kPhaseNames[i].first) != i) return false;
+  }
+  return kPhaseNames.size() == static_cast<std::size_t>(MissionPhase::kAborted) + 1;
+}
+static_assert(covers_every_phase(), "kPhaseNames needs one row per MissionPhase, in order");
+
 }  // namespace
+
+const char* to_string(MissionPhase phase) {
+  for (const auto& [p, name] : kPhaseNames) {
+    if (p == phase) return name;
+  }
+  return "failed";  // only for a value cast from outside the enum
+}
+
+std::optional<MissionPhase> parse_mission_phase(std::string_view text) {
+  for (const auto& [p, name] : kPhaseNames) {
+    if (text == name) return p;
+  }
+  return std::nullopt;
+}
 
 struct MissionMonitor::Impl {
   services::Node node;
@@ -41,17 +78,29 @@ struct MissionMonitor::Impl {
       const std::string robot = left ? "left" : "right";
       subscriptions.push_back(node.create_subscription<duo_msgs::msg::BridgeStatus>(
           robot + "/bridge_status", QosProfile::reliable(1), [this, left](const duo_msgs::msg::BridgeStatus& m) {
+            const auto state = hardware_bridge::parse_bridge_state(m.state());
             std::lock_guard lock(mutex);
             RobotView& r = left ? view.left : view.right;
-            r.bridge_state = m.state();
+            if (!state && m.state() != r.bridge_state_text) {
+              log::get("demo")->warn("bridge-{} reports an unknown state '{}': taken as not "
+                                     "running", left ? "left" : "right", m.state());
+            }
+            r.bridge_state = state;
+            r.bridge_state_text = m.state();
             r.bridge_reason = m.reason();
           }));
       subscriptions.push_back(node.create_subscription<duo_msgs::msg::ControllerStatus>(
           robot + "/controller_status", QosProfile::reliable(1),
           [this, left](const duo_msgs::msg::ControllerStatus& m) {
+            const auto state = controller::parse_agent_state(m.state());
             std::lock_guard lock(mutex);
             RobotView& r = left ? view.left : view.right;
-            r.controller_state = m.state();
+            if (!state && m.state() != r.controller_state_text) {
+              log::get("demo")->warn("controller-{} reports an unknown state '{}': taken as not "
+                                     "ready", left ? "left" : "right", m.state());
+            }
+            r.controller_state = state;
+            r.controller_state_text = m.state();
             r.controller_reason = m.reason();
             r.plan_id = m.plan_id();
             r.tracking_error = m.tracking_error();
@@ -101,7 +150,7 @@ void MissionMonitor::publish_mission(const MissionReport& r) {
   duo_msgs::msg::MissionState m;
   m.stamp() = services::now_stamp();
   m.scenario(r.scenario);
-  m.state(r.state);
+  m.state(to_string(r.state));
   m.message(r.message);
   m.plan_id(r.plan_id);
   m.elapsed(r.elapsed);

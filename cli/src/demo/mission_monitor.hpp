@@ -8,15 +8,24 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <string_view>
 
+#include "duo/controller/agent_state.hpp"
 #include "duo/core/plan.hpp"
+#include "duo/hardware_bridge/bridge_state.hpp"
 
 namespace duo::cli::demo {
 
+//! What one robot's bridge and controller last said. A state string is parsed once, here, as
+//! it arrives; one this build does not know (a newer or broken sender) leaves the state empty,
+//! so it counts as neither ready nor a fault (the mission then times out on it, naming it),
+//! and is logged once per new string.
 struct RobotView {
-  std::optional<std::string> bridge_state;      // last bridge_status state
+  std::optional<hardware_bridge::BridgeState> bridge_state;  // none yet, or not one we know
+  std::string bridge_state_text;                             // as received, for messages
   std::string bridge_reason;
-  std::optional<std::string> controller_state;  // last controller_status state
+  std::optional<controller::AgentState> controller_state;    // none yet, or not one we know
+  std::string controller_state_text;                         // as received, for messages
   std::string controller_reason;
   unsigned plan_id{0};
   double tracking_error{0};
@@ -31,9 +40,16 @@ struct MonitorSnapshot {
   bool objects_seen{false};
 };
 
+//! MissionState.state on /duo/mission (MissionState.idl); aborted: ended by an interrupt.
+enum class MissionPhase { kPlanning, kStarting, kExecuting, kDone, kFailed, kAborted };
+//! planning | starting | executing | done | failed | aborted.
+const char* to_string(MissionPhase phase);
+//! The phase a MissionState.state string names; nullopt for any other string.
+std::optional<MissionPhase> parse_mission_phase(std::string_view text);
+
 struct MissionReport {
   std::string scenario;
-  std::string state;  // planning | starting | executing | done | failed | aborted
+  MissionPhase state{MissionPhase::kPlanning};
   std::string message;
   unsigned plan_id{0};
   double elapsed{0};

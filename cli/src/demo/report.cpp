@@ -19,7 +19,7 @@ std::string report_to_json(const DemoReport& r) {
   j["collisions"] = {{"robot_robot", r.robot_robot}, {"robot_obstacle", r.robot_obstacle}};
   j["tracking"] = {{"left", {{"rms_m", r.left.rms_m}, {"max_m", r.left.max_m}}},
                    {"right", {{"rms_m", r.right.rms_m}, {"max_m", r.right.max_m}}}};
-  j["plan"] = {{"status", r.plan_status},
+  j["plan"] = {{"status", core::to_string(r.plan_status)},
                {"N", r.plan_N},
                {"cost_total", r.plan_cost_total},
                {"planning_s", r.planning_s}};

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "duo/core/plan.hpp"
+
 namespace duo::cli::demo {
 
 struct ProcessRecord {
@@ -29,7 +31,7 @@ struct DemoReport {
   int robot_robot{0};
   int robot_obstacle{0};
   RobotTracking left, right;
-  std::string plan_status{"error"};
+  core::PlanStatus plan_status{core::PlanStatus::kError};
   int plan_N{0};
   double plan_cost_total{0};
   double planning_s{0};
