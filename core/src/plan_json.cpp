@@ -199,6 +199,82 @@ std::string plan_to_json(const Plan& plan) {
   return out.str();
 }
 
+namespace {
+
+// One entry of checks.violations, at key path `at`.
+Violation read_violation(const json& j, const std::string& file, const std::string& at) {
+  const Object v(j, file, at, {"check", "name", "index", "detail"}, {"robot"});
+  Violation out;
+  const json& check = v["check"];
+  std::optional<FeasibilityCheck> known;
+  if (check.is_number_integer() && check.get<long long>() >= 1 && check.get<long long>() <= 8) {
+    known = feasibility_check_from_number(check.get<int>());
+  }
+  if (!known) fail(file, at + ".check", "expected a check number 1..8, got " + render(check));
+  out.check = *known;
+  // The name says the same as the number; a file where they differ was not written by us.
+  const std::string name = v.text("name");
+  const std::string expected = to_string(out.check);
+  if (name != expected) {
+    fail(file, at + ".name", "expected '" + expected + "' for check " +
+                                 std::to_string(check_number(out.check)) + ", got '" + name +
+                                 "'");
+  }
+  const json& index = v["index"];
+  if (!index.is_number_integer() || index.get<long long>() < -1 ||
+      index.get<long long>() > 1'000'000'000) {
+    fail(file, at + ".index", "expected an index (-1 for none), got " + render(index));
+  }
+  out.index = index.get<int>();
+  out.detail = v.text("detail");
+  if (v.has("robot") && !v["robot"].is_null()) {
+    const std::string robot = v.text("robot");
+    if (robot != "left" && robot != "right") {
+      fail(file, at + ".robot", "expected left or right, got " + render(v["robot"]));
+    }
+    out.robot = robot;
+  }
+  return out;
+}
+
+// checks: the feasibility verdict and each violation.
+void read_checks(const Object& top, const std::string& file, Plan& plan) {
+  const Object checks(top["checks"], file, "checks", {"feasible", "violations"});
+  plan.feasible = checks.boolean("feasible");
+  const json& violations = checks["violations"];
+  if (!violations.is_array()) {
+    fail(file, "checks.violations", "expected a list, got " + render(violations));
+  }
+  for (std::size_t i = 0; i < violations.size(); ++i) {
+    plan.violations.push_back(
+        read_violation(violations[i], file, "checks.violations[" + std::to_string(i) + "]"));
+  }
+}
+
+// cost, net_search and timing_s: what the planner reports about its work.
+void read_report(const Object& top, const std::string& file, Plan& plan) {
+  const Object cost(top["cost"], file, "cost", {"total", "smooth", "dist", "obs", "expansion"});
+  plan.cost = {cost.number("total"), cost.number("smooth"), cost.number("dist"),
+               cost.number("obs"), cost.number("expansion")};
+
+  const json& search = top["net_search"];
+  if (!search.is_array()) fail(file, "net_search", "expected a list, got " + render(search));
+  for (std::size_t i = 0; i < search.size(); ++i) {
+    const Object e(search[i], file, "net_search[" + std::to_string(i) + "]",
+                   {"net_length", "total", "dist"}, {"feasible"});
+    NetSearchEntry entry{e.number("net_length"), e.number("total"), e.number("dist"), false};
+    if (e.has("feasible")) entry.feasible = e.boolean("feasible");
+    plan.net_search.push_back(entry);
+  }
+
+  const Object timing(top["timing_s"], file, "timing_s",
+                      {"total", "centerline", "baseline", "optimize"});
+  plan.timing = {timing.number("total"), timing.number("centerline"), timing.number("baseline"),
+                 timing.number("optimize")};
+}
+
+}  // namespace
+
 Plan plan_from_json(const std::string& text, const std::string& display_name) {
   const std::string& file = display_name;
   json j;
@@ -236,66 +312,8 @@ Plan plan_from_json(const std::string& text, const std::string& display_name) {
   check_trajectory(plan.left, plan.step_time, file, "left");
   check_trajectory(plan.right, plan.step_time, file, "right");
 
-  const Object cost(top["cost"], file, "cost", {"total", "smooth", "dist", "obs", "expansion"});
-  plan.cost = {cost.number("total"), cost.number("smooth"), cost.number("dist"),
-               cost.number("obs"), cost.number("expansion")};
-
-  const json& search = top["net_search"];
-  if (!search.is_array()) fail(file, "net_search", "expected a list, got " + render(search));
-  for (std::size_t i = 0; i < search.size(); ++i) {
-    const Object e(search[i], file, "net_search[" + std::to_string(i) + "]",
-                   {"net_length", "total", "dist"}, {"feasible"});
-    NetSearchEntry entry{e.number("net_length"), e.number("total"), e.number("dist"), false};
-    if (e.has("feasible")) entry.feasible = e.boolean("feasible");
-    plan.net_search.push_back(entry);
-  }
-
-  const Object timing(top["timing_s"], file, "timing_s",
-                      {"total", "centerline", "baseline", "optimize"});
-  plan.timing = {timing.number("total"), timing.number("centerline"), timing.number("baseline"),
-                 timing.number("optimize")};
-
-  const Object checks(top["checks"], file, "checks", {"feasible", "violations"});
-  plan.feasible = checks.boolean("feasible");
-  const json& violations = checks["violations"];
-  if (!violations.is_array()) {
-    fail(file, "checks.violations", "expected a list, got " + render(violations));
-  }
-  for (std::size_t i = 0; i < violations.size(); ++i) {
-    const std::string at = "checks.violations[" + std::to_string(i) + "]";
-    const Object v(violations[i], file, at, {"check", "name", "index", "detail"}, {"robot"});
-    Violation out;
-    const json& check = v["check"];
-    std::optional<FeasibilityCheck> known;
-    if (check.is_number_integer() && check.get<long long>() >= 1 && check.get<long long>() <= 8) {
-      known = feasibility_check_from_number(check.get<int>());
-    }
-    if (!known) fail(file, at + ".check", "expected a check number 1..8, got " + render(check));
-    out.check = *known;
-    // The name says the same as the number; a file where they differ was not written by us.
-    const std::string name = v.text("name");
-    const std::string expected = to_string(out.check);
-    if (name != expected) {
-      fail(file, at + ".name", "expected '" + expected + "' for check " +
-                                   std::to_string(check_number(out.check)) + ", got '" + name +
-                                   "'");
-    }
-    const json& index = v["index"];
-    if (!index.is_number_integer() || index.get<long long>() < -1 ||
-        index.get<long long>() > 1'000'000'000) {
-      fail(file, at + ".index", "expected an index (-1 for none), got " + render(index));
-    }
-    out.index = index.get<int>();
-    out.detail = v.text("detail");
-    if (v.has("robot") && !v["robot"].is_null()) {
-      const std::string robot = v.text("robot");
-      if (robot != "left" && robot != "right") {
-        fail(file, at + ".robot", "expected left or right, got " + render(v["robot"]));
-      }
-      out.robot = robot;
-    }
-    plan.violations.push_back(std::move(out));
-  }
+  read_report(top, file, plan);
+  read_checks(top, file, plan);
   return plan;
 }
 

@@ -45,129 +45,179 @@ Response error_reply(const std::string& id, ErrorCode code, const std::string& m
   return r;
 }
 
+// The service on its node: takes each request, hands it to the pool, and replies from the
+// pool's worker threads when it is done (or at once when it is refused).
+class PlanningEndpoint {
+ public:
+  PlanningEndpoint(duo::services::Node& node, const duo::planner_service::ServiceConfig& config)
+      : config_(config),
+        progress_(node.create_publisher<duo_msgs::msg::PlanProgress>(
+            "/duo/plan/progress", duo::services::QosProfile::reliable(10))),
+        min_gap_(1.0 / config.progress_rate_hz),
+        pool_(config.pool, plan_limits(config)) {
+    // Held while the server is created: a request that arrives meanwhile waits for `server_`.
+    std::unique_lock creating(server_mutex_);
+    server_ = node.create_service<Request, Response>(
+        "/duo/plan",
+        [this](const duo::services::RequestHandle& h, const Request& req) { on_request(h, req); });
+    creating.unlock();
+    cancels_ = node.create_subscription<duo_msgs::msg::PlanCancel>(
+        "/duo/plan/cancel", duo::services::QosProfile::reliable(10),
+        [this](const duo_msgs::msg::PlanCancel& c) {
+          if (pool_.cancel(c.request_id())) log_->info("request {} cancelled", c.request_id());
+        });
+  }
+
+  ~PlanningEndpoint() { shutdown(); }
+  PlanningEndpoint(const PlanningEndpoint&) = delete;
+  PlanningEndpoint& operator=(const PlanningEndpoint&) = delete;
+
+  const PlanningPool& pool() const { return pool_; }
+
+  //! Ends every pending request with "shutting down" and makes sure those replies leave.
+  //! Idempotent; the destructor calls it too.
+  void shutdown() {
+    if (done_) return;
+    done_ = true;
+    log_->info("shutting down: cancelling {} running and {} queued request(s)", pool_.running(),
+               pool_.queued());
+    pool_.shutdown();
+    std::lock_guard lock(server_mutex_);
+    if (!server_) return;
+    server_->flush(std::chrono::seconds(2));  // the replies reach their clients before we go
+    server_.reset();
+  }
+
+ private:
+  static duo::planner::PlanLimits plan_limits(const duo::planner_service::ServiceConfig& c) {
+    duo::planner::PlanLimits limits;
+    limits.max_planning_time_s = c.limits.max_planning_time_s;
+    limits.max_N = c.limits.max_N;
+    return limits;
+  }
+
+  // Replies come from worker threads; the server is reset first at shutdown.
+  void send(const duo::services::RequestHandle& h, const Response& r) {
+    std::shared_ptr<Server> s;
+    {
+      std::lock_guard lock(server_mutex_);
+      s = server_;
+    }
+    if (s) s->reply(h, r);
+  }
+
+  void on_request(const duo::services::RequestHandle& h, const Request& req) {
+    const std::string id = req.request_id();
+    if (id.empty()) {
+      send(h, error_reply(id, ErrorCode::kBadRequest, "request_id: must not be empty"));
+      return;
+    }
+    duo::core::Scenario scenario;
+    try {
+      scenario = duo::planner_service::decode_request(req, config_.limits);
+    } catch (const duo::planner_service::BadRequest& e) {
+      log_->warn("request {} refused: {}", id, e.what());
+      send(h, error_reply(id, ErrorCode::kBadRequest, e.what()));
+      return;
+    }
+    const auto submitted = pool_.submit(id, std::move(scenario), req.max_time(), callbacks(h, id));
+    answer_submit(h, req, submitted);
+  }
+
+  duo::planner_service::JobCallbacks callbacks(const duo::services::RequestHandle& h,
+                                               const std::string& id) {
+    duo::planner_service::JobCallbacks callbacks;
+    const auto accepted = Clock::now();
+    auto last_progress = std::make_shared<Clock::time_point>();
+    callbacks.on_progress = [this, id, accepted, last_progress](const duo::planner::Progress& p) {
+      const auto now = Clock::now();
+      if (now - *last_progress < min_gap_) return;
+      *last_progress = now;
+      duo_msgs::msg::PlanProgress m;
+      m.request_id(id);
+      m.stage(duo::planner::to_string(p.stage));
+      m.iteration(static_cast<uint32_t>(std::max(0, p.iteration)));
+      m.cost(p.cost);
+      m.elapsed(std::chrono::duration<double>(now - accepted).count());
+      progress_->publish(m);
+    };
+    callbacks.on_done = [this, h, id](const duo::core::Plan& plan, JobEnd end) {
+      Response r = reply_of(id, plan, end_code(plan, end));
+      if (end == JobEnd::kShuttingDown) r.message("shutting down");
+      send(h, r);
+    };
+    return callbacks;
+  }
+
+  // An error plan the planner returned (a leg with no path, its time limit) is about the task:
+  // planning_failed, not worth retrying as is. A planner that threw is a fault of the service:
+  // internal, worth reporting. A client tells them apart.
+  static std::optional<ErrorCode> end_code(const duo::core::Plan& plan, JobEnd end) {
+    switch (end) {
+      case JobEnd::kCancelled: return ErrorCode::kCancelled;
+      case JobEnd::kShuttingDown: return ErrorCode::kShuttingDown;
+      case JobEnd::kFailed: return ErrorCode::kInternal;
+      case JobEnd::kPlanned: break;
+    }
+    if (plan.status == duo::core::PlanStatus::kError) return ErrorCode::kPlanningFailed;
+    return std::nullopt;
+  }
+
+  void answer_submit(const duo::services::RequestHandle& h, const Request& req,
+                     PlanningPool::Submit submitted) {
+    const std::string id = req.request_id();
+    switch (submitted) {
+      case PlanningPool::Submit::kAccepted: {
+        log_->info("request {} ({}) accepted", id, req.name());
+        duo_msgs::msg::PlanProgress m;
+        m.request_id(id);
+        m.stage("queued");
+        progress_->publish(m);
+        break;
+      }
+      case PlanningPool::Submit::kBusy:
+        log_->warn("request {} refused: busy", id);
+        send(h, error_reply(id, ErrorCode::kBusy,
+                            "busy: every worker is planning and the queue is full; try again "
+                            "later"));
+        break;
+      case PlanningPool::Submit::kShuttingDown:
+        send(h, error_reply(id, ErrorCode::kShuttingDown, "shutting down"));
+        break;
+      case PlanningPool::Submit::kDuplicateId:
+        send(h, error_reply(id, ErrorCode::kBadRequest, "request_id: already being planned"));
+        break;
+    }
+  }
+
+  std::shared_ptr<spdlog::logger> log_ = duo::log::get("planner_service");
+  const duo::planner_service::ServiceConfig config_;
+  // Declared before the pool: its workers publish progress until the pool is shut down.
+  std::shared_ptr<duo::services::Publisher<duo_msgs::msg::PlanProgress>> progress_;
+  const std::chrono::duration<double> min_gap_;
+  PlanningPool pool_;
+  bool done_{false};
+  std::mutex server_mutex_;
+  std::shared_ptr<Server> server_;
+  std::shared_ptr<duo::services::Subscription<duo_msgs::msg::PlanCancel>> cancels_;
+};
+
 int serve(const CLI::App& app, const duo::app::CommonOptions& common) {
-  auto log = duo::log::get("planner_service");
   const auto config = duo::planner_service::load_service_config(common.config);
   if (duo::app::print_config(app, common, duo::config::to_yaml(config))) return duo::app::kExitOk;
   duo::app::install_signal_handlers();
 
   duo::services::Node node("planner", "/duo", duo::app::resolve_domain(common.domain));
-  auto progress = node.create_publisher<duo_msgs::msg::PlanProgress>(
-      "/duo/plan/progress", duo::services::QosProfile::reliable(10));
-
-  duo::planner::PlanLimits limits;
-  limits.max_planning_time_s = config.limits.max_planning_time_s;
-  limits.max_N = config.limits.max_N;
-  PlanningPool pool(config.pool, limits);
-
-  // The server replies from worker threads; it is created after the pool and reset first.
-  std::shared_ptr<Server> server;
-  std::mutex server_mutex;
-  auto send = [&](const duo::services::RequestHandle& h, const Response& r) {
-    std::shared_ptr<Server> s;
-    {
-      std::lock_guard lock(server_mutex);
-      s = server;
-    }
-    if (s) s->reply(h, r);
-  };
-
-  const auto min_gap = std::chrono::duration<double>(1.0 / config.progress_rate_hz);
-  // Held while the server is created: a request that arrives meanwhile waits for `server`.
-  std::unique_lock creating(server_mutex);
-  server = node.create_service<Request, Response>(
-      "/duo/plan", [&](const duo::services::RequestHandle& h, const Request& req) {
-        const std::string id = req.request_id();
-        if (id.empty()) {
-          send(h, error_reply(id, ErrorCode::kBadRequest, "request_id: must not be empty"));
-          return;
-        }
-        duo::core::Scenario scenario;
-        try {
-          scenario = duo::planner_service::decode_request(req, config.limits);
-        } catch (const duo::planner_service::BadRequest& e) {
-          log->warn("request {} refused: {}", id, e.what());
-          send(h, error_reply(id, ErrorCode::kBadRequest, e.what()));
-          return;
-        }
-        const auto accepted = Clock::now();
-        auto last_progress = std::make_shared<Clock::time_point>();
-        duo::planner_service::JobCallbacks callbacks;
-        callbacks.on_progress = [&, id, accepted, last_progress](const duo::planner::Progress& p) {
-          const auto now = Clock::now();
-          if (now - *last_progress < min_gap) return;
-          *last_progress = now;
-          duo_msgs::msg::PlanProgress m;
-          m.request_id(id);
-          m.stage(duo::planner::to_string(p.stage));
-          m.iteration(static_cast<uint32_t>(std::max(0, p.iteration)));
-          m.cost(p.cost);
-          m.elapsed(std::chrono::duration<double>(now - accepted).count());
-          progress->publish(m);
-        };
-        callbacks.on_done = [&, h, id](const duo::core::Plan& plan, JobEnd end) {
-          // An error plan the planner returned (a leg with no path, its time limit) is about
-          // the task: planning_failed, not worth retrying as is. A planner that threw is a
-          // fault of the service: internal, worth reporting. A client tells them apart.
-          std::optional<ErrorCode> code;
-          switch (end) {
-            case JobEnd::kCancelled: code = ErrorCode::kCancelled; break;
-            case JobEnd::kShuttingDown: code = ErrorCode::kShuttingDown; break;
-            case JobEnd::kFailed: code = ErrorCode::kInternal; break;
-            case JobEnd::kPlanned:
-              if (plan.status == duo::core::PlanStatus::kError) code = ErrorCode::kPlanningFailed;
-              break;
-          }
-          Response r = reply_of(id, plan, code);
-          if (end == JobEnd::kShuttingDown) r.message("shutting down");
-          send(h, r);
-        };
-        const auto submitted = pool.submit(id, std::move(scenario), req.max_time(), callbacks);
-        switch (submitted) {
-          case PlanningPool::Submit::kAccepted: {
-            log->info("request {} ({}) accepted", id, req.name());
-            duo_msgs::msg::PlanProgress m;
-            m.request_id(id);
-            m.stage("queued");
-            progress->publish(m);
-            break;
-          }
-          case PlanningPool::Submit::kBusy:
-            log->warn("request {} refused: busy", id);
-            send(h, error_reply(id, ErrorCode::kBusy,
-                                "busy: every worker is planning and the queue is full; try "
-                                "again later"));
-            break;
-          case PlanningPool::Submit::kShuttingDown:
-            send(h, error_reply(id, ErrorCode::kShuttingDown, "shutting down"));
-            break;
-          case PlanningPool::Submit::kDuplicateId:
-            send(h, error_reply(id, ErrorCode::kBadRequest, "request_id: already being planned"));
-            break;
-        }
-      });
-  creating.unlock();
-  auto cancels = node.create_subscription<duo_msgs::msg::PlanCancel>(
-      "/duo/plan/cancel", duo::services::QosProfile::reliable(10),
-      [&](const duo_msgs::msg::PlanCancel& c) {
-        if (pool.cancel(c.request_id())) log->info("request {} cancelled", c.request_id());
-      });
-
-  log->info("serving /duo/plan on domain {} with {} worker(s), queue {}", node.domain_id(),
-            pool.workers(), config.pool.queue_limit);
+  PlanningEndpoint endpoint(node, config);
+  duo::log::get("planner_service")
+      ->info("serving /duo/plan on domain {} with {} worker(s), queue {}", node.domain_id(),
+             endpoint.pool().workers(), config.pool.queue_limit);
   duo::app::notify_ready();
   while (!duo::app::wait_for_shutdown(std::chrono::milliseconds(200))) {
     duo::app::notify_watchdog();
   }
   duo::app::notify_stopping();
-  log->info("shutting down: cancelling {} running and {} queued request(s)", pool.running(),
-            pool.queued());
-  pool.shutdown();  // every pending request gets "error: shutting down"
-  {
-    std::lock_guard lock(server_mutex);
-    server->flush(std::chrono::seconds(2));  // those replies reach their clients before we go
-    server.reset();
-  }
+  endpoint.shutdown();
   return 0;
 }
 

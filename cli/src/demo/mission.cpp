@@ -150,7 +150,10 @@ std::string Mission::wait_for(const std::function<bool(const MonitorSnapshot&)>&
 MissionOutcome Mission::execute(const std::filesystem::path& scenario_file, const core::Plan& plan) {
   auto log = log::get("demo");
   MissionOutcome outcome;
-  const auto fail = [&](const std::string& why) {
+  std::string why = start_stack(scenario_file, plan);
+  if (why.empty()) why = start_plan(plan, outcome);
+  if (why.empty()) why = follow(plan, outcome);
+  if (!why.empty()) {
     outcome.failures.push_back(why);
     const bool interrupted = app::shutdown_requested();
     // Stop the wheels before the processes go: bridges zero them, controllers go safe.
@@ -158,51 +161,63 @@ MissionOutcome Mission::execute(const std::filesystem::path& scenario_file, cons
     publish_final(interrupted ? MissionPhase::kAborted : MissionPhase::kFailed, why);
     log->error("{}", why);
     return outcome;
-  };
+  }
+  publish_final(MissionPhase::kDone, "plan complete");
+  log->info("mission done after {:.1f} s", outcome.duration_s);
+  return outcome;
+}
 
-  // 2. The simulator, then a bridge and a controller per robot on its serial lines.
+// 2. The simulator, then a bridge and a controller per robot on its serial lines.
+std::string Mission::start_stack(const std::filesystem::path& scenario_file,
+                                 const core::Plan& plan) {
   set_state(MissionPhase::kStarting, "starting the simulator, bridges and controllers");
   try {
     stack_.start_sim(scenario_file, plan.net_length);
   } catch (const std::runtime_error& e) {
-    return fail(e.what());
+    return e.what();
   }
   const auto sim_ready = [&](const MonitorSnapshot&) { return stack_.sim_output().state().ready; };
-  if (auto why = wait_for(sim_ready, 30, "the simulator's ready line"); !why.empty()) return fail(why);
+  if (auto why = wait_for(sim_ready, 30, "the simulator's ready line"); !why.empty()) return why;
   const auto sim = stack_.sim_output().state();
   for (const char* robot : {"left", "right"}) {
-    if (!sim.ports.count(robot)) return fail(std::string("the simulator gave no pty for ") + robot);
+    if (!sim.ports.count(robot)) return std::string("the simulator gave no pty for ") + robot;
   }
   try {
-    for (const char* robot : {"left", "right"}) stack_.start_robot(robot, sim.ports.at(robot), options_.controller);
+    for (const char* robot : {"left", "right"}) {
+      stack_.start_robot(robot, sim.ports.at(robot), options_.controller);
+    }
   } catch (const std::runtime_error& e) {
-    return fail(e.what());
+    return e.what();
   }
   const auto stack_up = [](const MonitorSnapshot& s) {
     const auto running = [](const RobotView& r) { return r.bridge_state == BridgeState::kRunning; };
     return running(s.left) && running(s.right) && s.left.controller_state &&
            s.right.controller_state;
   };
-  if (auto why = wait_for(stack_up, 30, "bridges running and controllers reporting"); !why.empty()) return fail(why);
+  return wait_for(stack_up, 30, "bridges running and controllers reporting");
+}
 
-  // 3. The plan, a few seconds ahead so both agents accept it before its start.
-  const unsigned plan_id = 1;
+// 3. The plan, a few seconds ahead so both agents accept it before its start.
+std::string Mission::start_plan(const core::Plan& plan, MissionOutcome& outcome) {
   outcome.timing.start_time = wall_now() + options_.start_delay_s;
-  monitor_.publish_plan(plan, plan_id, outcome.timing.start_time);
+  monitor_.publish_plan(plan, kPlanId, outcome.timing.start_time);
   outcome.timing.started = true;
   const auto accepted = [&](const MonitorSnapshot& s) {
     for (const RobotView* r : {&s.left, &s.right}) {
-      if (r->plan_id != plan_id || !has_accepted(r->controller_state)) return false;
+      if (r->plan_id != kPlanId || !has_accepted(r->controller_state)) return false;
     }
     return true;
   };
-  if (auto why = wait_for(accepted, options_.start_delay_s, "both controllers to accept the plan"); !why.empty()) {
-    return fail(why);
+  auto why = wait_for(accepted, options_.start_delay_s, "both controllers to accept the plan");
+  if (why.empty()) {
+    log::get("demo")->info("plan {} accepted by both controllers; it starts in {:.1f} s", kPlanId,
+                           outcome.timing.start_time - wall_now());
   }
-  log->info("plan {} accepted by both controllers; it starts in {:.1f} s", plan_id,
-            outcome.timing.start_time - wall_now());
+  return why;
+}
 
-  // 4. Follow it to its end plus the settling time, or to the first fault.
+// 4. Follow it to its end plus the settling time, or to the first fault.
+std::string Mission::follow(const core::Plan& plan, MissionOutcome& outcome) {
   const double duration = plan.left.back().t;
   const double end = outcome.timing.start_time + duration + options_.settle_s;
   double next_print = 0;
@@ -211,45 +226,54 @@ MissionOutcome Mission::execute(const std::filesystem::path& scenario_file, cons
     const double elapsed = now - outcome.timing.start_time;
     outcome.duration_s = std::max(0.0, elapsed);
     const MonitorSnapshot s = monitor_.snapshot();
-    {
-      std::lock_guard lock(mutex_);
-      state_.state = elapsed < 0 ? MissionPhase::kStarting : MissionPhase::kExecuting;
-      state_.message = "";
-      state_.plan_id = plan_id;
-      state_.elapsed = elapsed;
-      state_.progress = std::clamp(elapsed / duration, 0.0, 1.0);
-      state_.objects_total = s.objects_total;
-      state_.objects_in_net = s.objects_in_net;
-    }
+    report_progress(s, elapsed, duration);
     if (now >= next_print) {
-      std::cerr << fmt::format("demo: {:5.1f}/{:.1f} s  left {} err {:.3f} m (max {:.3f})  right {} err {:.3f} m (max {:.3f})  objects in net {}/{}\n",
-                               elapsed, duration, shown(s.left.controller_state_text),
-                               s.left.tracking_error,
-                               s.left.tracking_error_max, shown(s.right.controller_state_text),
-                               s.right.tracking_error, s.right.tracking_error_max, s.objects_in_net, s.objects_total);
+      print_progress(s, elapsed, duration);
       next_print = now + 2.0;
     }
-    if (auto ended = stack_.first_ended()) return fail(*ended + " during the mission");
-    for (const auto& [robot, r] : {std::pair{"left", s.left}, std::pair{"right", s.right}}) {
-      if (is_bridge_fault(r.bridge_state)) {
-        return fail(
-            fmt::format("bridge-{} is {}: {}", robot, r.bridge_state_text, r.bridge_reason));
-      }
-      if (auto fault = controller_fault(robot, r)) return fail(*fault);
-    }
-    if (app::shutdown_requested()) return fail("interrupted");
+    if (auto fault = first_fault(s)) return *fault;
     const auto done = [](const RobotView& r) { return r.controller_state == AgentState::kDone; };
-    if (done(s.left) && done(s.right)) break;
+    if (done(s.left) && done(s.right)) return "";
     if (now >= end) {
-      return fail(fmt::format("controllers not done {:.0f} s after the plan's end (left {}, right {})",
-                              options_.settle_s, shown(s.left.controller_state_text),
-                              shown(s.right.controller_state_text)));
+      return fmt::format("controllers not done {:.0f} s after the plan's end (left {}, right {})",
+                         options_.settle_s, shown(s.left.controller_state_text),
+                         shown(s.right.controller_state_text));
     }
     app::wait_for_shutdown(100ms);
   }
-  publish_final(MissionPhase::kDone, "plan complete");
-  log->info("mission done after {:.1f} s", outcome.duration_s);
-  return outcome;
+}
+
+void Mission::report_progress(const MonitorSnapshot& s, double elapsed, double duration) {
+  std::lock_guard lock(mutex_);
+  state_.state = elapsed < 0 ? MissionPhase::kStarting : MissionPhase::kExecuting;
+  state_.message = "";
+  state_.plan_id = kPlanId;
+  state_.elapsed = elapsed;
+  state_.progress = std::clamp(elapsed / duration, 0.0, 1.0);
+  state_.objects_total = s.objects_total;
+  state_.objects_in_net = s.objects_in_net;
+}
+
+void Mission::print_progress(const MonitorSnapshot& s, double elapsed, double duration) {
+  std::cerr << fmt::format(
+      "demo: {:5.1f}/{:.1f} s  left {} err {:.3f} m (max {:.3f})  right {} err {:.3f} m "
+      "(max {:.3f})  objects in net {}/{}\n",
+      elapsed, duration, shown(s.left.controller_state_text), s.left.tracking_error,
+      s.left.tracking_error_max, shown(s.right.controller_state_text), s.right.tracking_error,
+      s.right.tracking_error_max, s.objects_in_net, s.objects_total);
+}
+
+// A process that ended, a bridge or controller in fault, or an interrupt: why, if any.
+std::optional<std::string> Mission::first_fault(const MonitorSnapshot& s) {
+  if (auto ended = stack_.first_ended()) return *ended + " during the mission";
+  for (const auto& [robot, r] : {std::pair{"left", s.left}, std::pair{"right", s.right}}) {
+    if (is_bridge_fault(r.bridge_state)) {
+      return fmt::format("bridge-{} is {}: {}", robot, r.bridge_state_text, r.bridge_reason);
+    }
+    if (auto fault = controller_fault(robot, r)) return *fault;
+  }
+  if (app::shutdown_requested()) return "interrupted";
+  return std::nullopt;
 }
 
 }  // namespace duo::cli::demo

@@ -7,6 +7,7 @@
 #include <functional>
 #include <filesystem>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -46,6 +47,17 @@ class Mission {
   void publish_final(MissionPhase state, const std::string& message);
 
  private:
+  // The steps of execute(); each returns an empty string when done, else why it failed.
+  std::string start_stack(const std::filesystem::path& scenario_file, const core::Plan& plan);
+  std::string start_plan(const core::Plan& plan, MissionOutcome& outcome);
+  std::string follow(const core::Plan& plan, MissionOutcome& outcome);
+  void report_progress(const MonitorSnapshot& s, double elapsed, double duration);
+  void print_progress(const MonitorSnapshot& s, double elapsed, double duration);
+  std::optional<std::string> first_fault(const MonitorSnapshot& s);
+
+  //! The demo runs one plan per run, always under this id.
+  static constexpr unsigned kPlanId = 1;
+
   void set_state(MissionPhase state, const std::string& message);
   void heartbeat();
   //! Waits for `ready` with a deadline, failing early on a dead process or an interrupt;
