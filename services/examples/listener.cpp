@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "duo/common/app.hpp"
+#include "duo/common/config/rule.hpp"
 #include "duo/common/log.hpp"
 #include "duo/services/node.hpp"
 
@@ -16,6 +17,12 @@ int main(int argc, char** argv) {
   app.add_option("--count", count, "samples to wait for")->check(CLI::PositiveNumber);
   app.add_option("--timeout", timeout, "seconds to wait in all")->check(CLI::PositiveNumber);
   return duo::app::run(app, argc, argv, common, [&] {
+    if (duo::app::print_config(app, common,
+                               "listener:\n  count: " + std::to_string(count) +
+                                   "  # samples to wait for\n  timeout: " +
+                                   duo::config::format_number(timeout) + "  # seconds in all\n")) {
+      return duo::app::kExitOk;
+    }
     duo::app::install_signal_handlers();
     auto log = duo::log::get("listener");
     duo::services::Node node("listener", "/duo/example",

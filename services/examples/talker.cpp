@@ -1,6 +1,7 @@
 // duo-example-talker: publishes WheelTorque samples at a fixed rate. With duo-example-listener
 // it checks that two machines (or processes) on one domain talk to each other.
 #include "duo/common/app.hpp"
+#include "duo/common/config/rule.hpp"
 #include "duo/common/log.hpp"
 #include "duo/services/node.hpp"
 #include "duo/common/rate_loop.hpp"
@@ -15,6 +16,12 @@ int main(int argc, char** argv) {
   app.add_option("--count", count, "samples to send (0: until stopped)")->check(CLI::NonNegativeNumber);
   app.add_option("--rate", rate, "samples per second")->check(CLI::PositiveNumber);
   return duo::app::run(app, argc, argv, common, [&] {
+    if (duo::app::print_config(app, common,
+                               "talker:\n  count: " + std::to_string(count) +
+                                   "  # samples to send (0: until stopped)\n  rate: " +
+                                   duo::config::format_number(rate) + "  # samples per second\n")) {
+      return duo::app::kExitOk;
+    }
     duo::app::install_signal_handlers();
     auto log = duo::log::get("talker");
     duo::services::Node node("talker", "/duo/example", duo::app::resolve_domain(common.domain));
