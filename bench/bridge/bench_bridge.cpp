@@ -6,14 +6,13 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <thread>
-
-#include <CLI/CLI.hpp>
 
 #include "duo/common/rate_loop.hpp"
 #include "duo/dynamixel_emulation/emulated_bus.hpp"
@@ -69,9 +68,10 @@ double percentile(std::vector<double> v, double p) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Cycle rate, jitter, bytes per cycle, CPU and RSS of duo-bridge against the "
-               "emulated servos",
-               "bench_bridge"};
+  CLI::App app{
+      "Cycle rate, jitter, bytes per cycle, CPU and RSS of duo-bridge against the "
+      "emulated servos",
+      "bench_bridge"};
   double seconds = 60;
   bool fallback = false;
   std::string program = std::string(DUO_BIN_DIR) + "/duo-bridge";
@@ -159,8 +159,8 @@ int main(int argc, char** argv) {
   std::vector<double> jitter;
   for (double p : periods) jitter.push_back(std::abs(p - 0.002));
   const double wall = std::chrono::duration<double>(t1 - t0).count();
-  const double bytes = static_cast<double>((bus1.bytes_in - bus0.bytes_in) +
-                                           (bus1.bytes_out - bus0.bytes_out));
+  const double bytes =
+      static_cast<double>((bus1.bytes_in - bus0.bytes_in) + (bus1.bytes_out - bus0.bytes_out));
   double mean = 0;
   for (double p : periods) mean += p;
   mean = periods.empty() ? 0 : mean / static_cast<double>(periods.size());
@@ -169,27 +169,31 @@ int main(int argc, char** argv) {
   std::printf("| measured for | %.1f s, %zu cycles (%s) |\n", wall, cycles,
               fallback ? "Sync Read fallback" : "Fast Sync Read");
   std::printf("| cycle rate (at the servos) | %.2f Hz |\n", periods.empty() ? 0.0 : 1.0 / mean);
-  std::printf("| period at the servos p50 / p99 / max | %.3f / %.3f / %.3f ms |\n", percentile(periods, 0.5) * 1e3,
-              percentile(periods, 0.99) * 1e3, percentile(periods, 1.0) * 1e3);
-  std::printf("| jitter at the servos abs(period - 2 ms) p50 / p99 / max | %.3f / %.3f / %.3f ms |\n",
-              percentile(jitter, 0.5) * 1e3, percentile(jitter, 0.99) * 1e3,
-              percentile(jitter, 1.0) * 1e3);
+  std::printf("| period at the servos p50 / p99 / max | %.3f / %.3f / %.3f ms |\n",
+              percentile(periods, 0.5) * 1e3, percentile(periods, 0.99) * 1e3,
+              percentile(periods, 1.0) * 1e3);
+  std::printf(
+      "| jitter at the servos abs(period - 2 ms) p50 / p99 / max | %.3f / %.3f / %.3f ms |\n",
+      percentile(jitter, 0.5) * 1e3, percentile(jitter, 0.99) * 1e3, percentile(jitter, 1.0) * 1e3);
   std::printf("| bytes on the wire per cycle | %.1f (bridge reports %u) |\n",
-              cycles ? bytes / static_cast<double>(cycles) : 0.0, last ? last->bytes_per_cycle() : 0u);
+              cycles ? bytes / static_cast<double>(cycles) : 0.0,
+              last ? last->bytes_per_cycle() : 0u);
   double worst_p99 = 0, worst_max = 0, worst_p50 = 0;
   for (const auto& w : windows) {
     worst_p50 = std::max(worst_p50, w.period_p50());
     worst_p99 = std::max(worst_p99, w.period_p99());
     worst_max = std::max(worst_max, w.period_max());
   }
-  std::printf("| bridge loop period p50 / p99 / max (worst 10 s window of %zu) | %.3f / %.3f / %.3f ms |\n",
-              windows.size(), worst_p50 * 1e3, worst_p99 * 1e3, worst_max * 1e3);
+  std::printf(
+      "| bridge loop period p50 / p99 / max (worst 10 s window of %zu) | %.3f / %.3f / %.3f ms |\n",
+      windows.size(), worst_p50 * 1e3, worst_p99 * 1e3, worst_max * 1e3);
   std::printf("| bridge loop jitter p99 (p99 period - 2 ms) | %.3f ms |\n", worst_p99 * 1e3 - 2.0);
   std::printf("| bridge loop rate | %.2f Hz |\n", last ? last->cycle().rate_hz() : 0.0);
   std::printf("| overruns / bus errors | %llu / %llu |\n",
               last ? static_cast<unsigned long long>(last->cycle().overruns()) : 0ULL,
               last ? static_cast<unsigned long long>(last->bus_errors()) : 0ULL);
-  std::printf("| duo-bridge CPU | %.1f %% of one core |\n", 100.0 * (use1.cpu_s - use0.cpu_s) / wall);
+  std::printf("| duo-bridge CPU | %.1f %% of one core |\n",
+              100.0 * (use1.cpu_s - use0.cpu_s) / wall);
   std::printf("| duo-bridge RSS (peak) | %.1f MB (%.1f MB) |\n", use1.rss_mb, use1.hwm_mb);
   double load[3] = {0, 0, 0};
   if (getloadavg(load, 3) == 3) {

@@ -18,12 +18,12 @@
 #include <sstream>
 #include <thread>
 
+#include "duo/common/app.hpp"
+#include "duo/common/rate_loop.hpp"
 #include "duo/controller/agent.hpp"
 #include "duo/controller/model_based_controller.hpp"
 #include "duo/controller/mrac_controller.hpp"
-#include "duo/common/app.hpp"
 #include "duo/services/node.hpp"
-#include "duo/common/rate_loop.hpp"
 #include "duo/services/time.hpp"
 #include "duo/test/process.hpp"
 #include "support/figure_eight.hpp"
@@ -108,9 +108,11 @@ std::string self_path() {
 int echo_main(int domain) {
   duo::app::install_signal_handlers();
   duo::services::Node node("bench_echo", "/bench", domain);
-  auto pub = node.create_publisher<geometry_msgs::msg::PoseStamped>("pong", QosProfile::reliable(1));
+  auto pub =
+      node.create_publisher<geometry_msgs::msg::PoseStamped>("pong", QosProfile::reliable(1));
   auto sub = node.create_subscription<geometry_msgs::msg::PoseStamped>(
-      "ping", QosProfile::sensor(), [&](const geometry_msgs::msg::PoseStamped& m) { pub->publish(m); });
+      "ping", QosProfile::sensor(),
+      [&](const geometry_msgs::msg::PoseStamped& m) { pub->publish(m); });
   while (!duo::app::wait_for_shutdown(std::chrono::milliseconds(100))) {
   }
   return 0;
@@ -142,8 +144,10 @@ int main(int argc, char** argv) {
     const auto pm = time_steps(model, ref), pa = time_steps(mrac, ref);
     std::printf("\n1. controller step (compute(), 200000 calls) [us]\n");
     std::printf("| controller | mean | p50 | p99 | max |\n|---|---|---|---|---|\n");
-    std::printf("| model (Eq. 18) | %.2f | %.2f | %.2f | %.1f |\n", pm.mean, pm.p50, pm.p99, pm.max);
-    std::printf("| mrac (Eqs. 21-26) | %.2f | %.2f | %.2f | %.1f |\n", pa.mean, pa.p50, pa.p99, pa.max);
+    std::printf("| model (Eq. 18) | %.2f | %.2f | %.2f | %.1f |\n", pm.mean, pm.p50, pm.p99,
+                pm.max);
+    std::printf("| mrac (Eqs. 21-26) | %.2f | %.2f | %.2f | %.1f |\n", pa.mean, pa.p50, pa.p99,
+                pa.max);
 
     // 2. + 3. Processes.
     const std::string cfg = "/tmp/duo-bench-controller-" + std::to_string(getpid()) + ".yaml";
@@ -154,10 +158,13 @@ int main(int argc, char** argv) {
                               "--config", cfg, "--log-level", "warn"});
     duo::test::Process echo_proc({self_path(), "--echo", "--domain", std::to_string(domain)});
     duo::services::Node node("bench", "/duo/left", domain);
-    auto pose_pub = node.create_publisher<geometry_msgs::msg::PoseStamped>("pose", QosProfile::sensor());
+    auto pose_pub =
+        node.create_publisher<geometry_msgs::msg::PoseStamped>("pose", QosProfile::sensor());
     auto odom_pub = node.create_publisher<nav_msgs::msg::Odometry>("odom", QosProfile::sensor());
-    auto plan_pub = node.create_publisher<duo_msgs::msg::DuoPlan>("/duo/plan", QosProfile::latched(1));
-    auto ping_pub = node.create_publisher<geometry_msgs::msg::PoseStamped>("/bench/ping", QosProfile::sensor());
+    auto plan_pub =
+        node.create_publisher<duo_msgs::msg::DuoPlan>("/duo/plan", QosProfile::latched(1));
+    auto ping_pub =
+        node.create_publisher<geometry_msgs::msg::PoseStamped>("/bench/ping", QosProfile::sensor());
     std::mutex mutex;
     std::map<double, Clock::time_point> sent;  // pose stamp -> when sent (steady)
     std::vector<double> latency_us, pingpong_us;
@@ -168,7 +175,8 @@ int main(int argc, char** argv) {
           std::lock_guard lock(mutex);
           const auto it = sent.find(key);
           if (it != sent.end()) {
-            latency_us.push_back(std::chrono::duration<double, std::micro>(now - it->second).count());
+            latency_us.push_back(
+                std::chrono::duration<double, std::micro>(now - it->second).count());
             sent.erase(sent.begin(), std::next(it));
           }
         });
@@ -180,7 +188,8 @@ int main(int argc, char** argv) {
           std::lock_guard lock(mutex);
           const auto it = pinged.find(key);
           if (it != pinged.end()) {
-            pingpong_us.push_back(std::chrono::duration<double, std::micro>(now - it->second).count());
+            pingpong_us.push_back(
+                std::chrono::duration<double, std::micro>(now - it->second).count());
             pinged.erase(pinged.begin(), std::next(it));
           }
         });
@@ -253,11 +262,14 @@ int main(int argc, char** argv) {
       ping = pingpong_us;
     }
     const auto pl = percentiles(lat), pp = percentiles(ping);
-    std::printf("\n2. duo-controller (%s, realtime_priority %d) over %.0f s tracking, "
-                "pose+odom at 100 Hz\n", controller.c_str(), realtime_priority, wall);
+    std::printf(
+        "\n2. duo-controller (%s, realtime_priority %d) over %.0f s tracking, "
+        "pose+odom at 100 Hz\n",
+        controller.c_str(), realtime_priority, wall);
     std::printf("| CPU (of one core) | RSS now | RSS peak |\n|---|---|---|\n");
     std::printf("| %.1f %% | %.1f MB | %.1f MB |\n",
-                100.0 * (after.cpu_seconds - before.cpu_seconds) / wall, after.rss_mb, after.hwm_mb);
+                100.0 * (after.cpu_seconds - before.cpu_seconds) / wall, after.rss_mb,
+                after.hwm_mb);
     std::printf("\n3. latency over loopback DDS [us]\n");
     std::printf("| path | samples | p50 | p99 | max |\n|---|---|---|---|---|\n");
     std::printf("| pose -> duo-controller -> wheel_torque | %zu | %.0f | %.0f | %.0f |\n", pl.n,

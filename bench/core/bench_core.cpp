@@ -23,7 +23,8 @@ duo::core::OccupancyGrid big_grid(double side) {
   duo::core::OccupancyGrid g(cells, cells, 0.05);
   std::mt19937 rng{5};
   std::uniform_real_distribution<double> u(0, side);
-  for (int k = 0; k < static_cast<int>(side * side / 4); ++k) g.paint_box(Vec2(u(rng), u(rng)), Vec2(0.3, 0.5));
+  for (int k = 0; k < static_cast<int>(side * side / 4); ++k)
+    g.paint_box(Vec2(u(rng), u(rng)), Vec2(0.3, 0.5));
   return g;
 }
 
@@ -78,8 +79,10 @@ void BM_CheckPlan_Lab8_N200(benchmark::State& state) {
   const int n = 200;
   for (int i = 0; i < n; ++i) {
     const double f = i / double(n - 1);
-    p.left.push_back({0.2 * i, s.start_left.x + f * (s.goal_left.x - s.start_left.x), s.start_left.y, 0});
-    p.right.push_back({0.2 * i, s.start_right.x + f * (s.goal_right.x - s.start_right.x), s.start_right.y, 0});
+    p.left.push_back(
+        {0.2 * i, s.start_left.x + f * (s.goal_left.x - s.start_left.x), s.start_left.y, 0});
+    p.right.push_back(
+        {0.2 * i, s.start_right.x + f * (s.goal_right.x - s.start_right.x), s.start_right.y, 0});
   }
   for (auto _ : state) benchmark::DoNotOptimize(duo::core::check_plan(s, p));
 }

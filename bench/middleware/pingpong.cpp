@@ -8,19 +8,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <csignal>
-#include <thread>
-
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
+#include <csignal>
 #include <cstdio>
-#include <iostream>
-#include <mutex>
-#include <string>
-#include <vector>
-
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
@@ -31,6 +24,11 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+#include <iostream>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
 
 #include "duo/common/app.hpp"
 #include "duo/services/node.hpp"
@@ -126,7 +124,8 @@ struct RawEndpoints : dds::DataReaderListener {
     rq.reliability().kind = dds::RELIABLE_RELIABILITY_QOS;
     rq.history().kind = dds::KEEP_LAST_HISTORY_QOS;
     rq.history().depth = 1;
-    writer = participant->create_publisher(dds::PUBLISHER_QOS_DEFAULT)->create_datawriter(t_out, wq);
+    writer =
+        participant->create_publisher(dds::PUBLISHER_QOS_DEFAULT)->create_datawriter(t_out, wq);
     reader = participant->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT)
                  ->create_datareader(t_in, rq, this);
   }
@@ -194,7 +193,9 @@ struct Summary {
 Summary summarise(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   if (v.empty()) return {0, 0, 0, 0};
-  auto q = [&](double p) { return v[std::min(v.size() - 1, static_cast<std::size_t>(p * (v.size() - 1)))]; };
+  auto q = [&](double p) {
+    return v[std::min(v.size() - 1, static_cast<std::size_t>(p * (v.size() - 1)))];
+  };
   return {q(0.5), q(0.99), v.back(), v.size()};
 }
 
@@ -250,8 +251,10 @@ int main(int argc, char** argv) {
     const auto lib = summarise(lib_rtt);
     const auto raw = summarise(raw_rtt);
 
-    std::printf("WheelTorque ping-pong, %d round trips per API, reliable keep-last-1, 3 processes, interleaved\n",
-                rounds);
+    std::printf(
+        "WheelTorque ping-pong, %d round trips per API, reliable keep-last-1, 3 processes, "
+        "interleaved\n",
+        rounds);
     std::printf("%-22s %8s %10s %10s %10s\n", "api", "samples", "p50 [us]", "p99 [us]", "max [us]");
     std::printf("%-22s %8zu %10.1f %10.1f %10.1f\n", "duo::services", lib.n, lib.p50, lib.p99,
                 lib.max);

@@ -12,10 +12,10 @@
 #include <string>
 #include <vector>
 
+#include "duo/common/log.hpp"
 #include "duo/core/plan.hpp"
 #include "duo/core/scenario.hpp"
 #include "duo/planner/planner.hpp"
-#include "duo/common/log.hpp"
 
 namespace {
 
@@ -40,14 +40,16 @@ int main(int argc, char** argv) {
   const std::string shared = DUO_SHARED_DIR;
   std::vector<Case> cases;
   if (argc > 1) {
-    for (int k = 1; k < argc; ++k) cases.push_back({argv[k], argv[k], std::nullopt, false, std::nullopt});
+    for (int k = 1; k < argc; ++k)
+      cases.push_back({argv[k], argv[k], std::nullopt, false, std::nullopt});
   } else {
-    cases = {{"lab-8 N=200 net=1.45", shared + "/scenarios/lab-8.yaml", 1.45, false, 200},
-             {"lab-8 N=200 auto", shared + "/scenarios/lab-8.yaml", std::nullopt, true, 200},
-             {"paper-sim auto", shared + "/scenarios/paper-sim.yaml", std::nullopt, true, std::nullopt}};
+    cases = {
+        {"lab-8 N=200 net=1.45", shared + "/scenarios/lab-8.yaml", 1.45, false, 200},
+        {"lab-8 N=200 auto", shared + "/scenarios/lab-8.yaml", std::nullopt, true, 200},
+        {"paper-sim auto", shared + "/scenarios/paper-sim.yaml", std::nullopt, true, std::nullopt}};
   }
-  std::printf("%-22s %-10s %5s %7s %9s %9s %9s %9s %7s %8s\n", "case", "status", "N", "net_m", "total_s",
-              "center_s", "base_s", "optim_s", "ipopt", "rss_mb");
+  std::printf("%-22s %-10s %5s %7s %9s %9s %9s %9s %7s %8s\n", "case", "status", "N", "net_m",
+              "total_s", "center_s", "base_s", "optim_s", "ipopt", "rss_mb");
   int iterations = 0;
   for (const Case& c : cases) {
     duo::core::Scenario s = duo::core::load_scenario(c.file);
@@ -55,7 +57,8 @@ int main(int argc, char** argv) {
     if (c.force_auto) s.net.length.reset();
     if (c.N) s.planner.N = c.N;
     duo::core::validate_and_finish(s, c.file);
-    if (const char* it = std::getenv("DUO_BENCH_ITERATIONS")) s.planner.iterations = std::atoi(it);  // 0: the baseline
+    if (const char* it = std::getenv("DUO_BENCH_ITERATIONS"))
+      s.planner.iterations = std::atoi(it);  // 0: the baseline
     duo::planner::PlanRequestOptions options;
     options.on_progress = [&iterations](const duo::planner::Progress& p) {
       if (p.stage == duo::planner::Stage::kOptimize) ++iterations;
@@ -64,10 +67,12 @@ int main(int argc, char** argv) {
     const duo::core::Plan p = duo::planner::plan(s, options);
     std::printf("%-22s %-10s %5zu %7.3f %9.3f %9.3f %9.3f %9.3f %7d %8.1f\n", c.label.c_str(),
                 duo::core::to_string(p.status), p.left.size(), p.net_length, p.timing.total,
-                p.timing.centerline, p.timing.baseline, p.timing.optimize, iterations, peak_rss_mb());
+                p.timing.centerline, p.timing.baseline, p.timing.optimize, iterations,
+                peak_rss_mb());
     if (!p.message.empty()) std::printf("    %s\n", p.message.c_str());
     if (const char* dir = std::getenv("DUO_BENCH_OUT")) {  // keep the plans for inspection
-      duo::core::save_plan(p, std::string(dir) + "/" + s.name + "-" + std::to_string(&c - cases.data()) + ".json");
+      duo::core::save_plan(
+          p, std::string(dir) + "/" + s.name + "-" + std::to_string(&c - cases.data()) + ".json");
     }
   }
   return 0;

@@ -5,6 +5,7 @@
 //   build/bin/bench-remote-plan [SCENARIO] [--runs 3] [--domain N]
 //
 // The service (build/bin/duo-planner) is started by the bench as a child process.
+#include <fastdds/rtps/common/SerializedPayload.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -15,12 +16,10 @@
 #include <string>
 #include <vector>
 
-#include <fastdds/rtps/common/SerializedPayload.h>
-
+#include "duo/common/app.hpp"
 #include "duo/planner/planner.hpp"
 #include "duo/planner_service/remote_client.hpp"
 #include "duo/planner_service/request_codec.hpp"
-#include "duo/common/app.hpp"
 #include "duo_msgs/srv/PlanTaskPubSubTypes.h"
 
 namespace {
@@ -96,10 +95,11 @@ int main(int argc, char** argv) {
     ::kill(service, SIGTERM);
     ::waitpid(service, nullptr, 0);
 
-    std::printf("%s: request %u bytes on the wire (grid %dx%d), plan JSON %zu bytes; "
-                "median of %d runs\n",
-                scenario.name.c_str(), payload.length, scenario.grid.width(),
-                scenario.grid.height(), reply_bytes, runs);
+    std::printf(
+        "%s: request %u bytes on the wire (grid %dx%d), plan JSON %zu bytes; "
+        "median of %d runs\n",
+        scenario.name.c_str(), payload.length, scenario.grid.width(), scenario.grid.height(),
+        reply_bytes, runs);
     std::printf("%-8s %18s %12s\n", "", "first progress [s]", "total [s]");
     std::printf("%-8s %18.3f %12.3f\n", "local", median(local_first), median(local_total));
     std::printf("%-8s %18.3f %12.3f\n", "remote", median(remote_first), median(remote_total));

@@ -4,12 +4,12 @@
 //   build-*/bin/bench_sim_realtime [SECONDS_SIMULATED]   (default 20)
 //   pin it to one core with: taskset -c 1 build-*/bin/bench_sim_realtime
 
+#include <spdlog/fmt/fmt.h>
+
 #include <chrono>
 #include <cstdlib>
 #include <functional>
 #include <string>
-
-#include <spdlog/fmt/fmt.h>
 
 #include "duo/core/scenario.hpp"
 #include "duo/sim/scenario_setup.hpp"
@@ -84,9 +84,8 @@ int main(int argc, char** argv) {
              "us/step", "RTF", "in net");
   fmt::print("|{:-<48}|{:-<9}|{:-<9}|{:-<10}|{:-<10}|{:-<8}|\n", "", "", "", "", "", "");
   for (const Row& r : rows) {
-    fmt::print("| {:<46} | {:>7.1f} | {:>7.3f} | {:>8.1f} | {:>7.1f}x | {:>6} |\n", r.name,
-               r.sim_s, r.wall_s, r.wall_s / (r.sim_s / 0.001) * 1e6, r.sim_s / r.wall_s,
-               r.in_net);
+    fmt::print("| {:<46} | {:>7.1f} | {:>7.3f} | {:>8.1f} | {:>7.1f}x | {:>6} |\n", r.name, r.sim_s,
+               r.wall_s, r.wall_s / (r.sim_s / 0.001) * 1e6, r.sim_s / r.wall_s, r.in_net);
   }
   return 0;
 }

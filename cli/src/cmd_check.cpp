@@ -2,10 +2,10 @@
 #include <iostream>
 
 #include "command.hpp"
+#include "duo/common/log.hpp"
 #include "duo/core/feasibility.hpp"
 #include "duo/core/plan.hpp"
 #include "duo/core/scenario.hpp"
-#include "duo/common/log.hpp"
 
 namespace duo::cli {
 namespace {
@@ -39,13 +39,13 @@ int run_check(const CheckArgs& args) {
   }
   if (plan.left.empty()) {
     std::cerr << "error: " << args.plan << ": has no trajectories to check (status "
-              << core::to_string(plan.status)
-              << (plan.message.empty() ? "" : ": " + plan.message) << ")\n";
+              << core::to_string(plan.status) << (plan.message.empty() ? "" : ": " + plan.message)
+              << ")\n";
     return app::kExitBadInput;
   }
   if (plan.scenario != scenario.name) {
-    log->warn("{} is a plan for scenario '{}', checked here against '{}'", args.plan,
-              plan.scenario, scenario.name);
+    log->warn("{} is a plan for scenario '{}', checked here against '{}'", args.plan, plan.scenario,
+              scenario.name);
   }
   const core::FeasibilityReport report = core::check_plan(scenario, plan);
   for (const auto& v : report.violations) std::cout << describe(v) << "\n";
@@ -63,8 +63,9 @@ int run_check(const CheckArgs& args) {
 
 Command add_check_command(CLI::App& duo, const app::CommonOptions& /*common*/) {
   auto args = std::make_shared<CheckArgs>();
-  CLI::App* app = duo.add_subcommand("check", "Run the feasibility checks of plan.md on a plan; "
-                                              "exit 0 when feasible, 1 when not, 2 on a bad file");
+  CLI::App* app = duo.add_subcommand("check",
+                                     "Run the feasibility checks of plan.md on a plan; "
+                                     "exit 0 when feasible, 1 when not, 2 on a bad file");
   app->add_option("SCENARIO", args->scenario, "The scenario file (YAML)")->required();
   app->add_option("PLAN", args->plan, "The plan file (JSON), as duo plan --out writes it")
       ->required();

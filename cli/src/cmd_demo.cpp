@@ -10,12 +10,16 @@ namespace duo::cli {
 Command add_demo_command(CLI::App& duo, const app::CommonOptions& common) {
   auto options = std::make_shared<demo::DemoOptions>();
   CLI::App* app = duo.add_subcommand(
-      "demo", "The main job: plan a scenario, run it on the simulator through the bridges and "
-              "controllers, write report.json, plots and logs (exit 0 success, 1 failed, 2 bad input)");
-  app->add_option("SCENARIO", options->scenario, "The scenario file (default scenarios/lab-8.yaml)");
+      "demo",
+      "The main job: plan a scenario, run it on the simulator through the bridges and "
+      "controllers, write report.json, plots and logs (exit 0 success, 1 failed, 2 bad input)");
+  app->add_option("SCENARIO", options->scenario,
+                  "The scenario file (default scenarios/lab-8.yaml)");
   app->add_option("--controller", options->controller, "The controllers' law: mrac | model");
-  app->add_option("--out", options->out, "Directory for report.json, plots and logs (default demo-out)");
-  app->add_option("--speed", options->speed, "Simulation speed; only 1 (real time) closes the loop");
+  app->add_option("--out", options->out,
+                  "Directory for report.json, plots and logs (default demo-out)");
+  app->add_option("--speed", options->speed,
+                  "Simulation speed; only 1 (real time) closes the loop");
   return {app, [options, &common] {
             options->domain = common.domain;
             return demo::run_demo(*options);

@@ -1,6 +1,8 @@
 // duo plan SCENARIO: plans in this process (the planner library) and prints a summary; see
 // ../shared/spec/cli.md. Progress goes to stderr through the "planner" logger, at most a few
 // lines a second, so `--log-level warn` silences it.
+#include <fmt/format.h>
+
 #include <chrono>
 #include <cmath>
 #include <iostream>
@@ -9,15 +11,13 @@
 #include <optional>
 #include <string>
 
-#include <fmt/format.h>
-
 #include "command.hpp"
+#include "duo/common/log.hpp"
 #include "duo/core/plan.hpp"
 #include "duo/core/plot.hpp"
 #include "duo/core/scenario.hpp"
 #include "duo/planner/planner.hpp"
 #include "duo/planner_service/remote_client.hpp"
-#include "duo/common/log.hpp"
 
 namespace duo::cli {
 namespace {
@@ -49,13 +49,16 @@ void apply_overrides(const PlanArgs& args, core::Scenario& s) {
         used = 0;
       }
       if (used != args.net_length.size() || !std::isfinite(v)) {
-        throw std::invalid_argument("--net-length: expected metres or 'auto', got '" + args.net_length + "'");
+        throw std::invalid_argument("--net-length: expected metres or 'auto', got '" +
+                                    args.net_length + "'");
       }
       s.net.length = v;
     }
   }
   if (args.N) {
-    if (*args.N < 5) throw std::invalid_argument("--N: expected at least 5 points, got " + std::to_string(*args.N));
+    if (*args.N < 5)
+      throw std::invalid_argument("--N: expected at least 5 points, got " +
+                                  std::to_string(*args.N));
     s.planner.N = *args.N;
   }
   if (!args.expansion.empty()) {
@@ -75,23 +78,28 @@ void print_summary(const core::Plan& p) {
   if (!p.message.empty()) std::cout << " (" << p.message << ")";
   std::cout << "\n";
   if (p.left.empty()) return;
-  std::cout << fmt::format("  net length {:.3f} m (d_min {:.3f}, d_rest {:.3f}), N = {}, step {:.2f} s\n",
-                           p.net_length, p.d_min, p.d_rest, p.left.size(), p.step_time);
-  std::cout << fmt::format("  cost total {:.1f}: smooth {:.1f}, dist {:.1f}, obs {:.1f}, expansion {:.1f}\n",
-                           p.cost.total, p.cost.smooth, p.cost.dist, p.cost.obs, p.cost.expansion);
+  std::cout << fmt::format(
+      "  net length {:.3f} m (d_min {:.3f}, d_rest {:.3f}), N = {}, step {:.2f} s\n", p.net_length,
+      p.d_min, p.d_rest, p.left.size(), p.step_time);
+  std::cout << fmt::format(
+      "  cost total {:.1f}: smooth {:.1f}, dist {:.1f}, obs {:.1f}, expansion {:.1f}\n",
+      p.cost.total, p.cost.smooth, p.cost.dist, p.cost.obs, p.cost.expansion);
   std::cout << fmt::format("  time {:.3f} s: centerline {:.3f}, baseline {:.3f}, optimize {:.3f}\n",
-                           p.timing.total, p.timing.centerline, p.timing.baseline, p.timing.optimize);
+                           p.timing.total, p.timing.centerline, p.timing.baseline,
+                           p.timing.optimize);
   if (!p.net_search.empty()) {
     std::cout << "  net search:";
     for (const auto& e : p.net_search) {
-      std::cout << fmt::format(" {:.3f} m {} {:.1f};", e.net_length, e.feasible ? "ok" : "infeasible", e.total);
+      std::cout << fmt::format(" {:.3f} m {} {:.1f};", e.net_length,
+                               e.feasible ? "ok" : "infeasible", e.total);
     }
     std::cout << "\n";
   }
   for (const auto& v : p.violations) {
     std::cout << "  check " << core::check_number(v.check) << " (" << core::to_string(v.check)
               << ")" << (v.robot ? " " + *v.robot : "")
-              << (v.index >= 0 ? " [" + std::to_string(v.index) + "]" : "") << ": " << v.detail << "\n";
+              << (v.index >= 0 ? " [" + std::to_string(v.index) + "]" : "") << ": " << v.detail
+              << "\n";
   }
 }
 
@@ -180,8 +188,9 @@ int run_remote_plan(const std::string& scenario, const std::string& out, const s
 
 Command add_plan_command(CLI::App& duo, const app::CommonOptions& common) {
   auto args = std::make_shared<PlanArgs>();
-  CLI::App* app = duo.add_subcommand("plan", "Plan a scenario: exit 0 for an ok plan, 1 when infeasible, "
-                                             "2 on bad input or a refused task");
+  CLI::App* app = duo.add_subcommand("plan",
+                                     "Plan a scenario: exit 0 for an ok plan, 1 when infeasible, "
+                                     "2 on bad input or a refused task");
   app->add_option("SCENARIO", args->scenario, "The scenario file (YAML)")->required();
   app->add_option("--out", args->out, "Write the plan (JSON of plan.md) to this file");
   app->add_option("--plot", args->plot, "Draw the plan to this .svg or .png file");

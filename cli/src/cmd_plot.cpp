@@ -2,11 +2,11 @@
 #include <iostream>
 
 #include "command.hpp"
+#include "duo/common/log.hpp"
 #include "duo/core/feasibility.hpp"
 #include "duo/core/plan.hpp"
 #include "duo/core/plot.hpp"
 #include "duo/core/scenario.hpp"
-#include "duo/common/log.hpp"
 
 namespace duo::cli {
 namespace {
@@ -51,8 +51,7 @@ Command add_plot_command(CLI::App& duo, const app::CommonOptions& /*common*/) {
   app->add_option("SCENARIO", args->scenario, "The scenario file (YAML)")->required();
   app->add_option("PLAN", args->plan, "The plan file (JSON)")->required();
   app->add_option("FILE", args->out, "Output picture: FILE.svg or FILE.png")->required();
-  app->add_option("--chord-every", args->options.chord_every,
-                  "Draw the net chord every K points")
+  app->add_option("--chord-every", args->options.chord_every, "Draw the net chord every K points")
       ->capture_default_str();
   app->add_option("--scale", args->options.pixels_per_metre, "Pixels per metre")
       ->capture_default_str();

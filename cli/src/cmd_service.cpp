@@ -1,12 +1,12 @@
 // duo service list | call /duo/plan SCENARIO: the services on the domain, and a call of the
 // planning service (a thin alias of `duo plan SCENARIO --remote`).
+#include <fmt/format.h>
+
 #include <iostream>
 #include <map>
 #include <memory>
 #include <set>
 #include <string>
-
-#include <fmt/format.h>
 
 #include "command.hpp"
 #include "duo/common/log.hpp"
@@ -34,7 +34,8 @@ int list_services(const ServiceArgs& args, const app::CommonOptions& common) {
   for (const auto& e : node.graph().endpoints) {
     const std::string prefix = "rq";
     const std::string suffix = "Request";
-    if (e.writer || e.topic.rfind(prefix, 0) != 0 || e.topic.size() <= prefix.size() + suffix.size() ||
+    if (e.writer || e.topic.rfind(prefix, 0) != 0 ||
+        e.topic.size() <= prefix.size() + suffix.size() ||
         e.topic.compare(e.topic.size() - suffix.size(), suffix.size(), suffix) != 0) {
       continue;
     }
@@ -68,8 +69,9 @@ Command add_service_command(CLI::App& duo, const app::CommonOptions& common) {
   CLI::App* list = app->add_subcommand("list", "List the services that answer on the domain");
   list->add_option("--wait", args->wait, "Seconds to listen for discovery")
       ->check(CLI::PositiveNumber);
-  CLI::App* call = app->add_subcommand("call", "Call a service: call /duo/plan SCENARIO plans "
-                                               "remotely (as duo plan --remote)");
+  CLI::App* call = app->add_subcommand("call",
+                                       "Call a service: call /duo/plan SCENARIO plans "
+                                       "remotely (as duo plan --remote)");
   call->add_option("SERVICE", args->service, "The service name")->required();
   call->add_option("SCENARIO", args->scenario, "The scenario file (YAML)")->required();
   call->add_option("--out", args->out, "Write the plan (JSON of plan.md) to this file");

@@ -2,19 +2,18 @@
 // The `duo` tool is a set of subcommands, one file each (cmd_<name>.cpp). Each adds itself to
 // the top-level CLI::App and hands back what to run when it was the one chosen.
 
+#include <CLI/CLI.hpp>
 #include <functional>
 #include <optional>
 #include <string>
-
-#include <CLI/CLI.hpp>
 
 #include "duo/common/app.hpp"
 
 namespace duo::cli {
 
 struct Command {
-  CLI::App* app{nullptr};      // the subcommand (parsed when chosen)
-  std::function<int()> run;    // returns the exit code of cli.md
+  CLI::App* app{nullptr};    // the subcommand (parsed when chosen)
+  std::function<int()> run;  // returns the exit code of cli.md
 };
 
 // One function per subcommand. `common` holds the options every program takes.

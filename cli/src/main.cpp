@@ -20,14 +20,12 @@ int main(int argc, char** argv) {
   duo::app::CommonOptions common;
   duo::app::add_common_options(duo, common);
   duo.require_subcommand(0, 1);  // none only with --print-config (checked when run)
-  duo.fallthrough();  // common options may follow the subcommand
+  duo.fallthrough();             // common options may follow the subcommand
 
   const std::vector<duo::cli::Command> commands = {
       // one line per subcommand (see command.hpp)
-      duo::cli::add_check_command(duo, common),
-      duo::cli::add_demo_command(duo, common),
-      duo::cli::add_plan_command(duo, common),
-      duo::cli::add_plot_command(duo, common),
+      duo::cli::add_check_command(duo, common),   duo::cli::add_demo_command(duo, common),
+      duo::cli::add_plan_command(duo, common),    duo::cli::add_plot_command(duo, common),
       duo::cli::add_service_command(duo, common),
   };
 

@@ -2,8 +2,8 @@
 
 #include <systemd/sd-daemon.h>
 
-#include <csignal>
 #include <condition_variable>
+#include <csignal>
 #include <cstdlib>
 #include <iostream>
 #include <mutex>

@@ -15,8 +15,8 @@ DomainLock::DomainLock(int first, int last, const std::string& tag, bool spread)
     throw std::invalid_argument("domain range [" + std::to_string(first) + ", " +
                                 std::to_string(last) + "] is not within [0, 232]");
   }
-  const int offset = spread ? static_cast<int>(std::random_device{}() % static_cast<unsigned>(span))
-                            : 0;
+  const int offset =
+      spread ? static_cast<int>(std::random_device{}() % static_cast<unsigned>(span)) : 0;
   for (int k = 0; k < span; ++k) {
     const int id = first + (offset + k) % span;
     const std::string path = "/tmp/tetherduo-" + tag + "-domain-" + std::to_string(id) + ".lock";

@@ -1,5 +1,9 @@
 #include "duo/common/log.hpp"
 
+#include <spdlog/pattern_formatter.h>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/sinks/stdout_sinks.h>
+#include <spdlog/spdlog.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -8,11 +12,6 @@
 #include <mutex>
 #include <stdexcept>
 #include <string>
-
-#include <spdlog/pattern_formatter.h>
-#include <spdlog/sinks/stdout_color_sinks.h>
-#include <spdlog/sinks/stdout_sinks.h>
-#include <spdlog/spdlog.h>
 
 namespace duo::log {
 namespace {
@@ -47,7 +46,7 @@ bool under_journal() {
   const char* js = std::getenv("JOURNAL_STREAM");
   if (js == nullptr) return false;
   // JOURNAL_STREAM is "device:inode" of the journal's stream; it is ours only if stderr is it.
-  struct stat st{};
+  struct stat st {};
   if (fstat(STDERR_FILENO, &st) != 0) return false;
   const std::string expected = std::to_string(st.st_dev) + ":" + std::to_string(st.st_ino);
   return expected == js;
@@ -59,8 +58,8 @@ std::shared_ptr<spdlog::logger> get(const std::string& component) {
 
   std::shared_ptr<spdlog::logger> logger;
   if (under_journal()) {
-    logger = std::make_shared<spdlog::logger>(
-        component, std::make_shared<spdlog::sinks::stderr_sink_mt>());
+    logger = std::make_shared<spdlog::logger>(component,
+                                              std::make_shared<spdlog::sinks::stderr_sink_mt>());
     auto formatter = std::make_unique<spdlog::pattern_formatter>();
     formatter->add_flag<SyslogPriorityFlag>('*').set_pattern("%*[%n] %v");
     logger->set_formatter(std::move(formatter));

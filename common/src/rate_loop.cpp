@@ -60,8 +60,8 @@ namespace {
 // clock_nanosleep on CLOCK_MONOTONIC with an absolute deadline: steady_clock is
 // CLOCK_MONOTONIC on Linux, and TIMER_ABSTIME avoids the drift of relative sleeps.
 void sleep_until(RateLoop::Clock::time_point deadline) {
-  const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                      deadline.time_since_epoch()).count();
+  const auto ns =
+      std::chrono::duration_cast<std::chrono::nanoseconds>(deadline.time_since_epoch()).count();
   timespec ts{static_cast<time_t>(ns / 1'000'000'000), static_cast<long>(ns % 1'000'000'000)};
   while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) != 0) {
   }

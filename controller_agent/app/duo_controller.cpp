@@ -25,8 +25,7 @@ using Clock = std::chrono::steady_clock;
 namespace ctl = duo::controller;
 
 double wall_seconds() {
-  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch())
-      .count();
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
 }
 
 struct Options {
@@ -47,8 +46,7 @@ ctl::AgentConfig load_config(const Options& options, const duo::app::CommonOptio
   config.robot = options.robot;
   if (options.controller) {
     // CLI11 checked the name against the same table.
-    config.controller.kind =
-        *duo::config::enum_from_name<ctl::ControllerKind>(*options.controller);
+    config.controller.kind = *duo::config::enum_from_name<ctl::ControllerKind>(*options.controller);
   }
   return config;
 }
@@ -61,10 +59,10 @@ class AgentNode {
         robot_(robot),
         name_(loop.config().robot),
         node_("controller", "/duo/" + name_, domain) {
-    torque_pub_ = node_.create_publisher<duo_msgs::msg::WheelTorque>("wheel_torque",
-                                                                     QosProfile::reliable(1));
-    status_pub_ = node_.create_publisher<duo_msgs::msg::ControllerStatus>(
-        "controller_status", QosProfile::reliable(1));
+    torque_pub_ =
+        node_.create_publisher<duo_msgs::msg::WheelTorque>("wheel_torque", QosProfile::reliable(1));
+    status_pub_ = node_.create_publisher<duo_msgs::msg::ControllerStatus>("controller_status",
+                                                                          QosProfile::reliable(1));
     subscribe_plan_and_stop();
     subscribe_pose_and_velocity();
     subscribe_partner();
@@ -105,8 +103,8 @@ void AgentNode::subscribe_plan_and_stop() {
   subscriptions_.push_back(node_.create_subscription<duo_msgs::msg::DuoPlan>(
       "/duo/plan", QosProfile::latched(1), [this](const duo_msgs::msg::DuoPlan& m) {
         try {
-          const auto offer = loop_.offer_plan(ctl::app::to_agent_plan(m), wall_seconds(),
-                                              Clock::now());
+          const auto offer =
+              loop_.offer_plan(ctl::app::to_agent_plan(m), wall_seconds(), Clock::now());
           if (offer.refusal_status) {
             publish_status(*offer.refusal_status);
           } else {
@@ -188,13 +186,14 @@ void set_realtime_priority(std::thread& thread, int priority) {
   const int rc = pthread_setschedparam(thread.native_handle(), SCHED_FIFO, &param);
   if (rc != 0) {
     duo::log::get("controller")
-        ->warn("controller.realtime_priority {}: SCHED_FIFO refused ({}); running with normal "
-               "scheduling", priority, std::strerror(rc));
+        ->warn(
+            "controller.realtime_priority {}: SCHED_FIFO refused ({}); running with normal "
+            "scheduling",
+            priority, std::strerror(rc));
   }
 }
 
-int run_agent(const Options& options, const duo::app::CommonOptions& common,
-              const CLI::App& app) {
+int run_agent(const Options& options, const duo::app::CommonOptions& common, const CLI::App& app) {
   const ctl::AgentConfig config = load_config(options, common);
   const duo::RobotDescription robot = duo::load_robot_description(options.robot_description);
   if (duo::app::print_config(app, common,

@@ -5,9 +5,9 @@
 #include <optional>
 #include <string>
 
+#include "duo/common/rate_loop.hpp"
 #include "duo/controller/agent.hpp"
 #include "duo/msgs/all.hpp"
-#include "duo/common/rate_loop.hpp"
 
 namespace duo::controller::app {
 

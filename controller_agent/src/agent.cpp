@@ -5,9 +5,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "duo/common/log.hpp"
 #include "duo/controller/model_based_controller.hpp"
 #include "duo/controller/mrac_controller.hpp"
-#include "duo/common/log.hpp"
 
 namespace duo::controller {
 
@@ -82,8 +82,7 @@ PlanDecision Agent::offer_plan(const AgentPlan& plan, double wall_now, Clock::ti
                   "', not '" + config_.robot + "' with '" + partner + "'");
   }
   if (!std::isfinite(plan.start_time) || plan.start_time < wall_now) {
-    return refuse("its start is " + std::to_string(wall_now - plan.start_time) +
-                  " s in the past");
+    return refuse("its start is " + std::to_string(wall_now - plan.start_time) + " s in the past");
   }
   if (plan.start_time - wall_now > config_.safety.max_start_delay) {
     return refuse("its start is " + std::to_string(plan.start_time - wall_now) +
@@ -169,8 +168,8 @@ std::optional<std::string> Agent::safety_fault(Clock::time_point now, double pla
     // joins the robots. A partner stopped by /duo/stop (we get the same stop) or by us
     // (its reason names its partner) is not a new fault, and re-arming after a clear must
     // not be blocked by an echo of the old state.
-    const bool echo = partner_reason_.rfind("stop from ", 0) == 0 ||
-                      partner_reason_.rfind("partner ", 0) == 0;
+    const bool echo =
+        partner_reason_.rfind("stop from ", 0) == 0 || partner_reason_.rfind("partner ", 0) == 0;
     if (partner_state_ == AgentState::kStopped && !echo) {
       return "partner " + partner + " stopped: " + partner_reason_;
     }

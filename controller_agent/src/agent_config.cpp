@@ -15,8 +15,7 @@ std::string AgentConfig::partner_name() const {
 void AgentConfig::check_names() const {
   if (robot.empty()) throw std::invalid_argument("--robot is required");
   if (partner_name() == robot) {
-    throw std::invalid_argument("controller.partner must differ from the robot ('" + robot +
-                                "')");
+    throw std::invalid_argument("controller.partner must differ from the robot ('" + robot + "')");
   }
 }
 

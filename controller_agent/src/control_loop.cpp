@@ -4,8 +4,7 @@ namespace duo::controller {
 
 namespace {
 ControlLoop::Clock::duration seconds(double s) {
-  return std::chrono::duration_cast<ControlLoop::Clock::duration>(
-      std::chrono::duration<double>(s));
+  return std::chrono::duration_cast<ControlLoop::Clock::duration>(std::chrono::duration<double>(s));
 }
 }  // namespace
 
@@ -61,8 +60,7 @@ LoopCycle ControlLoop::step(Clock::time_point now, double wall_now) {
 
 std::optional<LoopCycle> ControlLoop::wait_and_step(const std::function<double()>& wall_now) {
   std::unique_lock lock(mutex_);
-  pose_arrived_.wait_until(lock, deadline_,
-                           [&] { return pose_seq_ != used_pose_ || stopping_; });
+  pose_arrived_.wait_until(lock, deadline_, [&] { return pose_seq_ != used_pose_ || stopping_; });
   if (stopping_) return std::nullopt;
   return step_locked(Clock::now(), wall_now());
 }

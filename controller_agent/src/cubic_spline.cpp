@@ -10,15 +10,15 @@ namespace duo::controller {
 CubicSpline::CubicSpline(std::vector<double> t, std::vector<double> y)
     : t_(std::move(t)), y_(std::move(y)) {
   const std::size_t n = t_.size();
-  if (n < 2) throw std::invalid_argument("a spline needs at least 2 knots, got " + std::to_string(n));
+  if (n < 2)
+    throw std::invalid_argument("a spline needs at least 2 knots, got " + std::to_string(n));
   if (y_.size() != n) throw std::invalid_argument("spline knot times and values differ in count");
   for (std::size_t i = 0; i < n; ++i) {
     if (!std::isfinite(t_[i]) || !std::isfinite(y_[i])) {
       throw std::invalid_argument("spline knot " + std::to_string(i) + " is not finite");
     }
     if (i > 0 && !(t_[i] > t_[i - 1])) {
-      throw std::invalid_argument("spline knot " + std::to_string(i) +
-                                  ": time does not increase");
+      throw std::invalid_argument("spline knot " + std::to_string(i) + ": time does not increase");
     }
   }
   // Clamped spline (y'(t0) = y'(tn) = 0): tridiagonal system in the knot second derivatives,

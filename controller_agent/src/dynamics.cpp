@@ -1,8 +1,7 @@
 #include "duo/controller/dynamics.hpp"
 
-#include <cmath>
-
 #include <Eigen/Dense>
+#include <cmath>
 
 namespace duo::controller {
 

@@ -1,9 +1,8 @@
 #include "duo/controller/mrac_controller.hpp"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
-
-#include <Eigen/Dense>
 
 namespace duo::controller {
 
@@ -32,13 +31,13 @@ ControlOutput MracController::compute(const ControlInput& in) {
   out.desired = desired_velocity(config_.gains, config_.model.point_offset, in.q, in.v, in.ref);
   const Vec2& x = in.v;
   const Vec2& x_m = out.desired.v_d;
-  const Vec2 u_m = out.desired.v_d_dot + k_ * x_m;                  // Eq. 25
-  const Vec2 u_k = -k_ * x + u_m;                                   // Eq. 26, linear part
+  const Vec2 u_m = out.desired.v_d_dot + k_ * x_m;  // Eq. 25
+  const Vec2 u_k = -k_ * x + u_m;                   // Eq. 26, linear part
   const Vec2 u_a = -state_.delta_x * x + state_.delta_m * u_m - state_.delta_b;  // adaptive
   const Vec2 u = u_k + u_a;
 
   const ReducedModel r = reduced_model(config_.model, in.q, in.v);
-  const Vec2 tau_bar = r.M_bar * u + r.C_bar * in.v;               // Eq. 23, v'-free form
+  const Vec2 tau_bar = r.M_bar * u + r.C_bar * in.v;  // Eq. 23, v'-free form
   const Vec2 tau = r.B_bar.partialPivLu().solve(tau_bar);
   const Saturated s = saturate(tau, config_.torque_limit);
   out.torque = to_wheels(s.tau);
@@ -55,15 +54,15 @@ void MracController::adapt(const Vec2& pe, const Vec2& x, const Vec2& u_m, doubl
   const double sigma = config_.sigma;
   for (int i = 0; i < 2; ++i) {
     for (int j = 0; j < 2; ++j) {
-      st.delta_x(i, j) = project(st.delta_x(i, j),
-                                 config_.gamma_x(i) * pe(i) * x(j) - sigma * st.delta_x(i, j),
-                                 dt, config_.bound_x);
-      st.delta_m(i, j) = project(st.delta_m(i, j),
-                                 -config_.gamma_m(i) * pe(i) * u_m(j) - sigma * st.delta_m(i, j),
-                                 dt, config_.bound_m);
+      st.delta_x(i, j) =
+          project(st.delta_x(i, j), config_.gamma_x(i) * pe(i) * x(j) - sigma * st.delta_x(i, j),
+                  dt, config_.bound_x);
+      st.delta_m(i, j) =
+          project(st.delta_m(i, j), -config_.gamma_m(i) * pe(i) * u_m(j) - sigma * st.delta_m(i, j),
+                  dt, config_.bound_m);
     }
-    st.delta_b(i) = project(st.delta_b(i), config_.gamma_b(i) * pe(i) - sigma * st.delta_b(i),
-                            dt, config_.bound_b);
+    st.delta_b(i) = project(st.delta_b(i), config_.gamma_b(i) * pe(i) - sigma * st.delta_b(i), dt,
+                            config_.bound_b);
   }
   // Delta_m* = Mbar_k^-1 Mbar - I and Delta_b* = -Mbar_k^-1 f (docs/control.md), so the
   // longitudinal entries read directly as an extra mass and a drag force (+ = backwards).

@@ -35,8 +35,7 @@ std::vector<double> column(const std::vector<PlanPoint>& points, double PlanPoin
       throw std::invalid_argument("plan point " + std::to_string(i) + " is not finite");
     }
     if (i > 0 && !(p.t > points[i - 1].t)) {
-      throw std::invalid_argument("plan point " + std::to_string(i) +
-                                  ": time does not increase");
+      throw std::invalid_argument("plan point " + std::to_string(i) + ": time does not increase");
     }
     out.push_back(p.*field);
   }

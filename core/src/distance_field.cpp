@@ -110,7 +110,8 @@ DistanceField::DistanceField(const OccupancyGrid& grid) : grid_(grid) {
     }
   }
   squared_distance_transform(to_obstacle, nx_, ny_);
-  const bool any_free = std::any_of(to_free.begin(), to_free.end(), [](double v) { return v == 0; });
+  const bool any_free =
+      std::any_of(to_free.begin(), to_free.end(), [](double v) { return v == 0; });
   if (any_free) squared_distance_transform(to_free, nx_, ny_);
 
   nodes_.resize(count);

@@ -15,14 +15,14 @@ namespace duo::core {
 namespace {
 
 // Tolerances of plan.md, by check.
-constexpr double kEndPosition = 0.01;   // [m]   check 1
-constexpr double kEndHeading = 0.02;    // [rad] check 1
-constexpr double kStepSlack = 1.01;     //       check 2: +1 %
-constexpr double kSeparation = 0.01;    // [m]   check 3
-constexpr double kClearance = 0.02;     // [m]   checks 4 and 5
-constexpr double kHeading = 0.35;       // [rad] check 8
+constexpr double kEndPosition = 0.01;     // [m]   check 1
+constexpr double kEndHeading = 0.02;      // [rad] check 1
+constexpr double kStepSlack = 1.01;       //       check 2: +1 %
+constexpr double kSeparation = 0.01;      // [m]   check 3
+constexpr double kClearance = 0.02;       // [m]   checks 4 and 5
+constexpr double kHeading = 0.35;         // [rad] check 8
 constexpr double kHeadingMinStep = 0.01;  // [m] check 8 applies to longer steps only
-constexpr double kInside = 1e-9;        // [m]   on the hull's boundary counts as inside
+constexpr double kInside = 1e-9;          // [m]   on the hull's boundary counts as inside
 
 std::string fmt(double v, int precision = 3) {
   std::ostringstream ss;
@@ -92,7 +92,9 @@ class Checker {
 
  private:
   using Robot = std::pair<const char*, const Trajectory*>;
-  std::array<Robot, 2> robots() const { return {Robot{"left", &p_.left}, Robot{"right", &p_.right}}; }
+  std::array<Robot, 2> robots() const {
+    return {Robot{"left", &p_.left}, Robot{"right", &p_.right}};
+  }
 
   void add(FeasibilityCheck check, std::optional<std::string> robot, long index,
            std::string detail) {
@@ -153,10 +155,9 @@ class Checker {
       const double d = (pos(p_.left[i]) - pos(p_.right[i])).norm();
       if (d < d_min - kSeparation || d > p_.net_length + kSeparation) {
         add(FeasibilityCheck::kSeparation, std::nullopt, static_cast<long>(i),
-            "the robots are " + fmt(d) + " m apart at point " + std::to_string(i) +
-                ", outside [" + fmt(d_min - kSeparation) + ", " +
-                fmt(p_.net_length + kSeparation) + "] m (d_min " + fmt(d_min) +
-                ", net_length " + fmt(p_.net_length) + ", 0.01 m slack)");
+            "the robots are " + fmt(d) + " m apart at point " + std::to_string(i) + ", outside [" +
+                fmt(d_min - kSeparation) + ", " + fmt(p_.net_length + kSeparation) + "] m (d_min " +
+                fmt(d_min) + ", net_length " + fmt(p_.net_length) + ", 0.01 m slack)");
       }
     }
   }
@@ -185,10 +186,10 @@ class Checker {
               (worst_f == 0 ? "point " + std::to_string(i)
                             : fmt(worst_f, 2) + " of the way from point " + std::to_string(i)) +
                   " is " + fmt(worst, 4) + " m from " +
-                  (worst_hit.map_edge ? std::string("the edge of the map")
-                                      : "the obstacle cell at " +
-                                            fmt(s_.grid.cell_center(worst_hit.cell.x(),
-                                                                    worst_hit.cell.y()))) +
+                  (worst_hit.map_edge
+                       ? std::string("the edge of the map")
+                       : "the obstacle cell at " +
+                             fmt(s_.grid.cell_center(worst_hit.cell.x(), worst_hit.cell.y()))) +
                   ", less than " + fmt(need, 4) + " m (robot.radius - 0.02)");
         }
       }
@@ -205,9 +206,9 @@ class Checker {
           const double d = (pos((*traj)[i]) - o.position).norm();
           if (d < need) {
             add(FeasibilityCheck::kObjects, name, static_cast<long>(i),
-                "point " + std::to_string(i) + " is " + fmt(d, 4) + " m from the centre of objects[" +
-                    std::to_string(j) + "] at " + fmt(o.position) + ", less than " + fmt(need, 4) +
-                    " m: the robot runs it over");
+                "point " + std::to_string(i) + " is " + fmt(d, 4) +
+                    " m from the centre of objects[" + std::to_string(j) + "] at " +
+                    fmt(o.position) + ", less than " + fmt(need, 4) + " m: the robot runs it over");
           }
         }
       }
@@ -253,9 +254,8 @@ class Checker {
       }
       if (count > 0) {
         add(FeasibilityCheck::kEnclosure, std::nullopt, static_cast<long>(i),
-            "step " + std::to_string(i) + " encloses " + std::to_string(count) +
-                " obstacle cell" + (count > 1 ? "s" : "") + " in the net, the first at " +
-                fmt(first));
+            "step " + std::to_string(i) + " encloses " + std::to_string(count) + " obstacle cell" +
+                (count > 1 ? "s" : "") + " in the net, the first at " + fmt(first));
       }
     }
   }
@@ -271,9 +271,9 @@ class Checker {
         const double off_reversed = std::numbers::pi - off;  // backing up
         if (off > kHeading && off_reversed > kHeading) {
           add(FeasibilityCheck::kHeading, name, static_cast<long>(i),
-              "heading " + fmt((*traj)[i].phi) + " rad at point " + std::to_string(i) +
-                  " is " + fmt(std::min(off, off_reversed)) + " rad off its motion " +
-                  fmt(motion) + " rad (allowed " + fmt(kHeading) + ", forwards or backwards)");
+              "heading " + fmt((*traj)[i].phi) + " rad at point " + std::to_string(i) + " is " +
+                  fmt(std::min(off, off_reversed)) + " rad off its motion " + fmt(motion) +
+                  " rad (allowed " + fmt(kHeading) + ", forwards or backwards)");
         }
       }
     }
@@ -289,9 +289,10 @@ class Checker {
 
 FeasibilityReport check_plan(const Scenario& scenario, const Plan& plan) {
   if (plan.left.empty() || plan.left.size() != plan.right.size()) {
-    throw std::invalid_argument("check_plan: the trajectories must be non-empty and of equal "
-                                "length, got " + std::to_string(plan.left.size()) + " and " +
-                                std::to_string(plan.right.size()) + " points");
+    throw std::invalid_argument(
+        "check_plan: the trajectories must be non-empty and of equal "
+        "length, got " +
+        std::to_string(plan.left.size()) + " and " + std::to_string(plan.right.size()) + " points");
   }
   FeasibilityReport report;
   report.violations = Checker(scenario, plan).run();

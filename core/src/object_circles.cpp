@@ -34,8 +34,8 @@ std::vector<Circle> merge_object_circles(const std::vector<ObjectSpec>& objects,
   std::vector<Circle> circles;
   circles.reserve(objects.size());
   for (std::size_t i = 0; i < objects.size(); ++i) {
-    circles.push_back({objects[i].position, objects[i].size / std::sqrt(2.0) + margin,
-                       {static_cast<int>(i)}});
+    circles.push_back(
+        {objects[i].position, objects[i].size / std::sqrt(2.0) + margin, {static_cast<int>(i)}});
   }
   // Merge the most deeply overlapping pair first, until no two overlap. Deepest first gives the
   // same circles whatever order the objects are listed in (barring exactly equal overlaps).
@@ -44,8 +44,8 @@ std::vector<Circle> merge_object_circles(const std::vector<ObjectSpec>& objects,
     std::size_t best_i = 0, best_j = 0;
     for (std::size_t i = 0; i < circles.size(); ++i) {
       for (std::size_t j = i + 1; j < circles.size(); ++j) {
-        const double overlap = circles[i].radius + circles[j].radius -
-                               (circles[i].center - circles[j].center).norm();
+        const double overlap =
+            circles[i].radius + circles[j].radius - (circles[i].center - circles[j].center).norm();
         if (overlap > deepest) {
           deepest = overlap;
           best_i = i;

@@ -3,10 +3,9 @@
 // step_time and phi in (-pi, pi].
 #include <cmath>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <numbers>
 #include <sstream>
-
-#include <nlohmann/json.hpp>
 
 #include "duo/core/plan.hpp"
 
@@ -39,8 +38,8 @@ std::string render(const json& j) {
 // A JSON object read key by key; unknown and missing keys are refused.
 class Object {
  public:
-  Object(const json& j, std::string file, std::string path,
-         std::initializer_list<const char*> keys, std::initializer_list<const char*> optional = {})
+  Object(const json& j, std::string file, std::string path, std::initializer_list<const char*> keys,
+         std::initializer_list<const char*> optional = {})
       : j_(j), file_(std::move(file)), path_(std::move(path)) {
     if (!j.is_object()) fail(file_, path_, "expected an object, got " + render(j));
     for (const auto& [key, value] : j.items()) {
@@ -101,7 +100,8 @@ json trajectory_json(const Trajectory& t, const char* key) {
 
 Trajectory read_trajectory(const Object& o, const char* key) {
   const json& j = o[key];
-  if (!j.is_array()) fail(o.file(), o.at(key), "expected a list of [t, x, y, phi], got " + render(j));
+  if (!j.is_array())
+    fail(o.file(), o.at(key), "expected a list of [t, x, y, phi], got " + render(j));
   Trajectory out;
   out.reserve(j.size());
   for (std::size_t i = 0; i < j.size(); ++i) {
@@ -137,9 +137,12 @@ void check_trajectory(const Trajectory& t, double step_time, const std::string& 
 
 int exit_code(PlanStatus s) {
   switch (s) {
-    case PlanStatus::kOk: return 0;
-    case PlanStatus::kInfeasible: return 1;
-    case PlanStatus::kError: return 2;
+    case PlanStatus::kOk:
+      return 0;
+    case PlanStatus::kInfeasible:
+      return 1;
+    case PlanStatus::kError:
+      return 2;
   }
   return 2;
 }
@@ -216,9 +219,9 @@ Violation read_violation(const json& j, const std::string& file, const std::stri
   const std::string name = v.text("name");
   const std::string expected = to_string(out.check);
   if (name != expected) {
-    fail(file, at + ".name", "expected '" + expected + "' for check " +
-                                 std::to_string(check_number(out.check)) + ", got '" + name +
-                                 "'");
+    fail(file, at + ".name",
+         "expected '" + expected + "' for check " + std::to_string(check_number(out.check)) +
+             ", got '" + name + "'");
   }
   const json& index = v["index"];
   if (!index.is_number_integer() || index.get<long long>() < -1 ||
@@ -254,8 +257,8 @@ void read_checks(const Object& top, const std::string& file, Plan& plan) {
 // cost, net_search and timing_s: what the planner reports about its work.
 void read_report(const Object& top, const std::string& file, Plan& plan) {
   const Object cost(top["cost"], file, "cost", {"total", "smooth", "dist", "obs", "expansion"});
-  plan.cost = {cost.number("total"), cost.number("smooth"), cost.number("dist"),
-               cost.number("obs"), cost.number("expansion")};
+  plan.cost = {cost.number("total"), cost.number("smooth"), cost.number("dist"), cost.number("obs"),
+               cost.number("expansion")};
 
   const json& search = top["net_search"];
   if (!search.is_array()) fail(file, "net_search", "expected a list, got " + render(search));
@@ -289,19 +292,22 @@ Plan plan_from_json(const std::string& text, const std::string& display_name) {
   Plan plan;
   plan.scenario = top.text("scenario");
   const auto status = parse_plan_status(top.text("status"));
-  if (!status) fail(file, "status", "expected ok, infeasible or error, got " + render(top["status"]));
+  if (!status)
+    fail(file, "status", "expected ok, infeasible or error, got " + render(top["status"]));
   plan.status = *status;
   plan.message = top.text("message");
   plan.net_length = top.number("net_length");
   plan.d_min = top.number("d_min");
   plan.d_rest = top.number("d_rest");
   plan.step_time = top.number("step_time");
-  if (!(plan.step_time > 0)) fail(file, "step_time", "must be positive, got " + render(top["step_time"]));
+  if (!(plan.step_time > 0))
+    fail(file, "step_time", "must be positive, got " + render(top["step_time"]));
   plan.left = read_trajectory(top, "left");
   plan.right = read_trajectory(top, "right");
   if (plan.left.size() != plan.right.size()) {
-    fail(file, "right", "has " + std::to_string(plan.right.size()) + " points, left has " +
-                            std::to_string(plan.left.size()) + ": they must be equal");
+    fail(file, "right",
+         "has " + std::to_string(plan.right.size()) + " points, left has " +
+             std::to_string(plan.left.size()) + ": they must be equal");
   }
   if (plan.status != PlanStatus::kError) {
     if (plan.left.empty()) fail(file, "left", "has no points (only an error plan may be empty)");

@@ -277,8 +277,14 @@ void draw_legend(cairo_t* cr, double x0, double y0, bool with_plan) {
     set(cr, e.colour);
     cairo_set_line_width(cr, 1.5);
     switch (e.swatch) {
-      case Swatch::kBox: cairo_rectangle(cr, cx - 8, cy - 6, 16, 12); cairo_fill(cr); break;
-      case Swatch::kSquare: cairo_rectangle(cr, cx - 3, cy - 3, 6, 6); cairo_fill(cr); break;
+      case Swatch::kBox:
+        cairo_rectangle(cr, cx - 8, cy - 6, 16, 12);
+        cairo_fill(cr);
+        break;
+      case Swatch::kSquare:
+        cairo_rectangle(cr, cx - 3, cy - 3, 6, 6);
+        cairo_fill(cr);
+        break;
       case Swatch::kDashedCircle: {
         const double dashes[] = {3.0, 2.0};
         cairo_set_dash(cr, dashes, 2, 0);
@@ -324,12 +330,13 @@ std::string default_title(const Scenario& s, const Plan* plan) {
   if (plan == nullptr) return s.name;
   std::string t = s.name + " - " + to_string(plan->status) + ", net " + fmt(plan->net_length, 2) +
                   " m, N = " + std::to_string(plan->left.size());
-  if (!plan->violations.empty()) t += ", " + std::to_string(plan->violations.size()) + " violations";
+  if (!plan->violations.empty())
+    t += ", " + std::to_string(plan->violations.size()) + " violations";
   return t;
 }
 
-void draw(cairo_t* cr, const Frame& f, const Scenario& s, const Plan* plan,
-          const PlotOptions& o, double width) {
+void draw(cairo_t* cr, const Frame& f, const Scenario& s, const Plan* plan, const PlotOptions& o,
+          double width) {
   set(cr, {1, 1, 1});
   cairo_paint(cr);
   cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
@@ -370,7 +377,8 @@ void check(cairo_status_t status, const std::string& what) {
 }  // namespace
 
 void PlotOptions::validate() const {
-  if (chord_every < 1) throw PlotError("chord_every must be at least 1, got " + std::to_string(chord_every));
+  if (chord_every < 1)
+    throw PlotError("chord_every must be at least 1, got " + std::to_string(chord_every));
   if (!(pixels_per_metre > 0) || !std::isfinite(pixels_per_metre) || pixels_per_metre > 2000) {
     throw PlotError("pixels_per_metre must be in (0, 2000], got " + fmt(pixels_per_metre, 3));
   }
@@ -395,10 +403,10 @@ void plot_plan(const Scenario& scenario, const Plan* plan, const std::filesystem
 
   using Surface = std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)>;
   using Context = std::unique_ptr<cairo_t, decltype(&cairo_destroy)>;
-  Surface surface(ext == ".svg" ? cairo_svg_surface_create(out.c_str(), width, height)
-                                : cairo_image_surface_create(CAIRO_FORMAT_ARGB32,
-                                                             static_cast<int>(width),
-                                                             static_cast<int>(height)),
+  Surface surface(ext == ".svg"
+                      ? cairo_svg_surface_create(out.c_str(), width, height)
+                      : cairo_image_surface_create(CAIRO_FORMAT_ARGB32, static_cast<int>(width),
+                                                   static_cast<int>(height)),
                   &cairo_surface_destroy);
   check(cairo_surface_status(surface.get()), "cannot create " + out.string());
   {

@@ -1,9 +1,9 @@
 #pragma once
 // The bridge's samples and status as the messages of topics.md.
 
+#include "duo/common/rate_loop.hpp"
 #include "duo/hardware_bridge/bridge.hpp"
 #include "duo/msgs/all.hpp"
-#include "duo/common/rate_loop.hpp"
 
 namespace duo::hardware_bridge::app {
 

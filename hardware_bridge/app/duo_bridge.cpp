@@ -7,15 +7,15 @@
 #include <thread>
 
 #include "bridge_messages.hpp"
-#include "outbox.hpp"
-#include "duo/hardware_bridge/bridge.hpp"
-#include "duo/hardware_bridge/realtime.hpp"
 #include "duo/common/app.hpp"
 #include "duo/common/config.hpp"
 #include "duo/common/log.hpp"
-#include "duo/common/robot_description.hpp"
-#include "duo/services/node.hpp"
 #include "duo/common/rate_loop.hpp"
+#include "duo/common/robot_description.hpp"
+#include "duo/hardware_bridge/bridge.hpp"
+#include "duo/hardware_bridge/realtime.hpp"
+#include "duo/services/node.hpp"
+#include "outbox.hpp"
 
 namespace {
 
@@ -57,9 +57,9 @@ Setup load_setup(const Options& o) {
   duo::config::validate(s.config, "command line", "bridge");
   s.robot = duo::load_robot_description(o.robot_description);
   // The XM430 driver's own limits on the robot (its Current Limit range), named by file.
-  (void)hb::driver_config(s.config, s.robot,
-                          o.robot_description.empty() ? "built-in robot description"
-                                                      : o.robot_description);
+  (void)hb::driver_config(
+      s.config, s.robot,
+      o.robot_description.empty() ? "built-in robot description" : o.robot_description);
   return s;
 }
 
@@ -75,11 +75,10 @@ struct Publishers {
 };
 
 Publishers advertise(duo::services::Node& node) {
-  return {node.create_publisher<sensor_msgs::msg::JointState>("joint_states",
-                                                              QosProfile::sensor()),
-          node.create_publisher<nav_msgs::msg::Odometry>("odom", QosProfile::sensor()),
-          node.create_publisher<duo_msgs::msg::BridgeStatus>("bridge_status",
-                                                             QosProfile::reliable())};
+  return {
+      node.create_publisher<sensor_msgs::msg::JointState>("joint_states", QosProfile::sensor()),
+      node.create_publisher<nav_msgs::msg::Odometry>("odom", QosProfile::sensor()),
+      node.create_publisher<duo_msgs::msg::BridgeStatus>("bridge_status", QosProfile::reliable())};
 }
 
 struct Subscriptions {
@@ -99,8 +98,8 @@ Subscriptions subscribe(duo::services::Node& node, hb::Bridge& bridge) {
   auto on_stop = [&bridge](const duo_msgs::msg::Stop& m) {
     bridge.stop(m.engage(), m.who(), m.why());
   };
-  return {node.create_subscription<duo_msgs::msg::WheelTorque>(
-              "wheel_torque", QosProfile::reliable(), on_torque),
+  return {node.create_subscription<duo_msgs::msg::WheelTorque>("wheel_torque",
+                                                               QosProfile::reliable(), on_torque),
           node.create_subscription<duo_msgs::msg::Stop>("/duo/stop", QosProfile::reliable(10),
                                                         on_stop)};
 }
@@ -116,9 +115,10 @@ std::thread start_cycle(hb::Bridge& bridge, duo::common::RateLoop& loop, hb::app
     auto log = duo::log::get("bridge");
     const auto& config = bridge.config();
     if (const auto why = hb::set_realtime_priority(config.realtime_priority); !why.empty()) {
-      log->warn("cycle thread stays at normal priority (SCHED_FIFO {} refused: {}): expect "
-                "millisecond jitter on a loaded machine",
-                config.realtime_priority, why);
+      log->warn(
+          "cycle thread stays at normal priority (SCHED_FIFO {} refused: {}): expect "
+          "millisecond jitter on a loaded machine",
+          config.realtime_priority, why);
     }
     const auto odom_every = std::max<long>(1, std::lround(config.cycle_rate / config.odom_rate));
     const auto status_every =
@@ -202,8 +202,7 @@ int run_bridge(const Options& o, const Setup& s) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App cli{"Dynamixel XM430 wheel bridge: torque commands in, wheel states out",
-               "duo-bridge"};
+  CLI::App cli{"Dynamixel XM430 wheel bridge: torque commands in, wheel states out", "duo-bridge"};
   Options options;
   add_options(cli, options);
   return duo::app::run(cli, argc, argv, options.common, [&] {

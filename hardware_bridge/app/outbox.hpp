@@ -10,14 +10,14 @@
 #include <cstdint>
 #include <optional>
 
-#include "duo/hardware_bridge/bridge.hpp"
 #include "duo/common/rate_loop.hpp"
+#include "duo/hardware_bridge/bridge.hpp"
 
 namespace duo::hardware_bridge::app {
 
 struct OutboxItem {
-  std::optional<BridgeSample> sample;   // -> joint_states
-  bool odometry{false};                 // also -> odom
+  std::optional<BridgeSample> sample;          // -> joint_states
+  bool odometry{false};                        // also -> odom
   std::optional<BridgeStatusSnapshot> status;  // -> bridge_status
   duo::common::LoopStats loop;
 };

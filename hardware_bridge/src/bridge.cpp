@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "duo/hardware_bridge/control_table.hpp"
 #include "duo/common/log.hpp"
+#include "duo/hardware_bridge/control_table.hpp"
 
 namespace duo::hardware_bridge {
 
@@ -23,8 +23,7 @@ std::chrono::steady_clock::duration seconds(double s) {
 }
 }  // namespace
 
-Bridge::Bridge(BridgeConfig config)
-    : Bridge(std::move(config), RobotDescription{}) {}
+Bridge::Bridge(BridgeConfig config) : Bridge(std::move(config), RobotDescription{}) {}
 
 Bridge::Bridge(BridgeConfig config, const RobotDescription& robot)
     : config_(checked(std::move(config))),
@@ -143,17 +142,17 @@ void Bridge::check_health(Clock::time_point now) {
     if (!h.valid) continue;
     if (h.hardware_error != logged_error_[i]) {
       if (h.hardware_error != 0) {
-        logger()->error("servo ID {} ({}) on {}: hardware error: {}", wheels[i].id,
-                        wheels[i].joint, config_.port, xm430::describe_hardware_error(h.hardware_error));
+        logger()->error("servo ID {} ({}) on {}: hardware error: {}", wheels[i].id, wheels[i].joint,
+                        config_.port, xm430::describe_hardware_error(h.hardware_error));
       } else {
         logger()->info("servo ID {} ({}): hardware error cleared", wheels[i].id, wheels[i].joint);
       }
       logged_error_[i] = h.hardware_error;
     }
     if (h.hardware_error != 0) {
-      const std::string what = "servo ID " + std::to_string(wheels[i].id) + " (" +
-                               wheels[i].joint + ") hardware error: " +
-                               xm430::describe_hardware_error(h.hardware_error);
+      const std::string what =
+          "servo ID " + std::to_string(wheels[i].id) + " (" + wheels[i].joint +
+          ") hardware error: " + xm430::describe_hardware_error(h.hardware_error);
       if (config_.reboot_on_hardware_error && reboots_[i] < config_.max_reboots) {
         logger()->warn("{}: rebooting it ({} of {}) and re-initialising", what, reboots_[i] + 1,
                        config_.max_reboots);
@@ -167,16 +166,16 @@ void Bridge::check_health(Clock::time_point now) {
         next_attempt_ = now + seconds(config_.reconnect_backoff_min);
         return;
       }
-      set_state(BridgeState::kFault, what + (config_.reboot_on_hardware_error
-                                                 ? " (reboot limit reached)"
-                                                 : " (reboot disabled by the config)"));
+      set_state(BridgeState::kFault,
+                what + (config_.reboot_on_hardware_error ? " (reboot limit reached)"
+                                                         : " (reboot disabled by the config)"));
     }
     if (h.watchdog_tripped) {
       ++status_.counters.servo_watchdog_trips;
-      logger()->warn("servo ID {} ({}): its Bus Watchdog tripped (the bus was quiet for over {} "
-                     "ms): re-arming it",
-                     wheels[i].id, wheels[i].joint,
-                     std::lround(config_.servos.bus_watchdog * 1000));
+      logger()->warn(
+          "servo ID {} ({}): its Bus Watchdog tripped (the bus was quiet for over {} "
+          "ms): re-arming it",
+          wheels[i].id, wheels[i].joint, std::lround(config_.servos.bus_watchdog * 1000));
       driver_->rearm_watchdog(i);
     }
   }

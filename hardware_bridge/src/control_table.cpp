@@ -84,8 +84,8 @@ const Field* field_at(std::uint16_t address) {
 }
 
 namespace {
-constexpr std::array<int, 8> kBauds = {9600, 57600, 115200, 1000000, 2000000, 3000000, 4000000,
-                                       4500000};
+constexpr std::array<int, 8> kBauds = {9600,    57600,   115200,  1000000,
+                                       2000000, 3000000, 4000000, 4500000};
 }
 
 std::optional<std::uint8_t> baud_rate_code(int baud) {
@@ -102,10 +102,8 @@ std::optional<int> baud_from_code(std::uint8_t code) {
 
 std::string describe_hardware_error(std::uint8_t bits) {
   static constexpr std::pair<std::uint8_t, const char*> kNames[] = {
-      {kInputVoltageError, "input voltage"},
-      {kOverheatingError, "overheating"},
-      {kMotorEncoderError, "motor encoder"},
-      {kElectricalShockError, "electrical shock"},
+      {kInputVoltageError, "input voltage"}, {kOverheatingError, "overheating"},
+      {kMotorEncoderError, "motor encoder"}, {kElectricalShockError, "electrical shock"},
       {kOverloadError, "overload"},
   };
   std::string out;

@@ -1,8 +1,9 @@
 #include "duo/hardware_bridge/line_speed.hpp"
 
 #include <asm/termbits.h>
-#include <cerrno>
 #include <sys/ioctl.h>
+
+#include <cerrno>
 
 namespace duo::hardware_bridge {
 

@@ -10,21 +10,36 @@ namespace duo::hardware_bridge {
 
 std::string to_string(Instruction instruction) {
   switch (instruction) {
-    case Instruction::kPing: return "ping";
-    case Instruction::kRead: return "read";
-    case Instruction::kWrite: return "write";
-    case Instruction::kRegWrite: return "reg write";
-    case Instruction::kAction: return "action";
-    case Instruction::kFactoryReset: return "factory reset";
-    case Instruction::kReboot: return "reboot";
-    case Instruction::kClear: return "clear";
-    case Instruction::kStatus: return "status";
-    case Instruction::kSyncRead: return "sync read";
-    case Instruction::kSyncWrite: return "sync write";
-    case Instruction::kFastSyncRead: return "fast sync read";
-    case Instruction::kBulkRead: return "bulk read";
-    case Instruction::kBulkWrite: return "bulk write";
-    case Instruction::kFastBulkRead: return "fast bulk read";
+    case Instruction::kPing:
+      return "ping";
+    case Instruction::kRead:
+      return "read";
+    case Instruction::kWrite:
+      return "write";
+    case Instruction::kRegWrite:
+      return "reg write";
+    case Instruction::kAction:
+      return "action";
+    case Instruction::kFactoryReset:
+      return "factory reset";
+    case Instruction::kReboot:
+      return "reboot";
+    case Instruction::kClear:
+      return "clear";
+    case Instruction::kStatus:
+      return "status";
+    case Instruction::kSyncRead:
+      return "sync read";
+    case Instruction::kSyncWrite:
+      return "sync write";
+    case Instruction::kFastSyncRead:
+      return "fast sync read";
+    case Instruction::kBulkRead:
+      return "bulk read";
+    case Instruction::kBulkWrite:
+      return "bulk write";
+    case Instruction::kFastBulkRead:
+      return "fast bulk read";
   }
   char buf[8];
   std::snprintf(buf, sizeof buf, "0x%02X", static_cast<unsigned>(instruction));
@@ -33,14 +48,22 @@ std::string to_string(Instruction instruction) {
 
 std::string to_string(ErrorCode code) {
   switch (code) {
-    case ErrorCode::kNone: return "ok";
-    case ErrorCode::kResultFail: return "result fail";
-    case ErrorCode::kInstruction: return "instruction error";
-    case ErrorCode::kCrc: return "CRC error";
-    case ErrorCode::kDataRange: return "data range error";
-    case ErrorCode::kDataLength: return "data length error";
-    case ErrorCode::kDataLimit: return "data limit error";
-    case ErrorCode::kAccess: return "access error";
+    case ErrorCode::kNone:
+      return "ok";
+    case ErrorCode::kResultFail:
+      return "result fail";
+    case ErrorCode::kInstruction:
+      return "instruction error";
+    case ErrorCode::kCrc:
+      return "CRC error";
+    case ErrorCode::kDataRange:
+      return "data range error";
+    case ErrorCode::kDataLength:
+      return "data length error";
+    case ErrorCode::kDataLimit:
+      return "data limit error";
+    case ErrorCode::kAccess:
+      return "access error";
   }
   return "error code " + std::to_string(static_cast<int>(code));
 }
@@ -50,7 +73,8 @@ StatusError StatusError::from_byte(std::uint8_t byte) {
 }
 
 std::uint8_t StatusError::to_byte() const {
-  return static_cast<std::uint8_t>((alert ? 0x80 : 0x00) | (static_cast<std::uint8_t>(code) & 0x7F));
+  return static_cast<std::uint8_t>((alert ? 0x80 : 0x00) |
+                                   (static_cast<std::uint8_t>(code) & 0x7F));
 }
 
 Bytes stuff(std::span<const std::uint8_t> region) {
@@ -91,7 +115,12 @@ Bytes frame(std::uint8_t id, std::span<const std::uint8_t> body) {
   // body = INST + params, already stuffed when it must be.
   const std::size_t length = body.size() + 2;
   if (length > 0xFFFF) throw std::invalid_argument("packet too long: " + std::to_string(length));
-  Bytes out{0xFF, 0xFF, 0xFD, 0x00, id, static_cast<std::uint8_t>(length & 0xFF),
+  Bytes out{0xFF,
+            0xFF,
+            0xFD,
+            0x00,
+            id,
+            static_cast<std::uint8_t>(length & 0xFF),
             static_cast<std::uint8_t>(length >> 8)};
   out.insert(out.end(), body.begin(), body.end());
   const std::uint16_t crc = crc16(out);
@@ -193,8 +222,14 @@ Bytes make_fast_sync_status(std::uint16_t length, std::span<const FastSyncEntry>
   if (entries.empty()) throw std::invalid_argument("fast sync status: no servos");
   const std::size_t len = 1 + entries.size() * (length + 4u);
   if (len > 0xFFFF) throw std::invalid_argument("fast sync status: too long");
-  Bytes out{0xFF, 0xFF, 0xFD, 0x00, kBroadcastId, static_cast<std::uint8_t>(len & 0xFF),
-            static_cast<std::uint8_t>(len >> 8), static_cast<std::uint8_t>(Instruction::kStatus)};
+  Bytes out{0xFF,
+            0xFF,
+            0xFD,
+            0x00,
+            kBroadcastId,
+            static_cast<std::uint8_t>(len & 0xFF),
+            static_cast<std::uint8_t>(len >> 8),
+            static_cast<std::uint8_t>(Instruction::kStatus)};
   // Not stuffed: the servos append their shares one after the other, each closing its share
   // with the running CRC over everything on the wire so far.
   for (const auto& e : entries) {

@@ -9,7 +9,8 @@ namespace duo::hardware_bridge {
 
 std::string set_realtime_priority(int priority) {
   if (priority == 0) return {};
-  if (priority < 1 || priority > 99) return "priority " + std::to_string(priority) + " not in 1..99";
+  if (priority < 1 || priority > 99)
+    return "priority " + std::to_string(priority) + " not in 1..99";
   sched_param param{};
   param.sched_priority = priority;
   const int e = pthread_setschedparam(pthread_self(), SCHED_FIFO, &param);

@@ -103,8 +103,8 @@ void SerialPort::check_ftdi_latency_timer() {
   std::error_code ec;
   const auto real = std::filesystem::canonical(path_, ec);
   if (ec) return;
-  const auto timer = std::filesystem::path("/sys/bus/usb-serial/devices") / real.filename() /
-                     "latency_timer";
+  const auto timer =
+      std::filesystem::path("/sys/bus/usb-serial/devices") / real.filename() / "latency_timer";
   std::ifstream in(timer);
   int ms = 0;
   if (!(in >> ms)) return;

@@ -50,9 +50,9 @@ std::optional<Status> WheelDriver::transact_retry(const Bytes& packet, const Whe
 void WheelDriver::ping(const WheelConfig& wheel) {
   const auto status = transact_retry(make_ping(wheel.id), wheel, 3);
   if (!status) {
-    throw DriverError("no reply from " + where(wheel) +
-                          ": check the servo's ID, its baud rate and its power",
-                      wheel.id);
+    throw DriverError(
+        "no reply from " + where(wheel) + ": check the servo's ID, its baud rate and its power",
+        wheel.id);
   }
   if (status->data.size() != 3) {
     throw DriverError(where(wheel) + " answered a ping with " +
@@ -67,13 +67,13 @@ void WheelDriver::ping(const WheelConfig& wheel) {
   }
   // Fast Sync Read support is not inferred from the firmware number: the first cycle asks,
   // and a servo without it answers an instruction error (then Sync Read is used).
-  duo::log::get("bridge")->debug("{}: model {}, firmware {}", where(wheel), model,
-                                 status->data[2]);
+  duo::log::get("bridge")->debug("{}: model {}, firmware {}", where(wheel), model, status->data[2]);
 }
 
 void WheelDriver::write_checked(const WheelConfig& wheel, std::uint16_t address,
                                 std::uint32_t value, std::size_t size, const char* what) {
-  const auto status = transact_retry(make_write(wheel.id, address, le_bytes(value, size)), wheel, 0);
+  const auto status =
+      transact_retry(make_write(wheel.id, address, le_bytes(value, size)), wheel, 0);
   if (!status) throw DriverError("no reply from " + where(wheel) + " to writing " + what, wheel.id);
   if (!status->error.ok()) {
     throw DriverError("writing " + std::string(what) + " (address " + std::to_string(address) +
@@ -89,8 +89,8 @@ std::int32_t WheelDriver::read_checked(const WheelConfig& wheel, std::uint16_t a
       transact_retry(make_read(wheel.id, address, static_cast<std::uint16_t>(size)), wheel, size);
   if (!status) throw DriverError("no reply from " + where(wheel) + " to reading " + what, wheel.id);
   if (!status->error.ok() || status->data.size() != size) {
-    throw DriverError("reading " + std::string(what) + " on " + where(wheel) + " failed: " +
-                          to_string(status->error.code),
+    throw DriverError("reading " + std::string(what) + " on " + where(wheel) +
+                          " failed: " + to_string(status->error.code),
                       wheel.id);
   }
   return le_signed(status->data);
@@ -101,8 +101,8 @@ void WheelDriver::initialize() {
   for (const auto& w : config_.wheels) ping(w);
   for (const auto& w : config_.wheels) {
     write_checked(w, x::kTorqueEnable, 0, 1, "Torque Enable = 0");
-    const auto error =
-        static_cast<std::uint8_t>(read_checked(w, x::kHardwareErrorStatus, 1, "Hardware Error Status"));
+    const auto error = static_cast<std::uint8_t>(
+        read_checked(w, x::kHardwareErrorStatus, 1, "Hardware Error Status"));
     if (error != 0) {
       throw DriverError(where(w) + " is in hardware error: " + x::describe_hardware_error(error) +
                             " (only a Reboot clears it)",
@@ -221,8 +221,9 @@ bool WheelDriver::read_state(std::array<Bytes, 2>& data, std::array<StatusError,
   const Bytes packet = make_sync_read(kStateAddress, kStateLength, ids);
   bus_.send(packet);
   bytes += packet.size();
-  const auto deadline = cap(std::chrono::steady_clock::now() +
-                            bus_.reply_timeout(packet.size(), 2 * (kStatusOverhead + kStateLength)));
+  const auto deadline =
+      cap(std::chrono::steady_clock::now() +
+          bus_.reply_timeout(packet.size(), 2 * (kStatusOverhead + kStateLength)));
   std::array<bool, 2> got{false, false};
   while (!(got[0] && got[1])) {
     const auto p = bus_.receive(deadline);

@@ -6,12 +6,12 @@
 #include <mutex>
 #include <optional>
 
+#include "duo/common/app.hpp"
+#include "duo/common/log.hpp"
 #include "duo/core/plan.hpp"
 #include "duo/planner_service/error_code.hpp"
 #include "duo/planner_service/request_codec.hpp"
 #include "duo/planner_service/service_config.hpp"
-#include "duo/common/app.hpp"
-#include "duo/common/log.hpp"
 #include "duo/services/node.hpp"
 
 namespace {
@@ -154,10 +154,14 @@ class PlanningEndpoint {
   // internal, worth reporting. A client tells them apart.
   static std::optional<ErrorCode> end_code(const duo::core::Plan& plan, JobEnd end) {
     switch (end) {
-      case JobEnd::kCancelled: return ErrorCode::kCancelled;
-      case JobEnd::kShuttingDown: return ErrorCode::kShuttingDown;
-      case JobEnd::kFailed: return ErrorCode::kInternal;
-      case JobEnd::kPlanned: break;
+      case JobEnd::kCancelled:
+        return ErrorCode::kCancelled;
+      case JobEnd::kShuttingDown:
+        return ErrorCode::kShuttingDown;
+      case JobEnd::kFailed:
+        return ErrorCode::kInternal;
+      case JobEnd::kPlanned:
+        break;
     }
     if (plan.status == duo::core::PlanStatus::kError) return ErrorCode::kPlanningFailed;
     return std::nullopt;

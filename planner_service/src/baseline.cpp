@@ -31,7 +31,7 @@ BaselineOffsets baseline_offsets(const core::Pose2& c, double l,
     // duo's usual span (the point is on or near the circle).
     if (std::abs(along) >= r || rel.norm() > r + l) continue;
     const double half_chord = std::sqrt(r * r - along * along);
-    out.left = std::max(out.left, across + half_chord);     // P1 or P2, whichever is outer
+    out.left = std::max(out.left, across + half_chord);  // P1 or P2, whichever is outer
     out.right = std::min(out.right, across - half_chord);
     out.on_circle = true;
   }

@@ -60,7 +60,8 @@ Dijkstra run_dijkstra(const SearchGrid& g, int source, const CenterlineOptions& 
         const int next = g.id(nx, ny);
         if (!g.allowed[next]) continue;
         // No corner cutting past a blocked cell.
-        if (dx != 0 && dy != 0 && (!g.allowed[g.id(cx + dx, cy)] || !g.allowed[g.id(cx, cy + dy)])) continue;
+        if (dx != 0 && dy != 0 && (!g.allowed[g.id(cx + dx, cy)] || !g.allowed[g.id(cx, cy + dy)]))
+          continue;
         const double step = res * ((dx != 0 && dy != 0) ? std::sqrt(2.0) : 1.0);
         const double c = cost + step * 0.5 * (penalty(g, cell, o) + penalty(g, next, o));
         if (c < d.dist[next]) {
@@ -85,8 +86,8 @@ double segment_clearance(const core::DistanceField& field, const core::Vec2& a, 
 
 // Line-of-sight shortcuts that never pass closer to an obstacle than the path they replace
 // (or than the preferred clearance, whichever is less).
-std::vector<core::Vec2> shortcut(const std::vector<core::Vec2>& path, const core::DistanceField& field,
-                                 double preferred, double res) {
+std::vector<core::Vec2> shortcut(const std::vector<core::Vec2>& path,
+                                 const core::DistanceField& field, double preferred, double res) {
   if (path.size() <= 2) return path;
   std::vector<core::Vec2> out = {path.front()};
   std::size_t i = 0;
@@ -110,8 +111,9 @@ std::vector<core::Vec2> shortcut(const std::vector<core::Vec2>& path, const core
 
 // Bounded Chaikin corner cutting: each interior corner is replaced by two points at most
 // `cut_max` from it along its two segments, when the new segment keeps the clearance.
-std::vector<core::Vec2> round_corners(const std::vector<core::Vec2>& path, const core::DistanceField& field,
-                                      const CenterlineOptions& o, double res) {
+std::vector<core::Vec2> round_corners(const std::vector<core::Vec2>& path,
+                                      const core::DistanceField& field, const CenterlineOptions& o,
+                                      double res) {
   std::vector<core::Vec2> cur = path;
   for (int round = 0; round < o.corner_rounds; ++round) {
     if (cur.size() < 3) break;
@@ -350,9 +352,11 @@ void CenterlineOptions::validate() const {
   internal::require_positive("centerline", "clearance_min", clearance_min);
   internal::require_positive("centerline", "clearance_preferred", clearance_preferred);
   internal::require_positive("centerline", "corner_cut_max", corner_cut_max);
-  if (!(waypoint_slack >= 0)) throw std::invalid_argument("centerline: waypoint_slack must be >= 0");
+  if (!(waypoint_slack >= 0))
+    throw std::invalid_argument("centerline: waypoint_slack must be >= 0");
   if (!(lead_length >= 0)) throw std::invalid_argument("centerline: lead_length must be >= 0");
-  if (clearance_penalty < 0) throw std::invalid_argument("centerline: clearance_penalty must be >= 0");
+  if (clearance_penalty < 0)
+    throw std::invalid_argument("centerline: clearance_penalty must be >= 0");
   if (exact_order_max < 0 || exact_order_max > 16) {
     throw std::invalid_argument("centerline: exact_order_max must be in [0, 16]");
   }
@@ -392,12 +396,14 @@ std::vector<core::Pose2> resample(const std::vector<core::Vec2>& polyline, int n
   if (n < 2) throw std::invalid_argument("resample: need n >= 2, got " + std::to_string(n));
   if (polyline.size() < 2) throw std::invalid_argument("resample: polyline needs two points");
   std::vector<double> s = {0.0};
-  for (std::size_t i = 1; i < polyline.size(); ++i) s.push_back(s.back() + (polyline[i] - polyline[i - 1]).norm());
+  for (std::size_t i = 1; i < polyline.size(); ++i)
+    s.push_back(s.back() + (polyline[i] - polyline[i - 1]).norm());
   const double total = s.back();
   auto at = [&](double q) -> core::Vec2 {
     q = std::clamp(q, 0.0, total);
     const auto it = std::upper_bound(s.begin(), s.end(), q);
-    const std::size_t k = std::min<std::size_t>(static_cast<std::size_t>(it - s.begin()), s.size() - 1);
+    const std::size_t k =
+        std::min<std::size_t>(static_cast<std::size_t>(it - s.begin()), s.size() - 1);
     const std::size_t j = k == 0 ? 0 : k - 1;
     const double len = s[k] - s[j];
     const double f = len > 1e-12 ? (q - s[j]) / len : 0.0;
@@ -431,7 +437,8 @@ namespace duo::planner {
 void smooth_headings(std::vector<core::Pose2>& poses, double window) {
   if (poses.size() < 3 || !(window > 0)) return;
   std::vector<double> arc(poses.size(), 0.0);
-  for (std::size_t i = 1; i < poses.size(); ++i) arc[i] = arc[i - 1] + (poses[i].position() - poses[i - 1].position()).norm();
+  for (std::size_t i = 1; i < poses.size(); ++i)
+    arc[i] = arc[i - 1] + (poses[i].position() - poses[i - 1].position()).norm();
   const double first = poses.front().phi, last = poses.back().phi;
   for (int pass = 0; pass < 2; ++pass) {  // two box passes: a triangular average
     std::vector<double> src(poses.size());

@@ -11,7 +11,9 @@ namespace {
 // central difference of the exact gradient is exact to O(h^2).
 constexpr double kHessianStep = 2.5e-5;
 
-double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return a.x() * b.y() - a.y() * b.x();
+}
 
 Eigen::Vector2d xy(const State& s) { return s.head<2>(); }
 
@@ -129,9 +131,12 @@ double coverage_value(const RobotPath& left, const RobotPath& right, int i, int 
                       const core::Vec2& center) {
   const Eigen::Vector2d L = xy(left[i]), R = xy(right[i]);
   switch (part) {
-    case 0: return cross(R - L, center - L);
-    case 1: return (center - L).dot(R - L);
-    default: return (center - R).dot(L - R);
+    case 0:
+      return cross(R - L, center - L);
+    case 1:
+      return (center - L).dot(R - L);
+    default:
+      return (center - R).dot(L - R);
   }
 }
 
@@ -147,7 +152,8 @@ LocalTerm coverage_term(const RobotPath& path, const RobotPath& other, bool path
   Eigen::Matrix2d H = Eigen::Matrix2d::Zero();
   switch (part) {
     case 0:  // cross(R - L, c - L): bilinear in (L, R), so each alone has zero curvature
-      g = path_is_left ? Eigen::Vector2d(R.y() - c.y(), c.x() - R.x()) : Eigen::Vector2d(c.y() - L.y(), L.x() - c.x());
+      g = path_is_left ? Eigen::Vector2d(R.y() - c.y(), c.x() - R.x())
+                       : Eigen::Vector2d(c.y() - L.y(), L.x() - c.x());
       break;
     case 1:  // (c - L).(R - L)
       if (path_is_left) {

@@ -10,7 +10,8 @@
 namespace duo::planner {
 
 core::CostTerms evaluate_costs(const DuoPath& path, const core::Scenario& scenario,
-                               const core::DistanceField& field, const ExpansionCostFunction& expansion) {
+                               const core::DistanceField& field,
+                               const ExpansionCostFunction& expansion) {
   const core::Weights& w = scenario.planner.weights;
   const SmoothnessWeights sw{w.b1, w.b2, w.b3};
   const DistanceWeights dw{w.t1, w.t2, 0.0};

@@ -16,11 +16,13 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // The map's cells where a robot may be: clear of obstacles and outside every circle.
 class FreeCells {
  public:
-  FreeCells(const core::DistanceField& field, const std::vector<core::Circle>& circles, double clearance)
+  FreeCells(const core::DistanceField& field, const std::vector<core::Circle>& circles,
+            double clearance)
       : field_(field), circles_(circles), clearance_(clearance), grid_(field.grid()) {
     free_.assign(static_cast<std::size_t>(grid_.width() * grid_.height()), 0);
     for (int iy = 0; iy < grid_.height(); ++iy) {
-      for (int ix = 0; ix < grid_.width(); ++ix) free_[index(ix, iy)] = point_free(grid_.cell_center(ix, iy));
+      for (int ix = 0; ix < grid_.width(); ++ix)
+        free_[index(ix, iy)] = point_free(grid_.cell_center(ix, iy));
     }
   }
 
@@ -59,7 +61,8 @@ class FreeCells {
           if (dx == 0 && dy == 0) continue;
           const int nx = cx + dx, ny = cy + dy;
           if (!grid_.in_bounds(nx, ny) || !free_[index(nx, ny)]) continue;
-          if (dx != 0 && dy != 0 && (!free_[index(cx + dx, cy)] || !free_[index(cx, cy + dy)])) continue;
+          if (dx != 0 && dy != 0 && (!free_[index(cx + dx, cy)] || !free_[index(cx, cy + dy)]))
+            continue;
           const double nd = dist + res * (dx != 0 && dy != 0 ? std::numbers::sqrt2 : 1.0);
           if (nd < d[index(nx, ny)]) {
             d[index(nx, ny)] = nd;
@@ -73,7 +76,9 @@ class FreeCells {
 
   double distance_at(const std::vector<double>& d, const core::Vec2& p) const {
     const int c = nearest_free(p);
-    return c < 0 ? kInf : d[static_cast<std::size_t>(c)] + (p - grid_.cell_center(c % grid_.width(), c / grid_.width())).norm();
+    return c < 0 ? kInf
+                 : d[static_cast<std::size_t>(c)] +
+                       (p - grid_.cell_center(c % grid_.width(), c / grid_.width())).norm();
   }
 
   // The way from `from` down the distances to their source, shortened by line of sight.
@@ -110,7 +115,9 @@ class FreeCells {
   }
 
  private:
-  std::size_t index(int ix, int iy) const { return static_cast<std::size_t>(iy) * grid_.width() + ix; }
+  std::size_t index(int ix, int iy) const {
+    return static_cast<std::size_t>(iy) * grid_.width() + ix;
+  }
   int nearest_free(const core::Vec2& p) const {
     const Eigen::Vector2i c = grid_.cell_of(p);
     int best = -1;
@@ -276,17 +283,19 @@ void splice_detour(DuoPath& fine, const Candidate& best, const FreeCells& cells,
 void CoverDetourOptions::validate() const {
   if (!(robot_clearance > 0) || !(separation_min > 0) || !(separation_max > separation_min) ||
       !(circle_pad >= 0) || !(chord_clearance >= 0) || directions < 4 || partner_steps < 1) {
-    throw std::invalid_argument("cover detour: clearances and the separation band must be positive and ordered, "
-                                "directions >= 4, partner_steps >= 1");
+    throw std::invalid_argument(
+        "cover detour: clearances and the separation band must be positive and ordered, "
+        "directions >= 4, partner_steps >= 1");
   }
 }
 
 CoverDetours insert_cover_detours(DuoPath& fine, const std::vector<int>& circles_to_cover,
-                                      const std::vector<core::Circle>& circles, const core::DistanceField& field,
-                                      const CoverDetourOptions& o) {
+                                  const std::vector<core::Circle>& circles,
+                                  const core::DistanceField& field, const CoverDetourOptions& o) {
   o.validate();
   if (fine.left.size() != fine.right.size() || fine.left.size() < 2) {
-    throw std::invalid_argument("cover detour: both robots need the same number of points, at least 2");
+    throw std::invalid_argument(
+        "cover detour: both robots need the same number of points, at least 2");
   }
   const FreeCells cells(field, circles, o.robot_clearance);
   CoverDetours result;

@@ -25,7 +25,8 @@ LocalTerm distance_term(const RobotPath& path, int i, const DistanceWeights& w) 
   // Written directly in v (not through radial_derivatives) so s = 0 stays well defined.
   const double h = std::sqrt(s * s + eps * eps);
   const Eigen::Vector2d g = w.t1 * v / h;
-  const Eigen::Matrix2d H = w.t1 * (Eigen::Matrix2d::Identity() / h - v * v.transpose() / (h * h * h));
+  const Eigen::Matrix2d H =
+      w.t1 * (Eigen::Matrix2d::Identity() / h - v * v.transpose() / (h * h * h));
   t.value = w.t1 * (h - eps);
   t.gradient.segment<2>(0) = -g;
   t.gradient.segment<2>(3) = g;

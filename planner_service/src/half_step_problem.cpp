@@ -25,7 +25,8 @@ HalfStepProblem::HalfStepProblem(RobotPath path, RobotPath other, bool path_is_l
       n_(static_cast<int>(path_.size())) {
   const double L2 = s.step_length_max * s.step_length_max;
   for (int i = 0; i + 1 < n_; ++i) rows_.push_back({Kind::kStep, i, 0.0, L2});
-  for (int i = 0; i + 1 < n_; ++i) rows_.push_back({Kind::kTurn, i, -s.step_turn_max, s.step_turn_max});
+  for (int i = 0; i + 1 < n_; ++i)
+    rows_.push_back({Kind::kTurn, i, -s.step_turn_max, s.step_turn_max});
   for (int i = 0; i + 1 < n_; ++i) rows_.push_back({Kind::kHeading, i, -kInf, 0.0});
   // Clearance and separation rows are added by add_active_rows, like the pairs below.
   sep_lo_ = expansion_.lower_bound() + s.separation_margin;
@@ -38,8 +39,9 @@ HalfStepProblem::HalfStepProblem(RobotPath path, RobotPath other, bool path_is_l
     if (q < 0) continue;
     if (!s.coverage_hard) soft_coverage_.push_back({q, s.circles[j].center});
     for (int part = s.coverage_hard ? 0 : 1; part < 3; ++part) {
-      Row r = part == 0 ? Row{Kind::kCoverage, q, -s.coverage_line_tolerance, s.coverage_line_tolerance}
-                        : Row{Kind::kCoverage, q, s.coverage_span_min, kInf};
+      Row r = part == 0
+                  ? Row{Kind::kCoverage, q, -s.coverage_line_tolerance, s.coverage_line_tolerance}
+                  : Row{Kind::kCoverage, q, s.coverage_span_min, kInf};
       r.edge = part;
       r.point = s.circles[j].center;
       rows_.push_back(r);
@@ -169,7 +171,8 @@ void HalfStepProblem::for_each_cost_term(F&& f) const {
   for (int i = 0; i + 1 < n_; ++i) f(distance_term(path_, i, s_.distance), w.a2);
   for (int i = 1; i + 1 < n_; ++i) {
     for (const core::Circle& c : s_.circles) {
-      if ((path_[i].head<2>() - c.center).norm() < c.radius) f(object_term(path_, i, c, w.K2), w.a3);
+      if ((path_[i].head<2>() - c.center).norm() < c.radius)
+        f(object_term(path_, i, c, w.K2), w.a3);
     }
   }
   if (s_.expansion.mode != core::ExpansionCost::kNone) {
@@ -207,15 +210,22 @@ void HalfStepProblem::objective_gradient(double* grad) const {
 
 LocalTerm HalfStepProblem::evaluate(const Row& r) const {
   switch (r.kind) {
-    case Kind::kStep: return step_length_sq_term(path_, r.i);
-    case Kind::kTurn: return turn_term(path_, r.i);
-    case Kind::kHeading: return heading_term(path_, r.i, s_.sin_heading_tolerance);
-    case Kind::kClearance: return clearance_term(path_, r.i, *s_.field);
-    case Kind::kSeparation: return separation_term(path_, other_, r.i);
-    case Kind::kObject: return object_clearance_sq_term(path_, r.i, r.point);
+    case Kind::kStep:
+      return step_length_sq_term(path_, r.i);
+    case Kind::kTurn:
+      return turn_term(path_, r.i);
+    case Kind::kHeading:
+      return heading_term(path_, r.i, s_.sin_heading_tolerance);
+    case Kind::kClearance:
+      return clearance_term(path_, r.i, *s_.field);
+    case Kind::kSeparation:
+      return separation_term(path_, other_, r.i);
+    case Kind::kObject:
+      return object_clearance_sq_term(path_, r.i, r.point);
     case Kind::kCoverage:
       return coverage_term(path_, other_, path_is_left_, r.i, r.edge, r.point);
-    case Kind::kChord: return chord_clearance_term(path_, other_, r.i, r.tau, *s_.field);
+    case Kind::kChord:
+      return chord_clearance_term(path_, other_, r.i, r.tau, *s_.field);
   }
   return {};
 }
@@ -274,9 +284,11 @@ void HalfStepProblem::scatter_hessian(const LocalTerm& t, double weight, double*
   }
 }
 
-void HalfStepProblem::hessian_values(double obj_factor, const double* lambda, double* values) const {
+void HalfStepProblem::hessian_values(double obj_factor, const double* lambda,
+                                     double* values) const {
   std::fill(values, values + hess_nnz_, 0.0);
-  for_each_cost_term([&](const LocalTerm& t, double weight) { scatter_hessian(t, obj_factor * weight, values); });
+  for_each_cost_term(
+      [&](const LocalTerm& t, double weight) { scatter_hessian(t, obj_factor * weight, values); });
   for (std::size_t r = 0; r < rows_.size(); ++r) {
     if (rows_[r].kind == Kind::kTurn) continue;  // linear
     scatter_hessian(evaluate(rows_[r]), lambda[r], values);
@@ -302,14 +314,22 @@ std::pair<int, double> HalfStepProblem::worst_row() const {
 
 const char* to_string(HalfStepProblem::Kind k) {
   switch (k) {
-    case HalfStepProblem::Kind::kStep: return "step length";
-    case HalfStepProblem::Kind::kTurn: return "turn";
-    case HalfStepProblem::Kind::kHeading: return "heading";
-    case HalfStepProblem::Kind::kClearance: return "clearance";
-    case HalfStepProblem::Kind::kSeparation: return "separation";
-    case HalfStepProblem::Kind::kObject: return "object clearance";
-    case HalfStepProblem::Kind::kCoverage: return "coverage";
-    case HalfStepProblem::Kind::kChord: return "net chord clearance";
+    case HalfStepProblem::Kind::kStep:
+      return "step length";
+    case HalfStepProblem::Kind::kTurn:
+      return "turn";
+    case HalfStepProblem::Kind::kHeading:
+      return "heading";
+    case HalfStepProblem::Kind::kClearance:
+      return "clearance";
+    case HalfStepProblem::Kind::kSeparation:
+      return "separation";
+    case HalfStepProblem::Kind::kObject:
+      return "object clearance";
+    case HalfStepProblem::Kind::kCoverage:
+      return "coverage";
+    case HalfStepProblem::Kind::kChord:
+      return "net chord clearance";
   }
   return "unknown";
 }

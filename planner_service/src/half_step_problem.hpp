@@ -29,16 +29,16 @@ struct HalfStepSettings {
   double step_length_max{0.05};  // already shrunk by the planner's safety factor
   double step_turn_max{0.1};
   double sin_heading_tolerance{0.29};
-  double clearance_min{0.22};        // robot points vs the field [m]
-  double chord_clearance_min{0.04};  // net chord samples vs the field [m]
-  double chord_sample_spacing{0.04}; // [m]
-  double object_clearance{0.245};    // robot point vs object centre, before the object's size
-  std::vector<double> object_slack;  // per object, subtracted from that (empty: none)
+  double clearance_min{0.22};         // robot points vs the field [m]
+  double chord_clearance_min{0.04};   // net chord samples vs the field [m]
+  double chord_sample_spacing{0.04};  // [m]
+  double object_clearance{0.245};     // robot point vs object centre, before the object's size
+  std::vector<double> object_slack;   // per object, subtracted from that (empty: none)
   // Objects as hard constraints too (plan.md check 5), besides Eq. 6's K2 potential (which
   // alone lets the coverage rows drag a robot onto an object).
   bool hard_object_clearance{true};
-  double separation_margin{0.005};   // [m] inside the band of the expansion function
-  double active_distance{0.35};      // pairs and samples farther than this start inactive [m]
+  double separation_margin{0.005};       // [m] inside the band of the expansion function
+  double active_distance{0.35};          // pairs and samples farther than this start inactive [m]
   double coverage_line_tolerance{1e-5};  // |cross| [m^2]: the centre within ~2e-5 m of its chord
   double coverage_span_min{0.02};        // [m^2] the centre well between the two robots
   // Early half-steps hold the centre on its chord by a penalty (weight * cross^2) instead of
@@ -54,8 +54,8 @@ class HalfStepProblem {
     Kind kind;
     int i;
     double lo, hi;
-    int edge{0};           // coverage: which part (see coverage_term)
-    double tau{0};         // chord
+    int edge{0};                           // coverage: which part (see coverage_term)
+    double tau{0};                         // chord
     core::Vec2 point{core::Vec2::Zero()};  // object or circle centre
   };
 
@@ -99,7 +99,8 @@ class HalfStepProblem {
 
  private:
   LocalTerm evaluate(const Row& r) const;
-  template <typename F> void for_each_cost_term(F&& f) const;
+  template <typename F>
+  void for_each_cost_term(F&& f) const;
   void add_active_rows(bool only_violated, int* added);
   void build_structure();
   int var_of(int point, int component) const;  // -1 for a fixed point
@@ -114,12 +115,12 @@ class HalfStepProblem {
   std::vector<Row> rows_;
   double sep_lo_{0.0}, sep_hi_{0.0};
   std::vector<bool> clearance_active_, separation_active_;  // [point]
-  std::vector<std::vector<bool>> object_active_;  // [point][object]
-  std::vector<std::vector<bool>> chord_active_;   // [point][sample]
-  std::vector<int> chord_samples_;                // samples per chord (at construction)
-  std::vector<std::pair<int, core::Vec2>> soft_coverage_;  // (chord, centre) when elastic
+  std::vector<std::vector<bool>> object_active_;            // [point][object]
+  std::vector<std::vector<bool>> chord_active_;             // [point][sample]
+  std::vector<int> chord_samples_;                          // samples per chord (at construction)
+  std::vector<std::pair<int, core::Vec2>> soft_coverage_;   // (chord, centre) when elastic
   std::vector<int> jac_rows_, jac_cols_;
-  std::vector<int> jac_row_begin_;                // first Jacobian entry of each row
+  std::vector<int> jac_row_begin_;  // first Jacobian entry of each row
   std::vector<int> hess_row_begin_;
   int hess_nnz_{0};
 };

@@ -6,7 +6,9 @@ namespace duo::planner::internal {
 
 IpoptHalfStepNlp::IpoptHalfStepNlp(HalfStepProblem& problem, std::function<bool()> should_stop,
                                    std::function<void(int, double)> on_iteration)
-    : problem_(problem), should_stop_(std::move(should_stop)), on_iteration_(std::move(on_iteration)) {}
+    : problem_(problem),
+      should_stop_(std::move(should_stop)),
+      on_iteration_(std::move(on_iteration)) {}
 
 void IpoptHalfStepNlp::load(const Ipopt::Number* x, bool new_x) {
   if (new_x) problem_.set_variables(x);
@@ -33,21 +35,23 @@ bool IpoptHalfStepNlp::get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt
 }
 
 bool IpoptHalfStepNlp::get_starting_point(Ipopt::Index, bool init_x, Ipopt::Number* x, bool init_z,
-                                          Ipopt::Number*, Ipopt::Number*, Ipopt::Index, bool init_lambda,
-                                          Ipopt::Number*) {
+                                          Ipopt::Number*, Ipopt::Number*, Ipopt::Index,
+                                          bool init_lambda, Ipopt::Number*) {
   // Warm start from the current path only (primal); multipliers start fresh each half-step.
   if (init_z || init_lambda) return false;
   if (init_x) problem_.get_variables(x);
   return true;
 }
 
-bool IpoptHalfStepNlp::eval_f(Ipopt::Index, const Ipopt::Number* x, bool new_x, Ipopt::Number& obj_value) {
+bool IpoptHalfStepNlp::eval_f(Ipopt::Index, const Ipopt::Number* x, bool new_x,
+                              Ipopt::Number& obj_value) {
   load(x, new_x);
   obj_value = problem_.objective();
   return std::isfinite(obj_value);
 }
 
-bool IpoptHalfStepNlp::eval_grad_f(Ipopt::Index, const Ipopt::Number* x, bool new_x, Ipopt::Number* grad_f) {
+bool IpoptHalfStepNlp::eval_grad_f(Ipopt::Index, const Ipopt::Number* x, bool new_x,
+                                   Ipopt::Number* grad_f) {
   load(x, new_x);
   problem_.objective_gradient(grad_f);
   return true;
@@ -72,9 +76,10 @@ bool IpoptHalfStepNlp::eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool new
   return true;
 }
 
-bool IpoptHalfStepNlp::eval_h(Ipopt::Index, const Ipopt::Number* x, bool new_x, Ipopt::Number obj_factor,
-                              Ipopt::Index, const Ipopt::Number* lambda, bool, Ipopt::Index,
-                              Ipopt::Index* iRow, Ipopt::Index* jCol, Ipopt::Number* values) {
+bool IpoptHalfStepNlp::eval_h(Ipopt::Index, const Ipopt::Number* x, bool new_x,
+                              Ipopt::Number obj_factor, Ipopt::Index, const Ipopt::Number* lambda,
+                              bool, Ipopt::Index, Ipopt::Index* iRow, Ipopt::Index* jCol,
+                              Ipopt::Number* values) {
   if (values == nullptr) {
     problem_.hessian_structure(iRow, jCol);
     return true;
@@ -84,18 +89,22 @@ bool IpoptHalfStepNlp::eval_h(Ipopt::Index, const Ipopt::Number* x, bool new_x, 
   return true;
 }
 
-void IpoptHalfStepNlp::finalize_solution(Ipopt::SolverReturn, Ipopt::Index n, const Ipopt::Number* x,
-                                         const Ipopt::Number*, const Ipopt::Number*, Ipopt::Index,
-                                         const Ipopt::Number*, const Ipopt::Number*, Ipopt::Number,
-                                         const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) {
+void IpoptHalfStepNlp::finalize_solution(Ipopt::SolverReturn, Ipopt::Index n,
+                                         const Ipopt::Number* x, const Ipopt::Number*,
+                                         const Ipopt::Number*, Ipopt::Index, const Ipopt::Number*,
+                                         const Ipopt::Number*, Ipopt::Number,
+                                         const Ipopt::IpoptData*,
+                                         Ipopt::IpoptCalculatedQuantities*) {
   solution_.assign(x, x + n);
   has_solution_ = true;
 }
 
-bool IpoptHalfStepNlp::intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index iter, Ipopt::Number obj_value,
-                                             Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number,
-                                             Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Index,
-                                             const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) {
+bool IpoptHalfStepNlp::intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index iter,
+                                             Ipopt::Number obj_value, Ipopt::Number, Ipopt::Number,
+                                             Ipopt::Number, Ipopt::Number, Ipopt::Number,
+                                             Ipopt::Number, Ipopt::Number, Ipopt::Index,
+                                             const Ipopt::IpoptData*,
+                                             Ipopt::IpoptCalculatedQuantities*) {
   iterations_ = iter;
   if (on_iteration_) on_iteration_(iter, obj_value);
   if (should_stop_ && should_stop_()) {

@@ -1,12 +1,11 @@
 #include "ipopt_solver.hpp"
 
+#include <coin/IpIpoptApplication.hpp>
+#include <coin/IpJournalist.hpp>
 #include <cstdarg>
 #include <cstdio>
 #include <mutex>
 #include <string>
-
-#include <coin/IpIpoptApplication.hpp>
-#include <coin/IpJournalist.hpp>
 
 #include "duo/common/log.hpp"
 #include "ipopt_half_step_nlp.hpp"
@@ -29,7 +28,8 @@ class SpdlogJournal : public Ipopt::Journal {
   void PrintImpl(Ipopt::EJournalCategory, Ipopt::EJournalLevel level, const char* str) override {
     emit(level, str);
   }
-  void PrintfImpl(Ipopt::EJournalCategory, Ipopt::EJournalLevel level, const char* fmt, va_list ap) override {
+  void PrintfImpl(Ipopt::EJournalCategory, Ipopt::EJournalLevel level, const char* fmt,
+                  va_list ap) override {
     char buffer[1024];
     std::vsnprintf(buffer, sizeof buffer, fmt, ap);
     emit(level, buffer);
@@ -41,29 +41,47 @@ class SpdlogJournal : public Ipopt::Journal {
     while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
     if (text.empty()) return;
     auto log = duo::log::get("planner");
-    if (level <= Ipopt::J_ERROR) log->error("ipopt: {}", text);
-    else log->debug("ipopt: {}", text);
+    if (level <= Ipopt::J_ERROR)
+      log->error("ipopt: {}", text);
+    else
+      log->debug("ipopt: {}", text);
   }
 };
 
 const char* describe(Ipopt::ApplicationReturnStatus s) {
   switch (s) {
-    case Ipopt::Solve_Succeeded: return "solved";
-    case Ipopt::Solved_To_Acceptable_Level: return "solved to acceptable level";
-    case Ipopt::Infeasible_Problem_Detected: return "infeasible problem detected";
-    case Ipopt::Search_Direction_Becomes_Too_Small: return "search direction too small";
-    case Ipopt::Diverging_Iterates: return "diverging iterates";
-    case Ipopt::User_Requested_Stop: return "stopped on request";
-    case Ipopt::Feasible_Point_Found: return "feasible point found";
-    case Ipopt::Maximum_Iterations_Exceeded: return "maximum iterations exceeded";
-    case Ipopt::Restoration_Failed: return "restoration failed";
-    case Ipopt::Error_In_Step_Computation: return "error in step computation";
-    case Ipopt::Maximum_CpuTime_Exceeded: return "maximum CPU time exceeded";
-    case Ipopt::Not_Enough_Degrees_Of_Freedom: return "not enough degrees of freedom";
-    case Ipopt::Invalid_Problem_Definition: return "invalid problem definition";
-    case Ipopt::Invalid_Option: return "invalid option";
-    case Ipopt::Invalid_Number_Detected: return "invalid number detected";
-    default: return "internal error";
+    case Ipopt::Solve_Succeeded:
+      return "solved";
+    case Ipopt::Solved_To_Acceptable_Level:
+      return "solved to acceptable level";
+    case Ipopt::Infeasible_Problem_Detected:
+      return "infeasible problem detected";
+    case Ipopt::Search_Direction_Becomes_Too_Small:
+      return "search direction too small";
+    case Ipopt::Diverging_Iterates:
+      return "diverging iterates";
+    case Ipopt::User_Requested_Stop:
+      return "stopped on request";
+    case Ipopt::Feasible_Point_Found:
+      return "feasible point found";
+    case Ipopt::Maximum_Iterations_Exceeded:
+      return "maximum iterations exceeded";
+    case Ipopt::Restoration_Failed:
+      return "restoration failed";
+    case Ipopt::Error_In_Step_Computation:
+      return "error in step computation";
+    case Ipopt::Maximum_CpuTime_Exceeded:
+      return "maximum CPU time exceeded";
+    case Ipopt::Not_Enough_Degrees_Of_Freedom:
+      return "not enough degrees of freedom";
+    case Ipopt::Invalid_Problem_Definition:
+      return "invalid problem definition";
+    case Ipopt::Invalid_Option:
+      return "invalid option";
+    case Ipopt::Invalid_Number_Detected:
+      return "invalid number detected";
+    default:
+      return "internal error";
   }
 }
 
@@ -105,19 +123,31 @@ HalfStepOutcome solve_half_step(HalfStepProblem& problem, const IpoptSettings& s
   }
   out.iterations = nlp->iterations();
   out.message = describe(status);
-  if (nlp->has_solution()) problem.set_variables(nlp->solution().data());
-  else problem.set_variables(start.data());
+  if (nlp->has_solution())
+    problem.set_variables(nlp->solution().data());
+  else
+    problem.set_variables(start.data());
   switch (status) {
-    case Ipopt::Solve_Succeeded: out.status = HalfStepOutcome::Status::kSolved; break;
+    case Ipopt::Solve_Succeeded:
+      out.status = HalfStepOutcome::Status::kSolved;
+      break;
     case Ipopt::Solved_To_Acceptable_Level:
-    case Ipopt::Feasible_Point_Found: out.status = HalfStepOutcome::Status::kAcceptable; break;
-    case Ipopt::User_Requested_Stop: out.status = HalfStepOutcome::Status::kStopped; break;
+    case Ipopt::Feasible_Point_Found:
+      out.status = HalfStepOutcome::Status::kAcceptable;
+      break;
+    case Ipopt::User_Requested_Stop:
+      out.status = HalfStepOutcome::Status::kStopped;
+      break;
     case Ipopt::Maximum_Iterations_Exceeded:
     case Ipopt::Search_Direction_Becomes_Too_Small:
     case Ipopt::Maximum_CpuTime_Exceeded:
     case Ipopt::Restoration_Failed:
-    case Ipopt::Infeasible_Problem_Detected: out.status = HalfStepOutcome::Status::kNotConverged; break;
-    default: out.status = HalfStepOutcome::Status::kFailed; break;
+    case Ipopt::Infeasible_Problem_Detected:
+      out.status = HalfStepOutcome::Status::kNotConverged;
+      break;
+    default:
+      out.status = HalfStepOutcome::Status::kFailed;
+      break;
   }
   return out;
 }

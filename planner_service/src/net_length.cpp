@@ -21,7 +21,8 @@ void NetSearchOptions::validate() const {
 int best_trial(const std::vector<NetTrial>& trials) {
   int best = -1;
   for (std::size_t k = 0; k < trials.size(); ++k) {
-    if (trials[k].feasible && (best < 0 || trials[k].total < trials[best].total)) best = static_cast<int>(k);
+    if (trials[k].feasible && (best < 0 || trials[k].total < trials[best].total))
+      best = static_cast<int>(k);
   }
   if (best >= 0) return best;
   for (std::size_t k = 0; k < trials.size(); ++k) {
@@ -45,7 +46,8 @@ std::vector<NetTrial> search_net_length(
   std::vector<NetTrial> trials;
   auto run = [&](const std::vector<double>& lengths) {
     const std::vector<NetTrial> got = evaluate_batch(lengths);
-    if (got.size() != lengths.size()) throw std::logic_error("net search: batch returned the wrong count");
+    if (got.size() != lengths.size())
+      throw std::logic_error("net search: batch returned the wrong count");
     trials.insert(trials.end(), got.begin(), got.end());
   };
   std::vector<double> sweep;

@@ -7,7 +7,8 @@ Scalar1 object_potential(double distance, double radius, double K2) {
   // (K2/2)(1/D - 1/r)^2; d/dD = -K2 (1/D - 1/r) / D^2; d2/dD2 = K2 (1/D^4 + 2 (1/D - 1/r) / D^3).
   const double D = distance;
   const double a = 1.0 / D - 1.0 / radius;
-  return {0.5 * K2 * a * a, -K2 * a / (D * D), K2 * (1.0 / (D * D * D * D) + 2.0 * a / (D * D * D))};
+  return {0.5 * K2 * a * a, -K2 * a / (D * D),
+          K2 * (1.0 / (D * D * D * D) + 2.0 * a / (D * D * D))};
 }
 
 LocalTerm object_term(const RobotPath& path, int i, const core::Circle& circle, double K2) {

@@ -26,18 +26,18 @@ constexpr int kMoves = 2 * kMaxMove + 1;
 // circle, or an obstacle on the chord, costs this instead of being forbidden, and the
 // optimiser is left to repair the spot.
 constexpr double kRelaxedPenalty = 10.0;
-constexpr int kRelaxedHalfWidth = 5;   // stages either side of the one where the search died
+constexpr int kRelaxedHalfWidth = 5;  // stages either side of the one where the search died
 constexpr int kRelaxRoundsMax = 20;
 constexpr std::uint16_t kStay = kMaxMove * kMoves + kMaxMove;
 
 // One stage of the search: a centerline pose and what each offset bin allows there.
 struct Stage {
-  std::size_t pose{0};             // index into the centerline
-  double arc{0.0};                 // arc length at that pose [m]
-  core::Vec2 c, t, n;              // position, tangent, normal (+90 degrees)
-  std::vector<char> robot_ok;      // a robot may stand at bin i
-  std::vector<char> on_circle;     // bin i is inside a circle
-  std::vector<int> blocked_before; // obstacle bins strictly below bin i (prefix count)
+  std::size_t pose{0};              // index into the centerline
+  double arc{0.0};                  // arc length at that pose [m]
+  core::Vec2 c, t, n;               // position, tangent, normal (+90 degrees)
+  std::vector<char> robot_ok;       // a robot may stand at bin i
+  std::vector<char> on_circle;      // bin i is inside a circle
+  std::vector<int> blocked_before;  // obstacle bins strictly below bin i (prefix count)
 };
 
 // Where the chord must span a circle: the stages at its closest approach (where the normal
@@ -45,11 +45,12 @@ struct Stage {
 // each of their normals.
 struct SpanWindow {
   int circle{-1};
-  int first{0}, last{-1};          // stage range, inclusive
-  std::vector<double> across;      // per stage in the range [m]
+  int first{0}, last{-1};      // stage range, inclusive
+  std::vector<double> across;  // per stage in the range [m]
 };
 
-std::vector<SpanWindow> span_windows(const std::vector<Stage>& stages, const std::vector<core::Circle>& circles,
+std::vector<SpanWindow> span_windows(const std::vector<Stage>& stages,
+                                     const std::vector<core::Circle>& circles,
                                      std::vector<int>* unspanned) {
   std::vector<SpanWindow> out;
   const int s = static_cast<int>(stages.size());
@@ -142,7 +143,8 @@ class OffsetSearch {
   std::vector<Stage> stages_;
 };
 
-void OffsetSearch::build_stages(const std::vector<core::Pose2>& centerline, const core::DistanceField& field,
+void OffsetSearch::build_stages(const std::vector<core::Pose2>& centerline,
+                                const core::DistanceField& field,
                                 const std::vector<core::Circle>& circles) {
   std::vector<double> arc(centerline.size(), 0.0);
   for (std::size_t i = 1; i < centerline.size(); ++i) {
@@ -216,8 +218,9 @@ OffsetSearch::BinBounds OffsetSearch::bin_bounds(const std::vector<SpanWindow>& 
     for (int k = w.first; k <= w.last; ++k) {
       const std::size_t sk = static_cast<std::size_t>(k);
       const double across = w.across[static_cast<std::size_t>(k - w.first)];
-      const int above = static_cast<int>(std::floor(across / o_.bin)) + k_ + 1;  // first bin > across
-      const int below = static_cast<int>(std::ceil(across / o_.bin)) + k_ - 1;   // last bin < across
+      const int above =
+          static_cast<int>(std::floor(across / o_.bin)) + k_ + 1;  // first bin > across
+      const int below = static_cast<int>(std::ceil(across / o_.bin)) + k_ - 1;  // last bin < across
       bounds.lo_left[sk] = std::max(bounds.lo_left[sk], above);
       bounds.hi_right[sk] = std::min(bounds.hi_right[sk], below);
     }
@@ -442,7 +445,8 @@ void OffsetProfileOptions::validate() const {
   }
   if (!(circle_pad >= 0) || !(move_weight >= 0) || !std::isfinite(robot_clearance) ||
       !std::isfinite(chord_clearance)) {
-    throw std::invalid_argument("offset profile: circle_pad, move_weight and clearances must be finite, >= 0");
+    throw std::invalid_argument(
+        "offset profile: circle_pad, move_weight and clearances must be finite, >= 0");
   }
 }
 
@@ -512,7 +516,8 @@ void set_headings_from_motion(RobotPath& path, double start_phi, double end_phi,
     double best = std::numeric_limits<double>::infinity();
     for (int e = 0; e < 2; ++e) {
       const double h = direction[moving.back()] + e * std::numbers::pi;
-      const double v = last_cost[static_cast<std::size_t>(e)] + std::abs(core::wrap_angle(end_phi - h));
+      const double v =
+          last_cost[static_cast<std::size_t>(e)] + std::abs(core::wrap_angle(end_phi - h));
       if (v < best) best = v, s = e;
     }
     for (std::size_t k = moving.size(); k-- > 0;) {
@@ -523,13 +528,16 @@ void set_headings_from_motion(RobotPath& path, double start_phi, double end_phi,
   double phi = start_phi;
   path[0][2] = phi;  // point 0 keeps the start heading
   for (std::size_t i = 1; i < n; ++i) {
-    if (!std::isnan(direction[i])) phi += core::wrap_angle(direction[i] + state[i] * std::numbers::pi - phi);
+    if (!std::isnan(direction[i]))
+      phi += core::wrap_angle(direction[i] + state[i] * std::numbers::pi - phi);
     path[i][2] = phi;  // standing still: the last heading
   }
 }
 
-DuoPath place_robots(const std::vector<core::Pose2>& centerline, const std::vector<core::Circle>& circles,
-                     const OffsetProfile& profile, double start_left_phi, double start_right_phi, double end_left_phi, double end_right_phi) {
+DuoPath place_robots(const std::vector<core::Pose2>& centerline,
+                     const std::vector<core::Circle>& circles, const OffsetProfile& profile,
+                     double start_left_phi, double start_right_phi, double end_left_phi,
+                     double end_right_phi) {
   if (profile.left.size() != centerline.size() || profile.right.size() != centerline.size()) {
     throw std::invalid_argument("place_robots: the profile and the centerline differ in length");
   }
@@ -542,14 +550,16 @@ DuoPath place_robots(const std::vector<core::Pose2>& centerline, const std::vect
       // The smoothing may cut a corner round a circle: push such a point back to its rim.
       for (const core::Circle& circle : circles) {
         const core::Vec2 v = q - circle.center;
-        if (v.norm() < circle.radius && v.norm() > 1e-9) q = circle.center + v * (circle.radius / v.norm());
+        if (v.norm() < circle.radius && v.norm() > 1e-9)
+          q = circle.center + v * (circle.radius / v.norm());
       }
       p[i] = State(q.x(), q.y(), 0.0);
     }
     set_headings_from_motion(p, start_phi, end_phi, kHeadingLookahead);
     return p;
   };
-  return DuoPath{place(profile.left, start_left_phi, end_left_phi), place(profile.right, start_right_phi, end_right_phi)};
+  return DuoPath{place(profile.left, start_left_phi, end_left_phi),
+                 place(profile.right, start_right_phi, end_right_phi)};
 }
 
 }  // namespace duo::planner

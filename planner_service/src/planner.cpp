@@ -5,12 +5,13 @@
 #include <chrono>
 #include <cmath>
 #include <mutex>
-#include <optional>
 #include <numbers>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
 
+#include "duo/common/log.hpp"
 #include "duo/core/distance_field.hpp"
 #include "duo/core/feasibility.hpp"
 #include "duo/planner/baseline.hpp"
@@ -20,7 +21,6 @@
 #include "duo/planner/net_length.hpp"
 #include "duo/planner/offset_profile.hpp"
 #include "duo/planner/trajectory_optimizer.hpp"
-#include "duo/common/log.hpp"
 #include "retime.hpp"
 
 namespace duo::planner {
@@ -39,7 +39,8 @@ struct StopRequested : std::runtime_error {
 
 // A stage failed in a way that leaves no plan to show: status error, message names it.
 struct StageError : std::runtime_error {
-  StageError(Stage s, const std::string& what) : std::runtime_error(std::string(to_string(s)) + ": " + what) {}
+  StageError(Stage s, const std::string& what)
+      : std::runtime_error(std::string(to_string(s)) + ": " + what) {}
 };
 
 double seconds_since(Clock::time_point t) {
@@ -50,9 +51,12 @@ double seconds_since(Clock::time_point t) {
 class PlanRun {
  public:
   PlanRun(const core::Scenario& scenario, const PlanRequestOptions& options)
-      : scenario_(scenario), options_(options), started_(Clock::now()),
-        deadline_(started_ + std::chrono::duration_cast<Clock::duration>(
-                                 std::chrono::duration<double>(options.limits.max_planning_time_s))) {}
+      : scenario_(scenario),
+        options_(options),
+        started_(Clock::now()),
+        deadline_(started_ +
+                  std::chrono::duration_cast<Clock::duration>(
+                      std::chrono::duration<double>(options.limits.max_planning_time_s))) {}
 
   core::Plan run();
 
@@ -83,9 +87,9 @@ class PlanRun {
   };
   struct Route {
     Centerline centerline;
-    DuoPath fine;                    // both robots on the 1 cm resampling
-    std::vector<double> picks;       // the N points, as fractional indices into `fine`
-    std::vector<std::size_t> keep;   // fine points that must be points of the plan (detour tips)
+    DuoPath fine;                   // both robots on the 1 cm resampling
+    std::vector<double> picks;      // the N points, as fractional indices into `fine`
+    std::vector<std::size_t> keep;  // fine points that must be points of the plan (detour tips)
   };
   // The plans of every net length tried by the net search, in the order tried.
   struct NetSearchLog {
@@ -143,13 +147,15 @@ PlanRun::Route PlanRun::route_for(double net_length) const {
 CenterlineOptions PlanRun::centerline_options(double net_length) const {
   CenterlineOptions co;
   co.clearance_min = std::max(scenario_.planner.safety_margin, scenario_.robot_radius);
-  co.clearance_preferred = co.clearance_min + core::separation_min(net_length, scenario_.robot_radius) / 2.0;
+  co.clearance_preferred =
+      co.clearance_min + core::separation_min(net_length, scenario_.robot_radius) / 2.0;
   // How far the path may pass from a circle's centre: the baseline then spans the circle
   // from that side, which needs 2 (slack + circle radius) within 90 % of the net; at most
   // 0.5 m, or a wide net's outer robot swings too far at the turns (paper-sim at 2.32 m).
   double widest = 0.0;
   for (const core::Circle& c : scenario_.circles) widest = std::max(widest, c.radius);
-  co.waypoint_slack = std::clamp(std::min(0.3 * net_length, 0.45 * net_length - widest - 0.02), 0.0, 0.5);
+  co.waypoint_slack =
+      std::clamp(std::min(0.3 * net_length, 0.45 * net_length - widest - 0.02), 0.0, 0.5);
   return co;
 }
 
@@ -160,13 +166,14 @@ CenterlineOptions PlanRun::centerline_options(double net_length) const {
 DuoPath PlanRun::place_duo(const std::vector<core::Pose2>& fine, double net_length,
                            std::vector<std::size_t>* keep) const {
   const OffsetProfileOptions offsets = offset_options(net_length);
-  const std::optional<OffsetProfile> profile = plan_offsets(fine, field_, scenario_.circles, offsets);
+  const std::optional<OffsetProfile> profile =
+      plan_offsets(fine, field_, scenario_.circles, offsets);
   if (!profile) {
     // The duo does not fit side by side somewhere: Eqs. 1-3 point by point, for the
     // optimiser to repair.
     DuoPath fallback = build_baseline(fine, scenario_.circles, baseline_options(net_length));
-    duo::log::get("planner")->debug("baseline for net {:.3f} m: no offset profile, Eqs. 1-3 point by point",
-                                    net_length);
+    duo::log::get("planner")->debug(
+        "baseline for net {:.3f} m: no offset profile, Eqs. 1-3 point by point", net_length);
     return fallback;
   }
   DuoPath placed =
@@ -220,10 +227,13 @@ int PlanRun::point_count(double centerline_length, const internal::DuoProgress& 
 
 BaselineOptions PlanRun::baseline_options(double net_length) const {
   BaselineOptions bo;
-  bo.half_separation_start = 0.5 * (scenario_.start_left.position() - scenario_.start_right.position()).norm();
-  bo.half_separation_goal = 0.5 * (scenario_.goal_left.position() - scenario_.goal_right.position()).norm();
+  bo.half_separation_start =
+      0.5 * (scenario_.start_left.position() - scenario_.start_right.position()).norm();
+  bo.half_separation_goal =
+      0.5 * (scenario_.goal_left.position() - scenario_.goal_right.position()).norm();
   // Start well inside the net's band so Algorithm 1 begins near feasibility.
-  bo.separation_max = std::max(0.9 * net_length, core::separation_min(net_length, scenario_.robot_radius) + 0.05);
+  bo.separation_max =
+      std::max(0.9 * net_length, core::separation_min(net_length, scenario_.robot_radius) + 0.05);
   return bo;
 }
 
@@ -256,7 +266,8 @@ DuoPath PlanRun::baseline_for(const Route& route, double /*net_length*/) const {
   // The ends are the scenario's poses exactly; headings stay unwrapped along each path.
   auto pin = [](RobotPath& p, const core::Pose2& start, const core::Pose2& goal) {
     p.front() = State(start.x, start.y, start.phi);
-    for (std::size_t i = 1; i < p.size(); ++i) p[i][2] = p[i - 1][2] + core::wrap_angle(p[i][2] - p[i - 1][2]);
+    for (std::size_t i = 1; i < p.size(); ++i)
+      p[i][2] = p[i - 1][2] + core::wrap_angle(p[i][2] - p[i - 1][2]);
     const double before = p[p.size() - 2][2];
     p.back() = State(goal.x, goal.y, before + core::wrap_angle(goal.phi - before));
   };
@@ -339,7 +350,8 @@ core::Plan PlanRun::plan_for_length(double net_length, StageTimes* times) const 
   plan.status = check.feasible ? core::PlanStatus::kOk : core::PlanStatus::kInfeasible;
   if (!check.feasible) {
     std::ostringstream msg;
-    msg << "optimize: the best plan for net length " << net_length << " m fails " << check.violations.size()
+    msg << "optimize: the best plan for net length " << net_length << " m fails "
+        << check.violations.size()
         << " check(s), first: " << core::to_string(check.violations.front().check) << " ("
         << check.violations.front().detail << ")";
     if (!r.notes.empty()) msg << "; " << r.notes.front();
@@ -480,8 +492,8 @@ std::vector<NetTrial> PlanRun::evaluate_batch(const std::vector<double>& lengths
 
 }  // namespace
 
-int auto_point_count(const core::Scenario& scenario, double centerline_length_m, double robot_path_length_m,
-                     double total_turn_rad) {
+int auto_point_count(const core::Scenario& scenario, double centerline_length_m,
+                     double robot_path_length_m, double total_turn_rad) {
   const double spare = 0.85;  // use at most 85 % of each step limit
   const double by_length = std::max(centerline_length_m, robot_path_length_m) /
                            (spare * scenario.planner.step_length_max);

@@ -7,11 +7,16 @@ namespace duo::planner {
 
 const char* to_string(Stage s) {
   switch (s) {
-    case Stage::kCenterline: return "centerline";
-    case Stage::kBaseline: return "baseline";
-    case Stage::kOptimize: return "optimize";
-    case Stage::kNetSearch: return "net_search";
-    case Stage::kCheck: return "check";
+    case Stage::kCenterline:
+      return "centerline";
+    case Stage::kBaseline:
+      return "baseline";
+    case Stage::kOptimize:
+      return "optimize";
+    case Stage::kNetSearch:
+      return "net_search";
+    case Stage::kCheck:
+      return "check";
   }
   return "unknown";
 }
@@ -21,7 +26,8 @@ void PlanLimits::validate() const {
     throw std::invalid_argument("limits: max_planning_time_s must be positive, got " +
                                 std::to_string(max_planning_time_s));
   }
-  if (max_N < 2) throw std::invalid_argument("limits: max_N must be >= 2, got " + std::to_string(max_N));
+  if (max_N < 2)
+    throw std::invalid_argument("limits: max_N must be >= 2, got " + std::to_string(max_N));
   if (max_threads < 0) throw std::invalid_argument("limits: max_threads must be >= 0");
 }
 

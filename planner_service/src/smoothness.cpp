@@ -11,7 +11,8 @@ LocalTerm smoothness_term(const RobotPath& path, int i, const SmoothnessWeights&
     t.value += b[c] * acc[c] * acc[c];
     for (int k = 0; k < 3; ++k) {
       t.gradient[3 * k + c] = 2.0 * b[c] * acc[c] * stencil[k];
-      for (int m = 0; m < 3; ++m) t.hessian(3 * k + c, 3 * m + c) = 2.0 * b[c] * stencil[k] * stencil[m];
+      for (int m = 0; m < 3; ++m)
+        t.hessian(3 * k + c, 3 * m + c) = 2.0 * b[c] * stencil[k] * stencil[m];
     }
   }
   return t;
@@ -19,7 +20,8 @@ LocalTerm smoothness_term(const RobotPath& path, int i, const SmoothnessWeights&
 
 double smoothness_cost(const RobotPath& path, const SmoothnessWeights& w) {
   double sum = 0.0;
-  for (int i = 1; i + 1 < static_cast<int>(path.size()); ++i) sum += smoothness_term(path, i, w).value;
+  for (int i = 1; i + 1 < static_cast<int>(path.size()); ++i)
+    sum += smoothness_term(path, i, w).value;
   return sum;
 }
 

@@ -7,9 +7,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "duo/common/log.hpp"
 #include "duo/core/feasibility.hpp"
 #include "duo/planner/constraints.hpp"
-#include "duo/common/log.hpp"
 #include "half_step_problem.hpp"
 #include "ipopt_solver.hpp"
 #include "require.hpp"
@@ -150,7 +150,8 @@ HalfStepVerdict solve_and_judge(int step, bool left, internal::HalfStepProblem& 
 void OptimizerSettings::validate() const {
   internal::require_positive("optimizer", "net_length", net_length);
   if (iterations < 0) throw std::invalid_argument("optimizer: iterations must be >= 0");
-  if (ipopt_max_iterations < 1) throw std::invalid_argument("optimizer: ipopt_max_iterations must be >= 1");
+  if (ipopt_max_iterations < 1)
+    throw std::invalid_argument("optimizer: ipopt_max_iterations must be >= 1");
 }
 
 ExpansionParams expansion_params(const core::Scenario& scenario, double net_length) {
@@ -195,7 +196,8 @@ std::vector<int> assign_coverage(const RobotPath& path, const RobotPath& other,
   return out;
 }
 
-TrajectoryOptimizer::TrajectoryOptimizer(const core::Scenario& scenario, const core::DistanceField& field,
+TrajectoryOptimizer::TrajectoryOptimizer(const core::Scenario& scenario,
+                                         const core::DistanceField& field,
                                          const OptimizerSettings& settings)
     : scenario_(scenario),
       field_(field),
@@ -220,8 +222,8 @@ OptimizerResult TrajectoryOptimizer::run(const DuoPath& baseline, const RunContr
     RobotPath& mine = left ? result.path.left : result.path.right;
     const RobotPath& other = left ? result.path.right : result.path.left;
     // Each circle goes to the chord this robot can make span it with the least motion.
-    const std::vector<int> assignment =
-        assign_coverage(mine, other, scenario_.circles, expansion_.upper_bound() - 2 * m.separation);
+    const std::vector<int> assignment = assign_coverage(
+        mine, other, scenario_.circles, expansion_.upper_bound() - 2 * m.separation);
     // Coverage is elastic except in the last two half-steps (one per robot).
     hs.coverage_hard = step > settings_.iterations - 2;
     internal::HalfStepProblem problem(mine, other, left, hs, assignment);

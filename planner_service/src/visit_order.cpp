@@ -84,7 +84,8 @@ std::vector<int> two_opt(const std::vector<std::vector<double>>& cost, int m) {
         const double before = cost[path[a - 1]][path[a]] + cost[path[b]][path[b + 1]];
         const double after = cost[path[a - 1]][path[b]] + cost[path[a]][path[b + 1]];
         if (after < before - 1e-9) {
-          std::reverse(path.begin() + static_cast<long>(a), path.begin() + static_cast<long>(b) + 1);
+          std::reverse(path.begin() + static_cast<long>(a),
+                       path.begin() + static_cast<long>(b) + 1);
           improved = true;
         }
       }

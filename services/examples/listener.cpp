@@ -25,8 +25,7 @@ int main(int argc, char** argv) {
     }
     duo::app::install_signal_handlers();
     auto log = duo::log::get("listener");
-    duo::services::Node node("listener", "/duo/example",
-                             duo::app::resolve_domain(common.domain));
+    duo::services::Node node("listener", "/duo/example", duo::app::resolve_domain(common.domain));
     std::atomic<int> received{0};
     auto sub = node.create_subscription<duo_msgs::msg::WheelTorque>(
         "wheel_torque", duo::services::QosProfile::latched(1000),

@@ -3,8 +3,8 @@
 #include "duo/common/app.hpp"
 #include "duo/common/config/rule.hpp"
 #include "duo/common/log.hpp"
-#include "duo/services/node.hpp"
 #include "duo/common/rate_loop.hpp"
+#include "duo/services/node.hpp"
 #include "duo/services/time.hpp"
 
 int main(int argc, char** argv) {
@@ -13,7 +13,8 @@ int main(int argc, char** argv) {
   duo::app::add_common_options(app, common);
   int count = 100;
   double rate = 100.0;
-  app.add_option("--count", count, "samples to send (0: until stopped)")->check(CLI::NonNegativeNumber);
+  app.add_option("--count", count, "samples to send (0: until stopped)")
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--rate", rate, "samples per second")->check(CLI::PositiveNumber);
   return duo::app::run(app, argc, argv, common, [&] {
     if (duo::app::print_config(app, common,
@@ -52,7 +53,8 @@ int main(int argc, char** argv) {
     log->info("sent {} samples", seq);
     duo::app::notify_stopping();
     // Stay until the listener has what it needs (or we are told to go).
-    while (pub->subscriber_count() > 0 && !duo::app::wait_for_shutdown(std::chrono::milliseconds(50))) {
+    while (pub->subscriber_count() > 0 &&
+           !duo::app::wait_for_shutdown(std::chrono::milliseconds(50))) {
     }
     return 0;
   });

@@ -17,7 +17,8 @@ bool valid_token(const std::string& t) {
 
 void check_name(const std::string& full) {
   // A ROS name: "/" separated tokens of [A-Za-z0-9_], none starting with a digit.
-  if (full.empty() || full[0] != '/') throw std::invalid_argument("invalid ROS name '" + full + "'");
+  if (full.empty() || full[0] != '/')
+    throw std::invalid_argument("invalid ROS name '" + full + "'");
   std::size_t start = 1;
   while (start <= full.size()) {
     const auto end = full.find('/', start);
@@ -84,11 +85,16 @@ std::shared_ptr<ReaderEndpoint> Node::make_reader(const std::string& dds_topic,
 
 const char* to_string(CallError e) {
   switch (e) {
-    case CallError::kNone: return "none";
-    case CallError::kNoServer: return "no server";
-    case CallError::kTimedOut: return "timed out";
-    case CallError::kServerGone: return "server gone";
-    case CallError::kSendFailed: return "send failed";
+    case CallError::kNone:
+      return "none";
+    case CallError::kNoServer:
+      return "no server";
+    case CallError::kTimedOut:
+      return "timed out";
+    case CallError::kServerGone:
+      return "server gone";
+    case CallError::kSendFailed:
+      return "send failed";
   }
   return "unknown";
 }

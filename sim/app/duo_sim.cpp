@@ -8,16 +8,15 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 
-#include <nlohmann/json.hpp>
-
-#include "duo/core/scenario.hpp"
 #include "duo/common/app.hpp"
 #include "duo/common/config.hpp"
 #include "duo/common/log.hpp"
 #include "duo/common/robot_description.hpp"
+#include "duo/core/scenario.hpp"
 #include "duo/services/node.hpp"
 #include "duo/services/time.hpp"
 #include "duo/sim/pacer.hpp"

@@ -41,8 +41,9 @@ std::vector<core::Vec2> lay_out_net(const core::Vec2& left_anchor, const core::V
     if (links == 1) {
       throw std::invalid_argument("a one-link net must span its anchors exactly");
     }
-    throw std::invalid_argument("the anchor points are closer than one link: cannot fold an odd "
-                                "number of links");
+    throw std::invalid_argument(
+        "the anchor points are closer than one link: cannot fold an odd "
+        "number of links");
   }
   const double advance = folded > 0 ? std::max(0.0, (c - flat) / folded) : 0.0;
   const double depth = std::sqrt(std::max(0.0, link_length * link_length - advance * advance));

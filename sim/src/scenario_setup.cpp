@@ -9,7 +9,8 @@ namespace duo::sim {
 double choose_net_length(const core::Scenario& scenario, std::optional<double> override_length) {
   const std::optional<double> length = override_length ? override_length : scenario.net.length;
   if (!length) {
-    throw std::invalid_argument(scenario.name + ": net.length is auto; give the plan's net "
+    throw std::invalid_argument(scenario.name +
+                                ": net.length is auto; give the plan's net "
                                 "length with --net-length METRES");
   }
   if (!std::isfinite(*length) || *length <= 0.0) {

@@ -25,8 +25,7 @@ ServoLink::ServoLink(Side side, std::shared_ptr<SimClock> clock, const ServoLink
 void ServoLink::apply_torques(World& world) {
   const auto now = clock_->now();
   const double left = options_.left.mounting * bus_->servo(options_.left.id).output_torque(now);
-  const double right =
-      options_.right.mounting * bus_->servo(options_.right.id).output_torque(now);
+  const double right = options_.right.mounting * bus_->servo(options_.right.id).output_torque(now);
   world.set_wheel_torques(side_, left, right);
 }
 

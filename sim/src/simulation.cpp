@@ -105,7 +105,8 @@ RunStats Simulation::run(const std::function<bool()>& keep_running,
     if (n % pose_every == 0 && outputs.pose) {
       for (Side side : kSides) outputs.pose(side, world_->robot(side), world_->time());
     }
-    if (n % objects_every == 0 && outputs.objects) outputs.objects(world_->objects(), world_->time());
+    if (n % objects_every == 0 && outputs.objects)
+      outputs.objects(world_->objects(), world_->time());
     if (trace_ && n % trace_every == 0) trace_->write(*world_);
   }
   if (trace_) trace_->flush();

@@ -1,8 +1,7 @@
 #include "duo/sim/trace.hpp"
 
-#include <stdexcept>
-
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 
 namespace duo::sim {
 namespace {
@@ -49,16 +48,15 @@ void TraceWriter::write(const World& world) {
   nlohmann::json net = nlohmann::json::array();
   for (const auto& p : world.net_points()) net.push_back({p.x(), p.y()});
   const ContactCounts c = world.contacts();
-  const nlohmann::json line = {
-      {"t", world.time()},
-      {"left", robot_json(world.robot(Side::kLeft))},
-      {"right", robot_json(world.robot(Side::kRight))},
-      {"objects", objects},
-      {"net", net},
-      {"contacts",
-       {{"robot_robot", c.robot_robot},
-        {"robot_obstacle", c.robot_obstacle},
-        {"robot_object", c.robot_object}}}};
+  const nlohmann::json line = {{"t", world.time()},
+                               {"left", robot_json(world.robot(Side::kLeft))},
+                               {"right", robot_json(world.robot(Side::kRight))},
+                               {"objects", objects},
+                               {"net", net},
+                               {"contacts",
+                                {{"robot_robot", c.robot_robot},
+                                 {"robot_obstacle", c.robot_obstacle},
+                                 {"robot_object", c.robot_object}}}};
   out_ << line.dump() << '\n';
   if (!out_) throw std::runtime_error("writing the trace file " + path_.string() + " failed");
   ++samples_;

@@ -1,11 +1,11 @@
 #include "duo/sim/world.hpp"
 
+#include <box2d/box2d.h>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
-
-#include <box2d/box2d.h>
 
 #include "duo/sim/map_rectangles.hpp"
 #include "duo/sim/net_layout.hpp"
@@ -45,7 +45,7 @@ class ContactCounter : public b2ContactListener {
 
 // A rigid body's velocity state in SI units, for the wheel-floor impulses.
 struct PlanarVelocity {
-  core::Vec2 v;     // of the centre of mass
+  core::Vec2 v;  // of the centre of mass
   double w{0.0};
   double inv_mass{0.0}, inv_inertia{0.0};  // centroidal
   double along(const core::Vec2& r, const core::Vec2& u) const {
@@ -159,8 +159,8 @@ void World::Impl::build_map(const core::OccupancyGrid& grid) {
   b2Body* walls = world_.CreateBody(&def);
   const double res = grid.resolution();
   for (const CellRect& r : merge_occupied_cells(grid)) {
-    const core::Vec2 center = grid.origin() + res * core::Vec2(r.x0 + r.width / 2.0,
-                                                               r.y0 + r.height / 2.0);
+    const core::Vec2 center =
+        grid.origin() + res * core::Vec2(r.x0 + r.width / 2.0, r.y0 + r.height / 2.0);
     add_static_box(walls, center, res * core::Vec2(r.width, r.height));
   }
   // The border: everything outside the map is an obstacle.
@@ -248,8 +248,8 @@ void World::Impl::make_net(double length) {
   b2Body* left = robots_[0].body;
   b2Body* right = robots_[1].body;
   // The fold lies behind the robots: opposite to their mean heading.
-  const core::Vec2 back = -from_b2(left->GetWorldVector(b2Vec2(1, 0))) -
-                          from_b2(right->GetWorldVector(b2Vec2(1, 0)));
+  const core::Vec2 back =
+      -from_b2(left->GetWorldVector(b2Vec2(1, 0))) - from_b2(right->GetWorldVector(b2Vec2(1, 0)));
   const std::vector<core::Vec2> points =
       lay_out_net(anchor(Side::kLeft), anchor(Side::kRight), back, count, link_length_);
 
@@ -274,8 +274,8 @@ void World::Impl::make_net(double length) {
     b2MassData mass;
     mass.mass = float(np.link_mass);
     mass.center = b2Vec2(0.0f, 0.0f);
-    mass.I = float(np.link_mass *
-                   (link_length_ * link_length_ + np.link_width * np.link_width) / 12.0 * S * S);
+    mass.I = float(np.link_mass * (link_length_ * link_length_ + np.link_width * np.link_width) /
+                   12.0 * S * S);
     link->SetMassData(&mass);
     add_floor_friction(link, np.floor_friction * normal,
                        np.floor_friction * normal * link_length_ / 4);  // rod: mean |x| = l/4

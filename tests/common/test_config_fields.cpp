@@ -15,7 +15,8 @@ using ::testing::HasSubstr;
 
 enum class Source { kOdom, kJointStates };
 constexpr auto enum_table(Source) {
-  return std::array{std::pair{Source::kOdom, "odom"}, std::pair{Source::kJointStates, "joint_states"}};
+  return std::array{std::pair{Source::kOdom, "odom"},
+                    std::pair{Source::kJointStates, "joint_states"}};
 }
 
 struct Wheel {
@@ -91,7 +92,8 @@ TEST(ConfigFields, AnAbsentFileOrSectionKeepsEveryDefault) {
 }
 
 TEST(ConfigFields, EachRefusalIsOneLineNamingFileKeyPathRuleAndValue) {
-  EXPECT_EQ(refusal("loop: {rate: 5}"), "error: t.yaml: loop.rate: must be in [10, 2000] Hz, got 5");
+  EXPECT_EQ(refusal("loop: {rate: 5}"),
+            "error: t.yaml: loop.rate: must be in [10, 2000] Hz, got 5");
   EXPECT_EQ(refusal("loop: {timeout: 0}"), "error: t.yaml: loop.timeout: must be > 0 s, got 0");
   EXPECT_EQ(refusal("loop: {rat: 5}"),
             "error: t.yaml: loop.rat: unknown key (did you mean 'rate'?)");

@@ -12,11 +12,11 @@
 #include <mutex>
 #include <thread>
 
-#include "duo/controller/plant.hpp"
 #include "duo/common/app.hpp"
 #include "duo/common/log.hpp"
-#include "duo/services/node.hpp"
 #include "duo/common/rate_loop.hpp"
+#include "duo/controller/plant.hpp"
+#include "duo/services/node.hpp"
 #include "duo/services/time.hpp"
 
 namespace {
@@ -50,7 +50,8 @@ int main(int argc, char** argv) {
   std::string pose_topic = "pose";
   bool relay = false;
   app.add_option("--period-ms", period_ms, "physics step [ms]")->check(CLI::PositiveNumber);
-  app.add_option("--pose-topic", pose_topic, "where the ground-truth pose goes (under /duo/<robot>/)");
+  app.add_option("--pose-topic", pose_topic,
+                 "where the ground-truth pose goes (under /duo/<robot>/)");
   app.add_flag("--relay", relay, "only republish /duo/<robot>/true_pose on /duo/<robot>/pose");
   return duo::app::run(app, argc, argv, common, [&] {
     duo::app::install_signal_handlers();
@@ -61,8 +62,8 @@ int main(int argc, char** argv) {
       std::vector<std::shared_ptr<duo::services::Subscription<geometry_msgs::msg::PoseStamped>>>
           subs;
       for (const std::string name : {"left", "right"}) {
-        auto pub = node.create_publisher<geometry_msgs::msg::PoseStamped>(
-            "/duo/" + name + "/pose", QosProfile::sensor());
+        auto pub = node.create_publisher<geometry_msgs::msg::PoseStamped>("/duo/" + name + "/pose",
+                                                                          QosProfile::sensor());
         pubs.push_back(pub);
         subs.push_back(node.create_subscription<geometry_msgs::msg::PoseStamped>(
             "/duo/" + name + "/true_pose", QosProfile::sensor(),
@@ -82,7 +83,7 @@ int main(int argc, char** argv) {
       r.pose_pub = node.create_publisher<geometry_msgs::msg::PoseStamped>(
           "/duo/" + name + "/" + pose_topic, QosProfile::sensor());
       r.odom_pub = node.create_publisher<nav_msgs::msg::Odometry>("/duo/" + name + "/odom",
-                                                                   QosProfile::sensor());
+                                                                  QosProfile::sensor());
       r.torque_sub = node.create_subscription<duo_msgs::msg::WheelTorque>(
           "/duo/" + name + "/wheel_torque", QosProfile::reliable(1),
           [&, name](const duo_msgs::msg::WheelTorque& m) {

@@ -1,8 +1,8 @@
 // The agent's plan handling and safety behaviour, on simulated clocks (no DDS, no sleeps).
+#include <gtest/gtest.h>
+
 #include <chrono>
 #include <cmath>
-
-#include <gtest/gtest.h>
 
 #include "duo/controller/agent.hpp"
 #include "duo/controller/plant.hpp"
@@ -192,8 +192,7 @@ TEST_F(ControllerAgentTest, PartnerSilenceStops) {
   a.on_velocity(Vec2::Zero(), at(0.33));
   step(a, 0.33);
   EXPECT_EQ(a.status().state, AgentState::kStopped);
-  EXPECT_NE(a.status().reason.find("partner right silent"), std::string::npos)
-      << a.status().reason;
+  EXPECT_NE(a.status().reason.find("partner right silent"), std::string::npos) << a.status().reason;
 }
 
 TEST_F(ControllerAgentTest, APartnerNeverHeardBlocksTheStart) {

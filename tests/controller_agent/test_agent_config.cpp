@@ -67,8 +67,7 @@ TEST(ControllerConfig, BothControllersShareTheTrackingGainsAndTheDescribedRobot)
 TEST(ControllerConfig, UnknownKeysAreRefusedWithASuggestion) {
   EXPECT_EQ(refusal("mrac: {gama_x: [1, 1]}\n"),
             "error: test.yaml: mrac.gama_x: unknown key (did you mean 'gamma_x'?)");
-  EXPECT_NE(refusal("bogus: 1\n").find("error: test.yaml: bogus: unknown key"),
-            std::string::npos);
+  EXPECT_NE(refusal("bogus: 1\n").find("error: test.yaml: bogus: unknown key"), std::string::npos);
   // The robot's numbers moved to the robot description: the old sections are refused.
   EXPECT_NE(refusal("robot: {mass: 1.6}\n").find("robot: unknown key"), std::string::npos);
   EXPECT_NE(refusal("limits: {torque: 1.0}\n").find("limits: unknown key"), std::string::npos);

@@ -1,9 +1,9 @@
 // ControllerStatus.state: every state's string (ControllerStatus.idl) and back.
 
+#include <gtest/gtest.h>
+
 #include <string_view>
 #include <utility>
-
-#include <gtest/gtest.h>
 
 #include "duo/controller/agent_state.hpp"
 

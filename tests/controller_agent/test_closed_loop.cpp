@@ -1,7 +1,7 @@
 // Closed-loop tracking on the full dynamics, without DDS (issue 7, "Closed-loop tests").
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "duo/controller/model_based_controller.hpp"
 #include "duo/controller/mrac_controller.hpp"
@@ -64,10 +64,11 @@ TEST(ControllerClosedLoop, MracBeatsModelBasedUnderPayloadAndDrag) {
   MracController a(mrac_config());
   const auto rm = run_closed_loop(m, ref, RobotParams::table_one(), payload_and_drag());
   const auto ra = run_closed_loop(a, ref, RobotParams::table_one(), payload_and_drag());
-  std::printf("payload+drag: model rms %.1f mm (max %.1f), mrac rms %.1f mm (max %.1f); "
-              "mrac estimates: payload %.3f kg, drag %.3f N\n",
-              rm.rms * 1e3, rm.max * 1e3, ra.rms * 1e3, ra.max * 1e3,
-              ra.final_state->payload_mass, ra.final_state->drag_force);
+  std::printf(
+      "payload+drag: model rms %.1f mm (max %.1f), mrac rms %.1f mm (max %.1f); "
+      "mrac estimates: payload %.3f kg, drag %.3f N\n",
+      rm.rms * 1e3, rm.max * 1e3, ra.rms * 1e3, ra.max * 1e3, ra.final_state->payload_mass,
+      ra.final_state->drag_force);
   EXPECT_LT(ra.rms, 0.5 * rm.rms);
   EXPECT_LT(ra.rms, 0.03);
   // What it learned points the right way: a backwards drag is a positive drag estimate.
@@ -86,9 +87,10 @@ TEST(ControllerClosedLoop, AdaptedParametersStayBoundedOverTenMinutesWithPoseNoi
   d.heading_noise = 0.01;
   d.speed_noise = 0.005;  // per wheel, as the bridge's 500 Hz wheel speeds
   const auto r = run_closed_loop(a, ref, RobotParams::table_one(), d);
-  std::printf("10 min, noisy: rms %.1f mm, max %.1f mm, max |Delta_X| %.3f |Delta_m| %.3f "
-              "|Delta_b| %.3f\n", r.rms * 1e3, r.max * 1e3, r.max_abs_delta_x, r.max_abs_delta_m,
-              r.max_abs_delta_b);
+  std::printf(
+      "10 min, noisy: rms %.1f mm, max %.1f mm, max |Delta_X| %.3f |Delta_m| %.3f "
+      "|Delta_b| %.3f\n",
+      r.rms * 1e3, r.max * 1e3, r.max_abs_delta_x, r.max_abs_delta_m, r.max_abs_delta_b);
   ASSERT_TRUE(r.finite);
   // Bounded by the laws themselves (sigma-modification), not by running into the projection.
   EXPECT_LT(r.max_abs_delta_x, 0.5 * cfg.bound_x);

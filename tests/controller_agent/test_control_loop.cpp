@@ -1,9 +1,9 @@
 // The agent's loop timing on a simulated clock (no DDS, no threads, no sleeps): a cycle per
 // fresh pose, a fallback a period (1.25 right after a pose) without one, the period
 // statistics and overruns, and the status cadence.
-#include <chrono>
-
 #include <gtest/gtest.h>
+
+#include <chrono>
 
 #include "duo/controller/control_loop.hpp"
 
@@ -11,8 +11,8 @@ namespace duo::controller {
 namespace {
 
 using Clock = ControlLoop::Clock;
-using std::chrono::milliseconds;
 using std::chrono::microseconds;
+using std::chrono::milliseconds;
 
 constexpr double kWall0 = 1.8e9;
 

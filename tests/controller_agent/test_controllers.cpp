@@ -1,8 +1,8 @@
 // Eq. 19's law and its derivative, Eq. 18 and the MRAC laws, one cycle at a time.
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <random>
-
-#include <gtest/gtest.h>
 
 #include "duo/controller/model_based_controller.hpp"
 #include "duo/controller/mrac_controller.hpp"
@@ -140,8 +140,8 @@ TEST(ControllerMrac, ASlowRobotLearnsToPushHarder) {
   for (int i = 0; i < 50; ++i) a.compute(in);
   const auto later = a.compute(in);
   EXPECT_GT(later.torque.left, first.torque.left);
-  EXPECT_LT(a.adaptive_state()->delta_b.x(), 0.0);   // Delta_b* = -Mbar_k^-1 f
-  EXPECT_GT(a.adaptive_state()->drag_force, 0.0);     // reads as a backwards drag
+  EXPECT_LT(a.adaptive_state()->delta_b.x(), 0.0);  // Delta_b* = -Mbar_k^-1 f
+  EXPECT_GT(a.adaptive_state()->drag_force, 0.0);   // reads as a backwards drag
 }
 
 TEST(ControllerMrac, FreezesAdaptationWhileSaturatedOrAskedTo) {

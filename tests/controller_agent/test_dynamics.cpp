@@ -1,9 +1,9 @@
 // Eqs. 12-17: the matrices, the nonholonomic basis, the reduced model and the Eq. 17 fix.
-#include <cmath>
-#include <random>
+#include <gtest/gtest.h>
 
 #include <Eigen/Dense>
-#include <gtest/gtest.h>
+#include <cmath>
+#include <random>
 
 #include "duo/controller/dynamics.hpp"
 #include "duo/controller/plant.hpp"
@@ -87,8 +87,9 @@ TEST(ControllerDynamics, CoriolisMatrixIsLagrangianWhileThePrintedSignIsNot) {
       const RandomState s = random_state(rng);
       const Vec3 q_dot = pose_rate(g.params, s.q, s.v);
       const double h = 1e-7;
-      const Mat3 m_dot = (inertia_matrix(g.params, s.q + h * q_dot) -
-                          inertia_matrix(g.params, s.q - h * q_dot)) / (2 * h);
+      const Mat3 m_dot =
+          (inertia_matrix(g.params, s.q + h * q_dot) - inertia_matrix(g.params, s.q - h * q_dot)) /
+          (2 * h);
       const Mat3 n = m_dot - 2.0 * coriolis_matrix(g.params, s.q, q_dot);
       const Vec3 x = Vec3::Random();
       EXPECT_NEAR(x.dot(n * x), 0.0, 1e-7) << g.name;
@@ -136,8 +137,8 @@ TEST(ControllerDynamics, ReducedModelReproducesTheFullModelsAccelerations) {
       const Vec3 q_dot = pose_rate(g.params, s.q, s.v);
       const Vec3 full = full_acceleration(g.params, s.q, q_dot, s.tau, s.external).q_ddot;
       const Vec2 v_dot = reduced_acceleration(g.params, s.q, s.v, s.tau, s.external);
-      const Vec3 reduced = velocity_basis_rate(g.params, s.q, s.v.y()) * s.v +
-                           velocity_basis(g.params, s.q) * v_dot;
+      const Vec3 reduced =
+          velocity_basis_rate(g.params, s.q, s.v.y()) * s.v + velocity_basis(g.params, s.q) * v_dot;
       EXPECT_LT((full - reduced).norm(), 1e-10) << g.name << " state " << i;
     }
   }

@@ -1,7 +1,7 @@
 // duo-controller's conversions between DDS messages and the library's types.
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "messages.hpp"
 

@@ -1,5 +1,6 @@
 // Two duo-controller processes and a fake duo over DDS on loopback (issue 7, "Tests with
 // processes"): synchronised execution, stale pose, and a dead partner.
+#include <gtest/gtest.h>
 #include <signal.h>
 
 #include <algorithm>
@@ -9,8 +10,6 @@
 #include <fstream>
 #include <map>
 #include <mutex>
-
-#include <gtest/gtest.h>
 
 #include "duo/controller/agent_config.hpp"
 #include "duo/services/node.hpp"
@@ -80,7 +79,8 @@ class ControllerProcessTest : public ::testing::Test {
               ("duo-controller-test-" + std::to_string(lease_.id()) + ".yaml");
     std::ofstream(config_) << "safety: {hold_time: 0.5}\n";
     node_ = std::make_unique<duo::services::Node>("controller_test", "/", lease_.id());
-    plan_pub_ = node_->create_publisher<duo_msgs::msg::DuoPlan>("/duo/plan", QosProfile::latched(1));
+    plan_pub_ =
+        node_->create_publisher<duo_msgs::msg::DuoPlan>("/duo/plan", QosProfile::latched(1));
     for (const std::string name : {"left", "right"}) {
       RobotView* view = &views_[name];
       torque_subs_.push_back(node_->create_subscription<duo_msgs::msg::WheelTorque>(
@@ -104,9 +104,9 @@ class ControllerProcessTest : public ::testing::Test {
   void TearDown() override { std::filesystem::remove(config_); }
 
   std::unique_ptr<Process> start_agent(const std::string& robot) {
-    return std::make_unique<Process>(std::vector<std::string>{
-        duo::test::bin("duo-controller"), "--robot", robot, "--domain",
-        std::to_string(lease_.id()), "--config", config_.string()});
+    return std::make_unique<Process>(
+        std::vector<std::string>{duo::test::bin("duo-controller"), "--robot", robot, "--domain",
+                                 std::to_string(lease_.id()), "--config", config_.string()});
   }
   std::unique_ptr<Process> start_fake_duo(std::vector<std::string> extra = {}) {
     std::vector<std::string> argv{std::string(DUO_TEST_BIN_DIR) + "/duo-fake-duo", "--domain",
@@ -122,8 +122,7 @@ class ControllerProcessTest : public ::testing::Test {
   }
 
   //! A smooth straight run of `length` metres in `duration` seconds, side by side.
-  duo_msgs::msg::DuoPlan plan(std::uint32_t id, double start_in, double duration,
-                              double length) {
+  duo_msgs::msg::DuoPlan plan(std::uint32_t id, double start_in, double duration, double length) {
     duo_msgs::msg::DuoPlan p;
     p.plan_id(id);
     p.left_robot("left");
@@ -171,8 +170,8 @@ TEST_F(ControllerProcessTest, BothAgentsExecuteOnePlanInSync) {
   auto right = start_agent("right");
   wait_for_everyone();
   ASSERT_TRUE(plan_pub_->publish(plan(1, 1.5, 3.0, 0.5)));
-  ASSERT_TRUE(wait_until([&] { return views_["left"].state() == "done" &&
-                                      views_["right"].state() == "done"; }, 20s))
+  ASSERT_TRUE(wait_until(
+      [&] { return views_["left"].state() == "done" && views_["right"].state() == "done"; }, 20s))
       << "left: " << views_["left"].state() << " " << views_["left"].reason()
       << "; right: " << views_["right"].state() << " " << views_["right"].reason();
   for (const std::string name : {"left", "right"}) {
@@ -202,19 +201,24 @@ TEST_F(ControllerProcessTest, LosingThePoseStopsBothWithin150ms) {
   auto right = start_agent("right");
   wait_for_everyone();
   ASSERT_TRUE(plan_pub_->publish(plan(2, 1.5, 10.0, 1.5)));
-  ASSERT_TRUE(wait_until([&] { return views_["left"].state() == "tracking" &&
-                                      views_["right"].state() == "tracking"; }, 10s));
-  ASSERT_TRUE(wait_until([&] { return duo::services::to_seconds(duo::services::now_stamp()) >
-                                      start_wall_ + 1.0; }, 5s));
+  ASSERT_TRUE(wait_until(
+      [&] { return views_["left"].state() == "tracking" && views_["right"].state() == "tracking"; },
+      10s));
+  ASSERT_TRUE(wait_until(
+      [&] { return duo::services::to_seconds(duo::services::now_stamp()) > start_wall_ + 1.0; },
+      5s));
   const auto killed = Clock::now();
   localiser->signal(SIGKILL);
   for (const std::string name : {"left", "right"}) {
     RobotView& v = views_[name];
     ASSERT_TRUE(wait_until([&] { return v.first_zero_after(killed).has_value(); }, 2s))
         << name << " (" << v.state() << ": " << v.reason() << ", " << v.commands()
-        << " commands)\nleft agent:\n" << left->err() << "\nright agent:\n" << right->err();
-    const auto ms = std::chrono::duration<double, std::milli>(
-        v.first_zero_after(killed)->received - killed).count();
+        << " commands)\nleft agent:\n"
+        << left->err() << "\nright agent:\n"
+        << right->err();
+    const auto ms =
+        std::chrono::duration<double, std::milli>(v.first_zero_after(killed)->received - killed)
+            .count();
     RecordProperty(name + "_stop_ms", std::to_string(ms));
     EXPECT_LT(ms, 150.0) << name;
     ASSERT_TRUE(wait_until([&] { return v.state() == "stopped"; }, 1s)) << name;
@@ -231,16 +235,19 @@ TEST_F(ControllerProcessTest, KillingOneAgentStopsTheOtherWithin400ms) {
   auto right = start_agent("right");
   wait_for_everyone();
   ASSERT_TRUE(plan_pub_->publish(plan(3, 1.5, 10.0, 1.5)));
-  ASSERT_TRUE(wait_until([&] { return views_["left"].state() == "tracking" &&
-                                      views_["right"].state() == "tracking"; }, 10s));
-  ASSERT_TRUE(wait_until([&] { return duo::services::to_seconds(duo::services::now_stamp()) >
-                                      start_wall_ + 1.0; }, 5s));
+  ASSERT_TRUE(wait_until(
+      [&] { return views_["left"].state() == "tracking" && views_["right"].state() == "tracking"; },
+      10s));
+  ASSERT_TRUE(wait_until(
+      [&] { return duo::services::to_seconds(duo::services::now_stamp()) > start_wall_ + 1.0; },
+      5s));
   const auto killed = Clock::now();
   left->signal(SIGKILL);
   RobotView& v = views_["right"];
   ASSERT_TRUE(wait_until([&] { return v.first_zero_after(killed).has_value(); }, 2s));
-  const auto ms = std::chrono::duration<double, std::milli>(
-      v.first_zero_after(killed)->received - killed).count();
+  const auto ms =
+      std::chrono::duration<double, std::milli>(v.first_zero_after(killed)->received - killed)
+          .count();
   RecordProperty("right_stop_ms", std::to_string(ms));
   EXPECT_LT(ms, 400.0);
   ASSERT_TRUE(wait_until([&] { return v.state() == "stopped"; }, 1s));
@@ -255,36 +262,39 @@ TEST_F(ControllerProcessTest, RefusesAPlanThatStartedOrIsForOtherRobots) {
   ASSERT_TRUE(plan_pub_->wait_for_subscribers(1, 15s));
   auto late = plan(4, -2.0, 3.0, 0.5);
   ASSERT_TRUE(plan_pub_->publish(late));
-  ASSERT_TRUE(wait_until([&] { return views_["left"].reason().find("refused") != std::string::npos; }, 5s));
+  ASSERT_TRUE(
+      wait_until([&] { return views_["left"].reason().find("refused") != std::string::npos; }, 5s));
   EXPECT_NE(views_["left"].reason().find("past"), std::string::npos) << views_["left"].reason();
   EXPECT_EQ(views_["left"].state(), "idle");
   auto other = plan(5, 5.0, 3.0, 0.5);
   other.left_robot("alpha");
   other.right_robot("beta");
   ASSERT_TRUE(plan_pub_->publish(other));
-  ASSERT_TRUE(wait_until([&] { return views_["left"].reason().find("plan 5 refused") != std::string::npos; }, 5s));
+  ASSERT_TRUE(wait_until(
+      [&] { return views_["left"].reason().find("plan 5 refused") != std::string::npos; }, 5s));
   EXPECT_NE(views_["left"].reason().find("alpha"), std::string::npos);
   expect_exits_cleanly(*left);
 }
 
 TEST_F(ControllerProcessTest, BadUsageExitsWithCode2) {
-  const auto r = duo::test::run({duo::test::bin("duo-controller"), "--robot", "left",
-                                 "--controller", "pid"}, 10s);
+  const auto r = duo::test::run(
+      {duo::test::bin("duo-controller"), "--robot", "left", "--controller", "pid"}, 10s);
   EXPECT_EQ(r.exit_code, 2);
   const auto missing = duo::test::run({duo::test::bin("duo-controller")}, 10s);
   EXPECT_EQ(missing.exit_code, 2);
   std::ofstream(config_) << "mrac: {gama_x: [1, 1]}\n";
-  const auto bad = duo::test::run({duo::test::bin("duo-controller"), "--robot", "left",
-                                   "--config", config_.string(), "--domain",
-                                   std::to_string(lease_.id())}, 10s);
+  const auto bad = duo::test::run({duo::test::bin("duo-controller"), "--robot", "left", "--config",
+                                   config_.string(), "--domain", std::to_string(lease_.id())},
+                                  10s);
   EXPECT_EQ(bad.exit_code, 2);
   // Exactly one line: the file, the key path, what is wrong and a suggestion.
   EXPECT_EQ(bad.err, "error: " + config_.string() +
                          ": mrac.gama_x: unknown key (did you mean 'gamma_x'?)\n");
   std::ofstream(config_) << "controller: {rate_hz: 5}\n";
-  const auto range = duo::test::run({duo::test::bin("duo-controller"), "--robot", "left",
-                                     "--config", config_.string(), "--domain",
-                                     std::to_string(lease_.id())}, 10s);
+  const auto range =
+      duo::test::run({duo::test::bin("duo-controller"), "--robot", "left", "--config",
+                      config_.string(), "--domain", std::to_string(lease_.id())},
+                     10s);
   EXPECT_EQ(range.exit_code, 2);
   EXPECT_EQ(range.err, "error: " + config_.string() +
                            ": controller.rate_hz: must be in [10, 1000] Hz, got 5\n");
@@ -294,9 +304,10 @@ TEST_F(ControllerProcessTest, PrintConfigShowsTheEffectiveConfigAndRobotAndReads
   std::ofstream(config_) << "controller: {kind: model}\nsafety: {hold_time: 0.5}\n";
   const auto robot = config_.string() + ".robot.yaml";
   std::ofstream(robot) << "robot: {mass: 1.7}\n";
-  const auto r = duo::test::run({duo::test::bin("duo-controller"), "--config", config_.string(),
-                                 "--robot-description", robot, "--print-config", "--domain",
-                                 std::to_string(lease_.id())}, 10s);
+  const auto r = duo::test::run(
+      {duo::test::bin("duo-controller"), "--config", config_.string(), "--robot-description", robot,
+       "--print-config", "--domain", std::to_string(lease_.id())},
+      10s);
   std::filesystem::remove(robot);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("kind: model"), std::string::npos) << r.out;
@@ -308,12 +319,12 @@ TEST_F(ControllerProcessTest, PrintConfigShowsTheEffectiveConfigAndRobotAndReads
   const std::string out = r.out;
   const auto robot_at = out.find("\nrobot:\n");
   ASSERT_NE(robot_at, std::string::npos) << out;
-  const auto cfg = duo::config::read_text<duo::controller::AgentConfig>(out.substr(0, robot_at),
-                                                                       "printed");
+  const auto cfg =
+      duo::config::read_text<duo::controller::AgentConfig>(out.substr(0, robot_at), "printed");
   EXPECT_EQ(cfg.controller.kind, duo::controller::ControllerKind::kModel);
   EXPECT_EQ(cfg.safety.hold_time, 0.5);
-  const auto desc = duo::config::read_text<duo::RobotDescription>(out.substr(robot_at),
-                                                                  "printed", "robot");
+  const auto desc =
+      duo::config::read_text<duo::RobotDescription>(out.substr(robot_at), "printed", "robot");
   EXPECT_EQ(desc.mass, 1.7);
 }
 

@@ -1,7 +1,7 @@
 // The cubic spline and the reference built from a plan trajectory.
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "duo/controller/reference.hpp"
 #include "support/figure_eight.hpp"
@@ -95,7 +95,8 @@ TEST(ControllerReference, VelocityDerivativesMatchFiniteDifferences) {
 TEST(ControllerReference, FigureEightIsDifferentialDriveConsistent) {
   const Reference ref(testing::figure_eight({}));
   double worst = 0;
-  for (double t = 0; t < ref.end_time(); t += 0.05) worst = std::max(worst, ref.at(t).lateral_speed);
+  for (double t = 0; t < ref.end_time(); t += 0.05)
+    worst = std::max(worst, ref.at(t).lateral_speed);
   EXPECT_LT(worst, 0.01);  // interpolation leaves under 1 cm/s sideways
 }
 

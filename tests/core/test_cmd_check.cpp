@@ -87,8 +87,9 @@ TEST(DuoCheck, ExitsTwoWithOneLineOnABadScenario) {
   const fs::path bad = fs::path(DUO_SHARED_DIR) / "scenarios/bad/misspelt-key.yaml";
   const auto r = duo({"check", bad.string(), "/nonexistent.json"});
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_EQ(r.err, "error: " + bad.string() + ": robot.radious: unknown key (did you mean "
-                   "'radius'?)\n");
+  EXPECT_EQ(r.err, "error: " + bad.string() +
+                       ": robot.radious: unknown key (did you mean "
+                       "'radius'?)\n");
 }
 
 TEST(DuoCheck, ExitsTwoWithOneLineOnABadPlan) {

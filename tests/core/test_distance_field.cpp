@@ -29,8 +29,8 @@ double brute_force_signed_distance(const OccupancyGrid& g, const Vec2& p) {
   for (int iy = 0; iy < g.height(); ++iy) {
     for (int ix = 0; ix < g.width(); ++ix) {
       const double d = distance_to_cell(g, p, ix, iy);
-      (g.occupied(ix, iy) ? to_obstacle : to_free) = std::min(
-          g.occupied(ix, iy) ? to_obstacle : to_free, d);
+      (g.occupied(ix, iy) ? to_obstacle : to_free) =
+          std::min(g.occupied(ix, iy) ? to_obstacle : to_free, d);
     }
   }
   if (inside_map) {
@@ -71,7 +71,8 @@ TEST(SquaredDistanceTransform, MatchesBruteForceOnRandomFeatures) {
   for (int y = 0; y < ny; ++y) {
     for (int x = 0; x < nx; ++x) {
       double best = std::numeric_limits<double>::infinity();
-      for (auto [fx, fy] : features) best = std::min(best, double((x - fx) * (x - fx) + (y - fy) * (y - fy)));
+      for (auto [fx, fy] : features)
+        best = std::min(best, double((x - fx) * (x - fx) + (y - fy) * (y - fy)));
       EXPECT_DOUBLE_EQ(f[y * nx + x], best) << "at " << x << "," << y;
     }
   }
@@ -113,8 +114,8 @@ TEST(DistanceField, SignsFreeSpacePositiveAndObstaclesNegative) {
   OccupancyGrid g(20, 20, 0.1);
   g.paint_box(Vec2(1.0, 1.0), Vec2(0.4, 0.4));  // cells 8..11 in x and y
   const DistanceField df(g);
-  EXPECT_NEAR(df.distance(Vec2(0.5, 1.0)), 0.3, 1e-9);   // 0.3 m left of the box
-  EXPECT_NEAR(df.distance(Vec2(1.0, 1.0)), -0.2, 1e-9);  // its centre, 0.2 m deep
+  EXPECT_NEAR(df.distance(Vec2(0.5, 1.0)), 0.3, 1e-9);    // 0.3 m left of the box
+  EXPECT_NEAR(df.distance(Vec2(1.0, 1.0)), -0.2, 1e-9);   // its centre, 0.2 m deep
   EXPECT_NEAR(df.distance(Vec2(0.05, 1.0)), 0.05, 1e-9);  // 5 cm from the map's edge
   EXPECT_LT(df.distance(Vec2(-0.2, 1.0)), 0);             // outside the map
   EXPECT_LT(df.distance(Vec2(-5.0, 1.0)), df.distance(Vec2(-1.0, 1.0)));  // and falling

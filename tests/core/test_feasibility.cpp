@@ -237,8 +237,9 @@ TEST(Feasibility, ReportsInCheckOrder) {
   p.left[20].x += 0.01;
   const FeasibilityReport r = check_plan(scenario(), p);
   ASSERT_GE(r.violations.size(), 2u);
-  EXPECT_TRUE(std::is_sorted(r.violations.begin(), r.violations.end(),
-                             [](const Violation& a, const Violation& b) { return a.check < b.check; }));
+  EXPECT_TRUE(
+      std::is_sorted(r.violations.begin(), r.violations.end(),
+                     [](const Violation& a, const Violation& b) { return a.check < b.check; }));
 }
 
 TEST(Feasibility, RefusesMalformedPlans) {

@@ -50,13 +50,13 @@ TEST(MapImage, ReadsAsciiPgm) {
 }
 
 TEST(MapImage, RefusesBrokenPgms) {
-  EXPECT_THROW(parse_pgm("P5\n3 2\n255\n\x01\x02"), MapImageError);        // truncated
-  EXPECT_THROW(parse_pgm("P5\n0 2\n255\n"), MapImageError);                 // zero width
-  EXPECT_THROW(parse_pgm("P5\n1 1\n70000\n\x01\x02"), MapImageError);       // maxval
-  EXPECT_THROW(parse_pgm("P2\n2 1\n10\n3 11\n"), MapImageError);            // above maxval
-  EXPECT_THROW(parse_pgm("P2\n2 1\n10\n3"), MapImageError);                 // missing pixel
-  EXPECT_THROW(parse_pgm("P5\n99999 99999\n255\n"), MapImageError);         // too large
-  EXPECT_THROW(parse_pgm("P6\n1 1\n255\n\x01\x01\x01"), MapImageError);     // colour PPM
+  EXPECT_THROW(parse_pgm("P5\n3 2\n255\n\x01\x02"), MapImageError);      // truncated
+  EXPECT_THROW(parse_pgm("P5\n0 2\n255\n"), MapImageError);              // zero width
+  EXPECT_THROW(parse_pgm("P5\n1 1\n70000\n\x01\x02"), MapImageError);    // maxval
+  EXPECT_THROW(parse_pgm("P2\n2 1\n10\n3 11\n"), MapImageError);         // above maxval
+  EXPECT_THROW(parse_pgm("P2\n2 1\n10\n3"), MapImageError);              // missing pixel
+  EXPECT_THROW(parse_pgm("P5\n99999 99999\n255\n"), MapImageError);      // too large
+  EXPECT_THROW(parse_pgm("P6\n1 1\n255\n\x01\x01\x01"), MapImageError);  // colour PPM
   try {
     parse_pgm("P5\n3 2\n255\n\x01\x02");
   } catch (const MapImageError& e) {

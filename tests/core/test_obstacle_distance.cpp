@@ -12,7 +12,7 @@ namespace duo::core {
 namespace {
 
 OccupancyGrid room() {
-  OccupancyGrid g(40, 30, 0.1);               // 4 x 3 m
+  OccupancyGrid g(40, 30, 0.1);                 // 4 x 3 m
   g.paint_box(Vec2(2.0, 1.5), Vec2(0.4, 0.2));  // cells [1.8, 2.2] x [1.4, 1.6]
   return g;
 }

@@ -4,17 +4,17 @@
 
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <string_view>
 #include <utility>
-#include <nlohmann/json.hpp>
 
 #include "duo/core/plan.hpp"
 
 namespace duo::core {
 namespace {
 
-using ::testing::HasSubstr;
 using nlohmann::json;
+using ::testing::HasSubstr;
 
 Plan sample_plan() {
   Plan p;
@@ -59,9 +59,9 @@ TEST(PlanJson, RoundTripsEveryField) {
 
 TEST(PlanJson, WritesTheKeysOfPlanMd) {
   const json j = sample_json();
-  for (const char* key : {"scenario", "status", "message", "net_length", "d_min", "d_rest",
-                          "step_time", "left", "right", "cost", "net_search", "timing_s",
-                          "checks"}) {
+  for (const char* key :
+       {"scenario", "status", "message", "net_length", "d_min", "d_rest", "step_time", "left",
+        "right", "cost", "net_search", "timing_s", "checks"}) {
     EXPECT_TRUE(j.contains(key)) << key;
   }
   EXPECT_EQ(j["status"], "infeasible");
@@ -130,10 +130,16 @@ TEST(PlanJson, RefusesNanAndWrongTypes) {
   j["checks"]["violations"][0]["name"] = "heading";  // check 3 is separation
   EXPECT_THAT(refusal(j), HasSubstr("checks.violations[0].name: expected 'separation' for check 3, "
                                     "got 'heading'"));
-  EXPECT_THAT([] {
-    try { plan_from_json("{\"scenario\": ", "p.json"); } catch (const PlanFileError& e) { return std::string(e.what()); }
-    return std::string();
-  }(), HasSubstr("p.json: not valid JSON"));
+  EXPECT_THAT(
+      [] {
+        try {
+          plan_from_json("{\"scenario\": ", "p.json");
+        } catch (const PlanFileError& e) {
+          return std::string(e.what());
+        }
+        return std::string();
+      }(),
+      HasSubstr("p.json: not valid JSON"));
   // Found by fuzz_plan: a number too large for a double is not a crash but a refusal.
   std::string huge = plan_to_json(sample_plan());
   huge.replace(huge.find("1.45"), 4, "1e400");
@@ -190,10 +196,14 @@ TEST(PlanNames, EveryStatusRoundTripsThroughItsString) {
 TEST(PlanNames, EveryCheckRoundTripsThroughItsNameAndNumber) {
   // plan.md "What makes a plan feasible", numbered and named as there.
   const std::pair<FeasibilityCheck, std::string_view> expected[] = {
-      {FeasibilityCheck::kEnds, "ends"},           {FeasibilityCheck::kSteps, "steps"},
-      {FeasibilityCheck::kSeparation, "separation"}, {FeasibilityCheck::kClearance, "clearance"},
-      {FeasibilityCheck::kObjects, "objects"},     {FeasibilityCheck::kGathering, "gathering"},
-      {FeasibilityCheck::kEnclosure, "enclosure"}, {FeasibilityCheck::kHeading, "heading"}};
+      {FeasibilityCheck::kEnds, "ends"},
+      {FeasibilityCheck::kSteps, "steps"},
+      {FeasibilityCheck::kSeparation, "separation"},
+      {FeasibilityCheck::kClearance, "clearance"},
+      {FeasibilityCheck::kObjects, "objects"},
+      {FeasibilityCheck::kGathering, "gathering"},
+      {FeasibilityCheck::kEnclosure, "enclosure"},
+      {FeasibilityCheck::kHeading, "heading"}};
   int number = 1;
   for (const auto& [check, name] : expected) {
     EXPECT_EQ(to_string(check), name);

@@ -27,10 +27,10 @@ Plan plan_for(const Scenario& s) {
   const int n = 77;
   for (int i = 0; i < n; ++i) {
     const double f = i / double(n - 1);
-    p.left.push_back({0.2 * i, s.start_left.x + f * (s.goal_left.x - s.start_left.x),
-                      s.start_left.y, 0.0});
-    p.right.push_back({0.2 * i, s.start_right.x + f * (s.goal_right.x - s.start_right.x),
-                       s.start_right.y, 0.0});
+    p.left.push_back(
+        {0.2 * i, s.start_left.x + f * (s.goal_left.x - s.start_left.x), s.start_left.y, 0.0});
+    p.right.push_back(
+        {0.2 * i, s.start_right.x + f * (s.goal_right.x - s.start_right.x), s.start_right.y, 0.0});
   }
   p.violations = {{FeasibilityCheck::kObjects, std::string("left"), 30, "x"}};
   return p;

@@ -1,10 +1,10 @@
 // The scenario reader: every rule of scenario.md, the shared good and bad files.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
-#include <unistd.h>
 
 #include "duo/core/scenario.hpp"
 
@@ -104,9 +104,10 @@ TEST(ScenarioReader, DefaultsNetToAutoOverTheDefaultRange) {
   EXPECT_FALSE(s.net.length.has_value());
   EXPECT_DOUBLE_EQ(s.net.search_min, 0.6);
   EXPECT_DOUBLE_EQ(s.net.search_max, 4.0);
-  const Scenario a = parse_scenario(
-      replace(kBase, "net: {length: 1.45}", "net: {length: auto, search: [0.9, 2.5]}\nplanner: {N: auto}"),
-      "t.yaml");
+  const Scenario a =
+      parse_scenario(replace(kBase, "net: {length: 1.45}",
+                             "net: {length: auto, search: [0.9, 2.5]}\nplanner: {N: auto}"),
+                     "t.yaml");
   EXPECT_FALSE(a.net.length.has_value());
   EXPECT_FALSE(a.planner.N.has_value());
   EXPECT_DOUBLE_EQ(a.net.search_min, 0.9);
@@ -121,10 +122,10 @@ TEST(ScenarioReader, DefaultsTheRadiusToTheRobotDescription) {
 
 TEST(ScenarioReader, KeepsTheDefaultSearchAboveALargeRobot) {
   // 2 r = 0.8 m > 0.6 m: the range starts at 2 r + 0.05 and ends at least twice that.
-  const Scenario s = parse_scenario(
-      replace(replace(kBase, "robot: {radius: 0.21}", "robot: {radius: 0.4}"),
-              "net: {length: 1.45}", "planner: {safety_margin: 0.21}"),
-      "t.yaml");
+  const Scenario s =
+      parse_scenario(replace(replace(kBase, "robot: {radius: 0.21}", "robot: {radius: 0.4}"),
+                             "net: {length: 1.45}", "planner: {safety_margin: 0.21}"),
+                     "t.yaml");
   EXPECT_DOUBLE_EQ(s.net.search_min, 0.85);
   EXPECT_DOUBLE_EQ(s.net.search_max, 4.0);
 }
@@ -168,10 +169,12 @@ INSTANTIATE_TEST_SUITE_P(
         Broken{"mass: 0.03", "mass: 0", "objects[1].mass: must be positive"},
         Broken{"{position: [1.6, 1.5]}", "{position: [5.6, 1.5]}",
                "objects[0].position: (5.6, 1.5) lies outside the map"},
-        Broken{"objects:\n  - {position: [1.6, 1.5]}\n  - {position: [2.5, 1.7], size: 0.08, mass: 0.03}",
+        Broken{"objects:\n  - {position: [1.6, 1.5]}\n  - {position: [2.5, 1.7], size: 0.08, mass: "
+               "0.03}",
                "objects: []", "objects: needs at least one object"},
         Broken{"resolution: 0.05", "resolution: 0", "map.resolution: must be positive"},
-        Broken{"size: [5.0, 3.0]", "size: [5.02, 3.0]", "map.size: must be a whole number of cells"},
+        Broken{"size: [5.0, 3.0]", "size: [5.02, 3.0]",
+               "map.size: must be a whole number of cells"},
         Broken{"size: [5.0, 3.0]", "size: [5.0, -3.0]", "map.size: must be positive"},
         Broken{"size: [5.0, 3.0]", "origin: [0, 0, 0]", "map: needs an image or a size"},
         Broken{"size: [5.0, 3.0]", "size: [5.0, 3.0]\n  origin: [0, 0, 0.3]",
@@ -190,7 +193,8 @@ INSTANTIATE_TEST_SUITE_P(
                "goal.left: (2.5, 2.4) lies 0.2 m from the obstacle map.obstacles[0]"},
         Broken{"left:  [4.4, 1.8, 0.0]", "left:  [2.5, 2.7, 0.0]",
                "goal.left: (2.5, 2.7) lies inside the obstacle map.obstacles[0]"},
-        Broken{"robot: {radius: 0.21}", "robot: {radius: -1}", "robot.radius: must be > 0 m, got -1"},
+        Broken{"robot: {radius: 0.21}", "robot: {radius: -1}",
+               "robot.radius: must be > 0 m, got -1"},
         Broken{"net: {length: 1.45}", "net: {length: 0.42}",
                "net.length: must exceed 2 * robot.radius = 0.42 m, got 0.42 m"},
         Broken{"net: {length: 1.45}", "net: {length: auto, search: [0.3, 2.0]}",
@@ -317,7 +321,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadFile{"net-too-short.yaml", "net.length", "cannot span the circle of objects[0]"},
         BadFile{"not-yaml.yaml", "", "not valid YAML"},
         BadFile{"object-by-obstacle.yaml", "objects[1]", "touches the obstacle map.obstacles[0]"},
-        BadFile{"start-in-obstacle.yaml", "start.right", "lies inside the obstacle map.obstacles[0]"}),
+        BadFile{"start-in-obstacle.yaml", "start.right",
+                "lies inside the obstacle map.obstacles[0]"}),
     [](const auto& info) {
       std::string name = info.param.file;
       name = name.substr(0, name.find('.'));
@@ -335,8 +340,8 @@ TEST(SharedBadScenario, CoversEveryFileInTheFolder) {
 }
 
 TEST(OwnScenarios, ShipTheSharedOnesAndTheirMap) {
-  for (const char* name : {"lab-8.yaml", "open-3.yaml", "corridor-6.yaml", "paper-sim.yaml",
-                           "mapped-5.yaml"}) {
+  for (const char* name :
+       {"lab-8.yaml", "open-3.yaml", "corridor-6.yaml", "paper-sim.yaml", "mapped-5.yaml"}) {
     EXPECT_NO_THROW(load_scenario(kOwn / name)) << name;
   }
   EXPECT_TRUE(fs::exists(kOwn / "maps/room.pgm"));
@@ -414,7 +419,8 @@ class ImageScenario : public ::testing::Test {
     dir_ = fs::temp_directory_path() / ("duo_core_image_" + std::to_string(::getpid()));
     fs::create_directories(dir_);
     // 40 x 30 px at 0.1 m = 4 x 3 m: white, with a black 4 x 4 px block whose top-left pixel is
-    // (20, 5), i.e. cells x 20..23, rows 30-1-5-3 = 21..24 from the bottom: [2.0, 2.4] x [2.1, 2.5].
+    // (20, 5), i.e. cells x 20..23, rows 30-1-5-3 = 21..24 from the bottom: [2.0, 2.4] x
+    // [2.1, 2.5].
     std::string pgm = "P5\n# test\n40 30\n255\n";
     for (int y = 0; y < 30; ++y) {
       for (int x = 0; x < 40; ++x) pgm += (x >= 20 && x < 24 && y >= 5 && y < 9) ? '\0' : '\xff';
@@ -457,8 +463,8 @@ TEST_F(ImageScenario, NegateSwapsFreeAndOccupied) {
 TEST_F(ImageScenario, ChecksTheSizeAgainstTheImage) {
   EXPECT_EQ(refusal_of(yaml("  size: [4.0, 3.0]\n")), "");
   EXPECT_THAT(refusal_of(yaml("  size: [5.0, 3.0]\n")),
-              HasSubstr("map.size: [5, 3] does not match the image '" + (dir_ / "room.pgm").string() +
-                        "' (40 x 30 pixels = 4 x 3 m at 0.1 m)"));
+              HasSubstr("map.size: [5, 3] does not match the image '" +
+                        (dir_ / "room.pgm").string() + "' (40 x 30 pixels = 4 x 3 m at 0.1 m)"));
 }
 
 TEST_F(ImageScenario, RefusesInconsistentThresholdsAndAMissingResolution) {

@@ -49,14 +49,15 @@ TEST_F(DemoChildTest, HandsOnStdoutLinesAndStillLogsThem) {
   std::mutex m;
   std::vector<std::string> lines;
   {
-    ChildProcess c("sh", {"/bin/sh", "-c", "echo 'pty left /dev/pts/9'; printf ready"}, dir_ / "sh.log",
-                   [&](const std::string& l) {
+    ChildProcess c("sh", {"/bin/sh", "-c", "echo 'pty left /dev/pts/9'; printf ready"},
+                   dir_ / "sh.log", [&](const std::string& l) {
                      std::lock_guard lock(m);
                      lines.push_back(l);
                    });
     ASSERT_TRUE(c.wait(10s).has_value());
   }
-  const std::vector<std::string> expected = {"pty left /dev/pts/9", "ready"};  // a last line without \n too
+  const std::vector<std::string> expected = {"pty left /dev/pts/9",
+                                             "ready"};  // a last line without \n too
   EXPECT_EQ(lines, expected);
   EXPECT_EQ(slurp(dir_ / "sh.log"), "pty left /dev/pts/9\nready");
 }
@@ -72,10 +73,12 @@ TEST_F(DemoChildTest, KilledChildReports128PlusTheSignal) {
 
 TEST_F(DemoChildTest, StopAllKillsAChildThatIgnoresSigterm) {
   // The shell writes its mark once the trap is in place, so the SIGTERM is sure to be ignored.
-  ChildProcess stubborn("stubborn", {"/bin/sh", "-c", "trap '' TERM; echo armed; while :; do sleep 0.05; done"},
+  ChildProcess stubborn("stubborn",
+                        {"/bin/sh", "-c", "trap '' TERM; echo armed; while :; do sleep 0.05; done"},
                         dir_ / "stubborn.log");
   ChildProcess polite("polite", {"/bin/sleep", "30"}, dir_ / "polite.log");
-  ASSERT_TRUE(test::wait_until([&] { return slurp(dir_ / "stubborn.log").find("armed") != std::string::npos; }, 10s));
+  ASSERT_TRUE(test::wait_until(
+      [&] { return slurp(dir_ / "stubborn.log").find("armed") != std::string::npos; }, 10s));
   stop_all({&stubborn, &polite}, 300ms);
   ASSERT_TRUE(stubborn.exit().has_value());
   ASSERT_TRUE(polite.exit().has_value());

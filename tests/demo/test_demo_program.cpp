@@ -5,10 +5,9 @@
 #include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
-
-#include <nlohmann/json.hpp>
 
 #include "duo/services/node.hpp"
 #include "duo/test/domain.hpp"
@@ -24,7 +23,8 @@ namespace fs = std::filesystem;
 const fs::path kSource = DUO_SOURCE_DIR;
 
 fs::path temp_dir(const std::string& tag) {
-  const fs::path d = fs::temp_directory_path() / ("duo-demo-" + tag + "-" + std::to_string(::getpid()));
+  const fs::path d =
+      fs::temp_directory_path() / ("duo-demo-" + tag + "-" + std::to_string(::getpid()));
   fs::remove_all(d);
   return d;
 }
@@ -58,8 +58,8 @@ std::vector<std::string> leftovers(int domain) {
 TEST(DemoProgramTest, OpenThreeRunsToSuccessAndWritesReportPlotsAndLogs) {
   test::DomainLease domain;
   const fs::path out = temp_dir("open3");
-  const auto r = test::run({test::bin("duo"), "demo", (kSource / "scenarios/open-3.yaml").string(), "--out",
-                            out.string(), "--domain", std::to_string(domain.id())},
+  const auto r = test::run({test::bin("duo"), "demo", (kSource / "scenarios/open-3.yaml").string(),
+                            "--out", out.string(), "--domain", std::to_string(domain.id())},
                            140s);
   ASSERT_TRUE(fs::exists(out / "report.json")) << r.err;
   const auto j = read_json(out / "report.json");
@@ -88,10 +88,11 @@ TEST(DemoProgramTest, OpenThreeRunsToSuccessAndWritesReportPlotsAndLogs) {
     names.insert(p["name"].get<std::string>());
     EXPECT_EQ(p["exit"], 0) << p["name"];  // each shut down cleanly on SIGTERM
     EXPECT_GT(p["max_rss_mb"].get<double>(), 1.0) << p["name"];
-    EXPECT_TRUE(fs::file_size(out / "logs" / (p["name"].get<std::string>() + ".log")) > 0) << p["name"];
+    EXPECT_TRUE(fs::file_size(out / "logs" / (p["name"].get<std::string>() + ".log")) > 0)
+        << p["name"];
   }
-  const std::set<std::string> expected = {"planner", "sim", "bridge-left", "bridge-right",
-                                          "controller-left", "controller-right"};
+  const std::set<std::string> expected = {
+      "planner", "sim", "bridge-left", "bridge-right", "controller-left", "controller-right"};
   EXPECT_EQ(names, expected);
   for (const char* f : {"plan.json", "plan.png", "executed.png", "trace.jsonl"}) {
     EXPECT_TRUE(fs::exists(out / f)) << f;
@@ -103,13 +104,16 @@ TEST(DemoProgramTest, OpenThreeRunsToSuccessAndWritesReportPlotsAndLogs) {
 
 TEST(DemoProgramTest, BadScenarioExits2WithTheReadersLineAndStartsNothing) {
   const fs::path out = temp_dir("bad");
-  const auto r = test::run({test::bin("duo"), "demo", std::string(DUO_SHARED_DIR) + "/scenarios/bad/misspelt-key.yaml",
-                            "--out", out.string()},
-                           30s);
+  const auto r = test::run(
+      {test::bin("duo"), "demo", std::string(DUO_SHARED_DIR) + "/scenarios/bad/misspelt-key.yaml",
+       "--out", out.string()},
+      30s);
   EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_NE(r.err.find("misspelt-key.yaml: robot.radious: unknown key"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("misspelt-key.yaml: robot.radious: unknown key"), std::string::npos)
+      << r.err;
   EXPECT_FALSE(fs::exists(out));
-  const auto speed = test::run({test::bin("duo"), "demo", "--speed", "10", "--out", out.string()}, 30s);
+  const auto speed =
+      test::run({test::bin("duo"), "demo", "--speed", "10", "--out", out.string()}, 30s);
   EXPECT_EQ(speed.exit_code, 2);
   EXPECT_NE(speed.err.find("--speed: only 1 (real time)"), std::string::npos) << speed.err;
 }
@@ -118,10 +122,10 @@ TEST(DemoProgramTest, SigintMidMissionStopsEveryChildAndStillReports) {
   test::DomainLease domain;
   const fs::path out = temp_dir("sigint");
   services::Node node("demo_test", "/duo", domain.id());
-  auto mission = node.create_subscription<duo_msgs::msg::MissionState>("/duo/mission",
-                                                                       services::QosProfile::latched(1));
-  test::Process demo({test::bin("duo"), "demo", (kSource / "scenarios/open-3.yaml").string(), "--out",
-                      out.string(), "--domain", std::to_string(domain.id())});
+  auto mission = node.create_subscription<duo_msgs::msg::MissionState>(
+      "/duo/mission", services::QosProfile::latched(1));
+  test::Process demo({test::bin("duo"), "demo", (kSource / "scenarios/open-3.yaml").string(),
+                      "--out", out.string(), "--domain", std::to_string(domain.id())});
   const auto executing = [&] {
     const auto m = mission->latest();
     return m && m->state() == "executing" && m->elapsed() > 2.0;
@@ -137,7 +141,8 @@ TEST(DemoProgramTest, SigintMidMissionStopsEveryChildAndStillReports) {
   EXPECT_EQ(j["success"], false);
   EXPECT_EQ(j["processes"].size(), 6u);
   EXPECT_NE(j["failures"].dump().find("interrupted"), std::string::npos) << j.dump(2);
-  EXPECT_TRUE(test::wait_until([&] { return mission->latest() && mission->latest()->state() == "aborted"; }, 5s));
+  EXPECT_TRUE(test::wait_until(
+      [&] { return mission->latest() && mission->latest()->state() == "aborted"; }, 5s));
   fs::remove_all(out);
 }
 

@@ -1,9 +1,9 @@
 // MissionState.state on /duo/mission: every phase's string (MissionState.idl) and back.
 
+#include <gtest/gtest.h>
+
 #include <string_view>
 #include <utility>
-
-#include <gtest/gtest.h>
 
 #include "demo/mission_monitor.hpp"
 
@@ -12,9 +12,9 @@ namespace {
 
 TEST(MissionPhase, EveryPhaseRoundTripsThroughItsString) {
   const std::pair<MissionPhase, std::string_view> expected[] = {
-      {MissionPhase::kPlanning, "planning"}, {MissionPhase::kStarting, "starting"},
+      {MissionPhase::kPlanning, "planning"},   {MissionPhase::kStarting, "starting"},
       {MissionPhase::kExecuting, "executing"}, {MissionPhase::kDone, "done"},
-      {MissionPhase::kFailed, "failed"},     {MissionPhase::kAborted, "aborted"}};
+      {MissionPhase::kFailed, "failed"},       {MissionPhase::kAborted, "aborted"}};
   for (const auto& [phase, name] : expected) {
     EXPECT_EQ(to_string(phase), name);
     EXPECT_EQ(parse_mission_phase(name), phase) << name;

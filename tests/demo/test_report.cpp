@@ -31,8 +31,9 @@ TEST(DemoReportTest, HasEveryFieldOfCliMdInItsOrder) {
   const auto j = nlohmann::ordered_json::parse(report_to_json(r));
   std::vector<std::string> keys;
   for (const auto& [k, v] : j.items()) keys.push_back(k);
-  const std::vector<std::string> expected = {"scenario", "controller", "success", "net_length", "duration_s",
-                                             "objects", "collisions", "tracking", "plan", "processes", "failures"};
+  const std::vector<std::string> expected = {"scenario",   "controller", "success",    "net_length",
+                                             "duration_s", "objects",    "collisions", "tracking",
+                                             "plan",       "processes",  "failures"};
   EXPECT_EQ(keys, expected);
   EXPECT_EQ(j["scenario"], "lab-8");
   EXPECT_EQ(j["controller"], "mrac");

@@ -14,7 +14,9 @@ TEST(DemoSimOutputTest, ReadsPortsReadyAndSummary) {
   EXPECT_FALSE(o.state().ready);
   o.on_line("ready", 12.5);
   o.on_line("something else", 13.0);
-  o.on_line(R"(summary {"contacts":{"robot_robot":1,"robot_obstacle":2,"robot_object":5},"real_time_factor":1.0,"sim_time":3,"wall_time":3})", 20.0);
+  o.on_line(
+      R"(summary {"contacts":{"robot_robot":1,"robot_obstacle":2,"robot_object":5},"real_time_factor":1.0,"sim_time":3,"wall_time":3})",
+      20.0);
   const auto s = o.state();
   EXPECT_EQ(s.ports.at("left"), "/tmp/duo/left");
   EXPECT_EQ(s.ports.at("right"), "/dev/pts/4");

@@ -66,10 +66,12 @@ TEST(DemoTraceTest, DeliveredMeansWithinTheNetLengthOfTheGoalsMidpoint) {
 
 TEST(DemoTraceTest, ExecutedPlanSamplesTheTraceAtTheStepTime) {
   Trace trace;
-  for (int i = 0; i <= 100; ++i) trace.samples.push_back({i * 0.02, {i * 0.01, 1.0, 0.0}, {i * 0.01, 0.0, 0.0}});
+  for (int i = 0; i <= 100; ++i)
+    trace.samples.push_back({i * 0.02, {i * 0.01, 1.0, 0.0}, {i * 0.01, 0.0, 0.0}});
   core::Plan planned;
   planned.step_time = 0.2;
-  const auto p = executed_plan(trace, planned, 0.5, 1.0 + 1e-9);  // plan time 0 .. 1 s of [-0.5, 1.5]
+  const auto p =
+      executed_plan(trace, planned, 0.5, 1.0 + 1e-9);  // plan time 0 .. 1 s of [-0.5, 1.5]
   ASSERT_EQ(p.left.size(), 6u);
   EXPECT_NEAR(p.left.front().t, 0.0, 1e-9);
   EXPECT_NEAR(p.left.back().t, 1.0, 1e-9);
@@ -78,20 +80,24 @@ TEST(DemoTraceTest, ExecutedPlanSamplesTheTraceAtTheStepTime) {
 
 class DemoTraceFileTest : public ::testing::Test {
  protected:
-  void SetUp() override { file_ = fs::temp_directory_path() / ("duo-demo-trace-" + std::to_string(::getpid()) + ".jsonl"); }
+  void SetUp() override {
+    file_ = fs::temp_directory_path() / ("duo-demo-trace-" + std::to_string(::getpid()) + ".jsonl");
+  }
   void TearDown() override { fs::remove(file_); }
   void write(const std::string& text) { std::ofstream(file_) << text; }
   fs::path file_;
 };
 
-const char* kHeader = R"({"type":"header","format":"tetherduo-sim-trace/1","scenario":"x","step":0.001})";
+const char* kHeader =
+    R"({"type":"header","format":"tetherduo-sim-trace/1","scenario":"x","step":0.001})";
 std::string sample(double t, double x) {
   return R"({"t":)" + std::to_string(t) + R"(,"left":{"x":)" + std::to_string(x) +
          R"(,"y":1,"phi":0},"right":{"x":0,"y":0,"phi":0.5},"objects":[[1.5,2.5,0,true]],"net":[],"contacts":{}})";
 }
 
 TEST_F(DemoTraceFileTest, ReadsSamplesAndTheLastObjectsAndSkipsACutShortLastLine) {
-  write(std::string(kHeader) + "\n" + sample(0.0, 0.1) + "\n" + sample(0.02, 0.2) + "\n{\"t\":0.04,\"le");
+  write(std::string(kHeader) + "\n" + sample(0.0, 0.1) + "\n" + sample(0.02, 0.2) +
+        "\n{\"t\":0.04,\"le");
   const Trace t = read_trace(file_);
   ASSERT_EQ(t.samples.size(), 2u);
   EXPECT_DOUBLE_EQ(t.samples[1].t, 0.02);

@@ -4,10 +4,10 @@
 #include <cstdlib>
 #include <string>
 
+#include "duo/common/log.hpp"
 #include "duo/core/feasibility.hpp"
 #include "duo/core/plan.hpp"
 #include "duo/core/scenario.hpp"
-#include "duo/common/log.hpp"
 
 namespace {
 const duo::core::Scenario& scenario() {

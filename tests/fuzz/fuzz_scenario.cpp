@@ -4,8 +4,8 @@
 #include <cstdlib>
 #include <string>
 
-#include "duo/core/scenario.hpp"
 #include "duo/common/log.hpp"
+#include "duo/core/scenario.hpp"
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
   duo::log::set_level("off");  // net.search with a fixed length warns; keep the run quiet

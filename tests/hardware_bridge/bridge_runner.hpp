@@ -6,9 +6,9 @@
 #include <mutex>
 #include <thread>
 
+#include "duo/common/rate_loop.hpp"
 #include "duo/hardware_bridge/bridge.hpp"
 #include "duo/hardware_bridge/realtime.hpp"
-#include "duo/common/rate_loop.hpp"
 
 namespace duo::hardware_bridge::test {
 
@@ -18,8 +18,8 @@ class BridgeRunner {
     thread_ = std::thread([this] {
       // As duo-bridge does: a loaded test machine must not make the timing tests flaky.
       (void)set_realtime_priority(bridge_.config().realtime_priority);
-      duo::common::RateLoop loop(std::chrono::microseconds(
-          static_cast<long>(1e6 / bridge_.config().cycle_rate)));
+      duo::common::RateLoop loop(
+          std::chrono::microseconds(static_cast<long>(1e6 / bridge_.config().cycle_rate)));
       loop.run([this](auto now) {
         if (!paused_.load()) {
           const auto sample = bridge_.step(now);

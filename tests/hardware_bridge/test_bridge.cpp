@@ -1,15 +1,14 @@
 // The bridge's safety policy against the emulated bus: command timeout, stop, unplug and
 // back, hardware alerts and reboots, wrong IDs, the servos' Bus Watchdog.
 
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <numbers>
-
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
 
 #include "bridge_runner.hpp"
 #include "duo/dynamixel_emulation/emulated_bus.hpp"
@@ -20,8 +19,8 @@ namespace {
 
 namespace x = xm430;
 using namespace std::chrono_literals;
-using ::testing::HasSubstr;
 using duo::test::wait_until;
+using ::testing::HasSubstr;
 using Clock = std::chrono::steady_clock;
 
 std::filesystem::path temp_link(const std::string& name) {
@@ -38,15 +37,16 @@ BridgeConfig config_for(const EmulatedBus& bus) {
 }
 
 //! Goal Current of servo `id` in each Sync Write the bus received, with its time.
-std::vector<std::pair<std::chrono::nanoseconds, std::int16_t>> goal_currents(
-    const EmulatedBus& bus, std::uint8_t id) {
+std::vector<std::pair<std::chrono::nanoseconds, std::int16_t>> goal_currents(const EmulatedBus& bus,
+                                                                             std::uint8_t id) {
   std::vector<std::pair<std::chrono::nanoseconds, std::int16_t>> out;
   for (const auto& r : bus.received()) {
     const auto& p = r.packet.params;
     if (r.packet.instruction != Instruction::kSyncWrite || p.size() < 4) continue;
     if ((p[0] | (p[1] << 8)) != x::kGoalCurrent) continue;
     for (std::size_t i = 4; i + 2 < p.size(); i += 3) {
-      if (p[i] == id) out.emplace_back(r.time, static_cast<std::int16_t>(p[i + 1] | (p[i + 2] << 8)));
+      if (p[i] == id)
+        out.emplace_back(r.time, static_cast<std::int16_t>(p[i + 1] | (p[i + 2] << 8)));
     }
   }
   return out;
@@ -64,12 +64,15 @@ TEST(Bridge, NoTorqueCommandMeansZeroCurrentWithin60ms) {
   for (int i = 0; i < 10; ++i) {
     last = Clock::now();
     bridge.command(0.4, 0.4, last);
-    ASSERT_TRUE(wait_until([&] { return emulator.servo(1).table_value(x::kGoalCurrent, 2) != 0; }, 1s));
+    ASSERT_TRUE(
+        wait_until([&] { return emulator.servo(1).table_value(x::kGoalCurrent, 2) != 0; }, 1s));
   }
   ASSERT_TRUE(wait_until([&] { return runner.status().counters.watchdog_trips == 1; }, 1s));
-  ASSERT_TRUE(wait_until([&] { return emulator.servo(1).table_value(x::kGoalCurrent, 2) == 0; }, 1s));
+  ASSERT_TRUE(
+      wait_until([&] { return emulator.servo(1).table_value(x::kGoalCurrent, 2) == 0; }, 1s));
   const auto writes = goal_currents(emulator, 1);
-  const auto last_command = std::chrono::duration_cast<std::chrono::nanoseconds>(last.time_since_epoch());
+  const auto last_command =
+      std::chrono::duration_cast<std::chrono::nanoseconds>(last.time_since_epoch());
   std::optional<std::chrono::nanoseconds> first_zero;
   for (const auto& [t, current] : writes) {
     if (t > last_command && current == 0) {
@@ -88,13 +91,32 @@ TEST(Bridge, AStopZeroesTheWheelsUntilCleared) {
   EmulatedBus emulator;
   Bridge bridge(config_for(emulator));
   test::BridgeRunner runner(bridge);
-  auto keep_commanding = [&] { bridge.command(0.3, 0.3, Clock::now()); return true; };
-  ASSERT_TRUE(wait_until([&] { keep_commanding(); return emulator.servo(1).table_value(x::kGoalCurrent, 2) > 0; }, 3s));
+  auto keep_commanding = [&] {
+    bridge.command(0.3, 0.3, Clock::now());
+    return true;
+  };
+  ASSERT_TRUE(wait_until(
+      [&] {
+        keep_commanding();
+        return emulator.servo(1).table_value(x::kGoalCurrent, 2) > 0;
+      },
+      3s));
   bridge.stop(true, "operator", "test");
-  EXPECT_TRUE(wait_until([&] { keep_commanding(); return emulator.servo(1).table_value(x::kGoalCurrent, 2) == 0 && runner.status().state == BridgeState::kStopped; }, 1s));
+  EXPECT_TRUE(wait_until(
+      [&] {
+        keep_commanding();
+        return emulator.servo(1).table_value(x::kGoalCurrent, 2) == 0 &&
+               runner.status().state == BridgeState::kStopped;
+      },
+      1s));
   EXPECT_TRUE(runner.status().stop_engaged);
   bridge.stop(false, "operator", "test over");
-  EXPECT_TRUE(wait_until([&] { keep_commanding(); return emulator.servo(1).table_value(x::kGoalCurrent, 2) > 0; }, 1s));
+  EXPECT_TRUE(wait_until(
+      [&] {
+        keep_commanding();
+        return emulator.servo(1).table_value(x::kGoalCurrent, 2) > 0;
+      },
+      1s));
   EXPECT_EQ(runner.status().state, BridgeState::kRunning);
 }
 
@@ -120,7 +142,12 @@ TEST(Bridge, RecoversWhenThePortIsUnpluggedAndComesBack) {
   emulator.servo(1).reboot(emulator.clock().now());
   emulator.servo(2).reboot(emulator.clock().now());
   emulator.plug();
-  ASSERT_TRUE(wait_until([&] { return runner.status().state == BridgeState::kRunning && runner.status().counters.reconnects == 1; }, 5s));
+  ASSERT_TRUE(wait_until(
+      [&] {
+        return runner.status().state == BridgeState::kRunning &&
+               runner.status().counters.reconnects == 1;
+      },
+      5s));
   EXPECT_EQ(emulator.servo(1).table_value(x::kTorqueEnable, 1), 1);
   EXPECT_EQ(emulator.servo(2).table_value(x::kTorqueEnable, 1), 1);
   const auto before = runner.samples();
@@ -156,7 +183,12 @@ TEST(Bridge, AnAlertIsPublishedAndTheBridgeStaysInFaultWhenRebootsAreOff) {
   EXPECT_EQ(s.counters.reboots, 0u);
   // It keeps cycling (joint states flow) with the wheels at zero.
   const auto before = runner.samples();
-  EXPECT_TRUE(wait_until([&] { bridge.command(0.5, 0.5, Clock::now()); return runner.samples() > before + 10; }, 2s));
+  EXPECT_TRUE(wait_until(
+      [&] {
+        bridge.command(0.5, 0.5, Clock::now());
+        return runner.samples() > before + 10;
+      },
+      2s));
   EXPECT_EQ(emulator.servo(1).table_value(x::kGoalCurrent, 2), 0);
 }
 
@@ -166,7 +198,12 @@ TEST(Bridge, AWrongIdIsAClearFaultAndItKeepsTrying) {
   robot.right.servo_id = 3;
   Bridge bridge(config_for(emulator), robot);
   test::BridgeRunner runner(bridge);
-  ASSERT_TRUE(wait_until([&] { return runner.status().state == BridgeState::kFault && runner.status().counters.retries >= 2; }, 5s));
+  ASSERT_TRUE(wait_until(
+      [&] {
+        return runner.status().state == BridgeState::kFault &&
+               runner.status().counters.retries >= 2;
+      },
+      5s));
   EXPECT_THAT(runner.status().reason, HasSubstr("no reply from servo ID 3"));
   EXPECT_THAT(runner.status().reason, HasSubstr(emulator.port()));
 }
@@ -177,10 +214,25 @@ TEST(Bridge, ReArmsTheServosBusWatchdogAfterAStall) {
   test::BridgeRunner runner(bridge);
   ASSERT_TRUE(wait_until([&] { return runner.status().state == BridgeState::kRunning; }, 3s));
   runner.pause(true);  // the bridge hangs: only the servos' own watchdog can stop them
-  ASSERT_TRUE(wait_until([&] { emulator.servo(1).output_torque(emulator.clock().now()); return emulator.servo(1).watchdog_tripped(); }, 2s));
+  ASSERT_TRUE(wait_until(
+      [&] {
+        emulator.servo(1).output_torque(emulator.clock().now());
+        return emulator.servo(1).watchdog_tripped();
+      },
+      2s));
   runner.pause(false);
-  ASSERT_TRUE(wait_until([&] { return runner.status().counters.servo_watchdog_trips >= 1 && !emulator.servo(1).watchdog_tripped(); }, 2s));
-  EXPECT_TRUE(wait_until([&] { bridge.command(0.2, 0.2, Clock::now()); return emulator.servo(1).table_value(x::kGoalCurrent, 2) > 0; }, 1s));
+  ASSERT_TRUE(wait_until(
+      [&] {
+        return runner.status().counters.servo_watchdog_trips >= 1 &&
+               !emulator.servo(1).watchdog_tripped();
+      },
+      2s));
+  EXPECT_TRUE(wait_until(
+      [&] {
+        bridge.command(0.2, 0.2, Clock::now());
+        return emulator.servo(1).table_value(x::kGoalCurrent, 2) > 0;
+      },
+      1s));
 }
 
 TEST(Bridge, OdometryFollowsTheWheels) {
@@ -194,7 +246,8 @@ TEST(Bridge, OdometryFollowsTheWheels) {
   const auto s2 = emulator.servo(2).shaft_state();
   emulator.servo(1).set_shaft_state({s1.angle + turn, 0});
   emulator.servo(2).set_shaft_state({s2.angle - turn, 0});
-  ASSERT_TRUE(wait_until([&] { return std::abs(runner.sample().odometry.x - turn * 0.033) < 1e-3; }, 2s));
+  ASSERT_TRUE(
+      wait_until([&] { return std::abs(runner.sample().odometry.x - turn * 0.033) < 1e-3; }, 2s));
   EXPECT_NEAR(runner.sample().odometry.y, 0.0, 1e-9);
   EXPECT_NEAR(runner.sample().odometry.theta, 0.0, 1e-9);
 }
@@ -277,8 +330,9 @@ TEST(BridgeConfig, TheDriverAndOdometryComeFromTheRobotDescription) {
     (void)driver_config(bridge, robot, "robot.yaml");
     FAIL();
   } catch (const duo::config::ConfigError& e) {
-    EXPECT_STREQ(e.what(), "error: robot.yaml: robot.max_current: must be in (0, 3.20917] A, "
-                           "got 5");
+    EXPECT_STREQ(e.what(),
+                 "error: robot.yaml: robot.max_current: must be in (0, 3.20917] A, "
+                 "got 5");
   }
 }
 

@@ -1,8 +1,8 @@
 // BridgeStatus.state: every state's string (BridgeStatus.idl) and back.
 
-#include <utility>
-
 #include <gtest/gtest.h>
+
+#include <utility>
 
 #include "duo/hardware_bridge/bridge_state.hpp"
 
@@ -11,8 +11,10 @@ namespace {
 
 TEST(BridgeState, EveryStateRoundTripsThroughItsString) {
   const std::pair<BridgeState, const char*> expected[] = {
-      {BridgeState::kInitializing, "initializing"}, {BridgeState::kRunning, "running"},
-      {BridgeState::kStopped, "stopped"},           {BridgeState::kDisconnected, "disconnected"},
+      {BridgeState::kInitializing, "initializing"},
+      {BridgeState::kRunning, "running"},
+      {BridgeState::kStopped, "stopped"},
+      {BridgeState::kDisconnected, "disconnected"},
       {BridgeState::kFault, "fault"}};
   for (const auto& [state, name] : expected) {
     EXPECT_EQ(to_string(state), name);

@@ -1,6 +1,8 @@
 // duo-bridge as a real process, on its own DDS domain, driving the emulated servos on a pty
 // that lives in this test process.
 
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <unistd.h>
 
@@ -9,12 +11,9 @@
 #include <fstream>
 #include <mutex>
 
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
-
 #include "duo/dynamixel_emulation/emulated_bus.hpp"
-#include "duo/services/node.hpp"
 #include "duo/hardware_bridge/bridge_config.hpp"  // reads --print-config back
+#include "duo/services/node.hpp"
 #include "duo/services/time.hpp"
 #include "duo/test/domain.hpp"
 #include "duo/test/process.hpp"
@@ -25,9 +24,9 @@ namespace {
 
 namespace x = xm430;
 using namespace std::chrono_literals;
-using ::testing::HasSubstr;
 using duo::services::QosProfile;
 using duo::test::wait_until;
+using ::testing::HasSubstr;
 
 std::filesystem::path temp_path(const std::string& name) {
   return std::filesystem::temp_directory_path() /
@@ -42,8 +41,8 @@ class DuoBridgeTest : public ::testing::Test {
     options.link = temp_path("port");
     emulator = std::make_unique<EmulatedBus>(options);
     node = std::make_unique<duo::services::Node>("bridge_test", "/duo/left", lease.id());
-    torque_pub = node->create_publisher<duo_msgs::msg::WheelTorque>("wheel_torque",
-                                                                    QosProfile::reliable());
+    torque_pub =
+        node->create_publisher<duo_msgs::msg::WheelTorque>("wheel_torque", QosProfile::reliable());
     stop_pub = node->create_publisher<duo_msgs::msg::Stop>("/duo/stop", QosProfile::reliable(10));
     joints = node->create_subscription<sensor_msgs::msg::JointState>(
         "joint_states", QosProfile::sensor(),
@@ -54,8 +53,9 @@ class DuoBridgeTest : public ::testing::Test {
   }
 
   void start(std::vector<std::string> extra = {}) {
-    std::vector<std::string> argv = {duo::test::bin("duo-bridge"), "--robot", "left", "--port",
-                                     emulator->port(), "--domain", std::to_string(lease.id())};
+    std::vector<std::string> argv = {
+        duo::test::bin("duo-bridge"), "--robot", "left", "--port", emulator->port(), "--domain",
+        std::to_string(lease.id())};
     argv.insert(argv.end(), extra.begin(), extra.end());
     bridge = std::make_unique<duo::test::Process>(argv);
   }
@@ -108,7 +108,12 @@ TEST_F(DuoBridgeTest, PublishesJointStatesOdometryAndStatus) {
   EXPECT_EQ(j->effort().size(), 2u);
   ASSERT_TRUE(wait_until([&] { return odom->latest().has_value(); }, 5s));
   EXPECT_EQ(odom->latest()->header().frame_id(), "left/odom");
-  ASSERT_TRUE(wait_until([&] { auto s = last_status(); return s && s->servos().size() == 2 && s->servos()[1].temperature_c() == 37; }, 5s));
+  ASSERT_TRUE(wait_until(
+      [&] {
+        auto s = last_status();
+        return s && s->servos().size() == 2 && s->servos()[1].temperature_c() == 37;
+      },
+      5s));
   const auto s = *last_status();
   EXPECT_EQ(s.robot(), "left");
   EXPECT_EQ(s.port(), emulator->port());
@@ -137,11 +142,13 @@ TEST_F(DuoBridgeTest, TorqueReachesTheWheelsAndAStopZeroesThemUntilCleared) {
   send_stop(false);
   ASSERT_TRUE(wait_until([&] { return torque_is(0.6, 0.4) && status_is("running"); }, 5s));
   // Silence: the command timeout zeroes the wheels and is counted.
-  ASSERT_TRUE(wait_until([&] {
-    const auto s = last_status();
-    return s && s->watchdog_trips() >= 1 &&
-           emulator->servo(1).table_value(x::kGoalCurrent, 2) == 0;
-  }, 5s));
+  ASSERT_TRUE(wait_until(
+      [&] {
+        const auto s = last_status();
+        return s && s->watchdog_trips() >= 1 &&
+               emulator->servo(1).table_value(x::kGoalCurrent, 2) == 0;
+      },
+      5s));
 }
 
 TEST_F(DuoBridgeTest, AnAlertIsLoggedAndPublished) {
@@ -153,13 +160,16 @@ TEST_F(DuoBridgeTest, AnAlertIsLoggedAndPublished) {
   start({"--config", config.string()});
   ASSERT_TRUE(wait_until([&] { return status_is("running"); }, 15s)) << bridge->err();
   emulator->servo(1).inject_hardware_error(x::kOverloadError);
-  ASSERT_TRUE(wait_until([&] {
-    const auto s = last_status();
-    return s && s->state() == "fault" && s->servos().size() == 2 &&
-           s->servos()[0].hardware_error() == x::kOverloadError && s->servos()[0].alert();
-  }, 5s));
+  ASSERT_TRUE(wait_until(
+      [&] {
+        const auto s = last_status();
+        return s && s->state() == "fault" && s->servos().size() == 2 &&
+               s->servos()[0].hardware_error() == x::kOverloadError && s->servos()[0].alert();
+      },
+      5s));
   EXPECT_THAT(last_status()->reason(), HasSubstr("overload"));
-  EXPECT_TRUE(wait_until([&] { return bridge->err().find("hardware error: overload") != std::string::npos; }, 2s))
+  EXPECT_TRUE(wait_until(
+      [&] { return bridge->err().find("hardware error: overload") != std::string::npos; }, 2s))
       << bridge->err();
   std::filesystem::remove(config);
 }
@@ -171,16 +181,20 @@ TEST_F(DuoBridgeTest, RecoversFromAnUnpluggedPort) {
   ASSERT_TRUE(wait_until([&] { return status_is("disconnected"); }, 5s));
   EXPECT_TRUE(bridge->running());
   emulator->plug();
-  ASSERT_TRUE(wait_until([&] {
-    const auto s = last_status();
-    return s && s->state() == "running" && s->reconnects() == 1;
-  }, 10s)) << bridge->err();
+  ASSERT_TRUE(wait_until(
+      [&] {
+        const auto s = last_status();
+        return s && s->state() == "running" && s->reconnects() == 1;
+      },
+      10s))
+      << bridge->err();
   EXPECT_EQ(emulator->servo(1).table_value(x::kTorqueEnable, 1), 1);
 }
 
 TEST_F(DuoBridgeTest, AWrongBaudIsAClearErrorAndTheBridgeKeepsTrying) {
   start({"--baud", "57600"});
-  ASSERT_TRUE(wait_until([&] { return bridge->err().find("no reply from servo ID 1") != std::string::npos; }, 15s))
+  ASSERT_TRUE(wait_until(
+      [&] { return bridge->err().find("no reply from servo ID 1") != std::string::npos; }, 15s))
       << bridge->err();
   EXPECT_THAT(bridge->err(), HasSubstr("57600 baud"));
   EXPECT_THAT(bridge->err(), HasSubstr(emulator->port()));
@@ -195,7 +209,8 @@ TEST_F(DuoBridgeTest, SigtermReleasesTheWheelsAndExitsZero) {
   const auto code = bridge->wait(10s);
   ASSERT_TRUE(code);
   EXPECT_EQ(*code, 0) << bridge->err();
-  EXPECT_TRUE(wait_until([&] { return emulator->servo(1).table_value(x::kTorqueEnable, 1) == 0; }, 2s));
+  EXPECT_TRUE(
+      wait_until([&] { return emulator->servo(1).table_value(x::kTorqueEnable, 1) == 0; }, 2s));
 }
 
 //! Writes `text` to a file named after this process and `name`; removed by the caller.
@@ -210,8 +225,9 @@ TEST(DuoBridgeUsage, BadArgumentsAndConfigsExitWithCode2) {
   EXPECT_EQ(r.exit_code, 2) << r.err;
   r = duo::test::run({duo::test::bin("duo-bridge"), "--robot", "left", "--baud", "1234"}, 10s);
   EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_EQ(r.err, "error: command line: bridge.baud: must be a standard rate between 9600 and "
-                   "4000000, got 1234\n");
+  EXPECT_EQ(r.err,
+            "error: command line: bridge.baud: must be a standard rate between 9600 and "
+            "4000000, got 1234\n");
 }
 
 TEST(DuoBridgeUsage, ABadConfigIsOneLinePrefixedOnce) {
@@ -226,12 +242,12 @@ TEST(DuoBridgeUsage, ABadConfigIsOneLinePrefixedOnce) {
 
 TEST(DuoBridgeUsage, ARobotTheDriverCannotServeIsRefusedByItsFile) {
   const auto robot = write_file("robot.yaml", "robot:\n  max_current: 5\n");
-  const auto r = duo::test::run({duo::test::bin("duo-bridge"), "--robot", "left",
-                                 "--robot-description", robot.string()},
-                                10s);
+  const auto r = duo::test::run(
+      {duo::test::bin("duo-bridge"), "--robot", "left", "--robot-description", robot.string()},
+      10s);
   EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_EQ(r.err, "error: " + robot.string() +
-                       ": robot.max_current: must be in (0, 3.20917] A, got 5\n");
+  EXPECT_EQ(r.err,
+            "error: " + robot.string() + ": robot.max_current: must be in (0, 3.20917] A, got 5\n");
   std::filesystem::remove(robot);
 }
 
@@ -249,13 +265,13 @@ TEST(DuoBridgeUsage, PrintConfigShowsTheEffectiveConfigAndRobotAndReadsBack) {
   // The bridge's part reads back as a --config file, the robot's as a --robot-description.
   const auto split = r.out.find("\nrobot:\n");
   ASSERT_NE(split, std::string::npos) << r.out;
-  const auto bridge = duo::config::read_text<BridgeConfig>(r.out.substr(0, split), "printed",
-                                                           "bridge");
+  const auto bridge =
+      duo::config::read_text<BridgeConfig>(r.out.substr(0, split), "printed", "bridge");
   EXPECT_EQ(bridge.port, "/dev/ttyUSB7");
   EXPECT_EQ(bridge.odom_rate, 50);
   EXPECT_EQ(bridge.cycle_rate, BridgeConfig{}.cycle_rate);
-  const auto description = duo::config::read_text<RobotDescription>(r.out.substr(split + 1),
-                                                                     "printed", "robot");
+  const auto description =
+      duo::config::read_text<RobotDescription>(r.out.substr(split + 1), "printed", "robot");
   EXPECT_EQ(description.wheel_radius, 0.05);
   EXPECT_EQ(description.right.servo_id, 2);
 }

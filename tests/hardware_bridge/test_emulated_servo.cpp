@@ -1,8 +1,8 @@
 // The emulated XM430's control table rules, without a bus.
 
-#include <numbers>
-
 #include <gtest/gtest.h>
+
+#include <numbers>
 
 #include "duo/dynamixel_emulation/emulated_servo.hpp"
 

@@ -1,9 +1,9 @@
 // Every golden vector is a test: it parses whole, its CRC holds, it re-encodes byte for byte,
 // and the builder for the instruction it shows produces exactly it.
 
-#include <functional>
-
 #include <gtest/gtest.h>
+
+#include <functional>
 
 #include "duo/hardware_bridge/crc.hpp"
 #include "duo/hardware_bridge/packet_parser.hpp"
@@ -44,8 +44,8 @@ const std::map<std::string, std::function<Bytes()>>& builders() {
       {"EM_fastsyncread_inst", [] { return make_fast_sync_read(132, 4, hex("03 07 04")); }},
       {"EM_fastsyncread_status",
        [] {
-         const FastSyncEntry e[] = {{3, kOk, u32le(166)}, {7, kOk, u32le(0x081F)},
-                                    {4, kOk, u32le(0x03FF)}};
+         const FastSyncEntry e[] = {
+             {3, kOk, u32le(166)}, {7, kOk, u32le(0x081F)}, {4, kOk, u32le(0x03FF)}};
          return make_fast_sync_status(4, e);
        }},
       {"EM_bulkread_inst",

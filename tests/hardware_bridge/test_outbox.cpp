@@ -1,8 +1,8 @@
 // The lock-free hand-over from the cycle thread to the publishing thread of duo-bridge.
 
-#include <thread>
-
 #include <gtest/gtest.h>
+
+#include <thread>
 
 #include "outbox.hpp"
 
@@ -37,7 +37,8 @@ TEST(Outbox, DeliversInOrderAcrossThreads) {
 TEST(Outbox, DropsAndCountsWhenFullInsteadOfBlocking) {
   Outbox outbox;
   std::size_t accepted = 0;
-  for (std::size_t i = 0; i < Outbox::kCapacity + 10; ++i) accepted += outbox.push(item_with_angle(1));
+  for (std::size_t i = 0; i < Outbox::kCapacity + 10; ++i)
+    accepted += outbox.push(item_with_angle(1));
   EXPECT_EQ(accepted, Outbox::kCapacity - 1);
   EXPECT_EQ(outbox.dropped(), 11u);
 }

@@ -1,8 +1,8 @@
 // The streaming parser: split reads, garbage, stray bytes, bad CRCs, bad lengths.
 
-#include <random>
-
 #include <gtest/gtest.h>
+
+#include <random>
 
 #include "duo/hardware_bridge/crc.hpp"
 #include "duo/hardware_bridge/packet_parser.hpp"

@@ -1,14 +1,14 @@
 // The XM430 wheel driver against the emulated bus on a real pty.
 
-#include <cmath>
-#include <numbers>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <numbers>
+
 #include "duo/dynamixel_emulation/emulated_bus.hpp"
-#include "duo/hardware_bridge/wheel_driver.hpp"
 #include "duo/hardware_bridge/bridge_config.hpp"  // driver_config(): the built-in robot
+#include "duo/hardware_bridge/wheel_driver.hpp"
 
 namespace duo::hardware_bridge {
 namespace {
@@ -85,7 +85,8 @@ TEST(WheelDriver, ACycleIsOneSyncWriteAndOneFastSyncReadOf72Bytes) {
   EXPECT_TRUE(rig.driver.fast_sync_read());
   const auto sent = rig.emulator.received();
   ASSERT_EQ(sent.size(), 2u);
-  EXPECT_EQ(to_hex(sent[0].packet.wire), "FF FF FD 00 FE 0D 00 83 66 00 02 00 01 00 00 02 00 00 0A 01");
+  EXPECT_EQ(to_hex(sent[0].packet.wire),
+            "FF FF FD 00 FE 0D 00 83 66 00 02 00 01 00 00 02 00 00 0A 01");
   EXPECT_EQ(to_hex(sent[1].packet.wire), "FF FF FD 00 FE 09 00 8A 7E 00 0A 00 01 02 BB 1A");
 }
 

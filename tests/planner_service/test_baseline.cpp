@@ -15,7 +15,7 @@ TEST(BaselineOffsets, FreePointsUseEquation1WithLeftAtPlus90Degrees) {
   EXPECT_DOUBLE_EQ(o.left, 0.3);
   EXPECT_DOUBLE_EQ(o.right, -0.3);
   const DuoPath p = build_baseline({c, c}, {}, BaselineOptions{});
-  EXPECT_NEAR(p.left[0].x(), 0.7, 1e-12);   // west of the centre
+  EXPECT_NEAR(p.left[0].x(), 0.7, 1e-12);  // west of the centre
   EXPECT_NEAR(p.right[0].x(), 1.3, 1e-12);
   EXPECT_NEAR(p.left[0][2], M_PI / 2, 1e-12);
 }
@@ -53,7 +53,8 @@ TEST(Baseline, WidensGraduallyAndKeepsRobotsOutOfCircles) {
     EXPECT_LE(step, o.offset_slope * 0.04 + 1e-9) << "point " << i;
   }
   for (const auto* path : {&p.left, &p.right}) {
-    for (const State& s : *path) EXPECT_GE((s.head<2>() - circle.center).norm(), circle.radius + o.circle_pad - 1e-9);
+    for (const State& s : *path)
+      EXPECT_GE((s.head<2>() - circle.center).norm(), circle.radius + o.circle_pad - 1e-9);
   }
   // At the circle the chord spans it.
   EXPECT_GE(p.left[50].y(), 0.3);

@@ -69,13 +69,14 @@ TEST(Resample, EquallySpacedWithTangentHeadingsAndFixedEnds) {
   }
   EXPECT_DOUBLE_EQ(poses.front().phi, 0.3);
   EXPECT_NEAR(poses.back().phi, 1.2, 1e-12);
-  EXPECT_NEAR(poses[5].phi, 0.0, 1e-9);            // on the first segment
-  EXPECT_NEAR(poses[15].phi, M_PI / 2, 1e-9);      // on the second
+  EXPECT_NEAR(poses[5].phi, 0.0, 1e-9);        // on the first segment
+  EXPECT_NEAR(poses[15].phi, M_PI / 2, 1e-9);  // on the second
   EXPECT_THROW(resample(line, 1, 0, 0), std::invalid_argument);
 }
 
 TEST(Centerline, VisitsEveryCircleAndKeepsClearOfObstacles) {
-  const core::Scenario s = core::load_scenario(std::string(DUO_SHARED_DIR) + "/scenarios/paper-sim.yaml");
+  const core::Scenario s =
+      core::load_scenario(std::string(DUO_SHARED_DIR) + "/scenarios/paper-sim.yaml");
   const core::DistanceField field(s.grid);
   CenterlineOptions o;
   const Centerline c = build_centerline(s, field, o);
@@ -88,19 +89,24 @@ TEST(Centerline, VisitsEveryCircleAndKeepsClearOfObstacles) {
     double nearest = 1e9;
     for (std::size_t k = 1; k < c.polyline.size(); ++k) {
       const core::Vec2 a = c.polyline[k - 1], b = c.polyline[k];
-      const double t = std::clamp((circle.center - a).dot(b - a) / std::max(1e-12, (b - a).squaredNorm()), 0.0, 1.0);
+      const double t = std::clamp(
+          (circle.center - a).dot(b - a) / std::max(1e-12, (b - a).squaredNorm()), 0.0, 1.0);
       nearest = std::min(nearest, (circle.center - (a + t * (b - a))).norm());
     }
     EXPECT_LT(nearest, o.corner_cut_max) << "circle at " << circle.center.transpose();
   }
   const auto poses = resample(c.polyline, 400, s.start_left.phi, s.goal_left.phi);
   for (const auto& p : poses) EXPECT_GE(field.distance(p.position()), o.clearance_min - 0.03);
-  EXPECT_NEAR((c.polyline.front() - 0.5 * (s.start_left.position() + s.start_right.position())).norm(), 0.0, 1e-12);
-  EXPECT_NEAR((c.polyline.back() - 0.5 * (s.goal_left.position() + s.goal_right.position())).norm(), 0.0, 1e-12);
+  EXPECT_NEAR(
+      (c.polyline.front() - 0.5 * (s.start_left.position() + s.start_right.position())).norm(), 0.0,
+      1e-12);
+  EXPECT_NEAR((c.polyline.back() - 0.5 * (s.goal_left.position() + s.goal_right.position())).norm(),
+              0.0, 1e-12);
 }
 
 TEST(Centerline, IsDeterministic) {
-  const core::Scenario s = core::load_scenario(std::string(DUO_SHARED_DIR) + "/scenarios/lab-8.yaml");
+  const core::Scenario s =
+      core::load_scenario(std::string(DUO_SHARED_DIR) + "/scenarios/lab-8.yaml");
   const core::DistanceField field(s.grid);
   CenterlineOptions o;
   o.waypoint_slack = 0.3;

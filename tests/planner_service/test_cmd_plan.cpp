@@ -16,11 +16,12 @@ std::string scenario(const std::string& name) {
 }
 
 TEST(DuoPlan, PlansOpenThreeWritesThePlanAndExitsZero) {
-  const std::filesystem::path out = std::filesystem::temp_directory_path() / "duo-plan-test-open-3.json";
+  const std::filesystem::path out =
+      std::filesystem::temp_directory_path() / "duo-plan-test-open-3.json";
   std::filesystem::remove(out);
-  const auto r = test::run({test::bin("duo"), "plan", scenario("open-3"), "--out", out.string(), "--log-level",
-                            "warn"},
-                           120s);
+  const auto r = test::run(
+      {test::bin("duo"), "plan", scenario("open-3"), "--out", out.string(), "--log-level", "warn"},
+      120s);
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("open-3: ok"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("cost total"), std::string::npos);
@@ -39,7 +40,8 @@ TEST(DuoPlan, BadInputExitsTwoWithOneLine) {
         std::vector<std::string>{"plan", scenario("open-3"), "--net-length", "0.3"},
         std::vector<std::string>{"plan", scenario("open-3"), "--N", "2"},
         std::vector<std::string>{"plan", scenario("open-3"), "--plot", "x.txt"},
-        std::vector<std::string>{"plan", std::string(DUO_SHARED_DIR) + "/scenarios/bad/misspelt-key.yaml"}}) {
+        std::vector<std::string>{
+            "plan", std::string(DUO_SHARED_DIR) + "/scenarios/bad/misspelt-key.yaml"}}) {
     std::vector<std::string> argv = {test::bin("duo")};
     argv.insert(argv.end(), args.begin(), args.end());
     const auto r = test::run(argv, 60s);

@@ -21,9 +21,11 @@ TEST(StepConstraints, ValuesAndDerivatives) {
 
 TEST(HeadingConstraint, AcceptsForwardAndBackwardRefusesSideways) {
   const double s = std::sin(0.3);
-  const RobotPath forward = {State(0, 0, 0.2), State(0.05 * std::cos(0.2), 0.05 * std::sin(0.2), 0.2)};
+  const RobotPath forward = {State(0, 0, 0.2),
+                             State(0.05 * std::cos(0.2), 0.05 * std::sin(0.2), 0.2)};
   EXPECT_LE(heading_term(forward, 0, s).value, 0.0);
-  const RobotPath backward = {State(0, 0, 0.2), State(-0.05 * std::cos(0.2), -0.05 * std::sin(0.2), 0.2)};
+  const RobotPath backward = {State(0, 0, 0.2),
+                              State(-0.05 * std::cos(0.2), -0.05 * std::sin(0.2), 0.2)};
   EXPECT_LE(heading_term(backward, 0, s).value, 0.0);
   const RobotPath sideways = {State(0, 0, 0.0), State(0.0, 0.05, 0.0)};
   EXPECT_GT(heading_term(sideways, 0, s).value, 0.0);
@@ -38,9 +40,11 @@ TEST(SeparationAndObjectConstraints, ValuesAndDerivatives) {
   const RobotPath p = {State(1.0, 2.0, 0.0)};
   const RobotPath other = {State(1.3, 2.4, 0.0)};
   EXPECT_NEAR(separation_term(p, other, 0).value, 0.5, 1e-15);
-  test::expect_derivatives_match([&](const RobotPath& q) { return separation_term(q, other, 0); }, p);
+  test::expect_derivatives_match([&](const RobotPath& q) { return separation_term(q, other, 0); },
+                                 p);
   EXPECT_NEAR(object_clearance_sq_term(p, 0, core::Vec2(1.0, 2.5)).value, 0.25, 1e-15);
-  test::expect_derivatives_match([&](const RobotPath& q) { return object_clearance_sq_term(q, 0, core::Vec2(1.2, 2.5)); }, p);
+  test::expect_derivatives_match(
+      [&](const RobotPath& q) { return object_clearance_sq_term(q, 0, core::Vec2(1.2, 2.5)); }, p);
 }
 
 TEST(CoverageConstraint, ZeroOnTheChordAndPositiveBetweenTheRobots) {
@@ -54,9 +58,12 @@ TEST(CoverageConstraint, ZeroOnTheChordAndPositiveBetweenTheRobots) {
   EXPECT_LT(coverage_value(left, right, 0, 1, outside), 0.0);  // beyond the left robot
   const RobotPath l2 = {State(0.1, 1.0, 0.3)}, r2 = {State(-0.2, -0.8, 0.1)};
   for (int part = 0; part < 3; ++part) {
-    test::expect_derivatives_match([&](const RobotPath& q) { return coverage_term(q, r2, true, 0, part, off); }, l2);
-    test::expect_derivatives_match([&](const RobotPath& q) { return coverage_term(q, l2, false, 0, part, off); }, r2);
-    EXPECT_NEAR(coverage_term(l2, r2, true, 0, part, off).value, coverage_value(l2, r2, 0, part, off), 1e-15);
+    test::expect_derivatives_match(
+        [&](const RobotPath& q) { return coverage_term(q, r2, true, 0, part, off); }, l2);
+    test::expect_derivatives_match(
+        [&](const RobotPath& q) { return coverage_term(q, l2, false, 0, part, off); }, r2);
+    EXPECT_NEAR(coverage_term(l2, r2, true, 0, part, off).value,
+                coverage_value(l2, r2, 0, part, off), 1e-15);
   }
 }
 
@@ -67,12 +74,14 @@ TEST(FieldConstraints, ClearanceAndChordFollowTheDistanceField) {
   const RobotPath p = {State(0.412, 0.533, 0.0)};
   const RobotPath other = {State(1.613, 0.487, 0.0)};
   EXPECT_NEAR(clearance_term(p, 0, field).value, field.distance(core::Vec2(0.412, 0.533)), 1e-15);
-  test::expect_derivatives_match([&](const RobotPath& q) { return clearance_term(q, 0, field); }, p, 1e-4, 1e-6);
+  test::expect_derivatives_match([&](const RobotPath& q) { return clearance_term(q, 0, field); }, p,
+                                 1e-4, 1e-6);
   const double tau = 0.37;
   const core::Vec2 s = (1 - tau) * p[0].head<2>() + tau * other[0].head<2>();
   EXPECT_NEAR(chord_clearance_term(p, other, 0, tau, field).value, field.distance(s), 1e-15);
-  test::expect_derivatives_match([&](const RobotPath& q) { return chord_clearance_term(q, other, 0, tau, field); }, p,
-                                 1e-4, 1e-6);
+  test::expect_derivatives_match(
+      [&](const RobotPath& q) { return chord_clearance_term(q, other, 0, tau, field); }, p, 1e-4,
+      1e-6);
 }
 
 }  // namespace

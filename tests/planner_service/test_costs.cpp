@@ -19,7 +19,8 @@ RobotPath random_path(int n, unsigned seed) {
   std::mt19937 rng{seed};
   std::uniform_real_distribution<double> u(-0.05, 0.05);
   RobotPath p;
-  for (int i = 0; i < n; ++i) p.emplace_back(1.0 + 0.04 * i + u(rng), 1.0 + u(rng), 0.3 * u(rng) * 10);
+  for (int i = 0; i < n; ++i)
+    p.emplace_back(1.0 + 0.04 * i + u(rng), 1.0 + u(rng), 0.3 * u(rng) * 10);
   return p;
 }
 
@@ -32,7 +33,11 @@ TEST(SmoothnessCost, IsSumOfSquaredSecondDifferences) {
 TEST(SmoothnessCost, DerivativesMatchFiniteDifferences) {
   const RobotPath p = random_path(5, 1);
   for (int i = 1; i <= 3; ++i) {
-    test::expect_derivatives_match([&](const RobotPath& q) { return smoothness_term(q, i, {110, 110, 1}); }, p);
+    test::expect_derivatives_match(
+        [&](const RobotPath& q) {
+          return smoothness_term(q, i, {110, 110, 1});
+        },
+        p);
   }
 }
 
@@ -48,9 +53,11 @@ TEST(DistanceCost, SmoothedTermIsWithinEpsilonAndDifferentiable) {
   const RobotPath p = random_path(4, 2);
   const DistanceWeights w{300, 10, 1e-3};
   for (int i = 0; i < 3; ++i) {
-    const double exact = w.t1 * (p[i + 1].head<2>() - p[i].head<2>()).norm() + w.t2 * std::abs(p[i + 1][2] - p[i][2]);
+    const double exact = w.t1 * (p[i + 1].head<2>() - p[i].head<2>()).norm() +
+                         w.t2 * std::abs(p[i + 1][2] - p[i][2]);
     EXPECT_NEAR(distance_term(p, i, w).value, exact, (w.t1 + w.t2) * w.smoothing);
-    test::expect_derivatives_match([&](const RobotPath& q) { return distance_term(q, i, w); }, p, 1e-5, 1e-7);
+    test::expect_derivatives_match([&](const RobotPath& q) { return distance_term(q, i, w); }, p,
+                                   1e-5, 1e-7);
   }
   // Standing still: finite, zero gradient.
   RobotPath still = {State(1, 1, 0), State(1, 1, 0)};
@@ -62,7 +69,8 @@ TEST(DistanceCost, SmoothedTermIsWithinEpsilonAndDifferentiable) {
 
 TEST(ObjectPotential, IsEquation6AndVanishesAtTheRim) {
   EXPECT_DOUBLE_EQ(object_potential(0.3, 0.25, 1e7).value, 0.0);
-  EXPECT_NEAR(object_potential(0.2, 0.25, 1e7).value, 0.5 * 1e7 * std::pow(1 / 0.2 - 1 / 0.25, 2), 1e-6);
+  EXPECT_NEAR(object_potential(0.2, 0.25, 1e7).value, 0.5 * 1e7 * std::pow(1 / 0.2 - 1 / 0.25, 2),
+              1e-6);
   const Scalar1 rim = object_potential(0.25 - 1e-12, 0.25, 1e7);
   EXPECT_NEAR(rim.value, 0.0, 1e-9);
   EXPECT_NEAR(rim.d1, 0.0, 1e-2);  // vs K2 / r^3 ~ 6e8 deep inside
@@ -72,7 +80,8 @@ TEST(ObjectPotential, DerivativesMatchFiniteDifferences) {
   const core::Circle c{core::Vec2(1.1, 1.05), 0.25, {0}};
   const RobotPath p = {State(1.0, 0.9, 0.0)};
   ASSERT_LT((p[0].head<2>() - c.center).norm(), c.radius);
-  test::expect_derivatives_match([&](const RobotPath& q) { return object_term(q, 0, c, 1e7); }, p, 1e-5, 1e-8);
+  test::expect_derivatives_match([&](const RobotPath& q) { return object_term(q, 0, c, 1e7); }, p,
+                                 1e-5, 1e-8);
 }
 
 ExpansionParams params(core::ExpansionCost mode) {
@@ -102,15 +111,18 @@ TEST(ExpansionCost, UShapeFollowsEquation8WithTheSignFixed) {
 }
 
 TEST(ExpansionCost, SmoothVersionIsC1AndDifferentiableEverywhere) {
-  for (auto mode : {core::ExpansionCost::kUShape, core::ExpansionCost::kFixed, core::ExpansionCost::kNone}) {
+  for (auto mode :
+       {core::ExpansionCost::kUShape, core::ExpansionCost::kFixed, core::ExpansionCost::kNone}) {
     const ExpansionCostFunction f(params(mode));
     for (double d = 0.2; d < 1.8; d += 0.0137) {
       const double h = 1e-6;
       const Scalar1 v = f.smooth(d);
       ASSERT_TRUE(std::isfinite(v.value) && std::isfinite(v.d1) && std::isfinite(v.d2)) << d;
-      EXPECT_NEAR(v.d1, (f.smooth(d + h).value - f.smooth(d - h).value) / (2 * h), 1e-4 * std::max(1.0, std::abs(v.d1)))
+      EXPECT_NEAR(v.d1, (f.smooth(d + h).value - f.smooth(d - h).value) / (2 * h),
+                  1e-4 * std::max(1.0, std::abs(v.d1)))
           << "d = " << d;
-      EXPECT_NEAR(v.d2, (f.smooth(d + h).d1 - f.smooth(d - h).d1) / (2 * h), 1e-3 * std::max(1.0, std::abs(v.d2)))
+      EXPECT_NEAR(v.d2, (f.smooth(d + h).d1 - f.smooth(d - h).d1) / (2 * h),
+                  1e-3 * std::max(1.0, std::abs(v.d2)))
           << "d = " << d;
     }
   }
@@ -131,7 +143,8 @@ TEST(ExpansionCost, TermDerivativesMatchFiniteDifferences) {
   const RobotPath other = {State(1.0, 1.0, 0.0)};
   for (double d : {0.45, 0.7, 1.1, 1.43}) {
     const RobotPath p = {State(1.0 + 0.6 * d, 1.0 + 0.8 * d, 0.2)};
-    test::expect_derivatives_match([&](const RobotPath& q) { return f.term(q, other, 0); }, p, 1e-5, 1e-7);
+    test::expect_derivatives_match([&](const RobotPath& q) { return f.term(q, other, 0); }, p, 1e-5,
+                                   1e-7);
   }
 }
 

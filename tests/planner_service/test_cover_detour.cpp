@@ -47,7 +47,8 @@ TEST(CoverDetour, TheChordPassesOverTheCircleAndBothRobotsComeBack) {
   ASSERT_GT(p.left.size(), before.left.size());
   const std::size_t tip = d.tips[0];
   // At the tip the chord runs through the centre, the left robot still on the left.
-  EXPECT_LT(distance_to_segment(circles[0].center, p.left[tip].head<2>(), p.right[tip].head<2>()), 1e-3);
+  EXPECT_LT(distance_to_segment(circles[0].center, p.left[tip].head<2>(), p.right[tip].head<2>()),
+            1e-3);
   const double sep = (p.left[tip].head<2>() - p.right[tip].head<2>()).norm();
   EXPECT_GE(sep, 0.45 - 1e-9);
   EXPECT_LE(sep, 1.42 + 1e-9);

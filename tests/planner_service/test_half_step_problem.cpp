@@ -49,7 +49,8 @@ struct Fixture : ::testing::Test {
 TEST_F(Fixture, ObjectiveGradientMatchesFiniteDifferences) {
   const DuoPath p = through_doorway(40);
   const HalfStepSettings s = settings();
-  HalfStepProblem problem(p.left, p.right, true, s, assign_coverage(p.left, p.right, scenario.circles, 1.5));
+  HalfStepProblem problem(p.left, p.right, true, s,
+                          assign_coverage(p.left, p.right, scenario.circles, 1.5));
   const int n = problem.num_variables();
   std::vector<double> x(n), g(n);
   problem.get_variables(x.data());

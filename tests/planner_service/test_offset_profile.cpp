@@ -53,10 +53,12 @@ TEST(OffsetProfile, SpansACircleAtItsClosestApproachAndStaysOutOfIt) {
   EXPECT_LT(p->right[at], 0.2);
   const DuoPath d = place_robots(line, {circle}, *p, 0.0, 0.0, 0.0, 0.0);
   for (const RobotPath* path : {&d.left, &d.right}) {
-    for (const State& s : *path) EXPECT_GE((s.head<2>() - circle.center).norm(), circle.radius - 1e-9);
+    for (const State& s : *path)
+      EXPECT_GE((s.head<2>() - circle.center).norm(), circle.radius - 1e-9);
   }
   // The duo widens before the circle and narrows after it, not in one step.
-  for (std::size_t i = 1; i < line.size(); ++i) EXPECT_LE(std::abs(p->left[i] - p->left[i - 1]), 0.02) << i;
+  for (std::size_t i = 1; i < line.size(); ++i)
+    EXPECT_LE(std::abs(p->left[i] - p->left[i - 1]), 0.02) << i;
   // Back to Eq. 1 well away from it.
   EXPECT_NEAR(p->left[30], 0.3, 1e-9);
   EXPECT_NEAR(p->left[480], 0.3, 1e-9);
@@ -93,8 +95,8 @@ TEST(OffsetProfile, ACircleThatCannotBeSpannedIsReportedNotForced) {
 TEST(OffsetProfile, WhereTheDuoCannotFitSideBySideTheProfileIsRelaxedAndSaysSo) {
   const auto line = straight_east();
   // A corridor 0.6 m wide around the line: two robots 0.45 m apart need 0.45 + 2 x 0.21.
-  const core::DistanceField field = room({{core::Vec2(2.0, 0.0), core::Vec2(4.0, 1.7)},
-                                          {core::Vec2(2.0, 2.3), core::Vec2(4.0, 4.0)}});
+  const core::DistanceField field = room(
+      {{core::Vec2(2.0, 0.0), core::Vec2(4.0, 1.7)}, {core::Vec2(2.0, 2.3), core::Vec2(4.0, 4.0)}});
   const auto p = plan_offsets(line, field, {}, options());
   ASSERT_TRUE(p.has_value());
   EXPECT_GT(p->relaxed_spots, 0);
@@ -120,8 +122,8 @@ TEST(HeadingsFromMotion, ForwardsAlongTheTangentAndBacksUpThroughACusp) {
   for (int i = 1; i <= 20; ++i) p.emplace_back(0.5 - 0.01 * i, 0.0, 0.0);
   for (int i = 1; i <= 30; ++i) p.emplace_back(0.3, 0.01 * i, 0.0);
   set_headings_from_motion(p, 0.0, std::numbers::pi / 2, 0.0);
-  EXPECT_NEAR(p[10][2], 0.0, 1e-9);   // forwards east
-  EXPECT_NEAR(p[60][2], 0.0, 1e-9);   // backing up west still faces east
+  EXPECT_NEAR(p[10][2], 0.0, 1e-9);  // forwards east
+  EXPECT_NEAR(p[60][2], 0.0, 1e-9);  // backing up west still faces east
   // Then it faces north (forwards) or south (backwards): the end heading decides, north.
   EXPECT_NEAR(p[90][2], std::numbers::pi / 2, 1e-9);
 }

@@ -1,9 +1,9 @@
 // PlanTask_Response.error_code: every code's string (the contract of PlanTask.idl) and back.
 
+#include <gtest/gtest.h>
+
 #include <string_view>
 #include <utility>
-
-#include <gtest/gtest.h>
 
 #include "duo/planner_service/error_code.hpp"
 
@@ -12,9 +12,12 @@ namespace {
 
 TEST(PlanTaskErrorCode, EveryCodeRoundTripsThroughItsString) {
   const std::pair<ErrorCode, std::string_view> expected[] = {
-      {ErrorCode::kBadRequest, "bad_request"},       {ErrorCode::kBusy, "busy"},
-      {ErrorCode::kCancelled, "cancelled"},          {ErrorCode::kShuttingDown, "shutting_down"},
-      {ErrorCode::kPlanningFailed, "planning_failed"}, {ErrorCode::kInternal, "internal"}};
+      {ErrorCode::kBadRequest, "bad_request"},
+      {ErrorCode::kBusy, "busy"},
+      {ErrorCode::kCancelled, "cancelled"},
+      {ErrorCode::kShuttingDown, "shutting_down"},
+      {ErrorCode::kPlanningFailed, "planning_failed"},
+      {ErrorCode::kInternal, "internal"}};
   for (const auto& [code, name] : expected) {
     EXPECT_EQ(to_string(code), name);
     EXPECT_EQ(parse_error_code(name), code) << name;

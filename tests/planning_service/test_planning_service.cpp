@@ -60,9 +60,9 @@ class PlanningService : public ::testing::Test {
   void start(int workers = 2, int queue = 4) {
     config_ = "/tmp/duo-planner-test-" + std::to_string(domain_.id()) + ".yaml";
     std::ofstream(config_) << "workers: " << workers << "\nqueue_limit: " << queue << "\n";
-    service_ = std::make_unique<duo::test::Process>(std::vector<std::string>{
-        duo::test::bin("duo-planner"), "--domain", std::to_string(domain_.id()), "--config",
-        config_});
+    service_ = std::make_unique<duo::test::Process>(
+        std::vector<std::string>{duo::test::bin("duo-planner"), "--domain",
+                                 std::to_string(domain_.id()), "--config", config_});
   }
   void TearDown() override {
     if (service_) {
@@ -242,10 +242,10 @@ TEST_F(PlanningService, DuoPlanRemoteWritesTheSamePlanFileAsALocalPlan) {
   const std::string d = std::to_string(domain_.id());
   const std::string remote = "/tmp/duo-remote-" + d + ".json";
   const std::string local = "/tmp/duo-local-" + d + ".json";
-  const auto r = duo::test::run({duo::test::bin("duo"), "plan", scenario_path("open-3"), "--N",
-                                 "120", "--remote", "--timeout", "120", "--out", remote,
-                                 "--domain", d},
-                                180s);
+  const auto r =
+      duo::test::run({duo::test::bin("duo"), "plan", scenario_path("open-3"), "--N", "120",
+                      "--remote", "--timeout", "120", "--out", remote, "--domain", d},
+                     180s);
   const auto l = duo::test::run(
       {duo::test::bin("duo"), "plan", scenario_path("open-3"), "--N", "120", "--out", local}, 180s);
   EXPECT_EQ(r.exit_code, l.exit_code) << r.err;
@@ -258,8 +258,8 @@ TEST_F(PlanningService, DuoPlanRemoteWritesTheSamePlanFileAsALocalPlan) {
 TEST_F(PlanningService, ServiceListAndCall) {
   start();
   const std::string d = std::to_string(domain_.id());
-  const auto list = duo::test::run(
-      {duo::test::bin("duo"), "service", "list", "--wait", "3", "--domain", d}, 30s);
+  const auto list =
+      duo::test::run({duo::test::bin("duo"), "service", "list", "--wait", "3", "--domain", d}, 30s);
   EXPECT_EQ(list.exit_code, 0) << list.err;
   EXPECT_NE(list.out.find("/duo/plan  [duo_msgs/srv/PlanTask]  served by /duo/planner"),
             std::string::npos)
@@ -274,13 +274,15 @@ TEST_F(PlanningService, ServiceListAndCall) {
 TEST_F(PlanningService, CtrlCOnDuoPlanRemoteCancelsTheRequestOnTheServer) {
   start(1, 0);
   const std::string d = std::to_string(domain_.id());
-  duo::test::Process plan({duo::test::bin("duo"), "plan", scenario_path("paper-sim"), "--remote",
-                           "--domain", d});
+  duo::test::Process plan(
+      {duo::test::bin("duo"), "plan", scenario_path("paper-sim"), "--remote", "--domain", d});
   ASSERT_TRUE(duo::test::wait_until(
-      [&] { return plan.err().find("remote optimize") != std::string::npos ||
-                   plan.err().find("remote centerline") != std::string::npos ||
-                   plan.err().find("remote baseline") != std::string::npos ||
-                   plan.err().find("remote net_search") != std::string::npos; },
+      [&] {
+        return plan.err().find("remote optimize") != std::string::npos ||
+               plan.err().find("remote centerline") != std::string::npos ||
+               plan.err().find("remote baseline") != std::string::npos ||
+               plan.err().find("remote net_search") != std::string::npos;
+      },
       60s))
       << plan.err();
   plan.signal(SIGINT);
@@ -293,9 +295,8 @@ TEST_F(PlanningService, CtrlCOnDuoPlanRemoteCancelsTheRequestOnTheServer) {
 
 TEST(PlanningServiceClient, DuoPlanRemoteWithNoServiceExitsTwoNamingTheDomain) {
   duo::test::DomainLease domain;
-  const auto r = duo::test::run({duo::test::bin("duo"), "plan", scenario_path("open-3"),
-                                 "--remote", "--timeout", "1.5", "--domain",
-                                 std::to_string(domain.id())},
+  const auto r = duo::test::run({duo::test::bin("duo"), "plan", scenario_path("open-3"), "--remote",
+                                 "--timeout", "1.5", "--domain", std::to_string(domain.id())},
                                 30s);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("domain " + std::to_string(domain.id())), std::string::npos) << r.err;

@@ -29,8 +29,8 @@ void expect_refused(const duo_msgs::srv::PlanTask_Request& r, const std::string&
 
 TEST(RequestCodec, RoundTripGivesTheSameScenario) {
   for (const char* name : {"lab-8", "mapped-5", "corridor-6", "open-3", "paper-sim"}) {
-    const auto s = duo::core::load_scenario(std::string(DUO_SOURCE_DIR) + "/scenarios/" + name +
-                                            ".yaml");
+    const auto s =
+        duo::core::load_scenario(std::string(DUO_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
     const auto d = decode_request(encode_request(s, "id-1"), {});
     EXPECT_EQ(d.name, s.name);
     EXPECT_EQ(d.grid.width(), s.grid.width());

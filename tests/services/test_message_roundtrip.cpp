@@ -1,7 +1,6 @@
 // Every message type crosses DDS with all its fields intact, under the exact ROS 2 type name.
-#include <gtest/gtest.h>
-
 #include <fastdds/rtps/common/SerializedPayload.h>
+#include <gtest/gtest.h>
 
 #include "duo/msgs/typesupport.hpp"
 #include "duo/services/node.hpp"

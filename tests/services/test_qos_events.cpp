@@ -1,7 +1,6 @@
 // QoS trouble is never silent: an incompatible pair and a missed deadline log warnings that
 // name the topic, the peer and the policy.
 #include <gtest/gtest.h>
-
 #include <spdlog/sinks/ringbuffer_sink.h>
 
 #include "duo/common/log.hpp"
@@ -41,13 +40,13 @@ TEST_F(QosEvents, BestEffortWriterAndReliableReaderWarnNamingTopicPeerAndPolicy)
   Node writer_node("talker", "/duo/left", domain.id());
   Node reader_node("listener", "/duo/left", domain.id());
   auto pub = writer_node.create_publisher<duo_msgs::msg::WheelTorque>("wheel_torque",
-                                                                     QosProfile::sensor());
+                                                                      QosProfile::sensor());
   auto sub = reader_node.create_subscription<duo_msgs::msg::WheelTorque>("wheel_torque",
-                                                                        QosProfile::reliable());
+                                                                         QosProfile::reliable());
   EXPECT_TRUE(duo::test::wait_until(
       [&] {
-        return logged({"incompatible QoS", "rt/duo/left/wheel_torque", "reliability",
-                       "/duo/left/talker"});
+        return logged(
+            {"incompatible QoS", "rt/duo/left/wheel_torque", "reliability", "/duo/left/talker"});
       },
       10s))
       << "no warning naming topic, policy and the writer's node";
@@ -57,14 +56,17 @@ TEST_F(QosEvents, BestEffortWriterAndReliableReaderWarnNamingTopicPeerAndPolicy)
 TEST_F(QosEvents, MissedDeadlineWarnsNamingTheTopic) {
   duo::test::DomainLease domain;
   Node node("watcher", "/duo", domain.id());
-  auto pub = node.create_publisher<duo_msgs::msg::Stop>(
-      "heartbeat", QosProfile::reliable().with_deadline(50ms));
+  auto pub = node.create_publisher<duo_msgs::msg::Stop>("heartbeat",
+                                                        QosProfile::reliable().with_deadline(50ms));
   auto sub = node.create_subscription<duo_msgs::msg::Stop>(
       "heartbeat", QosProfile::reliable().with_deadline(50ms));
   ASSERT_TRUE(pub->wait_for_subscribers(1, 5s));
   pub->publish(duo_msgs::msg::Stop{});  // one sample, then silence: the deadline passes
   EXPECT_TRUE(duo::test::wait_until(
-      [&] { return logged({"deadline missed", "rt/duo/heartbeat"}); }, 5s));
+      [&] {
+        return logged({"deadline missed", "rt/duo/heartbeat"});
+      },
+      5s));
 }
 
 TEST(QosProfiles, NamedProfilesMatchTheTopicTable) {

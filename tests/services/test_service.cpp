@@ -117,8 +117,8 @@ TEST(Service, ServerThatNeverRepliesTimesOut) {
 TEST(Service, ServerKilledMidCallGivesTheClientAnErrorNotAHang) {
   duo::test::DomainLease domain;
   // A real server process that takes requests and never answers them.
-  duo::test::Process server({std::string(DUO_TEST_BIN_DIR) + "/services_silent_server",
-                             "--domain", std::to_string(domain.id())});
+  duo::test::Process server({std::string(DUO_TEST_BIN_DIR) + "/services_silent_server", "--domain",
+                             std::to_string(domain.id())});
   Node client_node("operator", "/", domain.id());
   auto client = client_node.create_client<Request, Response>("/duo/plan");
   ASSERT_TRUE(client->wait_for_service(10s)) << server.err();

@@ -33,10 +33,11 @@ TEST(TwoProcesses, TheDeploymentDdsProfileLoadsAndTalks) {
   duo::test::DomainLease domain;
   const std::string d = std::to_string(domain.id());
   const std::map<std::string, std::string> env = {
-      {"FASTRTPS_DEFAULT_PROFILES_FILE", std::string(DUO_SOURCE_DIR) + "/deploy/dds/fastdds-profile.xml"}};
-  duo::test::Process listener({duo::test::bin("duo-example-listener"), "--domain", d, "--count",
-                               "20", "--timeout", "30"},
-                              env);
+      {"FASTRTPS_DEFAULT_PROFILES_FILE",
+       std::string(DUO_SOURCE_DIR) + "/deploy/dds/fastdds-profile.xml"}};
+  duo::test::Process listener(
+      {duo::test::bin("duo-example-listener"), "--domain", d, "--count", "20", "--timeout", "30"},
+      env);
   duo::test::Process talker(
       {duo::test::bin("duo-example-talker"), "--domain", d, "--count", "20", "--rate", "200"}, env);
   EXPECT_EQ(listener.wait(40s), std::optional<int>(0)) << listener.err();
@@ -56,8 +57,8 @@ TEST(TwoProcesses, ProgramsAnswerHelpAndVersionAndRefuseBadDomains) {
     auto bad = duo::test::run({duo::test::bin(prog), "--domain", "999"}, 10s);
     EXPECT_EQ(bad.exit_code, 2);
     EXPECT_NE(bad.err.find("--domain"), std::string::npos) << bad.err;
-    auto env = duo::test::run({duo::test::bin(prog), "--count", "1"}, 10s,
-                              {{"DUO_DOMAIN_ID", "banana"}});
+    auto env =
+        duo::test::run({duo::test::bin(prog), "--count", "1"}, 10s, {{"DUO_DOMAIN_ID", "banana"}});
     EXPECT_EQ(env.exit_code, 2);
     EXPECT_NE(env.err.find("DUO_DOMAIN_ID"), std::string::npos) << env.err;
   }
@@ -97,10 +98,9 @@ class NotifySocket {
 TEST(Lifecycle, NotifiesSystemdAndStopsCleanlyOnSigterm) {
   duo::test::DomainLease domain;
   NotifySocket notify;
-  duo::test::Process talker(
-      {duo::test::bin("duo-example-talker"), "--domain", std::to_string(domain.id()), "--count",
-       "0"},
-      {{"NOTIFY_SOCKET", notify.path()}});
+  duo::test::Process talker({duo::test::bin("duo-example-talker"), "--domain",
+                             std::to_string(domain.id()), "--count", "0"},
+                            {{"NOTIFY_SOCKET", notify.path()}});
   ASSERT_TRUE(duo::test::wait_until(
       [&] { return notify.drain().find("READY=1") != std::string::npos; }, 10s))
       << talker.err();

@@ -51,8 +51,7 @@ TEST(BridgeOnSimTest, AFixedTorqueMovesTheRobotAsTheDynamicsPredict) {
                  << " missing): the hardware bridge program is needed for this test";
   }
   test::DomainLease domain;
-  const fs::path dir = fs::temp_directory_path() /
-                       ("duo-sim-bridge-" + std::to_string(::getpid()));
+  const fs::path dir = fs::temp_directory_path() / ("duo-sim-bridge-" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   std::ofstream(dir / "scenario.yaml") << kScenario;
@@ -75,8 +74,7 @@ TEST(BridgeOnSimTest, AFixedTorqueMovesTheRobotAsTheDynamicsPredict) {
   ASSERT_TRUE(test::wait_until([&] { return sim.out().find("ready") != std::string::npos; }, 20s))
       << sim.err();
   test::Process bridge({test::bin("duo-bridge"), "--robot", "left", "--port",
-                        (dir / "pty" / "left").string(), "--domain",
-                        std::to_string(domain.id())});
+                        (dir / "pty" / "left").string(), "--domain", std::to_string(domain.id())});
   ASSERT_TRUE(torque_pub->wait_for_subscribers(1, 20s)) << bridge.err();
 
   // A torque the servos can represent exactly (a whole number of Goal Current units), so the

@@ -3,8 +3,8 @@
 
 #include <gtest/gtest.h>
 
-#include <csignal>
 #include <cmath>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
@@ -30,8 +30,8 @@ const fs::path kShared = DUO_SHARED_DIR;
 const fs::path kLab8 = fs::path(DUO_SOURCE_DIR) / "scenarios" / "lab-8.yaml";
 
 fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() /
-                       ("duo-sim-test-" + std::to_string(::getpid()) + "-" + name);
+  const fs::path dir =
+      fs::temp_directory_path() / ("duo-sim-test-" + std::to_string(::getpid()) + "-" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -71,12 +71,15 @@ TEST(DuoSimProgramTest, AnAutoNetNeedsTheNetLength) {
 }
 
 TEST(DuoSimProgramTest, RefusesBadOptionsWithExitTwo) {
-  for (const std::vector<std::string>& extra :
-       {std::vector<std::string>{"--speed", "fast"}, {"--speed", "0"}, {"--net-length", "0.1"},
-        {"--net-length", "-1"}, {"--duration", "nope"}, {"--no-such-option"},
-        {"--trace", "/nonexistent-dir/trace.jsonl"}}) {
+  for (const std::vector<std::string>& extra : {std::vector<std::string>{"--speed", "fast"},
+                                                {"--speed", "0"},
+                                                {"--net-length", "0.1"},
+                                                {"--net-length", "-1"},
+                                                {"--duration", "nope"},
+                                                {"--no-such-option"},
+                                                {"--trace", "/nonexistent-dir/trace.jsonl"}}) {
     std::vector<std::string> argv{test::bin("duo-sim"), kLab8.string(), "--net-length", "1.45",
-                                  "--duration", "0.01"};
+                                  "--duration",         "0.01"};
     argv.insert(argv.end(), extra.begin(), extra.end());
     const auto r = test::run(argv, 20s);
     EXPECT_EQ(r.exit_code, 2) << extra[0] << " " << (extra.size() > 1 ? extra[1] : "") << "\n"
@@ -169,10 +172,10 @@ TEST(DuoSimProgramTest, StopsCleanlyOnSigtermAndRemovesItsPtyLinks) {
 
 TEST(DuoSimProgramTest, WritesTheTraceAtFiftyHertzOfSimulatedTime) {
   const fs::path dir = scratch("trace");
-  const auto r = test::run({test::bin("duo-sim"), kLab8.string(), "--net-length", "1.45",
-                            "--duration", "1.0", "--speed", "max", "--trace",
-                            (dir / "trace.jsonl").string()},
-                           30s);
+  const auto r =
+      test::run({test::bin("duo-sim"), kLab8.string(), "--net-length", "1.45", "--duration", "1.0",
+                 "--speed", "max", "--trace", (dir / "trace.jsonl").string()},
+                30s);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::ifstream in(dir / "trace.jsonl");
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -210,7 +213,8 @@ TEST(DuoSimProgramTest, PublishesGroundTruthPosesAndObjects) {
       << "left poses " << stamps.size() << ", right pose " << right->latest().has_value()
       << ", objects " << objects->latest().has_value() << "; publishers matched: left "
       << left->publisher_count() << " right " << right->publisher_count() << " objects "
-      << objects->publisher_count() << "\nduo-sim stdout:\n" << sim.out() << "\nstderr:\n"
+      << objects->publisher_count() << "\nduo-sim stdout:\n"
+      << sim.out() << "\nstderr:\n"
       << sim.err();
   const auto l = *left->latest();
   const auto r = *right->latest();

@@ -20,7 +20,7 @@ TEST(NetLayoutTest, FoldsAnEvenChainBehindTheAnchors) {
   const auto p = lay_out_net(a, b, core::Vec2(-1, 0), 14, 0.1);
   expect_chain(p, a, b, 14, 0.1);
   for (const auto& q : p) {
-    EXPECT_LE(q.x(), 1e-12);       // behind (backward is -x)
+    EXPECT_LE(q.x(), 1e-12);         // behind (backward is -x)
     EXPECT_GE(q.x(), -0.1 - 1e-12);  // within one link
   }
 }

@@ -71,7 +71,7 @@ class RunningSimulation {
 struct Driver {
   explicit Driver(const std::string& port)
       : bus(std::make_unique<hb::SerialPort>(port, 1'000'000), 50ms),  // timing is not under test
-        wheels(bus, hb::driver_config({}, {})) {  // the built-in robot
+        wheels(bus, hb::driver_config({}, {})) {                       // the built-in robot
     wheels.initialize();
   }
   hb::DynamixelBus bus;
@@ -135,8 +135,8 @@ TEST(ServoLinkTest, NoGoalCurrentNoTorque) {
 }
 
 TEST(ServoLinkTest, PtyLinksExistWhileRunningAndAreRemovedAfter) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("duo-sim-links-" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("duo-sim-links-" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   SimulationOptions options;
   options.pty_dir = dir;

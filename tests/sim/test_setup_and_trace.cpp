@@ -5,7 +5,6 @@
 
 #include <filesystem>
 #include <fstream>
-
 #include <nlohmann/json.hpp>
 
 #include "duo/core/scenario.hpp"
@@ -76,8 +75,8 @@ TEST(SimulationOptionsTest, ValidateNamesTheBadField) {
 
 TEST(TraceTest, HeaderAndSamplesReadBackWithEveryBody) {
   const core::Scenario s = scenario_with_masses();
-  const fs::path file = fs::temp_directory_path() /
-                        ("duo-sim-trace-" + std::to_string(::getpid()) + ".jsonl");
+  const fs::path file =
+      fs::temp_directory_path() / ("duo-sim-trace-" + std::to_string(::getpid()) + ".jsonl");
   {
     SimulationOptions options;
     options.servos = false;

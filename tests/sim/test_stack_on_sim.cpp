@@ -22,8 +22,8 @@ namespace {
 using namespace std::chrono_literals;
 namespace fs = std::filesystem;
 
-std::vector<duo_msgs::msg::TrajectoryPoint> straight(double x0, double y, double length,
-                                                     int points, double step_time) {
+std::vector<duo_msgs::msg::TrajectoryPoint> straight(double x0, double y, double length, int points,
+                                                     double step_time) {
   std::vector<duo_msgs::msg::TrajectoryPoint> out;
   for (int i = 0; i < points; ++i) {
     duo_msgs::msg::TrajectoryPoint p;
@@ -73,9 +73,9 @@ TEST(StackOnSimTest, BothControllersTrackAStraightPlanThroughBridgesAndServos) {
       << sim.err();
   std::vector<std::unique_ptr<test::Process>> stack;
   for (const char* robot : {"left", "right"}) {
-    stack.push_back(std::make_unique<test::Process>(std::vector<std::string>{
-        test::bin("duo-bridge"), "--robot", robot, "--port", (dir / "pty" / robot).string(),
-        "--domain", dom}));
+    stack.push_back(std::make_unique<test::Process>(
+        std::vector<std::string>{test::bin("duo-bridge"), "--robot", robot, "--port",
+                                 (dir / "pty" / robot).string(), "--domain", dom}));
     stack.push_back(std::make_unique<test::Process>(
         std::vector<std::string>{test::bin("duo-controller"), "--robot", robot, "--domain", dom}));
   }
@@ -95,7 +95,8 @@ TEST(StackOnSimTest, BothControllersTrackAStraightPlanThroughBridgesAndServos) {
   plan.scenario("lab-8");
   plan.left_robot("left");
   plan.right_robot("right");
-  plan.start_time() = services::stamp_from_seconds(services::to_seconds(services::now_stamp()) + 2.0);
+  plan.start_time() =
+      services::stamp_from_seconds(services::to_seconds(services::now_stamp()) + 2.0);
   plan.step_time(step_time);
   plan.net_length(1.45);
   plan.d_min(0.42);

@@ -54,8 +54,8 @@ TEST_F(WorldMotionTest, OppositeTorquesSpinInPlaceAtTheModelsRate) {
   const SimRobot& rp = world.sim_robot();
   const double R = rp.wheel_separation / 2;
   // J dw/dt = 2 R tau / r - R C_rr m g, J about the axle midpoint (Eq. 13's M33).
-  const double alpha = (2 * R * tau / rp.wheel_radius - R * rp.rolling_resistance * rp.mass * kG) /
-                       rp.inertia;
+  const double alpha =
+      (2 * R * tau / rp.wheel_radius - R * rp.rolling_resistance * rp.mass * kG) / rp.inertia;
   ASSERT_GT(alpha, 0.0);
   EXPECT_NEAR(s.omega, alpha * 1.0, 0.02 * alpha);
   EXPECT_NEAR(s.pose.phi, 0.5 * alpha, 0.02 * 0.5 * alpha);

@@ -46,7 +46,8 @@ TEST(WorldNetTest, NeverStretchesBeyondItsLengthWhenTheRobotsPullApart) {
   double max_gap = 0.0;
   for (int i = 0; i < 3000; ++i) {
     world.step();
-    max_anchor = std::max(max_anchor, (world.anchor(Side::kLeft) - world.anchor(Side::kRight)).norm());
+    max_anchor =
+        std::max(max_anchor, (world.anchor(Side::kLeft) - world.anchor(Side::kRight)).norm());
     const auto points = world.net_points();
     for (std::size_t k = 1; k < points.size(); ++k) {
       max_gap = std::max(max_gap, (points[k] - points[k - 1]).norm() - world.net_link_length());

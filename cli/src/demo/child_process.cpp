@@ -54,7 +54,8 @@ ChildProcess::ChildProcess(std::string name, std::vector<std::string> argv,
   // O_APPEND keeps the lines of stdout and stderr whole when both write to the one file.
   const int log_fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_APPEND | O_CLOEXEC, 0644);
   if (log_fd < 0) {
-    throw std::runtime_error(name_ + ": cannot open log " + log.string() + ": " + std::strerror(errno));
+    throw std::runtime_error(name_ + ": cannot open log " + log.string() + ": " +
+                             std::strerror(errno));
   }
   int out_pipe[2] = {-1, -1};
   if (on_stdout_line && ::pipe2(out_pipe, O_CLOEXEC) != 0) {

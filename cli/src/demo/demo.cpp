@@ -1,17 +1,17 @@
 #include "demo.hpp"
 
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
 #include <cmath>
 #include <filesystem>
 #include <iostream>
 
-#include <fmt/format.h>
-#include <fmt/ranges.h>
-
+#include "duo/common/app.hpp"
+#include "duo/common/log.hpp"
 #include "duo/core/plot.hpp"
 #include "duo/core/scenario.hpp"
 #include "duo/planner_service/remote_client.hpp"
-#include "duo/common/app.hpp"
-#include "duo/common/log.hpp"
 #include "duo/services/time.hpp"
 #include "environment.hpp"
 #include "mission.hpp"
@@ -34,8 +34,9 @@ void DemoOptions::validate() const {
     used = 0;
   }
   if (used != speed.size() || v != 1.0) {
-    throw std::invalid_argument("--speed: only 1 (real time) is supported, got '" + speed +
-                                "': the bridges and controllers run on the wall clock (no /clock topic)");
+    throw std::invalid_argument(
+        "--speed: only 1 (real time) is supported, got '" + speed +
+        "': the bridges and controllers run on the wall clock (no /clock topic)");
   }
   if (out.empty()) throw std::invalid_argument("--out: empty directory name");
 }
@@ -67,16 +68,19 @@ void analyse_trace(const Stack& stack, const core::Scenario& scenario, const cor
   const auto r = tracking_error(trace, false, plan.right, offset, end);
   report.left = {l.rms_m, l.max_m};
   report.right = {r.rms_m, r.max_m};
-  report.objects_delivered =
-      delivered_objects(trace.final_objects, scenario.goal_left, scenario.goal_right, plan.net_length);
+  report.objects_delivered = delivered_objects(trace.final_objects, scenario.goal_left,
+                                               scenario.goal_right, plan.net_length);
   const auto& last = trace.samples.back();
   const double left_off = (last.left.position() - scenario.goal_left.position()).norm();
   const double right_off = (last.right.position() - scenario.goal_right.position()).norm();
-  if (left_off > 0.10) report.failures.push_back(fmt::format("left ended {:.3f} m from its goal", left_off));
-  if (right_off > 0.10) report.failures.push_back(fmt::format("right ended {:.3f} m from its goal", right_off));
+  if (left_off > 0.10)
+    report.failures.push_back(fmt::format("left ended {:.3f} m from its goal", left_off));
+  if (right_off > 0.10)
+    report.failures.push_back(fmt::format("right ended {:.3f} m from its goal", right_off));
   try {
     core::PlotOptions po;
-    po.title = fmt::format("{} - executed ({}), net {:.2f} m", scenario.name, report.controller, plan.net_length);
+    po.title = fmt::format("{} - executed ({}), net {:.2f} m", scenario.name, report.controller,
+                           plan.net_length);
     const core::Plan executed = executed_plan(trace, plan, offset, end);
     if (executed.left.size() >= 2) core::plot_plan(scenario, &executed, out / "executed.png", po);
   } catch (const core::PlotError& e) {
@@ -86,7 +90,8 @@ void analyse_trace(const Stack& stack, const core::Scenario& scenario, const cor
 
 void judge(DemoReport& report) {
   if (report.objects_delivered < report.objects_total) {
-    report.failures.push_back(fmt::format("{} of {} objects delivered", report.objects_delivered, report.objects_total));
+    report.failures.push_back(
+        fmt::format("{} of {} objects delivered", report.objects_delivered, report.objects_total));
   }
   if (report.robot_robot > 0 || report.robot_obstacle > 0) {
     report.failures.push_back(fmt::format("collisions: {} robot-robot, {} robot-obstacle",
@@ -101,8 +106,9 @@ int finish(Stack& stack, DemoReport& report, const fs::path& out) {
   auto log = log::get("demo");
   if (!report.failures.empty()) log->error("not a success: {}", fmt::join(report.failures, "; "));
   std::cout << fmt::format("{}: {}, {}/{} objects delivered, tracking rms {:.3f}/{:.3f} m\n",
-                           report.scenario, report.success ? "success" : "failed", report.objects_delivered,
-                           report.objects_total, report.left.rms_m, report.right.rms_m);
+                           report.scenario, report.success ? "success" : "failed",
+                           report.objects_delivered, report.objects_total, report.left.rms_m,
+                           report.right.rms_m);
   std::cout << "report: " << (out / "report.json").string() << "\n";
   return report.success ? app::kExitOk : app::kExitFailed;
 }
@@ -125,7 +131,9 @@ int run_demo(const DemoOptions& options) {
   const fs::path out(options.out);
   std::error_code ec;
   fs::create_directories(out / "logs", ec);
-  if (ec) throw std::invalid_argument("--out: cannot create " + (out / "logs").string() + ": " + ec.message());
+  if (ec)
+    throw std::invalid_argument("--out: cannot create " + (out / "logs").string() + ": " +
+                                ec.message());
 
   std::optional<DomainClaim> claim;
   if (!options.domain) claim.emplace();

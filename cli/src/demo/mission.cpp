@@ -1,15 +1,15 @@
 #include "mission.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <chrono>
 #include <memory>
 #include <utility>
 
-#include <fmt/format.h>
-
-#include "duo/planner_service/remote_client.hpp"
 #include "duo/common/app.hpp"
 #include "duo/common/log.hpp"
+#include "duo/planner_service/remote_client.hpp"
 #include "duo/services/time.hpp"
 
 namespace duo::cli::demo {
@@ -19,8 +19,8 @@ using namespace std::chrono_literals;
 
 double wall_now() { return services::to_seconds(services::now_stamp()); }
 
-using hardware_bridge::BridgeState;
 using controller::AgentState;
+using hardware_bridge::BridgeState;
 
 bool is_bridge_fault(std::optional<BridgeState> s) {
   return s == BridgeState::kFault || s == BridgeState::kDisconnected || s == BridgeState::kStopped;
@@ -107,7 +107,8 @@ core::Plan Mission::plan(const core::Scenario& scenario) {
     const auto now = std::chrono::steady_clock::now();
     if (p.stage == last->first && now - last->second < 1s) return;
     *last = {p.stage, now};
-    log->info("planning {}: iteration {}, cost {:.1f}, {:.1f} s", p.stage, p.iteration, p.cost, p.elapsed_s);
+    log->info("planning {}: iteration {}, cost {:.1f}, {:.1f} s", p.stage, p.iteration, p.cost,
+              p.elapsed_s);
   };
   o.should_cancel = [] { return app::shutdown_requested(); };
   try {
@@ -117,7 +118,8 @@ core::Plan Mission::plan(const core::Scenario& scenario) {
       p.message = "interrupted while planning";
     }
     log->info("plan {}{}: net {:.3f} m, N = {}, {:.1f} s", core::to_string(p.status),
-              p.message.empty() ? "" : " (" + p.message + ")", p.net_length, p.left.size(), p.timing.total);
+              p.message.empty() ? "" : " (" + p.message + ")", p.net_length, p.left.size(),
+              p.timing.total);
     return p;
   } catch (const planner_service::NoService& e) {
     failed.message = e.what();
@@ -125,9 +127,10 @@ core::Plan Mission::plan(const core::Scenario& scenario) {
   }
 }
 
-std::string Mission::wait_for(const std::function<bool(const MonitorSnapshot&)>& ready, double timeout_s,
-                              const std::string& what) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(static_cast<long>(timeout_s * 1000));
+std::string Mission::wait_for(const std::function<bool(const MonitorSnapshot&)>& ready,
+                              double timeout_s, const std::string& what) {
+  const auto deadline = std::chrono::steady_clock::now() +
+                        std::chrono::milliseconds(static_cast<long>(timeout_s * 1000));
   for (;;) {
     const MonitorSnapshot s = monitor_.snapshot();
     if (ready(s)) return {};
@@ -147,7 +150,8 @@ std::string Mission::wait_for(const std::function<bool(const MonitorSnapshot&)>&
   }
 }
 
-MissionOutcome Mission::execute(const std::filesystem::path& scenario_file, const core::Plan& plan) {
+MissionOutcome Mission::execute(const std::filesystem::path& scenario_file,
+                                const core::Plan& plan) {
   auto log = log::get("demo");
   MissionOutcome outcome;
   std::string why = start_stack(scenario_file, plan);

@@ -4,8 +4,8 @@
 // up to date at 2 Hz throughout.
 
 #include <condition_variable>
-#include <functional>
 #include <filesystem>
+#include <functional>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -21,7 +21,7 @@
 namespace duo::cli::demo {
 
 struct MissionTiming {
-  bool started{false};  // the plan was published to running controllers
+  bool started{false};   // the plan was published to running controllers
   double start_time{0};  // the plan's wall-clock start [s since the epoch]
 };
 

@@ -72,18 +72,22 @@ struct MissionMonitor::Impl {
 
   explicit Impl(int domain) : node("demo", "/duo", domain) {
     plan_pub = node.create_publisher<duo_msgs::msg::DuoPlan>("/duo/plan", QosProfile::latched(1));
-    mission_pub = node.create_publisher<duo_msgs::msg::MissionState>("/duo/mission", QosProfile::latched(1));
+    mission_pub =
+        node.create_publisher<duo_msgs::msg::MissionState>("/duo/mission", QosProfile::latched(1));
     stop_pub = node.create_publisher<duo_msgs::msg::Stop>("/duo/stop", QosProfile::reliable(10));
     for (const bool left : {true, false}) {
       const std::string robot = left ? "left" : "right";
       subscriptions.push_back(node.create_subscription<duo_msgs::msg::BridgeStatus>(
-          robot + "/bridge_status", QosProfile::reliable(1), [this, left](const duo_msgs::msg::BridgeStatus& m) {
+          robot + "/bridge_status", QosProfile::reliable(1),
+          [this, left](const duo_msgs::msg::BridgeStatus& m) {
             const auto state = hardware_bridge::parse_bridge_state(m.state());
             std::lock_guard lock(mutex);
             RobotView& r = left ? view.left : view.right;
             if (!state && m.state() != r.bridge_state_text) {
-              log::get("demo")->warn("bridge-{} reports an unknown state '{}': taken as not "
-                                     "running", left ? "left" : "right", m.state());
+              log::get("demo")->warn(
+                  "bridge-{} reports an unknown state '{}': taken as not "
+                  "running",
+                  left ? "left" : "right", m.state());
             }
             r.bridge_state = state;
             r.bridge_state_text = m.state();
@@ -96,8 +100,10 @@ struct MissionMonitor::Impl {
             std::lock_guard lock(mutex);
             RobotView& r = left ? view.left : view.right;
             if (!state && m.state() != r.controller_state_text) {
-              log::get("demo")->warn("controller-{} reports an unknown state '{}': taken as not "
-                                     "ready", left ? "left" : "right", m.state());
+              log::get("demo")->warn(
+                  "controller-{} reports an unknown state '{}': taken as not "
+                  "ready",
+                  left ? "left" : "right", m.state());
             }
             r.controller_state = state;
             r.controller_state_text = m.state();

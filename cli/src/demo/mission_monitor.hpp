@@ -24,8 +24,8 @@ struct RobotView {
   std::optional<hardware_bridge::BridgeState> bridge_state;  // none yet, or not one we know
   std::string bridge_state_text;                             // as received, for messages
   std::string bridge_reason;
-  std::optional<controller::AgentState> controller_state;    // none yet, or not one we know
-  std::string controller_state_text;                         // as received, for messages
+  std::optional<controller::AgentState> controller_state;  // none yet, or not one we know
+  std::string controller_state_text;                       // as received, for messages
   std::string controller_reason;
   unsigned plan_id{0};
   double tracking_error{0};

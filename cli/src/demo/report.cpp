@@ -1,9 +1,8 @@
 #include "report.hpp"
 
 #include <fstream>
-#include <stdexcept>
-
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 
 namespace duo::cli::demo {
 

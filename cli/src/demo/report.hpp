@@ -10,8 +10,8 @@
 namespace duo::cli::demo {
 
 struct ProcessRecord {
-  std::string name;     // "sim", "bridge-left", ...
-  int exit{-1};         // exit code, 128 + signal when killed
+  std::string name;  // "sim", "bridge-left", ...
+  int exit{-1};      // exit code, 128 + signal when killed
   double max_rss_mb{0};
 };
 

@@ -1,8 +1,7 @@
 #include "sim_output.hpp"
 
-#include <sstream>
-
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 namespace duo::cli::demo {
 
@@ -24,8 +23,9 @@ void SimOutput::on_line(const std::string& line, double wall_now) {
     try {
       const auto j = nlohmann::json::parse(line.substr(8));
       const auto& c = j.at("contacts");
-      state_.summary = SimContacts{c.at("robot_robot").get<int>(), c.at("robot_obstacle").get<int>(),
-                                   c.at("robot_object").get<int>()};
+      state_.summary =
+          SimContacts{c.at("robot_robot").get<int>(), c.at("robot_obstacle").get<int>(),
+                      c.at("robot_object").get<int>()};
     } catch (const nlohmann::json::exception&) {
       if (state_.bad_line.empty()) state_.bad_line = line;
     }

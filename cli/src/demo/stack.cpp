@@ -18,8 +18,10 @@ ChildProcess& Stack::start(const std::string& name, std::vector<std::string> arg
   args.push_back("--domain");
   args.push_back(domain_);
   const fs::path log_file = out_dir_ / "logs" / (name + ".log");
-  children_.push_back(std::make_unique<ChildProcess>(name, std::move(args), log_file, std::move(on_stdout)));
-  log::get("demo")->info("started {} (pid {}), log {}", name, children_.back()->pid(), log_file.string());
+  children_.push_back(
+      std::make_unique<ChildProcess>(name, std::move(args), log_file, std::move(on_stdout)));
+  log::get("demo")->info("started {} (pid {}), log {}", name, children_.back()->pid(),
+                         log_file.string());
   return *children_.back();
 }
 
@@ -35,7 +37,8 @@ void Stack::start_sim(const fs::path& scenario, double net_length) {
         });
 }
 
-void Stack::start_robot(const std::string& robot, const std::string& port, const std::string& controller) {
+void Stack::start_robot(const std::string& robot, const std::string& port,
+                        const std::string& controller) {
   start("bridge-" + robot, {(bin_dir_ / "duo-bridge").string(), "--robot", robot, "--port", port});
   start("controller-" + robot,
         {(bin_dir_ / "duo-controller").string(), "--robot", robot, "--controller", controller});

@@ -27,7 +27,8 @@ class Stack {
   //! duo-sim at real time with its ptys in <out>/pty and its trace in <out>/trace.jsonl.
   void start_sim(const std::filesystem::path& scenario, double net_length);
   //! A bridge on `port` and a controller agent for `robot`.
-  void start_robot(const std::string& robot, const std::string& port, const std::string& controller);
+  void start_robot(const std::string& robot, const std::string& port,
+                   const std::string& controller);
 
   const SimOutput& sim_output() const { return sim_output_; }
   std::filesystem::path trace_file() const { return out_dir_ / "trace.jsonl"; }

@@ -3,9 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 namespace duo::cli::demo {
 namespace {
@@ -26,7 +25,8 @@ Trace read_trace(const std::filesystem::path& file) {
   while (std::getline(in, line)) {
     ++number;
     if (line.empty()) continue;
-    if (cut_short) throw TraceError(file.string() + ":" + std::to_string(number - 1) + ": not JSON");
+    if (cut_short)
+      throw TraceError(file.string() + ":" + std::to_string(number - 1) + ": not JSON");
     nlohmann::json j;
     try {
       j = nlohmann::json::parse(line);
@@ -36,9 +36,11 @@ Trace read_trace(const std::filesystem::path& file) {
     }
     if (j.contains("type")) continue;  // the header
     try {
-      trace.samples.push_back({j.at("t").get<double>(), robot_pose(j.at("left")), robot_pose(j.at("right"))});
+      trace.samples.push_back(
+          {j.at("t").get<double>(), robot_pose(j.at("left")), robot_pose(j.at("right"))});
       trace.final_objects.clear();
-      for (const auto& o : j.at("objects")) trace.final_objects.emplace_back(o.at(0).get<double>(), o.at(1).get<double>());
+      for (const auto& o : j.at("objects"))
+        trace.final_objects.emplace_back(o.at(0).get<double>(), o.at(1).get<double>());
     } catch (const nlohmann::json::exception& e) {
       throw TraceError(file.string() + ":" + std::to_string(number) + ": " + e.what());
     }
@@ -51,8 +53,9 @@ core::Vec2 reference_at(const core::Trajectory& trajectory, double plan_time) {
   if (trajectory.empty()) return {0, 0};
   if (plan_time <= trajectory.front().t) return {trajectory.front().x, trajectory.front().y};
   if (plan_time >= trajectory.back().t) return {trajectory.back().x, trajectory.back().y};
-  const auto next = std::upper_bound(trajectory.begin(), trajectory.end(), plan_time,
-                                     [](double t, const core::TrajectoryPoint& p) { return t < p.t; });
+  const auto next =
+      std::upper_bound(trajectory.begin(), trajectory.end(), plan_time,
+                       [](double t, const core::TrajectoryPoint& p) { return t < p.t; });
   const auto& b = *next;
   const auto& a = *(next - 1);
   const double s = (plan_time - a.t) / (b.t - a.t);

@@ -138,8 +138,7 @@ Mapping::Mapping(const Field& field, std::initializer_list<const char*> allowed,
                  bool absent_is_empty)
     : Mapping(field, std::vector<std::string>(allowed.begin(), allowed.end()), absent_is_empty) {}
 
-Mapping::Mapping(const Field& field, const std::vector<std::string>& allowed,
-                 bool absent_is_empty)
+Mapping::Mapping(const Field& field, const std::vector<std::string>& allowed, bool absent_is_empty)
     : self_(field) {
   if (absent_is_empty && field.absent()) return;
   if (!field.node || !field.node.IsMap()) {

@@ -332,8 +332,8 @@ void EmulatedBus::handle_write(const Packet& packet, std::chrono::nanoseconds no
   auto* s = addressed_servo(packet, now);
   if (!s) return;
   const Bytes& p = packet.params;
-  const ErrorCode e = p.size() < 3 ? ErrorCode::kDataLength
-                                   : s->write(u16(p, 0), std::span(p).subspan(2), now);
+  const ErrorCode e =
+      p.size() < 3 ? ErrorCode::kDataLength : s->write(u16(p, 0), std::span(p).subspan(2), now);
   if (s->status_return_level() >= 2) reply_after(*s, now, status_packet(*s, e));
 }
 
@@ -363,9 +363,8 @@ void EmulatedBus::handle_sync_read(const Packet& packet, std::chrono::nanosecond
   }
 }
 
-void EmulatedBus::answer_sync_read(const std::vector<EmulatedServo*>& listed,
-                                   std::uint16_t address, std::uint16_t length,
-                                   std::chrono::nanoseconds now) {
+void EmulatedBus::answer_sync_read(const std::vector<EmulatedServo*>& listed, std::uint16_t address,
+                                   std::uint16_t length, std::chrono::nanoseconds now) {
   for (auto* s : listed) {
     if (!s || s->status_return_level() < 1) continue;
     const auto r = s->read(address, length, now);

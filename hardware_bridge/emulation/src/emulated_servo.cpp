@@ -13,8 +13,8 @@ namespace {
 constexpr std::uint8_t kValidOperatingModes[] = {0, 1, 3, 4, 5, 16};
 
 bool is_goal_field(std::uint16_t address) {
-  return address == x::kGoalCurrent || address == x::kGoalVelocity ||
-         address == x::kGoalPosition || address == 100 /* Goal PWM */;
+  return address == x::kGoalCurrent || address == x::kGoalVelocity || address == x::kGoalPosition ||
+         address == 100 /* Goal PWM */;
 }
 
 std::int64_t decode(const x::Field& f, std::span<const std::uint8_t> bytes) {
@@ -41,7 +41,8 @@ std::int64_t EmulatedServo::get_locked(std::uint16_t address, std::uint8_t size)
 
 void EmulatedServo::put_locked(std::uint16_t address, std::uint8_t size, std::int64_t value) {
   const auto v = static_cast<std::uint32_t>(value);
-  for (std::uint8_t i = 0; i < size; ++i) table_[address + i] = static_cast<std::uint8_t>(v >> (8 * i));
+  for (std::uint8_t i = 0; i < size; ++i)
+    table_[address + i] = static_cast<std::uint8_t>(v >> (8 * i));
 }
 
 void EmulatedServo::reset_ram_locked() {
@@ -94,8 +95,9 @@ void EmulatedServo::update_locked(Duration now) {
   put_locked(x::kPresentVelocity, 4, std::llround(rpm / x::kVelocityUnitRpm));
   // Multi-turn position: a 32-bit counter that wraps, as the servo's does.
   const double turns = sign * shaft_.angle / (2 * std::numbers::pi);
-  const long double ticks = std::floor(static_cast<long double>(turns) * x::kPositionUnitsPerRev + 0.5L) +
-                            get_locked(20, 4) /* Homing Offset */;
+  const long double ticks =
+      std::floor(static_cast<long double>(turns) * x::kPositionUnitsPerRev + 0.5L) +
+      get_locked(20, 4) /* Homing Offset */;
   const long double wrapped = std::fmod(ticks, 4294967296.0L);
   put_locked(x::kPresentPosition, 4,
              static_cast<std::int64_t>(wrapped < 0 ? wrapped + 4294967296.0L : wrapped));
@@ -218,7 +220,7 @@ ErrorCode EmulatedServo::check_write_locked(std::uint16_t address,
   const bool tripped = table_[x::kBusWatchdog] == x::kBusWatchdogTripped;
   for (const auto& f : x::fields()) {
     const std::size_t f_end = std::size_t{f.address} + f.size;
-    if (f_end <= address || f.address >= end) continue;  // not touched
+    if (f_end <= address || f.address >= end) continue;                     // not touched
     if (f.address < address || f_end > end) return ErrorCode::kDataLength;  // partly covered
     if (f.access == x::Access::kRead) return ErrorCode::kAccess;
     if (f.eeprom && torque_enabled) return ErrorCode::kAccess;

@@ -5,8 +5,7 @@
 namespace duo::hardware_bridge {
 
 EmulatorClock::Duration SteadyEmulatorClock::now() const {
-  return std::chrono::duration_cast<Duration>(
-      std::chrono::steady_clock::now().time_since_epoch());
+  return std::chrono::duration_cast<Duration>(std::chrono::steady_clock::now().time_since_epoch());
 }
 
 void SteadyEmulatorClock::sleep_until(Duration t) {

@@ -1,11 +1,11 @@
-#include "duo/planner_service/error_plan.hpp"
 #include "duo/planner_service/planning_pool.hpp"
 
 #include <algorithm>
 #include <stdexcept>
 
-#include "duo/planner/planner.hpp"
 #include "duo/common/log.hpp"
+#include "duo/planner/planner.hpp"
+#include "duo/planner_service/error_plan.hpp"
 
 namespace duo::planner_service {
 
@@ -116,8 +116,8 @@ void PlanningPool::work() {
     planner::PlanRequestOptions options;
     options.limits = limits_;
     if (job->max_time_s > 0) {
-      options.limits.max_planning_time_s = std::min(options.limits.max_planning_time_s,
-                                                    job->max_time_s);
+      options.limits.max_planning_time_s =
+          std::min(options.limits.max_planning_time_s, job->max_time_s);
     }
     // Each job already runs on its own worker: its net-length search shares the cores with
     // the other workers instead of taking them all.

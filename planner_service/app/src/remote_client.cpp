@@ -1,4 +1,3 @@
-#include "duo/planner_service/error_plan.hpp"
 #include "duo/planner_service/remote_client.hpp"
 
 #include <unistd.h>
@@ -8,9 +7,10 @@
 #include <random>
 #include <thread>
 
-#include "duo/planner_service/error_code.hpp"
-#include "duo/planner_service/request_codec.hpp"
 #include "duo/common/log.hpp"
+#include "duo/planner_service/error_code.hpp"
+#include "duo/planner_service/error_plan.hpp"
+#include "duo/planner_service/request_codec.hpp"
 #include "duo/services/node.hpp"
 
 namespace duo::planner_service {
@@ -42,8 +42,8 @@ std::string make_request_id() {
   char host[64] = {0};
   ::gethostname(host, sizeof(host) - 1);
   std::random_device rd;
-  return std::string(host) + "-" + std::to_string(::getpid()) + "-" +
-         std::to_string(counter++) + "-" + std::to_string(rd() % 100000);
+  return std::string(host) + "-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) +
+         "-" + std::to_string(rd() % 100000);
 }
 
 core::Plan plan_remote(const core::Scenario& scenario, const RemoteOptions& options) {
@@ -51,8 +51,7 @@ core::Plan plan_remote(const core::Scenario& scenario, const RemoteOptions& opti
   const auto deadline = std::chrono::steady_clock::now() + options.timeout;
   const std::string id = make_request_id();
 
-  services::Node node("duo_plan_client_" + std::to_string(::getpid()), "/duo",
-                      options.domain_id);
+  services::Node node("duo_plan_client_" + std::to_string(::getpid()), "/duo", options.domain_id);
   auto progress = node.create_subscription<duo_msgs::msg::PlanProgress>(
       "/duo/plan/progress", services::QosProfile::reliable(10),
       [&](const duo_msgs::msg::PlanProgress& p) {
@@ -94,8 +93,8 @@ core::Plan plan_remote(const core::Scenario& scenario, const RemoteOptions& opti
   const auto& reply = *result.reply;
   const auto status = core::parse_plan_status(reply.status());
   if (!status) {
-    return error_plan(scenario, "the planning service sent an unknown status '" +
-                                    reply.status() + "': " + reply.message());
+    return error_plan(scenario, "the planning service sent an unknown status '" + reply.status() +
+                                    "': " + reply.message());
   }
   if (*status == core::PlanStatus::kError || reply.plan_json().empty()) {
     return error_plan(scenario, describe_error(reply.error_code(), reply.message()));

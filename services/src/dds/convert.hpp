@@ -1,10 +1,10 @@
 #pragma once
 // Our identities (duo/services/identity.hpp) to and from Fast DDS's, byte for byte.
 
-#include <algorithm>
-
 #include <fastdds/rtps/common/Guid.h>
 #include <fastdds/rtps/common/SampleIdentity.h>
+
+#include <algorithm>
 
 #include "duo/services/identity.hpp"
 

@@ -1,12 +1,12 @@
 #include "node_core.hpp"
 
-#include <sstream>
-#include <stdexcept>
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
-#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
-#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
+#include <sstream>
+#include <stdexcept>
 
 #include "duo/common/log.hpp"
 
@@ -25,8 +25,7 @@ std::string guid_string(const rtps::GUID_t& guid) {
 }
 }  // namespace
 
-NodeCore::NodeCore(const NodeOptions& options)
-    : options_(options), log_(log::get("dds")) {
+NodeCore::NodeCore(const NodeOptions& options) : options_(options), log_(log::get("dds")) {
   auto* factory = dds::DomainParticipantFactory::get_instance();
   // Start from the default profile so a deployment's XML (FASTRTPS_DEFAULT_PROFILES_FILE,
   // see deploy/dds/) can set transports and discovery servers.
@@ -55,8 +54,8 @@ NodeCore::NodeCore(const NodeOptions& options)
         std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>());
   }
 
-  participant_ = factory->create_participant(options_.domain_id, qos, this,
-                                             dds::StatusMask::none());
+  participant_ =
+      factory->create_participant(options_.domain_id, qos, this, dds::StatusMask::none());
   if (participant_ == nullptr) {
     throw std::runtime_error("could not create the DDS participant of " + fully_qualified_name() +
                              " on domain " + std::to_string(options_.domain_id));

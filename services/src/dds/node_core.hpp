@@ -1,10 +1,7 @@
 #pragma once
 // The DDS entities one Node owns, shared by its endpoints (which keep it alive).
 
-#include <map>
-#include <memory>
-#include <mutex>
-#include <string>
+#include <spdlog/logger.h>
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
@@ -12,7 +9,10 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
-#include <spdlog/logger.h>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
 
 #include "duo/services/graph.hpp"
 #include "duo/services/node.hpp"

@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <chrono>
-
 #include <fastdds/dds/core/policy/QosPolicies.hpp>
 
 #include "duo/services/qos.hpp"
@@ -27,8 +26,8 @@ void apply_profile(Q& q, const QosProfile& p) {
                                                                 : dds::KEEP_LAST_HISTORY_QOS;
   q.history().depth = std::max(p.depth, 1);
   if (p.deadline) {
-    q.deadline().period = eprosima::fastrtps::Duration_t(
-        std::chrono::duration<double>(*p.deadline).count());
+    q.deadline().period =
+        eprosima::fastrtps::Duration_t(std::chrono::duration<double>(*p.deadline).count());
   }
 }
 

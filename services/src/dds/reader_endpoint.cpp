@@ -1,14 +1,13 @@
 // ReaderEndpoint: one DataReader, and the listener that takes its samples, counts its matches
 // and logs its QoS events (private to the middleware, so no public header needs Fast DDS).
-#include <mutex>
-#include <stdexcept>
-
 #include <fastdds/dds/core/status/StatusMask.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+#include <mutex>
+#include <stdexcept>
 
 #include "convert.hpp"
 #include "duo/services/endpoint.hpp"
@@ -25,7 +24,10 @@ class ReaderEndpoint::Impl : public dds::DataReaderListener {
  public:
   Impl(std::shared_ptr<NodeCore> core, const std::string& dds_topic, dds::TypeSupport type,
        const QosProfile& qos, SampleHandler handler)
-      : core_(std::move(core)), topic_(dds_topic), qos_(qos), type_(type),
+      : core_(std::move(core)),
+        topic_(dds_topic),
+        qos_(qos),
+        type_(type),
         handler_(std::move(handler)) {
     dds_topic_ = core_->acquire_topic(dds_topic, type);
     dds::DataReaderQos rq = core_->subscriber()->get_default_datareader_qos();

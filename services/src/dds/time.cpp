@@ -15,9 +15,9 @@ builtin_interfaces::msg::Time to_stamp(std::chrono::system_clock::time_point t) 
 builtin_interfaces::msg::Time now_stamp() { return to_stamp(std::chrono::system_clock::now()); }
 
 std::chrono::system_clock::time_point from_stamp(const builtin_interfaces::msg::Time& t) {
-  return std::chrono::system_clock::time_point(std::chrono::duration_cast<
-      std::chrono::system_clock::duration>(std::chrono::seconds(t.sec()) +
-                                           std::chrono::nanoseconds(t.nanosec())));
+  return std::chrono::system_clock::time_point(
+      std::chrono::duration_cast<std::chrono::system_clock::duration>(
+          std::chrono::seconds(t.sec()) + std::chrono::nanoseconds(t.nanosec())));
 }
 
 double to_seconds(const builtin_interfaces::msg::Time& t) {

@@ -1,13 +1,13 @@
 // WriterEndpoint: one DataWriter, and the listener that counts its matches and logs its QoS
 // events (private to the middleware, so no public header needs Fast DDS).
-#include <stdexcept>
+#include <fastdds/rtps/common/WriteParams.h>
 
 #include <fastdds/dds/core/status/StatusMask.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/DataWriterListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
-#include <fastdds/rtps/common/WriteParams.h>
+#include <stdexcept>
 
 #include "convert.hpp"
 #include "duo/services/endpoint.hpp"
@@ -28,8 +28,7 @@ class WriterEndpoint::Impl : public dds::DataWriterListener {
     dds_topic_ = core_->acquire_topic(dds_topic, type);
     dds::DataWriterQos wq = core_->publisher()->get_default_datawriter_qos();
     apply_profile(wq, qos);
-    wq.reliable_writer_qos().times.heartbeatPeriod =
-        eprosima::fastrtps::Duration_t(0, 100'000'000);
+    wq.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 100'000'000);
     writer_ = core_->publisher()->create_datawriter(dds_topic_, wq, this, dds::StatusMask::all());
     if (writer_ == nullptr) {
       core_->release_topic(dds_topic_);

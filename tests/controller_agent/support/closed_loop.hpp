@@ -14,14 +14,14 @@
 namespace duo::controller::testing {
 
 struct Disturbance {
-  double payload_max{0};     // [kg] gathered linearly along the plan
-  double drag_backward{0};   // [N] at full payload (the net), robot frame -x
-  double drag_sideways{0};   // [N] at full payload, robot frame +y
-  double drag_base{0};       // [N] backward drag of the empty net
+  double payload_max{0};        // [kg] gathered linearly along the plan
+  double drag_backward{0};      // [N] at full payload (the net), robot frame -x
+  double drag_sideways{0};      // [N] at full payload, robot frame +y
+  double drag_base{0};          // [N] backward drag of the empty net
   Vec2 drag_point{-0.12, 0.0};  // where the net pulls [m], robot frame
-  double pose_noise{0};      // [m] standard deviation on x and y
-  double heading_noise{0};   // [rad]
-  double speed_noise{0};     // [m/s] per wheel: nu gets it / sqrt 2, omega / (sqrt 2 R)
+  double pose_noise{0};         // [m] standard deviation on x and y
+  double heading_noise{0};      // [rad]
+  double speed_noise{0};        // [m/s] per wheel: nu gets it / sqrt 2, omega / (sqrt 2 R)
 };
 
 struct LoopResult {
@@ -57,15 +57,17 @@ inline LoopResult run_closed_loop(TrackingController& controller, const Referenc
       p.inertia += extra * (dist.drag_point.squaredNorm());
       plant.set_params(p);
       const double scale = dist.payload_max > 0 ? progress : 1.0;
-      plant.set_body_force({{-(dist.drag_base + dist.drag_backward * scale),
-                             dist.drag_sideways * scale}, dist.drag_point});
+      plant.set_body_force(
+          {{-(dist.drag_base + dist.drag_backward * scale), dist.drag_sideways * scale},
+           dist.drag_point});
 
       const ReferenceSample rs = ref.at(t);
       ControlInput in;
       in.q = plant.q() + Vec3(dist.pose_noise * n01(rng), dist.pose_noise * n01(rng),
                               dist.heading_noise * n01(rng));
       const double wheel_r = dist.speed_noise * n01(rng), wheel_l = dist.speed_noise * n01(rng);
-      in.v = plant.v() + Vec2(0.5 * (wheel_r + wheel_l), (wheel_r - wheel_l) / (2.0 * truth.half_track));
+      in.v = plant.v() +
+             Vec2(0.5 * (wheel_r + wheel_l), (wheel_r - wheel_l) / (2.0 * truth.half_track));
       in.ref = rs;
       in.dt = 0.01;
       const ControlOutput out = controller.compute(in);

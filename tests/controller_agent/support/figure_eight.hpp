@@ -12,14 +12,14 @@
 namespace duo::controller::testing {
 
 struct FigureEight {
-  double cx{2.5}, cy{1.75};   // centre [m]
-  double a{1.6}, b{1.0};      // half width, height [m]
-  double cruise{0.115};       // d theta / dt at cruise [rad/s]
-  double ramp{3.0};           // [s] to reach cruise speed and to stop
+  double cx{2.5}, cy{1.75};  // centre [m]
+  double a{1.6}, b{1.0};     // half width, height [m]
+  double cruise{0.115};      // d theta / dt at cruise [rad/s]
+  double ramp{3.0};          // [s] to reach cruise speed and to stop
   int laps{1};
-  bool backwards{false};      // drive it in reverse (heading opposite the motion)
+  bool backwards{false};  // drive it in reverse (heading opposite the motion)
   double step_time{0.2};
-  double y_offset{0.0};       // shift (the second robot of a duo)
+  double y_offset{0.0};  // shift (the second robot of a duo)
 };
 
 inline std::vector<PlanPoint> figure_eight(const FigureEight& f) {

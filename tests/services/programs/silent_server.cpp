@@ -12,12 +12,12 @@ int main(int argc, char** argv) {
   return duo::app::run(app, argc, argv, common, [&] {
     duo::app::install_signal_handlers();
     duo::services::Node node("silent_planner", "/", duo::app::resolve_domain(common.domain));
-    auto server = node.create_service<duo_msgs::srv::PlanTask_Request,
-                                      duo_msgs::srv::PlanTask_Response>(
-        "/duo/plan", [](const duo::services::RequestHandle&,
-                        const duo_msgs::srv::PlanTask_Request& r) {
-          std::cout << "request " << r.request_id() << std::endl;
-        });
+    auto server =
+        node.create_service<duo_msgs::srv::PlanTask_Request, duo_msgs::srv::PlanTask_Response>(
+            "/duo/plan",
+            [](const duo::services::RequestHandle&, const duo_msgs::srv::PlanTask_Request& r) {
+              std::cout << "request " << r.request_id() << std::endl;
+            });
     while (!duo::app::wait_for_shutdown(std::chrono::seconds(1))) {
     }
     return 0;

@@ -2,13 +2,12 @@
 // What every TetherDuo program shares: the common options, the exit-code convention of
 // ../shared/spec/cli.md, signal handling and systemd notification.
 
+#include <CLI/CLI.hpp>
 #include <atomic>
 #include <chrono>
 #include <functional>
 #include <optional>
 #include <string>
-
-#include <CLI/CLI.hpp>
 
 namespace duo::app {
 
@@ -21,7 +20,7 @@ inline constexpr int kExitBadInput = 2;  // bad input or usage
 struct CommonOptions {
   std::optional<int> domain;  // --domain; else DUO_DOMAIN_ID, else ROS_DOMAIN_ID, else 0
   std::string log_level{"info"};
-  std::string config;  // --config FILE
+  std::string config;        // --config FILE
   bool print_config{false};  // --print-config: print the effective configuration, exit 0
 };
 

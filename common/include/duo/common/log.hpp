@@ -2,10 +2,10 @@
 // One named spdlog logger per component. Under systemd the output is journal-friendly:
 // no colour, no timestamp (the journal adds one), and sd-daemon priority prefixes ("<3>").
 
+#include <spdlog/logger.h>
+
 #include <memory>
 #include <string>
-
-#include <spdlog/logger.h>
 
 namespace duo::log {
 

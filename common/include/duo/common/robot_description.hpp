@@ -51,18 +51,18 @@ struct RobotDescription {
   std::string model{"turtlebot3_waffle_pi"};
 
   // Body. Paper Table I (m, J, d); footprint and radius from the TurtleBot3 Waffle Pi.
-  double mass{1.43};         // m [kg], Table I
-  double inertia{0.146};     // J about the axle midpoint [kg m^2], Table I
-  double com_offset{0.02};   // d [m], centre of mass ahead of the axle midpoint, Table I
+  double mass{1.43};                   // m [kg], Table I
+  double inertia{0.146};               // J about the axle midpoint [kg m^2], Table I
+  double com_offset{0.02};             // d [m], centre of mass ahead of the axle midpoint, Table I
   double footprint_back{-0.205};       // [m] rear edge; Waffle Pi 281 x 306 mm
   double footprint_front{0.077};       // [m] front edge
   double footprint_half_width{0.153};  // [m]
-  double radius{0.21};       // [m] circumscribed radius the planner keeps clear (scenario.md)
+  double radius{0.21};  // [m] circumscribed radius the planner keeps clear (scenario.md)
 
   // Wheels. The radius is Table I's r and the TurtleBot3 spec; the separation is the
   // TurtleBot3's own 0.287 m (URDF, OpenCR firmware): Table I's R = 0.144 m rounds it.
-  double wheel_radius{0.033};       // r [m]
-  double wheel_separation{0.287};   // 2R [m], between the wheels' contact points
+  double wheel_radius{0.033};      // r [m]
+  double wheel_separation{0.287};  // 2R [m], between the wheels' contact points
   WheelDescription left{1, "left_wheel", false};
   WheelDescription right{2, "right_wheel", true};
 
@@ -115,8 +115,7 @@ struct RobotDescription {
             "must exceed mass * com_offset^2 (it is about the axle, not the centre of mass)");
     a.check(wheel_separation / 2 <= footprint_half_width, "wheel_separation",
             "must fit inside the footprint (at most 2 * footprint_half_width)");
-    a.check(left.servo_id != right.servo_id, "right.servo_id",
-            "must differ from left.servo_id");
+    a.check(left.servo_id != right.servo_id, "right.servo_id", "must differ from left.servo_id");
     a.check(left.joint != right.joint, "right.joint", "must differ from left.joint");
     a.check(torque_limit <= max_wheel_torque() + 1e-9, "torque_limit",
             "must be at most torque_constant * max_current (" +

@@ -46,9 +46,9 @@ struct AgentStatus {
 };
 
 struct AgentOutput {
-  WheelTorques torque;       // zero unless tracking or holding
-  bool from_pose{false};     // the torque was computed from a pose (else it is the zero command)
-  double pose_stamp{0};      // stamp [s] of the pose it was computed from
+  WheelTorques torque;    // zero unless tracking or holding
+  bool from_pose{false};  // the torque was computed from a pose (else it is the zero command)
+  double pose_stamp{0};   // stamp [s] of the pose it was computed from
 };
 
 class Agent {
@@ -71,8 +71,7 @@ class Agent {
   void on_stop(bool engage, const std::string& who, const std::string& why, Clock::time_point now);
   //! The partner agent's controller_status, its state already parsed (the program decides
   //! what a state string it does not know means: see app/messages.hpp).
-  void on_partner_status(AgentState state, const std::string& reason,
-                         Clock::time_point received);
+  void on_partner_status(AgentState state, const std::string& reason, Clock::time_point received);
 
   //! One control cycle.
   AgentOutput step(Clock::time_point now, double wall_now);

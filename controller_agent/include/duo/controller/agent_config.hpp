@@ -33,12 +33,12 @@ inline const char* to_string(VelocitySource s) { return duo::config::enum_name(s
 //! The `controller:` section: which controller, the partner, the loop.
 struct ControllerSettings {
   ControllerKind kind{ControllerKind::kMrac};
-  std::string partner;          // "" -> the other of left/right
-  bool require_partner{true};   // false: run one robot alone (bench, bring-up)
+  std::string partner;         // "" -> the other of left/right
+  bool require_partner{true};  // false: run one robot alone (bench, bring-up)
   double rate_hz{100.0};
   double status_rate_hz{10.0};
-  int realtime_priority{0};     // SCHED_FIFO priority of the loop thread; 0 = normal
-  double point_offset{0.0};     // the modelled pose point P0 ahead of the axle midpoint [m]
+  int realtime_priority{0};  // SCHED_FIFO priority of the loop thread; 0 = normal
+  double point_offset{0.0};  // the modelled pose point P0 ahead of the axle midpoint [m]
 
   template <typename Archive>
   void describe(Archive& a) {
@@ -49,8 +49,7 @@ struct ControllerSettings {
             "stop when the partner's controller_status goes silent");
     // Below 10 Hz a cycle would be as long as the 100 ms staleness bounds.
     a.field("rate_hz", rate_hz, "Hz", Rule::in(10, 1000), "the control loop (wheel_torque)");
-    a.field("status_rate_hz", status_rate_hz, "Hz", Rule::above_up_to(0, 100),
-            "controller_status");
+    a.field("status_rate_hz", status_rate_hz, "Hz", Rule::above_up_to(0, 100), "controller_status");
     a.field("realtime_priority", realtime_priority, "", Rule::in(0, 99),
             "SCHED_FIFO priority of the loop thread, 1-99; 0 = normal scheduling");
     a.field("point_offset", point_offset, "m", Rule::in(-0.5, 0.5),

@@ -28,9 +28,9 @@ namespace duo::controller {
 //! What one cycle gives the program to publish.
 struct LoopCycle {
   AgentOutput output;
-  std::uint32_t seq{0};                 // wheel_torque.seq
-  std::optional<AgentStatus> status;    // controller_status, when due with this cycle
-  bool fresh_pose{false};               // the cycle was triggered by a new pose
+  std::uint32_t seq{0};               // wheel_torque.seq
+  std::optional<AgentStatus> status;  // controller_status, when due with this cycle
+  bool fresh_pose{false};             // the cycle was triggered by a new pose
 };
 
 //! A plan offered to the agent, and the status to publish at once when it was refused.
@@ -52,10 +52,8 @@ class ControlLoop {
   //! Also wakes wait_and_step(): a fresh pose runs a cycle at once.
   void on_pose(const Vec3& q, double stamp, Clock::time_point received);
   void on_velocity(const Vec2& v, Clock::time_point received);
-  void on_stop(bool engage, const std::string& who, const std::string& why,
-               Clock::time_point now);
-  void on_partner_status(AgentState state, const std::string& reason,
-                         Clock::time_point received);
+  void on_stop(bool engage, const std::string& who, const std::string& why, Clock::time_point now);
+  void on_partner_status(AgentState state, const std::string& reason, Clock::time_point received);
 
   //! One cycle at `now`: steps the agent, records the interval since the previous cycle and
   //! sets the next deadline.

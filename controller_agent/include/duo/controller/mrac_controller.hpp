@@ -22,9 +22,9 @@ struct MracGains {
   Vec2 gamma_x{200.0, 200.0};  // adaptation gains per channel (nu row, omega row)
   Vec2 gamma_m{50.0, 5.0};
   Vec2 gamma_b{400.0, 400.0};
-  double bound_x{20.0};        // |Delta_X(i,j)| <= bound_x [1/s]
-  double bound_m{1.0};         // |Delta_m(i,j)| <= bound_m (1: up to twice the known inertia)
-  double bound_b{10.0};        // |Delta_b(i)| <= bound_b [m/s^2, rad/s^2]
+  double bound_x{20.0};  // |Delta_X(i,j)| <= bound_x [1/s]
+  double bound_m{1.0};   // |Delta_m(i,j)| <= bound_m (1: up to twice the known inertia)
+  double bound_b{10.0};  // |Delta_b(i)| <= bound_b [m/s^2, rad/s^2]
   //! Sigma-modification leak [1/s]: without it, noise on the measured velocity correlates
   //! with itself in e X^T and drifts Delta_X and Delta_m to their bounds (docs/control.md).
   double sigma{0.1};

@@ -17,10 +17,10 @@ struct PlanPoint {
 };
 
 struct ReferenceSample {
-  Vec3 q{Vec3::Zero()};          // x^r, y^r, phi^r (phi unwrapped, continuous in time)
-  Vec2 v{Vec2::Zero()};          // nu^r, omega^r
-  Vec2 v_dot{Vec2::Zero()};      // their time derivatives
-  double lateral_speed{0};       // |velocity across the heading| the plan asks for [m/s]
+  Vec3 q{Vec3::Zero()};      // x^r, y^r, phi^r (phi unwrapped, continuous in time)
+  Vec2 v{Vec2::Zero()};      // nu^r, omega^r
+  Vec2 v_dot{Vec2::Zero()};  // their time derivatives
+  double lateral_speed{0};   // |velocity across the heading| the plan asks for [m/s]
   bool before_start{false};
   bool after_end{false};
 };

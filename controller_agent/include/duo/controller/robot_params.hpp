@@ -33,11 +33,11 @@ struct RobotParams {
     a.field("point_offset", point_offset, "m", {}, "P0 ahead of the axle midpoint");
     // Mbar(1,1) = J + m a^2 + 2 m e a is the rotational inertia about the axle; it must be > 0
     // or the reduced model is not invertible.
-    a.check(inertia + mass * point_offset * point_offset + 2.0 * mass * com_offset * point_offset >
-                0.0,
-            "inertia",
-            "is too small for the offsets: the inertia about the wheel axle (J + m a^2 + 2 m e a) "
-            "must be positive");
+    a.check(
+        inertia + mass * point_offset * point_offset + 2.0 * mass * com_offset * point_offset > 0.0,
+        "inertia",
+        "is too small for the offsets: the inertia about the wheel axle (J + m a^2 + 2 m e a) "
+        "must be positive");
   }
   //! Throws duo::config::ConfigError naming the first bad field (`robot.<field>`).
   void validate() const;

@@ -20,8 +20,8 @@ struct ControlInput {
   Vec3 q{Vec3::Zero()};  // measured pose of P0
   Vec2 v{Vec2::Zero()};  // measured (nu, omega)
   ReferenceSample ref;
-  double dt{0.01};       // [s] since the previous cycle (the adaptive laws integrate over it)
-  bool adapt{true};      // false freezes adaptation (holding, or inputs not trusted)
+  double dt{0.01};   // [s] since the previous cycle (the adaptive laws integrate over it)
+  bool adapt{true};  // false freezes adaptation (holding, or inputs not trusted)
 };
 
 struct ControlOutput {
@@ -34,9 +34,9 @@ struct ControlOutput {
 struct AdaptiveState {
   Mat2 delta_x{Mat2::Zero()};
   Mat2 delta_m{Mat2::Zero()};
-  Vec2 delta_b{Vec2::Zero()};     // the bias extension (constant drag), see docs/control.md
-  double payload_mass{0};         // [kg] extra mass: m_k * Delta_m(0,0)
-  double drag_force{0};           // [N] extra longitudinal drag: -m_k * Delta_b(0)
+  Vec2 delta_b{Vec2::Zero()};  // the bias extension (constant drag), see docs/control.md
+  double payload_mass{0};      // [kg] extra mass: m_k * Delta_m(0,0)
+  double drag_force{0};        // [N] extra longitudinal drag: -m_k * Delta_b(0)
 };
 
 class TrackingController {

@@ -12,8 +12,8 @@ namespace duo::core {
 //! The nearest obstacle to a point: an obstacle cell's closed square, or the map's edge.
 struct ObstacleHit {
   double distance{std::numeric_limits<double>::infinity()};  // [m]; 0 on or inside
-  bool map_edge{false};                   // the nearest obstacle is the outside of the map
-  Eigen::Vector2i cell{-1, -1};           // else the nearest obstacle cell
+  bool map_edge{false};          // the nearest obstacle is the outside of the map
+  Eigen::Vector2i cell{-1, -1};  // else the nearest obstacle cell
 };
 
 //! Distance from p to the nearest obstacle cell square or to the outside of the map. Exact when

@@ -68,7 +68,7 @@ std::optional<FeasibilityCheck> feasibility_check_from_number(int number);
 struct Violation {
   FeasibilityCheck check{FeasibilityCheck::kEnds};
   std::optional<std::string> robot;  // "left" | "right" where it applies
-  int index{-1};             // point, step or object index; -1 when none applies
+  int index{-1};                     // point, step or object index; -1 when none applies
   std::string detail;
   bool operator==(const Violation&) const = default;
 };

@@ -20,11 +20,11 @@ class PlotError : public std::runtime_error {
 };
 
 struct PlotOptions {
-  int chord_every{10};            // draw the net chord left_i -- right_i every k points
-  double pixels_per_metre{120};   // scale of the map area [px/m] (SVG: points per metre)
-  bool show_circles{true};        // the merged object circles (with the safety margin)
-  bool show_robots{true};         // robot footprints at start and goal
-  std::string title;              // empty: "<scenario> - <status>, net <length> m"
+  int chord_every{10};           // draw the net chord left_i -- right_i every k points
+  double pixels_per_metre{120};  // scale of the map area [px/m] (SVG: points per metre)
+  bool show_circles{true};       // the merged object circles (with the safety margin)
+  bool show_robots{true};        // robot footprints at start and goal
+  std::string title;             // empty: "<scenario> - <status>, net <length> m"
 
   //! Throws PlotError naming the bad option.
   void validate() const;

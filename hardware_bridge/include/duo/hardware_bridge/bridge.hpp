@@ -32,10 +32,10 @@ struct BridgeSample {
 };
 
 struct BridgeCounters {
-  std::uint64_t bus_errors{0};      // timeouts and CRC errors since start (all connections)
-  std::uint64_t retries{0};         // connection / initialisation attempts after the first
-  std::uint64_t watchdog_trips{0};  // command timeouts that zeroed the wheels
-  std::uint64_t reconnects{0};      // successful re-initialisations after a loss
+  std::uint64_t bus_errors{0};            // timeouts and CRC errors since start (all connections)
+  std::uint64_t retries{0};               // connection / initialisation attempts after the first
+  std::uint64_t watchdog_trips{0};        // command timeouts that zeroed the wheels
+  std::uint64_t reconnects{0};            // successful re-initialisations after a loss
   std::uint64_t servo_watchdog_trips{0};  // the servos' Bus Watchdog tripped (re-armed)
   std::uint64_t reboots{0};
 };

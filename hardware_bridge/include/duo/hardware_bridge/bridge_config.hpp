@@ -21,19 +21,19 @@ struct BridgeConfig {
   std::string port{"/dev/ttyUSB0"};
   int baud{1'000'000};
   bool low_latency{true};
-  double cycle_rate{500};            // [Hz]: joint_states and the bus exchange
-  double odom_rate{100};             // [Hz]
-  double status_rate{10};            // [Hz]
-  double command_timeout{0.050};     // [s] without a fresh wheel_torque -> zero current
-  double reply_margin{0.0015};       // [s] added to the wire time of each exchange
-  int max_missed_cycles{25};         // unanswered cycles in a row before the port is reopened
+  double cycle_rate{500};             // [Hz]: joint_states and the bus exchange
+  double odom_rate{100};              // [Hz]
+  double status_rate{10};             // [Hz]
+  double command_timeout{0.050};      // [s] without a fresh wheel_torque -> zero current
+  double reply_margin{0.0015};        // [s] added to the wire time of each exchange
+  int max_missed_cycles{25};          // unanswered cycles in a row before the port is reopened
   double reconnect_backoff_min{0.1};  // [s]
   double reconnect_backoff_max{2.0};  // [s]
   bool reboot_on_hardware_error{true};
-  int max_reboots{3};                // per servo over the bridge's life; then stay in fault
-  double health_period{0.1};         // [s] Hardware Error Status, watchdog, voltage, temperature
-  int realtime_priority{40};         // SCHED_FIFO priority of the cycle thread; 0: normal
-  ServoSettings servos;              // Bus Watchdog, start-up retries
+  int max_reboots{3};         // per servo over the bridge's life; then stay in fault
+  double health_period{0.1};  // [s] Hardware Error Status, watchdog, voltage, temperature
+  int realtime_priority{40};  // SCHED_FIFO priority of the cycle thread; 0: normal
+  ServoSettings servos;       // Bus Watchdog, start-up retries
 
   template <typename Archive>
   void describe(Archive& a) {

@@ -16,11 +16,11 @@ enum class Access : std::uint8_t { kRead, kReadWrite };
 struct Field {
   std::string_view name;
   std::uint16_t address;
-  std::uint8_t size;         // bytes
+  std::uint8_t size;  // bytes
   Access access;
-  bool eeprom;               // below 64: writable only with torque off
-  std::int64_t initial;      // factory default (as a signed value)
-  std::int64_t min;          // write range (static; Goal Current is also held to Current Limit)
+  bool eeprom;           // below 64: writable only with torque off
+  std::int64_t initial;  // factory default (as a signed value)
+  std::int64_t min;      // write range (static; Goal Current is also held to Current Limit)
   std::int64_t max;
 };
 
@@ -75,12 +75,12 @@ inline constexpr std::uint8_t kOverloadError = 0x20;
 inline constexpr std::uint8_t kBusWatchdogTripped = 0xFF;
 
 // Units of the control table.
-inline constexpr double kCurrentUnitA = 0.00269;          // Goal/Present Current [A/unit]
-inline constexpr double kVelocityUnitRpm = 0.229;         // Present Velocity [rev/min/unit]
-inline constexpr double kPositionUnitsPerRev = 4096.0;    // Present Position [units/rev]
-inline constexpr double kVoltageUnitV = 0.1;              // Present Input Voltage [V/unit]
-inline constexpr double kBusWatchdogUnitS = 0.020;        // Bus Watchdog [s/unit]
-inline constexpr double kReturnDelayUnitS = 2e-6;         // Return Delay Time [s/unit]
+inline constexpr double kCurrentUnitA = 0.00269;        // Goal/Present Current [A/unit]
+inline constexpr double kVelocityUnitRpm = 0.229;       // Present Velocity [rev/min/unit]
+inline constexpr double kPositionUnitsPerRev = 4096.0;  // Present Position [units/rev]
+inline constexpr double kVoltageUnitV = 0.1;            // Present Input Voltage [V/unit]
+inline constexpr double kBusWatchdogUnitS = 0.020;      // Bus Watchdog [s/unit]
+inline constexpr double kReturnDelayUnitS = 2e-6;       // Return Delay Time [s/unit]
 
 //! Baud Rate (address 8) value for a bit rate, or nullopt when the XM430 has none.
 std::optional<std::uint8_t> baud_rate_code(int baud);

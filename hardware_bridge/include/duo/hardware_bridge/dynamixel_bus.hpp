@@ -16,8 +16,8 @@ namespace duo::hardware_bridge {
 struct BusCounters {
   std::uint64_t bytes_out{0};
   std::uint64_t bytes_in{0};
-  std::uint64_t timeouts{0};     // an expected reply did not come (whole) in time
-  std::uint64_t crc_errors{0};   // from the parser
+  std::uint64_t timeouts{0};    // an expected reply did not come (whole) in time
+  std::uint64_t crc_errors{0};  // from the parser
   std::uint64_t garbage_bytes{0};
 };
 

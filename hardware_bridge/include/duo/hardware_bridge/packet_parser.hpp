@@ -14,7 +14,7 @@ struct ParserStats {
   std::uint64_t packets{0};
   std::uint64_t discarded_bytes{0};  // bytes skipped while looking for a header
   std::uint64_t crc_errors{0};
-  std::uint64_t bad_lengths{0};      // LEN below 3 or above kMaxLength
+  std::uint64_t bad_lengths{0};  // LEN below 3 or above kMaxLength
 };
 
 class PacketParser {

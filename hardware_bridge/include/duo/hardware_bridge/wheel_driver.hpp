@@ -41,8 +41,7 @@ struct ServoSettings {
   template <typename Archive>
   void describe(Archive& a) {
     using duo::config::Rule;
-    a.field("bus_watchdog", bus_watchdog, "s",
-            Rule::in(0.02, 2.54),  // 1..127 units of 20 ms
+    a.field("bus_watchdog", bus_watchdog, "s", Rule::in(0.02, 2.54),  // 1..127 units of 20 ms
             "the servos stop by themselves this long after the bridge's last instruction");
     a.field("init_retries", init_retries, "", Rule::non_negative(),
             "retries of each start-up exchange on a timeout");
@@ -98,9 +97,9 @@ struct WheelSample {
 };
 
 struct CycleResult {
-  bool ok{false};      // both wheels answered
+  bool ok{false};  // both wheels answered
   std::array<WheelSample, 2> wheels;
-  bool alert{false};   // a servo's error byte had the alert bit
+  bool alert{false};     // a servo's error byte had the alert bit
   std::size_t bytes{0};  // on the wire, both directions
 };
 
@@ -153,8 +152,7 @@ class WheelDriver {
   std::int32_t read_checked(const WheelConfig& wheel, std::uint16_t address, std::size_t size,
                             const char* what);
   bool read_state(std::array<Bytes, 2>& data, std::array<StatusError, 2>& errors,
-                  std::size_t& bytes,
-                  std::optional<std::chrono::steady_clock::time_point> latest);
+                  std::size_t& bytes, std::optional<std::chrono::steady_clock::time_point> latest);
   void sync_write_current(std::int16_t left, std::int16_t right, std::size_t& bytes);
   std::string where(const WheelConfig& wheel) const;
 

@@ -33,8 +33,7 @@ class WheelOdometry {
 
   //! Integrates the motion since the previous call: each step is an exact circular arc.
   //! Velocities come from the wheel velocities (not from differencing angles).
-  void update(double left_angle, double right_angle, double left_velocity,
-              double right_velocity);
+  void update(double left_angle, double right_angle, double left_velocity, double right_velocity);
   //! The next update only sets the baseline (after a reconnect, when angles restart).
   void rebaseline() { have_baseline_ = false; }
   const OdometryState& state() const { return state_; }

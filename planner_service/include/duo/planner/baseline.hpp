@@ -21,10 +21,10 @@ namespace duo::planner {
 struct BaselineOptions {
   double half_separation_start{0.3};  // l at the start [m]; l blends linearly to the goal's
   double half_separation_goal{0.3};
-  double circle_pad{0.02};       // robots placed this far outside a circle [m]
-  double separation_max{1e9};    // wider spans are narrowed about their middle [m]
-  double offset_slope{0.5};      // how fast an offset may change along the centerline [m/m]
-  void validate() const;         // throws std::invalid_argument naming the field
+  double circle_pad{0.02};     // robots placed this far outside a circle [m]
+  double separation_max{1e9};  // wider spans are narrowed about their middle [m]
+  double offset_slope{0.5};    // how fast an offset may change along the centerline [m/m]
+  void validate() const;       // throws std::invalid_argument naming the field
 };
 
 //! The two outer candidates for one centerline pose: signed offsets along the normal

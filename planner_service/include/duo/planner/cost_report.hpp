@@ -14,7 +14,8 @@
 namespace duo::planner {
 
 core::CostTerms evaluate_costs(const DuoPath& path, const core::Scenario& scenario,
-                               const core::DistanceField& field, const ExpansionCostFunction& expansion);
+                               const core::DistanceField& field,
+                               const ExpansionCostFunction& expansion);
 
 //! Separation |left_i - right_i| over the plan: minimum and maximum [m].
 struct SeparationRange {

@@ -27,21 +27,22 @@ struct CoverDetourOptions {
   double circle_pad{0.01};        // P and W this far outside the circle [m]
   double separation_min{0.45};    // |P - W| within this band [m]
   double separation_max{1.42};
-  double chord_clearance{0.06};   // the chord P-W keeps this from obstacles [m]
-  int directions{36};             // cover points tried round the circle
-  int partner_steps{6};           // partner points tried along each line
-  void validate() const;          // throws std::invalid_argument naming the field
+  double chord_clearance{0.06};  // the chord P-W keeps this from obstacles [m]
+  int directions{36};            // cover points tried round the circle
+  int partner_steps{6};          // partner points tried along each line
+  void validate() const;         // throws std::invalid_argument naming the field
 };
 
 struct CoverDetours {
-  std::vector<int> missed;         // circles no detour could reach
-  std::vector<std::size_t> tips;   // indices into the new path where a chord spans a circle
+  std::vector<int> missed;        // circles no detour could reach
+  std::vector<std::size_t> tips;  // indices into the new path where a chord spans a circle
 };
 
 //! Inserts a detour into `fine` (both robots on a dense path, headings ignored) for each of
 //! `circles_to_cover` (indices into `circles`). The retiming must keep the tips as points.
 CoverDetours insert_cover_detours(DuoPath& fine, const std::vector<int>& circles_to_cover,
-                                      const std::vector<core::Circle>& circles, const core::DistanceField& field,
-                                      const CoverDetourOptions& options);
+                                  const std::vector<core::Circle>& circles,
+                                  const core::DistanceField& field,
+                                  const CoverDetourOptions& options);
 
 }  // namespace duo::planner

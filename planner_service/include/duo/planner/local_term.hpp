@@ -3,10 +3,9 @@
 // points of one robot's path, with its exact gradient and Hessian. Every cost family and
 // constraint family produces these; the Ipopt adapter only scatters them into sparse arrays.
 
+#include <Eigen/Core>
 #include <array>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace duo::planner {
 
@@ -26,8 +25,8 @@ struct DuoPath {
 //! (x, y, phi) of each listed point in order: entry 3*k + c is component c of point k.
 struct LocalTerm {
   static constexpr int kMaxPoints = 3;
-  int points{0};                          // how many entries of `index` are used
-  std::array<int, kMaxPoints> index{};    // indices into the path
+  int points{0};                        // how many entries of `index` are used
+  std::array<int, kMaxPoints> index{};  // indices into the path
   double value{0.0};
   Eigen::Matrix<double, 9, 1> gradient{Eigen::Matrix<double, 9, 1>::Zero()};
   Eigen::Matrix<double, 9, 9> hessian{Eigen::Matrix<double, 9, 9>::Zero()};

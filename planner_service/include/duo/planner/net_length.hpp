@@ -10,9 +10,9 @@
 namespace duo::planner {
 
 struct NetSearchOptions {
-  int sweep_points{5};     // lengths of the coarse sweep, ends included
-  int refine_steps{2};     // golden-section rounds after the sweep (two lengths each)
-  void validate() const;   // throws std::invalid_argument naming the field
+  int sweep_points{5};    // lengths of the coarse sweep, ends included
+  int refine_steps{2};    // golden-section rounds after the sweep (two lengths each)
+  void validate() const;  // throws std::invalid_argument naming the field
 };
 
 //! What one tried length gave.

@@ -45,9 +45,9 @@ struct OffsetProfileOptions {
   double half_separation_start{0.3};  // l of Eq. 1 at the start [m]
   double half_separation_goal{0.3};   // ... and at the goal
   double move_weight{0.05};           // cost of one bin of offset change, against the preference
-  double hold_ends{0.3};              // the offsets stay the start's (goal's) this far from the ends [m]
-  double smoothing{0.15};             // the grid's staircase is averaged over +-this arc [m]
-  void validate() const;              // throws std::invalid_argument naming the field
+  double hold_ends{0.3};   // the offsets stay the start's (goal's) this far from the ends [m]
+  double smoothing{0.15};  // the grid's staircase is averaged over +-this arc [m]
+  void validate() const;   // throws std::invalid_argument naming the field
 };
 
 struct OffsetProfile {
@@ -71,9 +71,10 @@ inline constexpr double kHeadingLookahead = 0.03;
 //! The robots at `profile`'s offsets along each pose's normal, with headings from their
 //! own motion (set_headings_from_motion, over 3 cm). A point the smoothing left inside a
 //! circle is pushed radially out to its rim.
-DuoPath place_robots(const std::vector<core::Pose2>& centerline, const std::vector<core::Circle>& circles,
-                     const OffsetProfile& profile,
-                     double start_left_phi, double start_right_phi, double end_left_phi, double end_right_phi);
+DuoPath place_robots(const std::vector<core::Pose2>& centerline,
+                     const std::vector<core::Circle>& circles, const OffsetProfile& profile,
+                     double start_left_phi, double start_right_phi, double end_left_phi,
+                     double end_right_phi);
 
 //! Sets each point's heading to the direction of the robot's motion from it to the first
 //! point at least `lookahead` metres ahead, or its reverse (backing up is allowed): the

@@ -17,8 +17,8 @@ struct Progress {
   Stage stage{Stage::kCenterline};
   int iteration{0};
   double cost{0.0};
-  double elapsed_s{0.0};    // since plan() started
-  double net_length{0.0};   // the length being planned for [m]
+  double elapsed_s{0.0};   // since plan() started
+  double net_length{0.0};  // the length being planned for [m]
 };
 
 struct PlanLimits {

@@ -18,16 +18,16 @@ namespace duo::planner {
 struct OptimizerMargins {
   double step_length_factor{0.99};  // DeltaL_max shrunk by this (check 2 allows +1 %)
   double step_turn_factor{0.99};
-  double heading_tolerance{0.30};   // [rad]; check 8 allows 0.35
-  double clearance_extra{0.003};    // robot points keep radius + this [m]; check 4 allows -0.02
-  double object_slack{0.01};        // an object closer to an obstacle than a robot needs
-                                    // between them (r + size / sqrt 2 + the clearance row) has
-                                    // its row moved in by this [m]; check 5 allows 0.02.
-                                    // lab-8's object 4 is 0.461 m from an obstacle: room for
-                                    // 0.235 + 0.213 and not for 0.245 + 0.213
-  double chord_clearance{0.04};     // net chord samples keep this [m] (non-enclosure)
-  double chord_sample_spacing{0.04};// [m]
-  double separation{0.005};         // inside [d_min, d_max] [m]
+  double heading_tolerance{0.30};     // [rad]; check 8 allows 0.35
+  double clearance_extra{0.003};      // robot points keep radius + this [m]; check 4 allows -0.02
+  double object_slack{0.01};          // an object closer to an obstacle than a robot needs
+                                      // between them (r + size / sqrt 2 + the clearance row) has
+                                      // its row moved in by this [m]; check 5 allows 0.02.
+                                      // lab-8's object 4 is 0.461 m from an obstacle: room for
+                                      // 0.235 + 0.213 and not for 0.245 + 0.213
+  double chord_clearance{0.04};       // net chord samples keep this [m] (non-enclosure)
+  double chord_sample_spacing{0.04};  // [m]
+  double separation{0.005};           // inside [d_min, d_max] [m]
 };
 
 struct OptimizerSettings {
@@ -35,7 +35,7 @@ struct OptimizerSettings {
   int iterations{8};        // N_total
   int ipopt_max_iterations{60};
   OptimizerMargins margins;
-  void validate() const;    // throws std::invalid_argument naming the field
+  void validate() const;  // throws std::invalid_argument naming the field
 };
 
 //! Which chord i (1 <= i <= N-2) each circle centre is assigned to for the coverage
@@ -49,8 +49,8 @@ struct OptimizerResult {
   DuoPath path;
   int ipopt_iterations{0};
   int half_steps{0};
-  std::string last_status;  // Ipopt's status of the last half-step
-  bool stopped{false};      // the caller's stop request ended it early
+  std::string last_status;         // Ipopt's status of the last half-step
+  bool stopped{false};             // the caller's stop request ended it early
   std::vector<std::string> notes;  // half-steps whose result was refused, and why
   int best_half_step{0};           // which half-step's path was returned (0 = the baseline)
 };

@@ -12,9 +12,9 @@ struct GraphParticipant {
 };
 
 struct GraphEndpoint {
-  std::string topic;       // DDS topic name, e.g. "rt/duo/left/odom"
-  std::string type;        // DDS type name, e.g. "nav_msgs::msg::dds_::Odometry_"
-  std::string participant; // node name of its owner
+  std::string topic;        // DDS topic name, e.g. "rt/duo/left/odom"
+  std::string type;         // DDS type name, e.g. "nav_msgs::msg::dds_::Odometry_"
+  std::string participant;  // node name of its owner
   bool writer{false};
   bool reliable{false};
   bool transient_local{false};

@@ -18,8 +18,8 @@ namespace duo::services {
 class NodeCore;
 
 struct NodeOptions {
-  std::string name;            // e.g. "bridge"
-  std::string ns{"/"};         // e.g. "/duo/left"; relative topic names resolve against it
+  std::string name;     // e.g. "bridge"
+  std::string ns{"/"};  // e.g. "/duo/left"; relative topic names resolve against it
   int domain_id{0};
   //! How long peers wait before declaring this node gone when it dies without saying so.
   std::chrono::milliseconds lease_duration{std::chrono::milliseconds(3000)};
@@ -44,8 +44,7 @@ class Node {
   std::string resolve(const std::string& name) const;
 
   template <typename T>
-  std::shared_ptr<Publisher<T>> create_publisher(const std::string& topic,
-                                                 const QosProfile& qos) {
+  std::shared_ptr<Publisher<T>> create_publisher(const std::string& topic, const QosProfile& qos) {
     const std::string ros = resolve(topic);
     return std::make_shared<Publisher<T>>(
         ros, make_writer(topic_to_dds(ros), type_support_for<T>(), qos));
@@ -92,11 +91,9 @@ class Node {
 
  private:
   std::shared_ptr<WriterEndpoint> make_writer(const std::string& dds_topic,
-                                              const TypeSupportHandle& type,
-                                              const QosProfile& qos);
+                                              const TypeSupportHandle& type, const QosProfile& qos);
   std::shared_ptr<ReaderEndpoint> make_reader(const std::string& dds_topic,
-                                              const TypeSupportHandle& type,
-                                              const QosProfile& qos,
+                                              const TypeSupportHandle& type, const QosProfile& qos,
                                               ReaderEndpoint::SampleHandler handler);
 
   std::shared_ptr<NodeCore> core_;

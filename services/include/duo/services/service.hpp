@@ -72,7 +72,9 @@ class ServiceServer {
   std::size_t client_count() const { return requests_->matches().count(); }
   //! Waits until the clients have acknowledged every reply sent so far (bounded): call it
   //! before the server goes away, or its last replies may go with it.
-  bool flush(std::chrono::milliseconds timeout) { return replies_->wait_for_acknowledgments(timeout); }
+  bool flush(std::chrono::milliseconds timeout) {
+    return replies_->wait_for_acknowledgments(timeout);
+  }
 
  private:
   friend class Node;
@@ -122,8 +124,8 @@ class ServiceClient {
     const auto deadline = std::chrono::steady_clock::now() + timeout;
     if (!wait_for_service(timeout)) {
       result.error = CallError::kNoServer;
-      result.message = "no server for " + name_ + " answered within " +
-                       std::to_string(timeout.count()) + " ms";
+      result.message =
+          "no server for " + name_ + " answered within " + std::to_string(timeout.count()) + " ms";
       return result;
     }
     auto pending = std::make_shared<Pending>();
@@ -163,8 +165,8 @@ class ServiceClient {
       result.message = "the server of " + name_ + " went away before it replied";
     } else {
       result.error = CallError::kTimedOut;
-      result.message = "no reply from " + name_ + " within " + std::to_string(timeout.count()) +
-                       " ms";
+      result.message =
+          "no reply from " + name_ + " within " + std::to_string(timeout.count()) + " ms";
     }
     return result;
   }

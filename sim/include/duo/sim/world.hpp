@@ -41,10 +41,10 @@ struct WheelState {
 };
 
 struct RobotState {
-  core::Pose2 pose;  // of the wheel-axle midpoint (base_footprint)
-  double v{0.0};     // forward speed of the axle midpoint [m/s]
-  double omega{0.0}; // [rad/s]
-  double lateral_v{0.0};  // sideways speed of the axle midpoint (side slip) [m/s]
+  core::Pose2 pose;                  // of the wheel-axle midpoint (base_footprint)
+  double v{0.0};                     // forward speed of the axle midpoint [m/s]
+  double omega{0.0};                 // [rad/s]
+  double lateral_v{0.0};             // sideways speed of the axle midpoint (side slip) [m/s]
   std::array<WheelState, 2> wheels;  // [0] left wheel, [1] right wheel
 };
 
@@ -78,7 +78,7 @@ class World {
   //! Advances one fixed step.
   void step();
 
-  double time() const;              // simulated seconds since the start
+  double time() const;  // simulated seconds since the start
   std::uint64_t steps() const;
   double step_size() const;
   //! The robot both bodies are built from (make_sim_robot).

@@ -115,7 +115,9 @@ struct Codec<std::optional<T>> {
 //! An enum E is a config value when ADL finds `enum_table(E)`: a constexpr array of
 //! {value, "name"} pairs, the one list of its names (to_string and parsing use it too).
 template <typename E>
-concept NamedEnum = std::is_enum_v<E> && requires(E e) { enum_table(e); };
+concept NamedEnum = std::is_enum_v<E> && requires(E e) {
+  enum_table(e);
+};
 
 //! The name of an enum value from its table ("?" for a value outside it).
 template <NamedEnum E>
@@ -139,7 +141,8 @@ std::optional<E> enum_from_name(const std::string& name) {
 template <NamedEnum E>
 std::string enum_names() {
   std::string out;
-  for (const auto& entry : enum_table(E{})) out += (out.empty() ? "" : ", ") + std::string(entry.second);
+  for (const auto& entry : enum_table(E{}))
+    out += (out.empty() ? "" : ", ") + std::string(entry.second);
   return out;
 }
 

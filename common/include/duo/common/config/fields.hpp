@@ -36,7 +36,9 @@ class KeyLister;
 
 //! A struct with a field list.
 template <typename T>
-concept Describable = requires(T& t, KeyLister& a) { t.describe(a); };
+concept Describable = requires(T& t, KeyLister& a) {
+  t.describe(a);
+};
 
 //! The names of a struct's fields, in order.
 class KeyLister {
@@ -137,8 +139,8 @@ class ValueRecorder {
 //! its help, unit, rule and, where it differs, the default.
 class Printer {
  public:
-  Printer(std::ostream& out, const std::map<std::string, std::string>& defaults,
-          std::string path, int indent)
+  Printer(std::ostream& out, const std::map<std::string, std::string>& defaults, std::string path,
+          int indent)
       : out_(out), defaults_(defaults), path_(std::move(path)), indent_(indent) {}
 
   template <typename T>
@@ -147,8 +149,9 @@ class Printer {
     const std::string key = join_path(path_, name);
     const std::string value = Codec<T>::encode(member);
     const auto d = defaults_.find(key);
-    line(name, value, comment(help, unit, rule.summary(),
-                              d != defaults_.end() && d->second != value ? d->second : ""));
+    line(name, value,
+         comment(help, unit, rule.summary(),
+                 d != defaults_.end() && d->second != value ? d->second : ""));
   }
   template <typename T>
   void section(const char* name, T& member, const char* help = "") {

@@ -3,12 +3,12 @@
 // sits (file and key path), so every refusal names them; a Mapping refuses unknown keys (with
 // a near-miss suggestion), duplicate keys and keys that are not names.
 
+#include <yaml-cpp/yaml.h>
+
 #include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <yaml-cpp/yaml.h>
 
 #include "duo/common/config/error.hpp"
 
@@ -26,11 +26,11 @@ struct Field {
   //! The value as written, compact and at most ~60 characters, for messages.
   std::string render() const;
 
-  double number() const;       // a finite number
-  long long integer() const;   // a whole number of at most 1e15 in magnitude
-  bool boolean() const;        // true | false
-  std::string text() const;    // a scalar string
-  bool is_auto() const;        // the scalar "auto"
+  double number() const;      // a finite number
+  long long integer() const;  // a whole number of at most 1e15 in magnitude
+  bool boolean() const;       // true | false
+  std::string text() const;   // a scalar string
+  bool is_auto() const;       // the scalar "auto"
   //! A sequence of exactly `count` finite numbers; `shape` names it ("[x, y]").
   std::vector<double> numbers(std::size_t count, const char* shape) const;
   //! A sequence of finite numbers of any length.

@@ -13,13 +13,13 @@ class Rule {
  public:
   //! Anything of the field's type (numbers still must be finite).
   Rule() = default;
-  static Rule positive() { return above(0); }      // > 0
+  static Rule positive() { return above(0); }         // > 0
   static Rule non_negative() { return at_least(0); }  // >= 0
-  static Rule above(double lo);                     // > lo
-  static Rule at_least(double lo);                  // >= lo
-  static Rule at_most(double hi);                   // <= hi
-  static Rule in(double lo, double hi);             // [lo, hi]
-  static Rule above_up_to(double lo, double hi);    // (lo, hi]
+  static Rule above(double lo);                       // > lo
+  static Rule at_least(double lo);                    // >= lo
+  static Rule at_most(double hi);                     // <= hi
+  static Rule in(double lo, double hi);               // [lo, hi]
+  static Rule above_up_to(double lo, double hi);      // (lo, hi]
   //! A text that is one of `choices` (for enums the choices come from the enum itself).
   static Rule one_of(std::vector<std::string> choices);
   //! A text that is not empty.

@@ -25,9 +25,9 @@ struct EmulatedServoOptions {
   std::uint8_t firmware_version{48};  // below 45: no Fast Sync Read (instruction error)
   //! Same default as the bridge's config, so torque in == torque out.
   double torque_constant{xm430::kTorqueConstantNmPerA};  // [N·m/A]
-  double input_voltage{12.0};                             // [V]
-  double temperature{30.0};                               // [°C]
-  std::uint8_t baud_code{3};                              // Baud Rate (address 8): 1 Mbps
+  double input_voltage{12.0};                            // [V]
+  double temperature{30.0};                              // [°C]
+  std::uint8_t baud_code{3};                             // Baud Rate (address 8): 1 Mbps
 };
 
 class EmulatedServo {
@@ -92,7 +92,7 @@ class EmulatedServo {
   void reboot(Duration now);
 
  private:
-  void update_locked(Duration now);          // watchdog + motor model + present values
+  void update_locked(Duration now);  // watchdog + motor model + present values
   double torque_locked() const;
   bool torque_on_locked() const;
   std::int64_t get_locked(std::uint16_t address, std::uint8_t size) const;

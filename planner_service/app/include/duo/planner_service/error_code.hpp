@@ -9,12 +9,12 @@
 namespace duo::planner_service {
 
 enum class ErrorCode {
-  kBadRequest,    // the request itself is malformed or out of limits: fix it, do not retry
-  kBusy,          // every worker busy and the queue full: retry later
-  kCancelled,     // the client cancelled it
-  kShuttingDown,  // the service is stopping: retry on another (or a restarted) service
+  kBadRequest,      // the request itself is malformed or out of limits: fix it, do not retry
+  kBusy,            // every worker busy and the queue full: retry later
+  kCancelled,       // the client cancelled it
+  kShuttingDown,    // the service is stopping: retry on another (or a restarted) service
   kPlanningFailed,  // a valid request the planner could not plan (no path, time limit)
-  kInternal,      // the service failed (the planner threw): a bug to report
+  kInternal,        // the service failed (the planner threw): a bug to report
 };
 
 //! bad_request | busy | cancelled | shutting_down | planning_failed | internal.

@@ -20,9 +20,9 @@
 namespace duo::planner_service {
 
 struct PoolConfig {
-  int workers{0};        // 0: cores - 1, at least 1
-  int queue_limit{8};    // requests waiting beyond the running ones; more are refused (busy)
-  void validate() const; // throws std::invalid_argument naming the field
+  int workers{0};         // 0: cores - 1, at least 1
+  int queue_limit{8};     // requests waiting beyond the running ones; more are refused (busy)
+  void validate() const;  // throws std::invalid_argument naming the field
   int effective_workers() const;
 };
 

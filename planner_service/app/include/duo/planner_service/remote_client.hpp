@@ -29,7 +29,7 @@ struct RemoteProgress {
 struct RemoteOptions {
   int domain_id{0};
   std::chrono::milliseconds timeout{std::chrono::seconds(60)};  // for everything
-  std::function<void(const RemoteProgress&)> on_progress;      // from a DDS thread
+  std::function<void(const RemoteProgress&)> on_progress;       // from a DDS thread
   //! Polled while waiting; when it turns true the request is cancelled on the server.
   std::function<bool()> should_cancel;
 };
