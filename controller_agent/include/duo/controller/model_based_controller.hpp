@@ -20,18 +20,11 @@ struct ModelBasedGains {
   }
 };
 
-//! Everything ModelBasedController needs; the agent fills the model, the gains and the limit
-//! from the robot description and its config.
-struct ModelBasedConfig : ModelBasedGains {
-  RobotParams model{RobotParams::table_one()};  // the parameters the controller believes
-  TrackingGains gains;
-  double torque_limit{duo::RobotDescription{}.torque_limit};  // [N m] per wheel
-
+//! Everything ModelBasedController needs: the known plant and its own setting.
+struct ModelBasedConfig : KnownPlant, ModelBasedGains {
   template <typename Archive>
   void describe(Archive& a) {
-    a.section("robot", model, "the known model");
-    a.section("tracking", gains, "Eq. 19");
-    a.field("torque_limit", torque_limit, "N m", duo::config::Rule::positive(), "per wheel");
+    KnownPlant::describe(a);
     ModelBasedGains::describe(a);
   }
 };

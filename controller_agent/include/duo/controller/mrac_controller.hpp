@@ -45,18 +45,11 @@ struct MracGains {
   }
 };
 
-//! Everything MracController needs: the known model, Eq. 19's gains, the wheels' limit (the
-//! agent fills those three from the robot description) and the adaptive laws' settings.
-struct MracConfig : MracGains {
-  RobotParams model{RobotParams::table_one()};  // the known part of the dynamics (Table I)
-  TrackingGains gains;                          // Eq. 19
-  double torque_limit{duo::RobotDescription{}.torque_limit};  // [N m] per wheel
-
+//! Everything MracController needs: the known plant and the adaptive laws' settings.
+struct MracConfig : KnownPlant, MracGains {
   template <typename Archive>
   void describe(Archive& a) {
-    a.section("robot", model, "the known model");
-    a.section("tracking", gains, "Eq. 19");
-    a.field("torque_limit", torque_limit, "N m", duo::config::Rule::positive(), "per wheel");
+    KnownPlant::describe(a);
     MracGains::describe(a);
   }
 };

@@ -5,11 +5,27 @@
 #include <optional>
 #include <string>
 
+#include "duo/common/robot_description.hpp"
 #include "duo/controller/dynamics.hpp"
 #include "duo/controller/reference.hpp"
 #include "duo/controller/tracking_law.hpp"
 
 namespace duo::controller {
+
+//! What both controllers are told of the robot: the known model, Eq. 19's gains and the
+//! wheels' torque limit (the agent fills them from the robot description and its config).
+struct KnownPlant {
+  RobotParams model{RobotParams::table_one()};  // the parameters the controller believes
+  TrackingGains gains;                          // Eq. 19
+  double torque_limit{duo::RobotDescription{}.torque_limit};  // [N m] per wheel
+
+  template <typename Archive>
+  void describe(Archive& a) {
+    a.section("robot", model, "the known model");
+    a.section("tracking", gains, "Eq. 19");
+    a.field("torque_limit", torque_limit, "N m", duo::config::Rule::positive(), "per wheel");
+  }
+};
 
 struct WheelTorques {
   double left{0};   // [N m], + drives the robot forward
