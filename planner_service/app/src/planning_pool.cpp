@@ -9,11 +9,6 @@
 
 namespace duo::planner_service {
 
-void PoolConfig::validate() const {
-  if (workers < 0) throw std::invalid_argument("workers must be >= 0 (0: cores - 1)");
-  if (queue_limit < 0) throw std::invalid_argument("queue_limit must be >= 0");
-}
-
 int PoolConfig::effective_workers() const {
   if (workers > 0) return workers;
   const int cores = static_cast<int>(std::thread::hardware_concurrency());
@@ -22,7 +17,7 @@ int PoolConfig::effective_workers() const {
 
 PlanningPool::PlanningPool(PoolConfig config, planner::PlanLimits limits)
     : config_(config), limits_(limits) {
-  config_.validate();
+  config::validate(config_, "planning pool");
   limits_.validate();
   const int n = config_.effective_workers();
   for (int i = 0; i < n; ++i) threads_.emplace_back([this] { work(); });

@@ -13,6 +13,7 @@
 #include <thread>
 #include <vector>
 
+#include "duo/common/config/fields.hpp"
 #include "duo/core/plan.hpp"
 #include "duo/core/scenario.hpp"
 #include "duo/planner/request.hpp"
@@ -20,10 +21,18 @@
 namespace duo::planner_service {
 
 struct PoolConfig {
-  int workers{0};         // 0: cores - 1, at least 1
-  int queue_limit{8};     // requests waiting beyond the running ones; more are refused (busy)
-  void validate() const;  // throws std::invalid_argument naming the field
+  int workers{0};      // 0: cores - 1, at least 1
+  int queue_limit{8};  // requests waiting beyond the running ones; more are refused (busy)
   int effective_workers() const;
+
+  template <typename Archive>
+  void describe(Archive& a) {
+    using config::Rule;
+    a.field("workers", workers, "", Rule::non_negative(),
+            "planning workers; 0 = cores - 1, at least 1");
+    a.field("queue_limit", queue_limit, "", Rule::non_negative(),
+            "requests that may wait beyond the running ones; more get busy");
+  }
 };
 
 //! Why a finished job has no plan of its own (for error replies). kFailed: the planner threw

@@ -17,11 +17,7 @@ struct ServiceConfig {
   template <typename Archive>
   void describe(Archive& a) {
     using config::Rule;
-    // The pool's settings sit at the top of the file, beside the service's own.
-    a.field("workers", pool.workers, "", Rule::non_negative(),
-            "planning workers; 0 = cores - 1, at least 1");
-    a.field("queue_limit", pool.queue_limit, "", Rule::non_negative(),
-            "requests that may wait beyond the running ones; more get busy");
+    pool.describe(a);  // the pool's settings sit at the top of the file, beside the service's
     a.field("progress_rate_hz", progress_rate_hz, "Hz", Rule::positive(),
             "progress messages per request, at most");
     a.section("limits", limits, "a request beyond any of these gets an error reply");
