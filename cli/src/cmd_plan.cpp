@@ -31,7 +31,8 @@ struct PlanArgs {
   std::string expansion;
   bool remote{false};
   double timeout{60.0};
-  std::optional<int> domain;  // the common --domain, copied when the command runs
+  std::optional<int> domain;      // the common --domain, copied when the command runs
+  std::string robot_description;  // its radius is the default of the scenario's robot.radius
 };
 
 // Applies the command-line overrides, then re-runs the scenario rules (a shorter net may
@@ -132,7 +133,7 @@ int run_plan(const PlanArgs& args) {
   app::install_signal_handlers();  // Ctrl-C cancels the plan (locally or on the service)
   core::Scenario scenario;
   try {
-    scenario = core::load_scenario(args.scenario);
+    scenario = core::load_scenario(args.scenario, load_robot_description(args.robot_description));
     apply_overrides(args, scenario);
   } catch (const core::ScenarioError& e) {
     std::cerr << e.what() << "\n";
@@ -193,6 +194,7 @@ Command add_plan_command(CLI::App& duo, const app::CommonOptions& common) {
                                      "2 on bad input or a refused task");
   app->add_option("SCENARIO", args->scenario, "The scenario file (YAML)")->required();
   app->add_option("--out", args->out, "Write the plan (JSON of plan.md) to this file");
+  app::add_robot_description_option(*app, args->robot_description);
   app->add_option("--plot", args->plot, "Draw the plan to this .svg or .png file");
   app->add_option("--net-length", args->net_length, "Net length d_max in metres, or 'auto'");
   app->add_option("--N", args->N, "Points per robot trajectory");

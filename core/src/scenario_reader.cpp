@@ -191,7 +191,7 @@ std::vector<ObjectSpec> read_objects(const Field& objects) {
 }  // namespace
 
 Scenario parse_scenario(const std::string& yaml_text, const std::string& display_name,
-                        const std::filesystem::path& base_dir) {
+                        const std::filesystem::path& base_dir, const RobotDescription& described) {
   if (yaml_text.size() > kMaxFileBytes) {
     throw ScenarioError(display_name, "", "the file is larger than 4 MiB");
   }
@@ -203,6 +203,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& display
   s.name = top.required("name").text();
 
   RobotSpec robot;
+  robot.radius = described.radius;  // a file without robot.radius means the robot it runs on
   config::read_into(top.self().child("robot"), robot);
   s.robot_radius = robot.radius;
 
@@ -227,7 +228,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& display
   return s;
 }
 
-Scenario load_scenario(const std::filesystem::path& file) {
+Scenario load_scenario(const std::filesystem::path& file, const RobotDescription& described) {
   const std::string display = file.string();
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec)) {
@@ -241,7 +242,7 @@ Scenario load_scenario(const std::filesystem::path& file) {
   if (!in) throw ScenarioError(display, "", "cannot be read");
   std::ostringstream ss;
   ss << in.rdbuf();
-  Scenario s = parse_scenario(ss.str(), display, file.parent_path());
+  Scenario s = parse_scenario(ss.str(), display, file.parent_path(), described);
   s.source = file;
   return s;
 }

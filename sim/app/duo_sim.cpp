@@ -208,7 +208,7 @@ int main(int argc, char** argv) {
     }
     duo::core::Scenario scenario;
     try {
-      scenario = duo::core::load_scenario(args.scenario_file);
+      scenario = duo::core::load_scenario(args.scenario_file, in.robot);
     } catch (const duo::core::ScenarioError& e) {
       std::cerr << duo::app::error_line(e.what()) << "\n";  // the reader's one line
       return duo::app::kExitBadInput;

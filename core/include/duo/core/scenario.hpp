@@ -149,12 +149,14 @@ struct Scenario {
 //! serves a scenario and a config file alike.
 using ScenarioError = config::ConfigError;
 
-//! Reads and validates a scenario file (images are resolved relative to it).
+//! Reads and validates a scenario file (images are resolved relative to it). A file without
+//! robot.radius takes `described.radius`, the robot description's (docs/robot.md).
 //! Throws ScenarioError naming the file, the key path and the fault.
-Scenario load_scenario(const std::filesystem::path& file);
+Scenario load_scenario(const std::filesystem::path& file, const RobotDescription& described = {});
 //! The same from YAML text; `display_name` names it in errors, `base_dir` resolves images.
 Scenario parse_scenario(const std::string& yaml_text, const std::string& display_name,
-                        const std::filesystem::path& base_dir = {});
+                        const std::filesystem::path& base_dir = {},
+                        const RobotDescription& described = {});
 
 //! Runs every rule of scenario.md on a scenario built in memory (the planning service builds
 //! one from a request): paints `obstacles` onto the grid (harmless if already painted), wraps
