@@ -27,38 +27,12 @@ std::vector<duo_msgs::msg::TrajectoryPoint> to_points(const core::Trajectory& in
   return out;
 }
 
-constexpr std::array<std::pair<MissionPhase, const char*>, 6> kPhaseNames{{
-    {MissionPhase::kPlanning, "planning"},
-    {MissionPhase::kStarting, "starting"},
-    {MissionPhase::kExecuting, "executing"},
-    {MissionPhase::kDone, "done"},
-    {MissionPhase::kFailed, "failed"},
-    {MissionPhase::kAborted, "aborted"},
-}};
-
-// A table lookup loses the switch's -Wswitch warning for a new phase; this keeps it honest.
-constexpr bool covers_every_phase() {
-  for (std::size_t i = 0; i < kPhaseNames.size(); ++i) {
-    if (static_cast<std::size_t>(kPhaseNames[i].first) != i) return false;
-  }
-  return kPhaseNames.size() == static_cast<std::size_t>(MissionPhase::kAborted) + 1;
-}
-static_assert(covers_every_phase(), "kPhaseNames needs one row per MissionPhase, in order");
-
 }  // namespace
 
-const char* to_string(MissionPhase phase) {
-  for (const auto& [p, name] : kPhaseNames) {
-    if (p == phase) return name;
-  }
-  return "failed";  // only for a value cast from outside the enum
-}
+const char* to_string(MissionPhase phase) { return enum_name(phase, "failed"); }
 
 std::optional<MissionPhase> parse_mission_phase(std::string_view text) {
-  for (const auto& [p, name] : kPhaseNames) {
-    if (text == name) return p;
-  }
-  return std::nullopt;
+  return enum_from_name<MissionPhase>(text);
 }
 
 struct MissionMonitor::Impl {

@@ -3,13 +3,16 @@
 // controller_status, /duo/sim/objects), and what the demo says (/duo/plan, /duo/mission,
 // /duo/stop). Callbacks run on DDS threads; everything here is read through snapshots.
 
+#include <array>
 #include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 
+#include "duo/common/enum_table.hpp"
 #include "duo/controller/agent_state.hpp"
 #include "duo/core/plan.hpp"
 #include "duo/hardware_bridge/bridge_state.hpp"
@@ -42,6 +45,16 @@ struct MonitorSnapshot {
 
 //! MissionState.state on /duo/mission (MissionState.idl); aborted: ended by an interrupt.
 enum class MissionPhase { kPlanning, kStarting, kExecuting, kDone, kFailed, kAborted };
+constexpr auto enum_table(MissionPhase) {
+  using P = MissionPhase;
+  return std::array<std::pair<P, const char*>, 6>{{{P::kPlanning, "planning"},
+                                                   {P::kStarting, "starting"},
+                                                   {P::kExecuting, "executing"},
+                                                   {P::kDone, "done"},
+                                                   {P::kFailed, "failed"},
+                                                   {P::kAborted, "aborted"}}};
+}
+static_assert(enum_table_complete(enum_table(MissionPhase{}), MissionPhase::kAborted));
 //! planning | starting | executing | done | failed | aborted.
 const char* to_string(MissionPhase phase);
 //! The phase a MissionState.state string names; nullopt for any other string.

@@ -20,6 +20,7 @@ constexpr auto enum_table(ControllerKind) {
   return std::array{std::pair{ControllerKind::kMrac, "mrac"},
                     std::pair{ControllerKind::kModel, "model"}};
 }
+static_assert(enum_table_complete(enum_table(ControllerKind{}), ControllerKind::kModel));
 inline const char* to_string(ControllerKind k) { return duo::config::enum_name(k); }
 
 //! Where the measured velocity (nu, omega) comes from.
@@ -28,6 +29,7 @@ constexpr auto enum_table(VelocitySource) {
   return std::array{std::pair{VelocitySource::kOdom, "odom"},
                     std::pair{VelocitySource::kJointStates, "joint_states"}};
 }
+static_assert(enum_table_complete(enum_table(VelocitySource{}), VelocitySource::kJointStates));
 inline const char* to_string(VelocitySource s) { return duo::config::enum_name(s); }
 
 //! The `controller:` section: which controller, the partner, the loop.

@@ -1,12 +1,16 @@
 #pragma once
 // A plan, as ../shared/spec/plan.md defines it.
 
+#include <array>
 #include <filesystem>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
+
+#include "duo/common/enum_table.hpp"
 
 namespace duo::core {
 
@@ -18,6 +22,12 @@ struct TrajectoryPoint {
 using Trajectory = std::vector<TrajectoryPoint>;
 
 enum class PlanStatus { kOk, kInfeasible, kError };
+constexpr auto enum_table(PlanStatus) {
+  using S = PlanStatus;
+  return std::array<std::pair<S, const char*>, 3>{
+      {{S::kOk, "ok"}, {S::kInfeasible, "infeasible"}, {S::kError, "error"}}};
+}
+static_assert(enum_table_complete(enum_table(PlanStatus{}), PlanStatus::kError));
 const char* to_string(PlanStatus s);  // "ok" | "infeasible" | "error"
 //! The status a plan file's or PlanTask reply's `status` names; nullopt for any other string.
 std::optional<PlanStatus> parse_plan_status(std::string_view text);
@@ -54,6 +64,19 @@ enum class FeasibilityCheck {
   kEnclosure,
   kHeading
 };
+//! Row i is check i + 1, named as in plan.md.
+constexpr auto enum_table(FeasibilityCheck) {
+  using C = FeasibilityCheck;
+  return std::array<std::pair<C, const char*>, 8>{{{C::kEnds, "ends"},
+                                                   {C::kSteps, "steps"},
+                                                   {C::kSeparation, "separation"},
+                                                   {C::kClearance, "clearance"},
+                                                   {C::kObjects, "objects"},
+                                                   {C::kGathering, "gathering"},
+                                                   {C::kEnclosure, "enclosure"},
+                                                   {C::kHeading, "heading"}}};
+}
+static_assert(enum_table_complete(enum_table(FeasibilityCheck::kEnds), FeasibilityCheck::kHeading));
 //! A violation's `name` in a plan file: "ends", "steps", "separation", "clearance",
 //! "objects", "gathering", "enclosure", "heading".
 const char* to_string(FeasibilityCheck c);

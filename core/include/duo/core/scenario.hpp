@@ -42,6 +42,7 @@ constexpr auto enum_table(ExpansionCost) {
                     std::pair{ExpansionCost::kNone, "none"},       // Baseline 1
                     std::pair{ExpansionCost::kFixed, "fixed"}};    // Baseline 2
 }
+static_assert(enum_table_complete(enum_table(ExpansionCost{}), ExpansionCost::kFixed));
 inline const char* to_string(ExpansionCost e) { return config::enum_name(e); }
 
 // The field lists below are the rules of scenario.md for the options a scenario file and a

@@ -15,6 +15,7 @@
 
 #include "duo/common/config/node.hpp"
 #include "duo/common/config/rule.hpp"
+#include "duo/common/enum_table.hpp"
 
 namespace duo::config {
 
@@ -112,39 +113,11 @@ struct Codec<std::optional<T>> {
   }
 };
 
-//! An enum E is a config value when ADL finds `enum_table(E)`: a constexpr array of
-//! {value, "name"} pairs, the one list of its names (to_string and parsing use it too).
-template <typename E>
-concept NamedEnum = std::is_enum_v<E> && requires(E e) {
-  enum_table(e);
-};
-
-//! The name of an enum value from its table ("?" for a value outside it).
-template <NamedEnum E>
-const char* enum_name(E value) {
-  for (const auto& [v, name] : enum_table(E{})) {
-    if (v == value) return name;
-  }
-  return "?";
-}
-
-//! The value named `name`, if any.
-template <NamedEnum E>
-std::optional<E> enum_from_name(const std::string& name) {
-  for (const auto& [v, n] : enum_table(E{})) {
-    if (name == n) return v;
-  }
-  return std::nullopt;
-}
-
-//! "odom, joint_states": the names, for messages.
-template <NamedEnum E>
-std::string enum_names() {
-  std::string out;
-  for (const auto& entry : enum_table(E{}))
-    out += (out.empty() ? "" : ", ") + std::string(entry.second);
-  return out;
-}
+// An enum is a config value through its one table of names (duo/common/enum_table.hpp).
+using duo::enum_from_name;
+using duo::enum_name;
+using duo::enum_names;
+using duo::NamedEnum;
 
 template <NamedEnum E>
 struct Codec<E> {
