@@ -17,10 +17,13 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 set(sanitize -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
-file(GLOB core_sources CONFIGURE_DEPENDS ${DUO_SOURCE_DIR}/core/src/*.cpp)
-add_library(fuzz_core STATIC ${core_sources} ${DUO_SOURCE_DIR}/services/src/log.cpp)
+# core and the parts of the common library it uses: logging, the config library, the robot.
+file(GLOB core_sources CONFIGURE_DEPENDS ${DUO_SOURCE_DIR}/core/src/*.cpp
+     ${DUO_SOURCE_DIR}/common/src/config/*.cpp)
+add_library(fuzz_core STATIC ${core_sources} ${DUO_SOURCE_DIR}/common/src/log.cpp
+                             ${DUO_SOURCE_DIR}/common/src/robot_description.cpp)
 target_include_directories(fuzz_core PUBLIC ${DUO_SOURCE_DIR}/core/include
-                                            ${DUO_SOURCE_DIR}/services/include)
+                                            ${DUO_SOURCE_DIR}/common/include)
 target_compile_options(fuzz_core PUBLIC ${sanitize} -fsanitize=fuzzer-no-link)
 target_link_options(fuzz_core PUBLIC ${sanitize})
 target_link_libraries(fuzz_core PUBLIC Eigen3::Eigen yaml-cpp spdlog::spdlog
