@@ -19,7 +19,9 @@
 namespace duo {
 
 template <typename E>
-concept NamedEnum = std::is_enum_v<E> && requires(E e) { enum_table(e); };
+concept NamedEnum = std::is_enum_v<E> && requires(E e) {
+  enum_table(e);
+};
 
 //! A table lookup loses the -Wswitch warning a switch gives for a new value; this keeps a table
 //! honest: one row per value from its first row's up to `last`, in the enum's order.
