@@ -94,12 +94,7 @@ LocalTerm ExpansionCostFunction::term(const RobotPath& path, const RobotPath& ot
   const double d = v.norm();
   if (d < 1e-9) return t;  // robots on top of each other: the separation constraint acts
   const Scalar1 f = smooth(d);
-  Eigen::Vector2d g;
-  Eigen::Matrix2d H;
-  radial_derivatives(v, f, &g, &H);
-  t.value = f.value;
-  t.gradient.head<2>() = g;
-  t.hessian.block<2, 2>(0, 0) = H;
+  t.set_radial(v, f);
   return t;
 }
 

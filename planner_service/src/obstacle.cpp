@@ -19,12 +19,7 @@ LocalTerm object_term(const RobotPath& path, int i, const core::Circle& circle, 
   // (baseline points sit on or outside the circles), so a zero term is a safe guard.
   if (D >= circle.radius || D < 1e-9) return t;
   const Scalar1 f = object_potential(D, circle.radius, K2);
-  Eigen::Vector2d g;
-  Eigen::Matrix2d H;
-  radial_derivatives(v, f, &g, &H);
-  t.value = f.value;
-  t.gradient.head<2>() = g;
-  t.hessian.block<2, 2>(0, 0) = H;
+  t.set_radial(v, f);
   return t;
 }
 

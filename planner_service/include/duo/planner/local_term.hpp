@@ -7,6 +7,8 @@
 #include <array>
 #include <vector>
 
+#include "duo/planner/radial.hpp"
+
 namespace duo::planner {
 
 //! One robot's state at a trajectory point: x [m], y [m], phi [rad]. Inside the optimiser
@@ -37,6 +39,17 @@ struct LocalTerm {
     t.points = n;
     for (int k = 0; k < n; ++k) t.index[k] = first + k;
     return t;
+  }
+
+  //! Sets this one-point term to f(|v|), v the point's position less a fixed point or another
+  //! robot's (radial.hpp): value, gradient and Hessian in the point's x, y.
+  void set_radial(const Eigen::Vector2d& v, const Scalar1& f) {
+    Eigen::Vector2d g;
+    Eigen::Matrix2d H;
+    radial_derivatives(v, f, &g, &H);
+    value = f.value;
+    gradient.head<2>() = g;
+    hessian.block<2, 2>(0, 0) = H;
   }
 };
 
