@@ -23,21 +23,25 @@ RobotParams AgentConfig::model_of(const duo::RobotDescription& description) cons
   return robot_params(description, controller.point_offset);
 }
 
+KnownPlant AgentConfig::known_plant(const duo::RobotDescription& description) const {
+  KnownPlant plant;
+  plant.model = model_of(description);
+  plant.gains = tracking;
+  plant.torque_limit = description.torque_limit;
+  return plant;
+}
+
 MracConfig AgentConfig::mrac_config(const duo::RobotDescription& description) const {
   MracConfig c;
+  static_cast<KnownPlant&>(c) = known_plant(description);
   static_cast<MracGains&>(c) = mrac;
-  c.model = model_of(description);
-  c.gains = tracking;
-  c.torque_limit = description.torque_limit;
   return c;
 }
 
 ModelBasedConfig AgentConfig::model_based_config(const duo::RobotDescription& description) const {
   ModelBasedConfig c;
+  static_cast<KnownPlant&>(c) = known_plant(description);
   static_cast<ModelBasedGains&>(c) = model;
-  c.model = model_of(description);
-  c.gains = tracking;
-  c.torque_limit = description.torque_limit;
   return c;
 }
 

@@ -130,6 +130,8 @@ struct AgentConfig {
   //! The controller's model of the described robot, with this config's point_offset.
   RobotParams model_of(const duo::RobotDescription& description) const;
   //! Each controller's whole configuration for the described robot.
+  //! What both controllers are told: the model, Eq. 19's gains and the torque limit.
+  KnownPlant known_plant(const duo::RobotDescription& description) const;
   MracConfig mrac_config(const duo::RobotDescription& description) const;
   ModelBasedConfig model_based_config(const duo::RobotDescription& description) const;
 };
