@@ -155,7 +155,7 @@ void AgentNode::subscribe_partner() {
             unknown_partner_state_ = m.state();
           }
         }
-        loop_.on_partner_status(p.state, p.reason, Clock::now());
+        loop_.on_partner_status(p.report, Clock::now());
       }));
 }
 

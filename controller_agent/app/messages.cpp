@@ -50,9 +50,11 @@ std::optional<Vec2> to_velocity(const sensor_msgs::msg::JointState& m,
 }
 
 PartnerStatus to_partner_status(const duo_msgs::msg::ControllerStatus& m) {
-  if (const auto state = parse_agent_state(m.state())) return {*state, m.reason(), true};
-  return {AgentState::kStopped,
-          "unknown state '" + m.state() + "'" + (m.reason().empty() ? "" : ": " + m.reason()),
+  if (const auto state = parse_agent_state(m.state())) {
+    return {{*state, m.plan_id(), m.reason()}, true};
+  }
+  return {{AgentState::kStopped, m.plan_id(),
+           "unknown state '" + m.state() + "'" + (m.reason().empty() ? "" : ": " + m.reason())},
           false};
 }
 

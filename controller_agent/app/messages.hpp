@@ -25,8 +25,7 @@ std::optional<Vec2> to_velocity(const sensor_msgs::msg::JointState& m,
 //! know (a newer or broken partner) is taken as `stopped` with a reason naming it: the net
 //! joins the robots, so a partner we cannot read is not one we keep tracking beside.
 struct PartnerStatus {
-  AgentState state{AgentState::kStopped};
-  std::string reason;
+  PartnerReport report;
   bool known{true};  // false: the state string was not one of ours (the program logs it)
 };
 PartnerStatus to_partner_status(const duo_msgs::msg::ControllerStatus& m);

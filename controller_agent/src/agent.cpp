@@ -12,12 +12,15 @@
 namespace duo::controller {
 
 namespace {
-std::string ms(double seconds) {
+// A number for a message: fixed, to `digits` decimals (not std::to_string's six).
+std::string fixed(double value, int digits) {
   std::ostringstream os;
-  os.precision(0);
-  os << std::fixed << seconds * 1e3 << " ms";
+  os.precision(digits);
+  os << std::fixed << value;
   return os.str();
 }
+std::string ms(double seconds) { return fixed(seconds * 1e3, 0) + " ms"; }
+std::string secs(double seconds) { return fixed(seconds, 3) + " s"; }
 bool active(AgentState s) {
   return s == AgentState::kWaiting || s == AgentState::kTracking || s == AgentState::kHolding;
 }
@@ -82,11 +85,17 @@ PlanDecision Agent::offer_plan(const AgentPlan& plan, double wall_now, Clock::ti
                   "', not '" + config_.robot + "' with '" + partner + "'");
   }
   if (!std::isfinite(plan.start_time) || plan.start_time < wall_now) {
-    return refuse("its start is " + std::to_string(wall_now - plan.start_time) + " s in the past");
+    return refuse("its start is " + secs(wall_now - plan.start_time) + " in the past");
   }
   if (plan.start_time - wall_now > config_.safety.max_start_delay) {
-    return refuse("its start is " + std::to_string(plan.start_time - wall_now) +
-                  " s ahead, more than safety.max_start_delay");
+    return refuse("its start is " + secs(plan.start_time - wall_now) +
+                  " ahead, more than safety.max_start_delay");
+  }
+  const auto max_points = static_cast<std::size_t>(config_.safety.max_plan_points);
+  if (plan.left.size() > max_points || plan.right.size() > max_points) {
+    return refuse("it has " + std::to_string(std::max(plan.left.size(), plan.right.size())) +
+                  " points in a trajectory, more than safety.max_plan_points (" +
+                  std::to_string(max_points) + ")");
   }
   if (plan.left.size() != plan.right.size()) {
     return refuse("left has " + std::to_string(plan.left.size()) + " points, right " +
@@ -109,7 +118,7 @@ PlanDecision Agent::offer_plan(const AgentPlan& plan, double wall_now, Clock::ti
     enter(AgentState::kStopped, stop_reason_);
   } else {
     enter(AgentState::kWaiting, "plan " + std::to_string(plan.plan_id) + " starts in " +
-                                    std::to_string(plan.start_time - wall_now) + " s");
+                                    secs(plan.start_time - wall_now));
   }
   (void)now;
   return {true, "plan " + std::to_string(plan.plan_id) + " accepted"};
@@ -138,10 +147,8 @@ void Agent::on_stop(bool engage, const std::string& who, const std::string& why,
   }
 }
 
-void Agent::on_partner_status(AgentState state, const std::string& reason,
-                              Clock::time_point received) {
-  partner_state_ = state;
-  partner_reason_ = reason;
+void Agent::on_partner_status(const PartnerReport& report, Clock::time_point received) {
+  partner_ = report;
   partner_time_ = received;
 }
 
@@ -158,30 +165,71 @@ std::optional<std::string> Agent::safety_fault(Clock::time_point now, double pla
                           : std::string("stale velocity: no wheel odometry yet");
   }
   if (config_.controller.require_partner) {
-    const std::string partner = config_.partner_name();
-    const double partner_age = age(partner_time_, now);
-    if (partner_age > s.partner_timeout) {
-      return partner_time_ ? "partner " + partner + " silent for " + ms(partner_age)
-                           : "partner " + partner + " not heard yet";
-    }
-    // A partner that stopped on its own account (its pose, its error) stops us too: the net
-    // joins the robots. A partner stopped by /duo/stop (we get the same stop) or by us
-    // (its reason names its partner) is not a new fault, and re-arming after a clear must
-    // not be blocked by an echo of the old state.
-    const bool echo =
-        partner_reason_.rfind("stop from ", 0) == 0 || partner_reason_.rfind("partner ", 0) == 0;
-    if (partner_state_ == AgentState::kStopped && !echo) {
-      return "partner " + partner + " stopped: " + partner_reason_;
-    }
+    if (auto fault = partner_fault(now, plan_time)) return fault;
   }
   if (last_step_) {
     const double steady_dt = std::chrono::duration<double>(now - *last_step_).count();
     const double jump = (plan_time - last_plan_time_) - steady_dt;
     if (std::abs(jump) > s.clock_jump) {
-      return "stale plan: the wall clock jumped by " + std::to_string(jump) + " s";
+      return "stale plan: the wall clock jumped by " + secs(jump);
     }
   }
   return std::nullopt;
+}
+
+std::optional<std::string> Agent::partner_silence(Clock::time_point now) const {
+  const std::string partner = config_.partner_name();
+  if (!partner_) return "partner " + partner + " not heard yet";
+  const double partner_age = age(partner_time_, now);
+  if (partner_age > config_.safety.partner_timeout) {
+    return "partner " + partner + " silent for " + ms(partner_age);
+  }
+  return std::nullopt;
+}
+
+std::optional<std::string> Agent::partner_not_ready(Clock::time_point now) const {
+  if (auto silent = partner_silence(now)) return silent;
+  const PartnerReport& p = *partner_;
+  const bool ready = p.plan_id == plan_->plan_id &&
+                     (p.state == AgentState::kWaiting || p.state == AgentState::kTracking);
+  if (ready) return std::nullopt;
+  return "partner " + config_.partner_name() + " has not accepted it (it is " + to_string(p.state) +
+         " on plan " + std::to_string(p.plan_id) + (p.reason.empty() ? "" : ": " + p.reason) + ")";
+}
+
+std::optional<std::string> Agent::partner_fault(Clock::time_point now, double plan_time) const {
+  if (auto silent = partner_silence(now)) return silent;
+  const PartnerReport& p = *partner_;
+  const std::string partner = "partner " + config_.partner_name();
+  if (p.plan_id != plan_->plan_id) {
+    return partner + " is " + to_string(p.state) + " on plan " + std::to_string(p.plan_id) +
+           ", not on plan " + std::to_string(plan_->plan_id);
+  }
+  switch (p.state) {
+    case AgentState::kStopped: {
+      // A partner that stopped on its own account (its pose, its error) stops us too: the net
+      // joins the robots. A partner stopped by /duo/stop (we get the same stop) or by us (its
+      // reason names its partner) is not a new fault, and re-arming after a clear must not be
+      // blocked by an echo of the old state.
+      const bool echo = p.reason.rfind("stop from ", 0) == 0 || p.reason.rfind("partner ", 0) == 0;
+      if (echo) return std::nullopt;
+      return partner + " stopped: " + p.reason;
+    }
+    case AgentState::kWaiting:
+      // Its clock or its status may trail ours by a status period at the start, not longer.
+      if (plan_time <= config_.safety.partner_timeout) return std::nullopt;
+      return partner + " has not started plan " + std::to_string(plan_->plan_id);
+    case AgentState::kTracking:
+    case AgentState::kHolding:
+      return std::nullopt;
+    case AgentState::kDone:
+      // Done holds zero torque: beside us only once we hold the final pose as well.
+      if (status_.state == AgentState::kHolding) return std::nullopt;
+      return partner + " is done while we track plan " + std::to_string(plan_->plan_id);
+    case AgentState::kIdle:
+      break;
+  }
+  return partner + " is " + to_string(p.state) + (p.reason.empty() ? "" : ": " + p.reason);
 }
 
 void Agent::rearm(Clock::time_point, double wall_now) {
@@ -210,11 +258,18 @@ AgentOutput Agent::step(Clock::time_point now, double wall_now) {
   if (active(status_.state)) {
     // Waiting is allowed to lack inputs; they are checked once the plan starts.
     if (status_.state == AgentState::kWaiting && plan_time >= 0) {
-      enter(AgentState::kTracking, "");
+      // The start handshake: never drive unless the partner has taken the same plan.
+      const auto not_ready =
+          config_.controller.require_partner ? partner_not_ready(now) : std::nullopt;
+      if (not_ready) {
+        stop("plan " + std::to_string(plan_->plan_id) + " not started: " + *not_ready);
+      } else {
+        enter(AgentState::kTracking, "");
+      }
     }
-    if (status_.state != AgentState::kWaiting) {
+    if (status_.state == AgentState::kTracking || status_.state == AgentState::kHolding) {
       if (const auto fault = safety_fault(now, plan_time)) stop(*fault);
-    } else if (stop_engaged_) {
+    } else if (status_.state == AgentState::kWaiting && stop_engaged_) {
       stop(stop_reason_);
     }
   }
@@ -265,8 +320,8 @@ AgentOutput Agent::step(Clock::time_point now, double wall_now) {
   status_.tracking_error_max = std::max(status_.tracking_error_max, e.position());
   status_.adaptive = controller_->adaptive_state();
   if (e.position() > config_.safety.tracking_error_max) {
-    stop("tracking error " + std::to_string(e.position()) + " m exceeds " +
-         std::to_string(config_.safety.tracking_error_max) + " m");
+    stop("tracking error " + fixed(e.position(), 3) + " m exceeds " +
+         fixed(config_.safety.tracking_error_max, 3) + " m");
     status_.torque = {};
     status_.saturated = false;
     return out;

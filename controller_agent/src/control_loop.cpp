@@ -47,10 +47,9 @@ void ControlLoop::on_stop(bool engage, const std::string& who, const std::string
   agent_.on_stop(engage, who, why, now);
 }
 
-void ControlLoop::on_partner_status(AgentState state, const std::string& reason,
-                                    Clock::time_point received) {
+void ControlLoop::on_partner_status(const PartnerReport& report, Clock::time_point received) {
   std::lock_guard lock(mutex_);
-  agent_.on_partner_status(state, reason, received);
+  agent_.on_partner_status(report, received);
 }
 
 LoopCycle ControlLoop::step(Clock::time_point now, double wall_now) {
@@ -94,8 +93,11 @@ LoopCycle ControlLoop::step_locked(Clock::time_point now, double wall_now) {
   used_pose_ = pose_seq_;
   c.output = agent_.step(now, wall_now);
   c.seq = seq_++;
-  if (now >= next_status_) {
-    c.status = agent_.status();
+  const AgentStatus& status = agent_.status();
+  const std::pair<AgentState, std::uint32_t> shown{status.state, status.plan_id};
+  if (now >= next_status_ || published_ != shown) {
+    c.status = status;
+    published_ = shown;
     next_status_ = now + status_period_;
   }
   record_interval(now);

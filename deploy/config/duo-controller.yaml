@@ -39,6 +39,7 @@ safety:
   max_start_delay: 120.0  # [s] plans starting later than this are refused
   clock_jump: 0.1         # [s] wall-clock step that invalidates the running plan
   hold_time: 2.0          # [s] holding the final pose before zero torque
+  max_plan_points: 20000  # a plan with more points in a trajectory is refused
 
 velocity:
   source: odom            # odom (twist) | joint_states (the description's wheel joints)

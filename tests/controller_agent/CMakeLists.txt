@@ -9,7 +9,7 @@ duo_add_test(NAME controller_law_test SOURCES test_controllers.cpp LIBS duo_cont
 target_include_directories(controller_law_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 duo_add_test(NAME controller_agent_test
              SOURCES test_agent.cpp test_agent_config.cpp test_agent_state.cpp
-             test_control_loop.cpp
+             test_control_loop.cpp test_start_handshake.cpp
              LIBS duo_controller)
 target_include_directories(controller_agent_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 

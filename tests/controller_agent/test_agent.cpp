@@ -44,7 +44,12 @@ class ControllerAgentTest : public ::testing::Test {
             AgentState partner_state = AgentState::kTracking) {
     a.on_pose(q, kWall0 + t, at(t));
     a.on_velocity(v, at(t));
-    a.on_partner_status(partner_state, "", at(t));
+    partner(a, t, partner_state);
+  }
+  //! The partner's status at t: on our plan (as a partner in step is), unless `plan` says.
+  void partner(Agent& a, double t, AgentState state, const std::string& reason = "",
+               std::optional<std::uint32_t> plan = std::nullopt) {
+    a.on_partner_status({state, plan.value_or(a.status().plan_id), reason}, at(t));
   }
   AgentOutput step(Agent& a, double t) { return a.step(at(t), kWall0 + t); }
 
@@ -122,11 +127,11 @@ TEST_F(ControllerAgentTest, StalePoseStopsWithZeroTorqueAndSaysWhy) {
   // Velocity and partner stay fresh; the pose stops at 0.02.
   for (double t = 0.03; t < 0.12; t += 0.01) {
     a.on_velocity(Vec2::Zero(), at(t));
-    a.on_partner_status(AgentState::kTracking, "", at(t));
+    partner(a, t, AgentState::kTracking);
     EXPECT_TRUE(step(a, t).from_pose) << t;
   }
   a.on_velocity(Vec2::Zero(), at(0.13));
-  a.on_partner_status(AgentState::kTracking, "", at(0.13));
+  partner(a, 0.13, AgentState::kTracking);
   const auto out = step(a, 0.13);
   EXPECT_EQ(a.status().state, AgentState::kStopped);
   EXPECT_NE(a.status().reason.find("stale pose"), std::string::npos) << a.status().reason;
@@ -149,7 +154,7 @@ TEST_F(ControllerAgentTest, StaleVelocityStops) {
   feed(a, 0.02);
   step(a, 0.02);
   a.on_pose(Vec3::Zero(), kWall0 + 0.2, at(0.2));
-  a.on_partner_status(AgentState::kTracking, "", at(0.2));
+  partner(a, 0.2, AgentState::kTracking);
   step(a, 0.2);
   EXPECT_EQ(a.status().state, AgentState::kStopped);
   EXPECT_NE(a.status().reason.find("velocity"), std::string::npos) << a.status().reason;
@@ -219,17 +224,38 @@ TEST_F(ControllerAgentTest, RunsAloneWhenThePartnerIsNotRequired) {
 TEST_F(ControllerAgentTest, APartnersOwnFaultStopsUsButEchoesDoNot) {
   Agent a(config());
   ASSERT_TRUE(a.offer_plan(straight_plan(0.01), kWall0, at(0)).accepted);
-  feed(a, 0.02, Vec3::Zero(), Vec2::Zero(), AgentState::kStopped);
-  a.on_partner_status(AgentState::kStopped, "partner left silent for 310 ms", at(0.02));
+  feed(a, 0.02);
   step(a, 0.02);
-  EXPECT_EQ(a.status().state, AgentState::kTracking) << a.status().reason;
-  a.on_partner_status(AgentState::kStopped, "stop from operator", at(0.03));
+  ASSERT_EQ(a.status().state, AgentState::kTracking) << a.status().reason;
+  feed(a, 0.03, Vec3::Zero(), Vec2::Zero(), AgentState::kStopped);
+  partner(a, 0.03, AgentState::kStopped, "partner left silent for 310 ms");
   step(a, 0.03);
   EXPECT_EQ(a.status().state, AgentState::kTracking) << a.status().reason;
-  a.on_partner_status(AgentState::kStopped, "stale pose: none for 120 ms", at(0.04));
+  feed(a, 0.04, Vec3::Zero(), Vec2::Zero(), AgentState::kStopped);
+  partner(a, 0.04, AgentState::kStopped, "stop from operator");
   step(a, 0.04);
+  EXPECT_EQ(a.status().state, AgentState::kTracking) << a.status().reason;
+  feed(a, 0.05, Vec3::Zero(), Vec2::Zero(), AgentState::kStopped);
+  partner(a, 0.05, AgentState::kStopped, "stale pose: none for 120 ms");
+  step(a, 0.05);
   EXPECT_EQ(a.status().state, AgentState::kStopped);
   EXPECT_NE(a.status().reason.find("partner right stopped: stale pose"), std::string::npos);
+}
+
+TEST_F(ControllerAgentTest, RefusesAPlanWithMorePointsThanTheBound) {
+  AgentConfig c = config();
+  c.safety.max_plan_points = 11;
+  Agent a(c);
+  EXPECT_TRUE(a.offer_plan(straight_plan(), kWall0, at(0)).accepted);  // 11 points
+  AgentPlan p = straight_plan(1.0, 9);
+  p.left.push_back({2.2, 0.44, 0.0, 0.0});
+  p.right.push_back({2.2, 0.44, 1.0, 0.0});
+  const auto d = a.offer_plan(p, kWall0, at(0));
+  EXPECT_FALSE(d.accepted);
+  EXPECT_EQ(d.reason,
+            "plan 9 refused: it has 12 points in a trajectory, more than "
+            "safety.max_plan_points (11)");
+  EXPECT_EQ(a.status().plan_id, 7u);  // still the plan it accepted
 }
 
 TEST_F(ControllerAgentTest, TrackingErrorPastTheBoundStops) {

@@ -93,16 +93,19 @@ TEST(ControllerMessages, PartnerStateIsParsedAndAnUnknownOneTakenAsStopped) {
   duo_msgs::msg::ControllerStatus m;
   m.state("holding");
   m.reason("past the end");
+  m.plan_id(12);
   const PartnerStatus known = to_partner_status(m);
   EXPECT_TRUE(known.known);
-  EXPECT_EQ(known.state, AgentState::kHolding);
-  EXPECT_EQ(known.reason, "past the end");
+  EXPECT_EQ(known.report.state, AgentState::kHolding);
+  EXPECT_EQ(known.report.plan_id, 12u);
+  EXPECT_EQ(known.report.reason, "past the end");
   // Not "stop from ..." nor "partner ...": the agent does not take it for an echo of its own.
   m.state("paused");
   const PartnerStatus unknown = to_partner_status(m);
   EXPECT_FALSE(unknown.known);
-  EXPECT_EQ(unknown.state, AgentState::kStopped);
-  EXPECT_EQ(unknown.reason, "unknown state 'paused': past the end");
+  EXPECT_EQ(unknown.report.state, AgentState::kStopped);
+  EXPECT_EQ(unknown.report.plan_id, 12u);
+  EXPECT_EQ(unknown.report.reason, "unknown state 'paused': past the end");
 }
 
 }  // namespace

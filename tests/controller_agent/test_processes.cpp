@@ -256,6 +256,78 @@ TEST_F(ControllerProcessTest, KillingOneAgentStopsTheOtherWithin400ms) {
   expect_exits_cleanly(*fake);
 }
 
+// The start handshake over DDS (issue 13): every way one agent can miss the plan ends with
+// neither robot driving, and the other agent saying why.
+TEST_F(ControllerProcessTest, APlanTheRightRefusesDrivesNeitherRobot) {
+  auto fake = start_fake_duo();
+  auto left = start_agent("left");
+  auto right = start_agent("right");
+  wait_for_everyone();
+  auto bad = plan(11, 1.5, 3.0, 0.5);
+  bad.right()[3].y(std::nan(""));
+  ASSERT_TRUE(plan_pub_->publish(bad));
+  ASSERT_TRUE(wait_until([&] { return views_["left"].state() == "stopped"; }, 10s))
+      << views_["left"].state() << ": " << views_["left"].reason();
+  EXPECT_NE(views_["left"].reason().find("plan 11 not started: partner right has not accepted it"),
+            std::string::npos)
+      << views_["left"].reason();
+  EXPECT_NE(views_["right"].reason().find("plan 11 refused"), std::string::npos)
+      << views_["right"].reason();
+  EXPECT_FALSE(views_["left"].first_nonzero().has_value());
+  EXPECT_FALSE(views_["right"].first_nonzero().has_value());
+  EXPECT_FALSE(views_["left"].saw("tracking"));
+  expect_exits_cleanly(*left);
+  expect_exits_cleanly(*right);
+  expect_exits_cleanly(*fake);
+}
+
+// The right agent starts after the plan's only writer has gone: the latched sample went with
+// it, so the right never receives the plan the left is waiting on.
+TEST_F(ControllerProcessTest, APlanOnlyTheLeftReceivedDrivesNeitherRobot) {
+  auto fake = start_fake_duo();
+  auto left = start_agent("left");
+  ASSERT_TRUE(wait_until([&] { return !views_["left"].state().empty(); }, 15s));
+  {
+    duo::services::Node writer("one_shot_planner", "/", lease_.id());
+    auto pub = writer.create_publisher<duo_msgs::msg::DuoPlan>("/duo/plan", QosProfile::latched(1));
+    ASSERT_TRUE(pub->wait_for_subscribers(1, 15s));
+    ASSERT_TRUE(pub->publish(plan(12, 6.0, 3.0, 0.5)));
+    ASSERT_TRUE(wait_until([&] { return views_["left"].state() == "waiting"; }, 5s));
+  }
+  auto right = start_agent("right");
+  ASSERT_TRUE(wait_until([&] { return views_["left"].state() == "stopped"; }, 20s))
+      << views_["left"].state() << ": " << views_["left"].reason();
+  EXPECT_NE(views_["left"].reason().find("plan 12 not started: partner right"), std::string::npos)
+      << views_["left"].reason();
+  EXPECT_EQ(views_["right"].state(), "idle") << views_["right"].reason();
+  EXPECT_FALSE(views_["left"].first_nonzero().has_value());
+  EXPECT_FALSE(views_["right"].first_nonzero().has_value());
+  expect_exits_cleanly(*left);
+  expect_exits_cleanly(*right);
+  expect_exits_cleanly(*fake);
+}
+
+// The right agent joins after the start: it receives the latched plan late and refuses it.
+TEST_F(ControllerProcessTest, APlanTheRightReceivesAfterItsStartDrivesNeitherRobot) {
+  auto fake = start_fake_duo();
+  auto left = start_agent("left");
+  ASSERT_TRUE(wait_until([&] { return !views_["left"].state().empty(); }, 15s));
+  ASSERT_TRUE(plan_pub_->wait_for_subscribers(2, 15s));  // the left agent and the fake duo
+  ASSERT_TRUE(plan_pub_->publish(plan(13, 1.0, 3.0, 0.5)));
+  ASSERT_TRUE(wait_until([&] { return views_["left"].state() == "stopped"; }, 10s))
+      << views_["left"].state() << ": " << views_["left"].reason();
+  auto right = start_agent("right");
+  ASSERT_TRUE(wait_until(
+      [&] { return views_["right"].reason().find("plan 13 refused") != std::string::npos; }, 15s))
+      << views_["right"].state() << ": " << views_["right"].reason();
+  EXPECT_NE(views_["right"].reason().find("past"), std::string::npos) << views_["right"].reason();
+  EXPECT_FALSE(views_["left"].first_nonzero().has_value());
+  EXPECT_FALSE(views_["right"].first_nonzero().has_value());
+  expect_exits_cleanly(*left);
+  expect_exits_cleanly(*right);
+  expect_exits_cleanly(*fake);
+}
+
 TEST_F(ControllerProcessTest, RefusesAPlanThatStartedOrIsForOtherRobots) {
   auto left = start_agent("left");
   ASSERT_TRUE(wait_until([&] { return !views_["left"].state().empty(); }, 15s));

@@ -3,6 +3,12 @@
 // the partner's status as they come, and each 100 Hz cycle gives the wheel torques and what
 // it is doing. All the safety behaviour of issue 7 lives here so it is tested without DDS;
 // duo-controller only converts messages. Not thread-safe: the program serialises calls.
+//
+// One robot never drives alone: a plan starts only when the partner has reported the same
+// plan id accepted (waiting or tracking) on its controller_status by the start time; else
+// the agent refuses the start, says why and holds zero torque (docs/control.md, "The start
+// handshake"). Once running, a partner that is silent, stopped on its own account, on another
+// plan, or idle stops us too.
 
 #include <chrono>
 #include <cstdint>
@@ -24,6 +30,13 @@ struct AgentPlan {
   std::string left_robot, right_robot;
   double start_time{0};  // wall clock of point 0 [s since the epoch]
   std::vector<PlanPoint> left, right;
+};
+
+//! What the agent takes from its partner's controller_status.
+struct PartnerReport {
+  AgentState state{AgentState::kStopped};
+  std::uint32_t plan_id{0};  // the last plan it accepted
+  std::string reason;
 };
 
 struct PlanDecision {
@@ -71,7 +84,7 @@ class Agent {
   void on_stop(bool engage, const std::string& who, const std::string& why, Clock::time_point now);
   //! The partner agent's controller_status, its state already parsed (the program decides
   //! what a state string it does not know means: see app/messages.hpp).
-  void on_partner_status(AgentState state, const std::string& reason, Clock::time_point received);
+  void on_partner_status(const PartnerReport& report, Clock::time_point received);
 
   //! One control cycle.
   AgentOutput step(Clock::time_point now, double wall_now);
@@ -83,6 +96,12 @@ class Agent {
   void stop(std::string reason);
   //! The first safety condition that fails now, if any.
   std::optional<std::string> safety_fault(Clock::time_point now, double plan_time) const;
+  //! Why the partner is not executing our plan beside us, if it is not.
+  std::optional<std::string> partner_fault(Clock::time_point now, double plan_time) const;
+  //! The start handshake: why the partner has not accepted our plan, if it has not.
+  std::optional<std::string> partner_not_ready(Clock::time_point now) const;
+  //! The partner's silence, if it has been silent too long (or never heard).
+  std::optional<std::string> partner_silence(Clock::time_point now) const;
   void rearm(Clock::time_point now, double wall_now);
   double age(std::optional<Clock::time_point> t, Clock::time_point now) const;
 
@@ -97,8 +116,7 @@ class Agent {
   double pose_stamp_{0};
   std::optional<Clock::time_point> pose_time_, velocity_time_, partner_time_;
   Vec2 velocity_{Vec2::Zero()};
-  std::optional<AgentState> partner_state_;  // none until the partner is heard
-  std::string partner_reason_;
+  std::optional<PartnerReport> partner_;  // none until the partner is heard
   bool stop_engaged_{false};
   std::string stop_reason_;
   bool rearm_pending_{false};

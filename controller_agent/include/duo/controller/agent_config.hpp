@@ -70,6 +70,7 @@ struct SafetyConfig {
   double max_start_delay{120.0};
   double clock_jump{0.100};
   double hold_time{2.0};
+  int max_plan_points{20000};
 
   template <typename Archive>
   void describe(Archive& a) {
@@ -87,6 +88,8 @@ struct SafetyConfig {
             "wall clock vs steady clock step that invalidates the running plan");
     a.field("hold_time", hold_time, "s", Rule::non_negative(),
             "holding the final pose before zero torque");
+    a.field("max_plan_points", max_plan_points, "", Rule::in(2, 100000),
+            "a plan with more points in a trajectory is refused (the IDL's bound is 100000)");
   }
 };
 

@@ -7,7 +7,8 @@
 // fallback. A fixed-phase RateLoop would add up to a period of latency whenever the pose's
 // phase drifts across its slot boundary (docs/performance.md). The loop records the intervals
 // between cycles (controller_status.loop) and counts an interval over two periods as an
-// overrun; controller_status is due every 1/status_rate_hz.
+// overrun; controller_status is due every 1/status_rate_hz, and at once with the cycle after a
+// change of state or plan, so that the partner's start handshake hears of it within a cycle.
 //
 // step() takes the time, so tests drive the timing on a simulated clock; wait_and_step() is
 // the blocking form the program's loop thread calls.
@@ -19,6 +20,7 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "duo/common/rate_loop.hpp"
 #include "duo/controller/agent.hpp"
@@ -53,7 +55,7 @@ class ControlLoop {
   void on_pose(const Vec3& q, double stamp, Clock::time_point received);
   void on_velocity(const Vec2& v, Clock::time_point received);
   void on_stop(bool engage, const std::string& who, const std::string& why, Clock::time_point now);
-  void on_partner_status(AgentState state, const std::string& reason, Clock::time_point received);
+  void on_partner_status(const PartnerReport& report, Clock::time_point received);
 
   //! One cycle at `now`: steps the agent, records the interval since the previous cycle and
   //! sets the next deadline.
@@ -87,6 +89,7 @@ class ControlLoop {
   bool stopping_{false};
   Clock::time_point deadline_;
   Clock::time_point next_status_;
+  std::optional<std::pair<AgentState, std::uint32_t>> published_;  // state, plan of the last status
   std::optional<Clock::time_point> last_cycle_;
   duo::common::PeriodRecorder recorder_;
 };
