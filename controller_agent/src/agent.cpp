@@ -208,11 +208,12 @@ std::optional<std::string> Agent::partner_fault(Clock::time_point now, double pl
   switch (p.state) {
     case AgentState::kStopped: {
       // A partner that stopped on its own account (its pose, its error) stops us too: the net
-      // joins the robots. A partner stopped by /duo/stop (we get the same stop) or by us (its
-      // reason names its partner) is not a new fault, and re-arming after a clear must not be
-      // blocked by an echo of the old state.
+      // joins the robots. Right after we (re)armed, a partner stopped by /duo/stop (we got the
+      // same stop and clear) or by its partner check (of us, while we were stopped) is an echo
+      // of the state we just left: it re-arms within a status period. A partner still stopped
+      // after that is not driving beside us, whatever its reason.
       const bool echo = p.reason.rfind("stop from ", 0) == 0 || p.reason.rfind("partner ", 0) == 0;
-      if (echo) return std::nullopt;
+      if (echo && age(armed_at_, now) <= config_.safety.partner_timeout) return std::nullopt;
       return partner + " stopped: " + p.reason;
     }
     case AgentState::kWaiting:
@@ -232,8 +233,9 @@ std::optional<std::string> Agent::partner_fault(Clock::time_point now, double pl
   return partner + " is " + to_string(p.state) + (p.reason.empty() ? "" : ": " + p.reason);
 }
 
-void Agent::rearm(Clock::time_point, double wall_now) {
+void Agent::rearm(Clock::time_point now, double wall_now) {
   rearm_pending_ = false;
+  armed_at_ = now;
   last_step_.reset();
   if (!plan_) {
     enter(AgentState::kIdle, "stop cleared; no plan");
@@ -264,6 +266,7 @@ AgentOutput Agent::step(Clock::time_point now, double wall_now) {
       if (not_ready) {
         stop("plan " + std::to_string(plan_->plan_id) + " not started: " + *not_ready);
       } else {
+        armed_at_ = now;
         enter(AgentState::kTracking, "");
       }
     }

@@ -189,5 +189,32 @@ TEST_F(ControllerStartHandshakeTest, APartnerStillWaitingAfterTheStartStopsUs) {
   EXPECT_NEAR(t - kStart, left_.config().safety.partner_timeout, 3 * kCycle);
 }
 
+// An operator's stop and clear: both re-arm. A partner whose clear was lost stays stopped,
+// its reason an echo of the stop; past a status period that is a partner not driving beside
+// us, and it stops us.
+TEST_F(ControllerStartHandshakeTest, APartnerStillStoppedAfterAClearStopsUs) {
+  run(0.0, 0.1);
+  ASSERT_TRUE(offer(left_, plan(), 0.1));
+  ASSERT_TRUE(offer(right_, plan(), 0.1));
+  run(0.1, 0.8);
+  left_.on_stop(true, "operator", "check the net", at(0.8));
+  right_.on_stop(true, "operator", "check the net", at(0.8));
+  run(0.8, 0.9);
+  left_.on_stop(false, "operator", "", at(0.9));
+  right_.on_stop(false, "operator", "", at(0.9));
+  run(0.9, 1.0);
+  EXPECT_EQ(left_.status().state, AgentState::kTracking) << why();
+  EXPECT_EQ(right_.status().state, AgentState::kTracking) << why();
+  right_.on_stop(true, "operator", "check the net", at(1.0));
+  left_.on_stop(true, "operator", "check the net", at(1.0));
+  run(1.0, 1.1);
+  left_.on_stop(false, "operator", "", at(1.1));  // the right's clear is lost
+  run(1.1, 1.2);
+  EXPECT_EQ(left_.status().state, AgentState::kTracking) << why();  // an echo, at first
+  run(1.2, 1.5);
+  EXPECT_EQ(left_.status().state, AgentState::kStopped) << why();
+  EXPECT_EQ(left_.status().reason, "partner right stopped: stop from operator: check the net");
+}
+
 }  // namespace
 }  // namespace duo::controller

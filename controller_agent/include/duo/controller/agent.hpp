@@ -115,6 +115,7 @@ class Agent {
   std::optional<Vec3> pose_;
   double pose_stamp_{0};
   std::optional<Clock::time_point> pose_time_, velocity_time_, partner_time_;
+  std::optional<Clock::time_point> armed_at_;  // the start, or the clear that re-armed us
   Vec2 velocity_{Vec2::Zero()};
   std::optional<PartnerReport> partner_;  // none until the partner is heard
   bool stop_engaged_{false};
