@@ -28,3 +28,6 @@ rates:                        # [Hz of simulated time]
   pose: 100                   # /duo/<robot>/pose
   objects: 10                 # /duo/sim/objects
   trace: 50                   # --trace FILE
+threads:                      # SCHED_FIFO priorities (0: normal scheduling); refused: one warning
+  servos: 45                  # the emulated servos' answering threads (the bridge's cycle: 40)
+  physics: 30                 # the paced physics loop (never at --speed max)

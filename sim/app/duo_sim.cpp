@@ -105,6 +105,7 @@ duo::sim::SimulationOptions make_options(const Args& args, const duo::sim::SimCo
   options.pty_dir = args.pty_dir;
   options.trace = args.trace;
   options.rates = config.rates;
+  options.threads = config.threads;
   options.duration = args.duration;
   if (!args.trace.empty()) {
     const auto parent = std::filesystem::absolute(args.trace).parent_path();

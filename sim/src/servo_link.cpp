@@ -1,6 +1,9 @@
 #include "duo/sim/servo_link.hpp"
 
 #include <stdexcept>
+#include <string>
+
+#include "duo/sim/realtime_threads.hpp"
 
 namespace duo::sim {
 
@@ -19,6 +22,11 @@ ServoLink::ServoLink(Side side, std::shared_ptr<SimClock> clock, const ServoLink
                                                       .torque_constant = options.torque_constant}};
   bus.link = options.link;
   bus.clock = clock_;
+  // Nobody reads the simulator's packet record: not keeping it spares every request a copy.
+  bus.record_limit = 0;
+  bus.on_serve_start = [priority = options.realtime_priority, side] {
+    enter_realtime(priority, std::string(to_string(side)) + " servos");
+  };
   bus_ = std::make_unique<hardware_bridge::EmulatedBus>(std::move(bus));
 }
 

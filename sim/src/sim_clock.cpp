@@ -2,27 +2,23 @@
 
 namespace duo::sim {
 
-SimClock::Duration SimClock::now() const {
-  std::lock_guard lock(mutex_);
-  return now_;
-}
+SimClock::Duration SimClock::now() const { return Duration(now_.load(std::memory_order_acquire)); }
 
 void SimClock::sleep_until(Duration t) {
+  if (!speed_) return;
+  const Duration ahead = t - now();
+  if (ahead <= Duration::zero()) return;
+  const auto wall = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+      std::chrono::duration<double>(std::chrono::duration<double>(ahead).count() / *speed_));
   std::unique_lock lock(mutex_);
-  if (released_ || now_ >= t || !speed_) return;
-  const auto wall_bound = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-      std::chrono::duration<double>(std::chrono::duration<double>(t - now_).count() / *speed_));
-  advanced_.wait_until(lock, std::chrono::steady_clock::now() + wall_bound,
-                       [&] { return released_ || now_ >= t; });
+  released_cv_.wait_until(lock, std::chrono::steady_clock::now() + wall, [&] { return released_; });
 }
 
 void SimClock::set(Duration t) {
-  {
-    std::lock_guard lock(mutex_);
-    if (t <= now_) return;
-    now_ = t;
+  // One writer (the physics thread): a plain compare keeps it from going backwards.
+  if (t.count() > now_.load(std::memory_order_relaxed)) {
+    now_.store(t.count(), std::memory_order_release);
   }
-  advanced_.notify_all();
 }
 
 void SimClock::release() {
@@ -30,7 +26,7 @@ void SimClock::release() {
     std::lock_guard lock(mutex_);
     released_ = true;
   }
-  advanced_.notify_all();
+  released_cv_.notify_all();
 }
 
 }  // namespace duo::sim

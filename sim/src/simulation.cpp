@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "duo/common/log.hpp"
+#include "duo/sim/realtime_threads.hpp"
 #include "duo/sim/scenario_setup.hpp"
 #include "duo/sim/servo_link.hpp"
 #include "duo/sim/sim_clock.hpp"
@@ -21,7 +22,7 @@ std::uint64_t every(double rate, double step) {
 }  // namespace
 
 void SimulationOptions::validate(const SimParams& physics) const {
-  config::validate(SimConfig{physics, rates}, "simulation options");
+  config::validate(SimConfig{physics, rates, threads}, "simulation options");
   if (speed && !(*speed > 0.0 && std::isfinite(*speed))) {
     throw std::invalid_argument("speed must be a positive number");
   }
@@ -50,7 +51,7 @@ Simulation::Simulation(const core::Scenario& scenario, double net_length, const 
       const auto link =
           options_.pty_dir.empty() ? std::filesystem::path() : options_.pty_dir / to_string(side);
       links_[index(side)] = std::make_unique<ServoLink>(
-          side, clock_, ServoLinkOptions::of(world_->sim_robot(), link));
+          side, clock_, ServoLinkOptions::of(world_->sim_robot(), link, options_.threads.servos));
     }
   }
   if (!options_.trace.empty()) {
@@ -84,6 +85,14 @@ RunStats Simulation::run(const std::function<bool()>& keep_running,
       options_.duration ? static_cast<std::uint64_t>(std::llround(*options_.duration / dt)) : 0;
 
   Pacer pacer(options_.speed);
+  // Paced, the loop sleeps between steps, so real-time priority costs nobody else anything and
+  // keeps each step on time beside busy processes.
+  struct Realtime {
+    bool on;
+    ~Realtime() {
+      if (on) leave_realtime();  // also when a trace write throws
+    }
+  } realtime{options_.speed && enter_realtime(options_.threads.physics, "physics")};
   const auto wall_start = Pacer::Clock::now();
   const std::uint64_t first_step = world_->steps();
   pacer.start(world_->time(), wall_start);

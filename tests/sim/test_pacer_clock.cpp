@@ -71,18 +71,11 @@ TEST(SimClockTest, MovesOnlyForwardWhenSet) {
   EXPECT_EQ(clock.now(), 5ms);
 }
 
-TEST(SimClockTest, SleepersWakeWhenTheSimulationReachesThem) {
-  SimClock clock(1e-6);  // so slow that only the simulation reaching 3 ms can wake it
-  std::atomic<bool> woke{false};
-  std::thread sleeper([&] {
-    clock.sleep_until(3ms);
-    woke = true;
-  });
-  clock.set(2ms);
-  clock.set(3ms);
-  EXPECT_TRUE(test::wait_until([&] { return woke.load(); }, 2000ms));
-  sleeper.join();
-  EXPECT_TRUE(woke);
+TEST(SimClockTest, AnInstantAlreadyPassedIsNotWaitedFor) {
+  SimClock clock(1e-6);  // so slow that any wait would outlast the test
+  clock.set(5ms);
+  clock.sleep_until(3ms);  // returns at once
+  EXPECT_EQ(clock.now(), 5ms);
 }
 
 TEST(SimClockTest, ASleeperWaitsNoLongerThanTheDelayAtTheRunsSpeed) {

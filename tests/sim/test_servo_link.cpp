@@ -3,11 +3,19 @@
 // simulated wheels come back as Present Position/Velocity.
 
 #include <gtest/gtest.h>
+#include <pthread.h>
+#include <sched.h>
 
 #include <atomic>
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <mutex>
+#include <set>
+#include <sstream>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include "duo/hardware_bridge/bridge_config.hpp"
 #include "duo/hardware_bridge/dynamixel_bus.hpp"
@@ -150,6 +158,53 @@ TEST(ServoLinkTest, PtyLinksExistWhileRunningAndAreRemovedAfter) {
   EXPECT_FALSE(std::filesystem::exists(dir / "left"));
   EXPECT_FALSE(std::filesystem::exists(dir / "right"));
   std::filesystem::remove_all(dir);
+}
+
+// Every thread of this process by its SCHED_FIFO priority (0 for normal scheduling), from
+// /proc/self/task/*/stat: policy and rt_priority are its 41st and 40th fields.
+std::multiset<int> fifo_priorities() {
+  std::multiset<int> out;
+  for (const auto& task : std::filesystem::directory_iterator("/proc/self/task")) {
+    std::ifstream in(task.path() / "stat");
+    std::string stat((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::istringstream fields(stat.substr(stat.rfind(')') + 2));  // from field 3, the state
+    std::vector<std::string> f{"pid", "comm"};
+    for (std::string v; fields >> v;) f.push_back(v);
+    if (f.size() < 41) continue;
+    out.insert(std::stoi(f[40]) == SCHED_FIFO ? std::stoi(f[39]) : 0);
+  }
+  return out;
+}
+
+bool realtime_allowed() {
+  bool ok = false;
+  std::thread probe([&] {
+    sched_param p{};
+    p.sched_priority = 1;
+    ok = pthread_setschedparam(pthread_self(), SCHED_FIFO, &p) == 0;
+  });
+  probe.join();
+  return ok;
+}
+
+TEST(ServoLinkTest, ServoAndPhysicsThreadsRunAtTheirRealTimePriorities) {
+  if (!realtime_allowed()) GTEST_SKIP() << "this system refuses SCHED_FIFO (no CAP_SYS_NICE)";
+  SimulationOptions options;
+  options.threads = {.servos = 47, .physics = 33};
+  RunningSimulation rs(options);
+  ASSERT_TRUE(test::wait_until([&] { return rs.samples() > 0; }, 10s));  // the loop is running
+  ASSERT_TRUE(test::wait_until([&] { return fifo_priorities().count(47) == 2; }, 10s))
+      << "one answering thread per robot at 47";
+  EXPECT_EQ(fifo_priorities().count(33), 1u) << "the physics loop at 33";
+}
+
+TEST(ServoLinkTest, UnpacedPhysicsNeverRunsRealTime) {
+  SimulationOptions options;
+  options.speed = std::nullopt;  // --speed max: it would spin at the priority
+  options.threads = {.servos = 0, .physics = 33};
+  RunningSimulation rs(options);
+  ASSERT_TRUE(test::wait_until([&] { return rs.samples() > 10; }, 10s));
+  EXPECT_EQ(fifo_priorities().count(33), 0u);
 }
 
 }  // namespace

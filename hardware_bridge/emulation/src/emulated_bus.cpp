@@ -198,6 +198,7 @@ void EmulatedBus::serve() {
   if (const auto why = set_realtime_priority(options_.realtime_priority); !why.empty()) {
     duo::log::get("emulator")->warn("emulated bus: no real-time priority: {}", why);
   }
+  if (options_.on_serve_start) options_.on_serve_start();
   std::uint8_t buf[4096];
   while (!stop_.load()) {
     int fd;

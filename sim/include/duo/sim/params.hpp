@@ -117,15 +117,36 @@ struct OutputRates {
   }
 };
 
-//! duo-sim's config file (deploy/config/duo-sim.yaml): `physics:` and `rates:`.
+//! SCHED_FIFO priorities of the simulator's threads (`threads:`), 0 for normal scheduling. The
+//! emulated servos must answer as punctually as real ones on a loaded machine: the bridge gives
+//! up on a cycle after a few hundred microseconds and reopens the port after 25 missed cycles
+//! (50 ms), and its own cycle runs at 40. A refusal (no CAP_SYS_NICE, RLIMIT_RTPRIO 0) is
+//! warned once and the run goes on with normal scheduling.
+struct ThreadPriorities {
+  int servos{45};   // each robot's serving thread: above the bridge's cycle, as hardware is
+  int physics{30};  // the paced physics loop (not at --speed max, which would spin at it)
+
+  template <typename Archive>
+  void describe(Archive& a) {
+    using config::Rule;
+    a.field("servos", servos, "", Rule::in(0, 99),
+            "SCHED_FIFO priority of the emulated servos' answering threads (0: normal)");
+    a.field("physics", physics, "", Rule::in(0, 99),
+            "SCHED_FIFO priority of the paced physics loop (0: normal; never at --speed max)");
+  }
+};
+
+//! duo-sim's config file (deploy/config/duo-sim.yaml): `physics:`, `rates:` and `threads:`.
 struct SimConfig {
   SimParams physics;
   OutputRates rates;
+  ThreadPriorities threads;
 
   template <typename Archive>
   void describe(Archive& a) {
     a.section("physics", physics, "the simulation's own constants (docs/simulator.md)");
     a.section("rates", rates, "Hz of simulated time");
+    a.section("threads", threads, "real-time priorities of the servo and physics threads");
     // An output happens on a step: none can be faster than the physics.
     const std::string at_most =
         "must be at most 1 / physics.step (" + config::format_number(1.0 / physics.step) + " Hz)";

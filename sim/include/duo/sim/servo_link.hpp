@@ -20,9 +20,11 @@ struct ServoLinkOptions {
   WheelServo right;
   double torque_constant{0};   // [N m/A], the description's
   std::filesystem::path link;  // a symlink to the pty (e.g. <pty-dir>/left); empty: none
+  int realtime_priority{0};    // SCHED_FIFO of the answering thread (threads.servos); 0: none
 
-  static ServoLinkOptions of(const SimRobot& robot, std::filesystem::path link = {}) {
-    return {robot.left, robot.right, robot.torque_constant, std::move(link)};
+  static ServoLinkOptions of(const SimRobot& robot, std::filesystem::path link = {},
+                             int realtime_priority = 0) {
+    return {robot.left, robot.right, robot.torque_constant, std::move(link), realtime_priority};
   }
 };
 

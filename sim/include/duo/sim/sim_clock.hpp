@@ -1,6 +1,6 @@
 #pragma once
 // The simulated clock the emulated servos live on: it moves only when the physics steps, so
-// their Bus Watchdog and Return Delay Time follow simulated time at any --speed.
+// their Bus Watchdog follows simulated time at any --speed.
 
 #include <atomic>
 #include <chrono>
@@ -15,24 +15,26 @@ namespace duo::sim {
 class SimClock final : public hardware_bridge::EmulatorClock {
  public:
   //! `speed` is the run's pace (simulated seconds per wall second; nullopt = as fast as
-  //! possible). It bounds how long a sleeper waits in wall time, see sleep_until.
+  //! possible). It turns a servo's reply delay into wall time, see sleep_until.
   explicit SimClock(std::optional<double> speed = 1.0) : speed_(speed) {}
 
+  //! Lock-free: the servos' answering threads read it for every request and must never wait
+  //! for the physics thread.
   Duration now() const override;
-  //! Blocks until the simulation reaches `t`, or until release(), but never longer in wall
-  //! time than (t - now) / speed: a servo's reply delay is not stretched when the simulation
-  //! thread is descheduled for a moment (a real servo answers on time regardless), and at
-  //! --speed max it is not waited for at all.
+  //! A servo's Return Delay Time: sleeps (t - now) / speed of wall time, or until release(),
+  //! and not at all at --speed max or when `t` has passed. It does not wait for the physics
+  //! to step: a real servo answers after its delay whatever else the machine does, and a
+  //! reply that waited for the next step would come early or late by up to a step.
   void sleep_until(Duration t) override;
-  //! Moves to `t` (never backwards) and wakes the sleepers it reached.
+  //! Moves to `t` (never backwards).
   void set(Duration t);
   //! From now on sleep_until returns at once: the simulation stops, nobody waits for it.
   void release();
 
  private:
-  mutable std::mutex mutex_;
-  std::condition_variable advanced_;
-  Duration now_{Duration::zero()};
+  std::atomic<Duration::rep> now_{0};
+  std::mutex mutex_;
+  std::condition_variable released_cv_;
   bool released_{false};
   std::optional<double> speed_;
 };

@@ -28,6 +28,7 @@ struct SimulationOptions {
   std::filesystem::path trace;       // JSON lines at rates.trace; empty: none
   bool servos{true};                 // emulated servos on ptys (off: torques set by the caller)
   OutputRates rates;                 // the config's `rates:`
+  ThreadPriorities threads;          // the config's `threads:` (real-time priorities)
   std::optional<double> duration;    // stop at this simulated time [s]
   //! Throws config::ConfigError for rates that break their rules with `physics` (the fields of
   //! SimConfig) and std::invalid_argument for a bad speed or duration.
@@ -67,7 +68,9 @@ class Simulation {
   //! The pty's device (/dev/pts/N); empty without servos.
   std::string device(Side side) const;
 
-  //! Steps until `keep_running` says no (checked every step) or `duration` is reached.
+  //! Steps until `keep_running` says no (checked every step) or `duration` is reached. A paced
+  //! run puts the calling thread under threads.physics for the loop (normal scheduling again
+  //! on return); an unpaced one (--speed max) never does, since it would spin at it.
   RunStats run(const std::function<bool()>& keep_running, const SimulationOutputs& outputs);
 
   World& world() { return *world_; }

@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <deque>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -40,6 +41,9 @@ struct EmulatedBusOptions {
   //! SCHED_FIFO priority of the thread that answers (0: normal scheduling). A benchmark sets
   //! it so the emulator answers as promptly as real servos do on a loaded machine.
   int realtime_priority{0};
+  //! Run first on the answering thread, before it serves: the simulator sets its own thread
+  //! priorities there (one warning for all its buses when refused).
+  std::function<void()> on_serve_start;
 };
 
 //! One instruction packet the bus received, stamped on the emulator clock.
