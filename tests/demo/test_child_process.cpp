@@ -1,5 +1,5 @@
 // The demo's children: both streams in the log, stdout lines handed on, exit codes and peak
-// RSS from wait4, SIGTERM then SIGKILL for a child that ignores SIGTERM.
+// RSS from wait4, SIGTERM then SIGKILL for a child that ignores SIGTERM, one child at a time.
 #include <gtest/gtest.h>
 
 #include <csignal>
@@ -84,6 +84,27 @@ TEST_F(DemoChildTest, StopAllKillsAChildThatIgnoresSigterm) {
   ASSERT_TRUE(polite.exit().has_value());
   EXPECT_EQ(stubborn.exit()->code, 128 + SIGKILL);
   EXPECT_EQ(polite.exit()->code, 128 + SIGTERM);
+}
+
+TEST_F(DemoChildTest, StopAllSignalsTheNextChildOnlyOnceTheOneBeforeHasEnded) {
+  // The consumer takes a while to shut down (a bridge releasing its wheels); the producer (the
+  // simulator) must still be there until it has: each child notes its SIGTERM in one file.
+  const fs::path order = dir_ / "order.log";
+  const auto child = [&](const std::string& name, const std::string& on_term) {
+    return std::vector<std::string>{"/bin/sh", "-c",
+                                    "trap '" + on_term + "echo " + name + " >> " + order.string() +
+                                        "; exit 0' TERM; echo armed; while :; do sleep 0.05; done"};
+  };
+  ChildProcess consumer("consumer", child("consumer", "sleep 0.3; "), dir_ / "consumer.log");
+  ChildProcess producer("producer", child("producer", ""), dir_ / "producer.log");
+  for (const char* log : {"consumer.log", "producer.log"}) {
+    ASSERT_TRUE(test::wait_until(
+        [&] { return slurp(dir_ / log).find("armed") != std::string::npos; }, 10s));
+  }
+  stop_all({&consumer, &producer}, 5s);
+  EXPECT_EQ(consumer.exit()->code, 0);
+  EXPECT_EQ(producer.exit()->code, 0);
+  EXPECT_EQ(slurp(order), "consumer\nproducer\n");
 }
 
 TEST_F(DemoChildTest, RefusesAProgramThatIsNotThereNamingIt) {

@@ -55,6 +55,40 @@ std::vector<std::string> leftovers(int domain) {
   return found;
 }
 
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// The stop of docs/demo.md: /duo/stop, both bridges at zero torque, then the processes one by
+// one, so each bridge released its wheels over a pty that still answered, the trace (the
+// simulator's own record, written to its end) ends with the wheels at zero, and no pty link
+// is left pointing nowhere.
+void expect_stopped_in_order(const fs::path& out, const std::string& demo_err) {
+  EXPECT_NE(demo_err.find("both bridges report zero torque written"), std::string::npos)
+      << demo_err;
+  for (const char* robot : {"left", "right"}) {
+    const std::string log = slurp(out / "logs" / (std::string("bridge-") + robot + ".log"));
+    EXPECT_EQ(log.find("could not release the wheels"), std::string::npos) << robot << ":\n" << log;
+    EXPECT_NE(log.find("wheels released"), std::string::npos) << robot << ":\n" << log;
+  }
+  std::ifstream trace(out / "trace.jsonl");
+  std::string line, last;
+  while (std::getline(trace, line)) {
+    if (!line.empty()) last = line;
+  }
+  const auto j = nlohmann::json::parse(last);
+  for (const char* robot : {"left", "right"}) {
+    EXPECT_EQ(j[robot]["wheel_torque"], nlohmann::json::array({0.0, 0.0})) << robot << ": " << last;
+  }
+  for (const auto& entry : fs::recursive_directory_iterator(out)) {
+    EXPECT_FALSE(entry.is_symlink() && !fs::exists(entry.path()))
+        << entry.path() << " is a dangling link";
+  }
+}
+
 TEST(DemoProgramTest, OpenThreeRunsToSuccessAndWritesReportPlotsAndLogs) {
   test::DomainLease domain;
   const fs::path out = temp_dir("open3");
@@ -99,6 +133,7 @@ TEST(DemoProgramTest, OpenThreeRunsToSuccessAndWritesReportPlotsAndLogs) {
   }
   EXPECT_NE(r.out.find("report: " + (out / "report.json").string()), std::string::npos) << r.out;
   EXPECT_TRUE(leftovers(domain.id()).empty());
+  expect_stopped_in_order(out, r.err);
   fs::remove_all(out);
 }
 
@@ -141,6 +176,7 @@ TEST(DemoProgramTest, SigintMidMissionStopsEveryChildAndStillReports) {
   EXPECT_EQ(j["success"], false);
   EXPECT_EQ(j["processes"].size(), 6u);
   EXPECT_NE(j["failures"].dump().find("interrupted"), std::string::npos) << j.dump(2);
+  expect_stopped_in_order(out, demo.err());
   EXPECT_TRUE(test::wait_until(
       [&] { return mission->latest() && mission->latest()->state() == "aborted"; }, 5s));
   fs::remove_all(out);

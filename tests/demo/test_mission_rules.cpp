@@ -135,7 +135,8 @@ TEST(MissionRulesTest, EachFieldHasItsUnitAndRule) {
     }
     return std::string("accepted");
   };
-  EXPECT_EQ(refused("bridge_grace: 0"), "error: demo.yaml: bridge_grace: must be in (0, 5] s, got 0");
+  EXPECT_EQ(refused("bridge_grace: 0"),
+            "error: demo.yaml: bridge_grace: must be in (0, 5] s, got 0");
   EXPECT_EQ(refused("bridge_grace: 10"),
             "error: demo.yaml: bridge_grace: must be in (0, 5] s, got 10");
   EXPECT_EQ(refused("ack_margin: 3"),

@@ -1,6 +1,8 @@
 #include "child_process.hpp"
 
 #include <fcntl.h>
+#include <pthread.h>
+#include <sched.h>
 #include <signal.h>
 #include <sys/prctl.h>
 #include <sys/resource.h>
@@ -44,7 +46,8 @@ void pump_lines(int fd, int log_fd, const ChildProcess::LineHandler& on_line) {
 }  // namespace
 
 ChildProcess::ChildProcess(std::string name, std::vector<std::string> argv,
-                           const std::filesystem::path& log, LineHandler on_stdout_line)
+                           const std::filesystem::path& log, LineHandler on_stdout_line,
+                           int realtime_priority)
     : name_(std::move(name)) {
   if (argv.empty()) throw std::invalid_argument("ChildProcess: empty argv");
   if (::access(argv[0].c_str(), X_OK) != 0) {
@@ -69,6 +72,8 @@ ChildProcess::ChildProcess(std::string name, std::vector<std::string> argv,
   args.push_back(nullptr);
   sigset_t none;
   sigemptyset(&none);
+  sched_param fifo{};
+  fifo.sched_priority = realtime_priority;
   const pid_t parent = ::getpid();
   pid_ = ::fork();
   if (pid_ < 0) {
@@ -86,6 +91,8 @@ ChildProcess::ChildProcess(std::string name, std::vector<std::string> argv,
     // A child inherits the signal mask of the thread that forked: make sure SIGINT/SIGTERM
     // reach the program's own handlers.
     ::sigprocmask(SIG_SETMASK, &none, nullptr);
+    // Before exec, so every thread the program starts inherits it (a plain system call).
+    if (realtime_priority > 0) ::sched_setscheduler(0, SCHED_FIFO, &fifo);
     ::execv(args[0], args.data());
     ::_exit(127);
   }
@@ -139,13 +146,26 @@ std::optional<ChildExit> ChildProcess::wait(std::chrono::milliseconds timeout) {
   return exit_;
 }
 
+bool realtime_allowed() {
+  static const bool allowed = [] {
+    bool ok = false;
+    std::thread probe([&] {
+      sched_param p{};
+      p.sched_priority = 1;
+      ok = pthread_setschedparam(pthread_self(), SCHED_FIFO, &p) == 0;
+    });
+    probe.join();
+    return ok;
+  }();
+  return allowed;
+}
+
 void stop_all(const std::vector<ChildProcess*>& children, std::chrono::milliseconds grace) {
-  for (auto* c : children) c->signal(SIGTERM);
-  const auto deadline = std::chrono::steady_clock::now() + grace;
+  // One at a time: a consumer is gone before its producer is signalled (a bridge releases the
+  // wheels over the simulator's pty while the simulator still answers).
   for (auto* c : children) {
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
-        deadline - std::chrono::steady_clock::now());
-    if (!c->wait(std::max(left, std::chrono::milliseconds(0)))) {
+    c->signal(SIGTERM);
+    if (!c->wait(grace)) {
       c->signal(SIGKILL);
       c->wait(std::chrono::seconds(5));
     }

@@ -29,8 +29,11 @@ class ChildProcess {
   //! Starts `argv` (argv[0] a path). The child gets its own process group, so a Ctrl-C at the
   //! terminal reaches only the demo, which then stops its children in order, and it is sent
   //! SIGTERM if the demo dies without stopping it. Throws std::runtime_error.
+  //! `realtime_priority` > 0 runs the whole process under SCHED_FIFO at it (every thread it
+  //! starts inherits it), as systemd's CPUSchedulingPolicy=fifo does; the caller checks that
+  //! the system allows it (realtime_allowed).
   ChildProcess(std::string name, std::vector<std::string> argv, const std::filesystem::path& log,
-               LineHandler on_stdout_line = {});
+               LineHandler on_stdout_line = {}, int realtime_priority = 0);
   ~ChildProcess();  // kills and reaps a child still running
   ChildProcess(const ChildProcess&) = delete;
   ChildProcess& operator=(const ChildProcess&) = delete;
@@ -54,8 +57,13 @@ class ChildProcess {
   std::optional<ChildExit> exit_;
 };
 
-//! Stops every child still running: SIGTERM, then SIGKILL to those left after `grace`.
-//! Children are stopped in the order given (callers pass consumers before producers).
+//! Whether this process may put a thread under SCHED_FIFO (tried once on a probe thread; the
+//! answer is kept).
+bool realtime_allowed();
+
+//! Stops every child still running, one at a time in the order given (callers pass consumers
+//! before producers): SIGTERM, then SIGKILL if it is still there after `grace`, and only then
+//! the next one.
 void stop_all(const std::vector<ChildProcess*>& children, std::chrono::milliseconds grace);
 
 }  // namespace duo::cli::demo

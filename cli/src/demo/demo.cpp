@@ -39,6 +39,7 @@ void DemoOptions::validate() const {
         "': the bridges and controllers run on the wall clock (no /clock topic)");
   }
   if (out.empty()) throw std::invalid_argument("--out: empty directory name");
+  config::validate(rules, "duo demo", "mission");
 }
 
 namespace {
@@ -168,13 +169,13 @@ int run_demo(const DemoOptions& options) {
     report.failures.push_back(fmt::format("plan {}{}", core::to_string(report.plan_status),
                                           plan.message.empty() ? "" : ": " + plan.message));
     mission.publish_final(MissionPhase::kFailed, report.failures.back());
-    stack.stop(std::chrono::seconds(10));
+    stack.stop(std::chrono::seconds(5));  // each, in order
     return finish(stack, report, out);
   }
 
   // 2-4. Start the stack, publish the plan, follow it to its end or a fault.
   const MissionOutcome outcome = mission.execute(scenario_file, plan);
-  stack.stop(std::chrono::seconds(10));
+  stack.stop(std::chrono::seconds(5));  // each, in order
   report.duration_s = outcome.duration_s;
   for (const auto& f : outcome.failures) report.failures.push_back(f);
 

@@ -6,6 +6,8 @@
 #include <optional>
 #include <string>
 
+#include "mission_rules.hpp"
+
 namespace duo::cli::demo {
 
 struct DemoOptions {
@@ -15,8 +17,8 @@ struct DemoOptions {
   std::string speed{"1"};          // only real time: see docs/demo.md
   std::optional<int> domain;       // the common --domain; else a free one
   double planning_timeout_s{180};  // waiting for the service and its plan
-  double start_delay_s{3};         // plan start after publishing it
   double settle_s{5};              // after the plan's end: holding (2 s) and done
+  MissionRules rules;              // the plan's handshake, a bridge's grace, the stop
 
   //! Throws std::invalid_argument naming the bad option.
   void validate() const;

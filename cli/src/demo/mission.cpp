@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <memory>
+#include <tuple>
 #include <utility>
 
 #include "duo/common/app.hpp"
@@ -22,35 +23,33 @@ double wall_now() { return services::to_seconds(services::now_stamp()); }
 using controller::AgentState;
 using hardware_bridge::BridgeState;
 
-bool is_bridge_fault(std::optional<BridgeState> s) {
-  return s == BridgeState::kFault || s == BridgeState::kDisconnected || s == BridgeState::kStopped;
-}
-
-// A plan is accepted once the agent has left idle for it (and has not stopped).
-bool has_accepted(std::optional<AgentState> s) {
-  return s == AgentState::kWaiting || s == AgentState::kTracking || s == AgentState::kHolding ||
-         s == AgentState::kDone;
-}
-
 // A state for the progress lines: as received, "?" before the first.
 std::string shown(const std::string& received) { return received.empty() ? "?" : received; }
 
-// A controller fault seen on controller_status: the safe state, or a refused plan.
+// A controller in its safe state. (A refused plan is seen on its plan id, not its reason.)
 std::optional<std::string> controller_fault(const std::string& robot, const RobotView& r) {
   if (r.controller_state == AgentState::kStopped) {
     return fmt::format("controller-{} stopped: {}", robot, r.controller_reason);
   }
-  if (r.controller_reason.find("refused") != std::string::npos) {
-    return fmt::format("controller-{}: {}", robot, r.controller_reason);
-  }
   return std::nullopt;
+}
+
+// What an agent last said, for a message naming it.
+std::string agent_said(const RobotView& r) {
+  return fmt::format("it reports plan {}, {}{}", r.plan_id, shown(r.controller_state_text),
+                     r.controller_reason.empty() ? "" : ": " + r.controller_reason);
 }
 
 }  // namespace
 
 Mission::Mission(MissionMonitor& monitor, Stack& stack, int domain, std::string scenario_name,
                  const DemoOptions& options)
-    : monitor_(monitor), stack_(stack), domain_(domain), options_(options) {
+    : monitor_(monitor),
+      stack_(stack),
+      domain_(domain),
+      options_(options),
+      bridges_{BridgeWatch("left", options.rules.bridge_grace),
+               BridgeWatch("right", options.rules.bridge_grace)} {
   state_.scenario = std::move(scenario_name);
   state_.state = MissionPhase::kPlanning;
   heartbeat_ = std::thread([this] { heartbeat(); });
@@ -134,15 +133,7 @@ std::string Mission::wait_for(const std::function<bool(const MonitorSnapshot&)>&
   for (;;) {
     const MonitorSnapshot s = monitor_.snapshot();
     if (ready(s)) return {};
-    if (auto ended = stack_.first_ended()) return *ended + " while waiting for " + what;
-    for (const auto& [robot, r] : {std::pair{"left", s.left}, std::pair{"right", s.right}}) {
-      if (is_bridge_fault(r.bridge_state)) {
-        return fmt::format("bridge-{} is {} ({}) while waiting for {}", robot, r.bridge_state_text,
-                           r.bridge_reason, what);
-      }
-      if (auto fault = controller_fault(robot, r)) return *fault;
-    }
-    if (app::shutdown_requested()) return "interrupted while waiting for " + what;
+    if (auto fault = first_fault(s, false)) return *fault + " while waiting for " + what;
     if (std::chrono::steady_clock::now() >= deadline) {
       return fmt::format("timed out after {:.0f} s waiting for {}", timeout_s, what);
     }
@@ -157,18 +148,52 @@ MissionOutcome Mission::execute(const std::filesystem::path& scenario_file,
   std::string why = start_stack(scenario_file, plan);
   if (why.empty()) why = start_plan(plan, outcome);
   if (why.empty()) why = follow(plan, outcome);
-  if (!why.empty()) {
+  const bool interrupted = app::shutdown_requested();
+  // The wheels first (docs/demo.md, "Stop"): the bridges write zero torque and the
+  // controllers go safe; then the final state, the wait for zero torque, and the processes
+  // one by one (Stack::stop).
+  monitor_.publish_stop(why.empty() ? "mission done" : why);
+  if (why.empty()) {
+    publish_final(MissionPhase::kDone, "plan complete");
+    log->info("mission done after {:.1f} s", outcome.duration_s);
+  } else {
     outcome.failures.push_back(why);
-    const bool interrupted = app::shutdown_requested();
-    // Stop the wheels before the processes go: bridges zero them, controllers go safe.
-    monitor_.publish_stop(why);
     publish_final(interrupted ? MissionPhase::kAborted : MissionPhase::kFailed, why);
     log->error("{}", why);
-    return outcome;
   }
-  publish_final(MissionPhase::kDone, "plan complete");
-  log->info("mission done after {:.1f} s", outcome.duration_s);
+  if (auto not_stopped = stop_wheels(); !not_stopped.empty()) {
+    outcome.failures.push_back(not_stopped);
+    log->error("{}", not_stopped);
+  }
   return outcome;
+}
+
+std::string Mission::stop_wheels() {
+  const auto deadline =
+      std::chrono::steady_clock::now() +
+      std::chrono::milliseconds(static_cast<long>(options_.rules.stop_timeout * 1000));
+  // A bridge that never reported, or whose process has ended, cannot stop anything now.
+  const auto counts = [this](const char* robot, const RobotView& r) {
+    return !r.bridge_state_text.empty() && stack_.running(std::string("bridge-") + robot);
+  };
+  const auto stopped = [&](const MonitorSnapshot& s) {
+    return (!counts("left", s.left) || wheels_at_zero(s.left)) &&
+           (!counts("right", s.right) || wheels_at_zero(s.right));
+  };
+  if (monitor_.wait_until(stopped, deadline)) {
+    log::get("demo")->info("both bridges report zero torque written");
+    return {};
+  }
+  const MonitorSnapshot s = monitor_.snapshot();
+  for (const auto& [robot, r] : {std::pair{"left", s.left}, std::pair{"right", s.right}}) {
+    if (counts(robot, r) && !wheels_at_zero(r)) {
+      return fmt::format(
+          "bridge-{} did not report zero torque written within {:.1f} s of /duo/stop ({}{})", robot,
+          options_.rules.stop_timeout, shown(r.bridge_state_text),
+          r.bridge_reason.empty() ? "" : ": " + r.bridge_reason);
+    }
+  }
+  return {};
 }
 
 // 2. The simulator, then a bridge and a controller per robot on its serial lines.
@@ -201,23 +226,46 @@ std::string Mission::start_stack(const std::filesystem::path& scenario_file,
   return wait_for(stack_up, 30, "bridges running and controllers reporting");
 }
 
-// 3. The plan, a few seconds ahead so both agents accept it before its start.
+// 3. The plan, a few seconds ahead, re-sent until both agents acknowledge it (a sample DDS
+// lost, an agent that joined late): an agent answers a duplicate "already accepted".
 std::string Mission::start_plan(const core::Plan& plan, MissionOutcome& outcome) {
-  outcome.timing.start_time = wall_now() + options_.start_delay_s;
-  monitor_.publish_plan(plan, kPlanId, outcome.timing.start_time);
+  auto log = log::get("demo");
+  const MissionRules& rules = options_.rules;
+  outcome.timing.start_time = wall_now() + rules.start_delay;
+  const double ack_by = outcome.timing.start_time - rules.ack_margin;
   outcome.timing.started = true;
-  const auto accepted = [&](const MonitorSnapshot& s) {
-    for (const RobotView* r : {&s.left, &s.right}) {
-      if (r->plan_id != kPlanId || !has_accepted(r->controller_state)) return false;
+  int sent = 0;
+  double next_send = 0;
+  for (;;) {
+    const double now = wall_now();
+    const MonitorSnapshot s = monitor_.snapshot();
+    const bool left = has_accepted(s.left, kPlanId);
+    const bool right = has_accepted(s.right, kPlanId);
+    if (left && right) {
+      log->info("plan {} accepted by both controllers after {} send{}; it starts in {:.1f} s",
+                kPlanId, sent, sent == 1 ? "" : "s", outcome.timing.start_time - now);
+      return {};
     }
-    return true;
-  };
-  auto why = wait_for(accepted, options_.start_delay_s, "both controllers to accept the plan");
-  if (why.empty()) {
-    log::get("demo")->info("plan {} accepted by both controllers; it starts in {:.1f} s", kPlanId,
-                           outcome.timing.start_time - wall_now());
+    if (auto fault = first_fault(s, false)) return *fault + " before the plan's start";
+    if (now >= ack_by) {
+      // Nobody starts: the agents start only on a partner's same plan id, and the demo stops
+      // both below.
+      for (const auto& [robot, r, ok] :
+           {std::tuple{"left", s.left, left}, std::tuple{"right", s.right, right}}) {
+        if (!ok) {
+          return fmt::format(
+              "controller-{} did not accept plan {} by {:.1f} s before its start ({} sends; {})",
+              robot, kPlanId, rules.ack_margin, sent, agent_said(r));
+        }
+      }
+    }
+    if (now >= next_send) {
+      monitor_.publish_plan(plan, kPlanId, outcome.timing.start_time);  // same id and start
+      ++sent;
+      next_send = now + rules.plan_resend;
+    }
+    app::wait_for_shutdown(20ms);  // returns at once on SIGINT/SIGTERM
   }
-  return why;
 }
 
 // 4. Follow it to its end plus the settling time, or to the first fault.
@@ -235,7 +283,7 @@ std::string Mission::follow(const core::Plan& plan, MissionOutcome& outcome) {
       print_progress(s, elapsed, duration);
       next_print = now + 2.0;
     }
-    if (auto fault = first_fault(s)) return *fault;
+    if (auto fault = first_fault(s, true)) return *fault;
     const auto done = [](const RobotView& r) { return r.controller_state == AgentState::kDone; };
     if (done(s.left) && done(s.right)) return "";
     if (now >= end) {
@@ -267,14 +315,19 @@ void Mission::print_progress(const MonitorSnapshot& s, double elapsed, double du
       s.right.tracking_error_max, s.objects_in_net, s.objects_total);
 }
 
-// A process that ended, a bridge or controller in fault, or an interrupt: why, if any.
-std::optional<std::string> Mission::first_fault(const MonitorSnapshot& s) {
-  if (auto ended = stack_.first_ended()) return *ended + " during the mission";
+std::optional<std::string> Mission::first_fault(const MonitorSnapshot& s, bool plan_accepted) {
+  if (auto ended = stack_.first_ended()) return *ended;
+  const double now = wall_now();
+  const RobotView* views[] = {&s.left, &s.right};
+  for (std::size_t i = 0; i < 2; ++i) {
+    if (auto fault = bridges_[i].update(*views[i], now)) return fault;
+  }
   for (const auto& [robot, r] : {std::pair{"left", s.left}, std::pair{"right", s.right}}) {
-    if (is_bridge_fault(r.bridge_state)) {
-      return fmt::format("bridge-{} is {}: {}", robot, r.bridge_state_text, r.bridge_reason);
+    if (auto fault = controller_fault(robot, r)) return fault;
+    if (plan_accepted && r.plan_id != kPlanId) {
+      return fmt::format("controller-{} is no longer on plan {} ({})", robot, kPlanId,
+                         agent_said(r));
     }
-    if (auto fault = controller_fault(robot, r)) return *fault;
   }
   if (app::shutdown_requested()) return "interrupted";
   return std::nullopt;

@@ -3,6 +3,7 @@
 // publish the plan, follow it to its end (or a fault, or an interrupt), and keep /duo/mission
 // up to date at 2 Hz throughout.
 
+#include <array>
 #include <condition_variable>
 #include <filesystem>
 #include <functional>
@@ -16,6 +17,7 @@
 #include "duo/core/plan.hpp"
 #include "duo/core/scenario.hpp"
 #include "mission_monitor.hpp"
+#include "mission_rules.hpp"
 #include "stack.hpp"
 
 namespace duo::cli::demo {
@@ -51,9 +53,14 @@ class Mission {
   std::string start_stack(const std::filesystem::path& scenario_file, const core::Plan& plan);
   std::string start_plan(const core::Plan& plan, MissionOutcome& outcome);
   std::string follow(const core::Plan& plan, MissionOutcome& outcome);
+  //! After /duo/stop: waits (stop_timeout) until every bridge still running reports zero
+  //! torque written; returns why not, naming the bridge, or an empty string.
+  std::string stop_wheels();
   void report_progress(const MonitorSnapshot& s, double elapsed, double duration);
   void print_progress(const MonitorSnapshot& s, double elapsed, double duration);
-  std::optional<std::string> first_fault(const MonitorSnapshot& s);
+  //! A process that ended, a bridge out for longer than its grace (or stopped), a controller
+  //! stopped, an interrupt; and once the plan is accepted, a controller that left it.
+  std::optional<std::string> first_fault(const MonitorSnapshot& s, bool plan_accepted);
 
   //! The demo runs one plan per run, always under this id.
   static constexpr unsigned kPlanId = 1;
@@ -73,6 +80,7 @@ class Mission {
   std::condition_variable wake_;
   bool stopping_{false};
   MissionReport state_;
+  std::array<BridgeWatch, 2> bridges_;  // left, right
   std::thread heartbeat_;
 };
 

@@ -1,6 +1,7 @@
 #include "mission_monitor.hpp"
 
 #include <array>
+#include <condition_variable>
 #include <cstddef>
 #include <utility>
 
@@ -38,6 +39,7 @@ std::optional<MissionPhase> parse_mission_phase(std::string_view text) {
 struct MissionMonitor::Impl {
   services::Node node;
   mutable std::mutex mutex;
+  mutable std::condition_variable changed;  // every status that arrives
   MonitorSnapshot view;
   std::shared_ptr<services::Publisher<duo_msgs::msg::DuoPlan>> plan_pub;
   std::shared_ptr<services::Publisher<duo_msgs::msg::MissionState>> mission_pub;
@@ -66,6 +68,10 @@ struct MissionMonitor::Impl {
             r.bridge_state = state;
             r.bridge_state_text = m.state();
             r.bridge_reason = m.reason();
+            r.bridge_stop_engaged = m.stop_engaged();
+            r.servo_current_a.clear();
+            for (const auto& servo : m.servos()) r.servo_current_a.push_back(servo.current_a());
+            changed.notify_all();  // a waiter looks once this lock is released
           }));
       subscriptions.push_back(node.create_subscription<duo_msgs::msg::ControllerStatus>(
           robot + "/controller_status", QosProfile::reliable(1),
@@ -86,6 +92,7 @@ struct MissionMonitor::Impl {
             r.tracking_error = m.tracking_error();
             r.tracking_error_rms = m.tracking_error_rms();
             r.tracking_error_max = m.tracking_error_max();
+            changed.notify_all();
           }));
     }
     subscriptions.push_back(node.create_subscription<duo_msgs::msg::ObjectStates>(
@@ -106,6 +113,12 @@ MissionMonitor::~MissionMonitor() = default;
 MonitorSnapshot MissionMonitor::snapshot() const {
   std::lock_guard lock(impl_->mutex);
   return impl_->view;
+}
+
+bool MissionMonitor::wait_until(const std::function<bool(const MonitorSnapshot&)>& ready,
+                                std::chrono::steady_clock::time_point deadline) const {
+  std::unique_lock lock(impl_->mutex);
+  return impl_->changed.wait_until(lock, deadline, [&] { return ready(impl_->view); });
 }
 
 void MissionMonitor::publish_plan(const core::Plan& plan, unsigned plan_id, double start_time) {

@@ -4,6 +4,8 @@
 // /duo/stop). Callbacks run on DDS threads; everything here is read through snapshots.
 
 #include <array>
+#include <chrono>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -11,6 +13,7 @@
 #include <string>
 #include <string_view>
 #include <utility>
+#include <vector>
 
 #include "duo/common/enum_table.hpp"
 #include "duo/controller/agent_state.hpp"
@@ -27,6 +30,8 @@ struct RobotView {
   std::optional<hardware_bridge::BridgeState> bridge_state;  // none yet, or not one we know
   std::string bridge_state_text;                             // as received, for messages
   std::string bridge_reason;
+  bool bridge_stop_engaged{false};      // a /duo/stop is in force at the bridge
+  std::vector<double> servo_current_a;  // Present Current each servo read back [A]
   std::optional<controller::AgentState> controller_state;  // none yet, or not one we know
   std::string controller_state_text;                       // as received, for messages
   std::string controller_reason;
@@ -80,6 +85,10 @@ class MissionMonitor {
   MissionMonitor& operator=(const MissionMonitor&) = delete;
 
   MonitorSnapshot snapshot() const;
+  //! Waits until `ready` holds for a snapshot (checked on every status that arrives) or
+  //! `deadline`; true when it held. Not cut short by SIGINT: the stop waits on it.
+  bool wait_until(const std::function<bool(const MonitorSnapshot&)>& ready,
+                  std::chrono::steady_clock::time_point deadline) const;
 
   //! Publishes the plan on /duo/plan (latched) for robots "left" and "right", starting at
   //! the wall-clock instant `start_time` [s since the epoch].

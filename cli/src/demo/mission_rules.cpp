@@ -20,9 +20,9 @@ std::optional<std::string> BridgeWatch::update(const RobotView& view, double now
   if (state == BridgeState::kRunning) {
     if (out_since_) {
       ++recovered_;
-      log::get("demo")->warn("bridge-{} back after {:.0f} ms out ({}: {}), within its {:.0f} ms grace",
-                             robot_, (now - *out_since_) * 1000, out_state_, out_reason_,
-                             grace_ * 1000);
+      log::get("demo")->warn(
+          "bridge-{} back after {:.0f} ms out ({}: {}), within its {:.0f} ms grace", robot_,
+          (now - *out_since_) * 1000, out_state_, out_reason_, grace_ * 1000);
       out_since_.reset();
     }
     ran_ = true;

@@ -54,7 +54,7 @@ class BridgeWatch {
  private:
   std::string robot_;
   double grace_;
-  bool ran_{false};               // it has been `running` once: only then is a dropout one
+  bool ran_{false};                  // it has been `running` once: only then is a dropout one
   std::optional<double> out_since_;  // when it last left `running`
   std::string out_state_, out_reason_;
   int recovered_{0};

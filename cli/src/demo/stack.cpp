@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <utility>
+
 #include "duo/common/log.hpp"
 #include "duo/services/time.hpp"
 
@@ -14,14 +16,16 @@ Stack::Stack(fs::path bin_dir, fs::path out_dir, int domain)
 Stack::~Stack() { stop(std::chrono::seconds(5)); }
 
 ChildProcess& Stack::start(const std::string& name, std::vector<std::string> args,
-                           ChildProcess::LineHandler on_stdout) {
+                           ChildProcess::LineHandler on_stdout, int realtime_priority) {
   args.push_back("--domain");
   args.push_back(domain_);
   const fs::path log_file = out_dir_ / "logs" / (name + ".log");
-  children_.push_back(
-      std::make_unique<ChildProcess>(name, std::move(args), log_file, std::move(on_stdout)));
-  log::get("demo")->info("started {} (pid {}), log {}", name, children_.back()->pid(),
-                         log_file.string());
+  children_.push_back(std::make_unique<ChildProcess>(name, std::move(args), log_file,
+                                                     std::move(on_stdout), realtime_priority));
+  log::get("demo")->info(
+      "started {} (pid {}{}), log {}", name, children_.back()->pid(),
+      realtime_priority > 0 ? fmt::format(", SCHED_FIFO {}", realtime_priority) : "",
+      log_file.string());
   return *children_.back();
 }
 
@@ -39,9 +43,23 @@ void Stack::start_sim(const fs::path& scenario, double net_length) {
 
 void Stack::start_robot(const std::string& robot, const std::string& port,
                         const std::string& controller) {
-  start("bridge-" + robot, {(bin_dir_ / "duo-bridge").string(), "--robot", robot, "--port", port});
+  const int priority = robot_priority();
+  start("bridge-" + robot, {(bin_dir_ / "duo-bridge").string(), "--robot", robot, "--port", port},
+        {}, priority);
   start("controller-" + robot,
-        {(bin_dir_ / "duo-controller").string(), "--robot", robot, "--controller", controller});
+        {(bin_dir_ / "duo-controller").string(), "--robot", robot, "--controller", controller}, {},
+        priority);
+}
+
+int Stack::robot_priority() {
+  if (realtime_allowed()) return kRobotPriority;
+  static bool warned = false;
+  if (!std::exchange(warned, true)) {
+    log::get("demo")->warn(
+        "SCHED_FIFO refused: the bridges and controllers run with normal scheduling, so on a "
+        "busy machine the bridges may lose their servos for 50 ms at a time");
+  }
+  return 0;
 }
 
 std::optional<std::string> Stack::first_ended() {
@@ -51,9 +69,11 @@ std::optional<std::string> Stack::first_ended() {
   return std::nullopt;
 }
 
-bool Stack::sim_running() {
+bool Stack::sim_running() { return running("sim"); }
+
+bool Stack::running(const std::string& name) {
   for (auto& c : children_) {
-    if (c->name() == "sim") return c->running();
+    if (c->name() == name) return c->running();
   }
   return false;
 }
@@ -66,6 +86,20 @@ void Stack::stop(std::chrono::milliseconds grace) {
     }
   }
   stop_all(order, grace);
+  remove_dangling_links(out_dir_ / "pty");
+}
+
+void Stack::remove_dangling_links(const fs::path& dir) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    if (entry.is_symlink(ec) && !fs::exists(entry.path(), ec)) {
+      log::get("demo")->warn("removing {}: a pty link the simulator left behind",
+                             entry.path().string());
+      fs::remove(entry.path(), ec);
+    }
+  }
+  if (fs::is_empty(dir, ec)) fs::remove(dir, ec);
 }
 
 std::vector<ProcessRecord> Stack::records() const {

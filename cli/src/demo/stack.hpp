@@ -26,7 +26,8 @@ class Stack {
   void start_planner();
   //! duo-sim at real time with its ptys in <out>/pty and its trace in <out>/trace.jsonl.
   void start_sim(const std::filesystem::path& scenario, double net_length);
-  //! A bridge on `port` and a controller agent for `robot`.
+  //! A bridge on `port` and a controller agent for `robot`, each process under SCHED_FIFO
+  //! kRobotPriority where the system allows it (one warning when not).
   void start_robot(const std::string& robot, const std::string& port,
                    const std::string& controller);
 
@@ -36,16 +37,28 @@ class Stack {
   //! The first started process that has ended, if any (name and exit code).
   std::optional<std::string> first_ended();
   bool sim_running();
+  //! Whether the process started as `name` (e.g. "bridge-left") is still running.
+  bool running(const std::string& name);
 
-  //! SIGTERM to every process still running (controllers first, then bridges, the simulator
-  //! and the planner, so nothing drives the wheels of a stopped link), SIGKILL after `grace`.
+  //! Stops the processes one by one, each SIGTERM then SIGKILL after `grace` before the next:
+  //! controllers, bridges (they release the wheels over the simulator's still open ptys), the
+  //! simulator (it removes its pty links), the planner. Links a killed simulator left behind
+  //! are removed.
   void stop(std::chrono::milliseconds grace);
   //! Name, exit code and peak RSS of every process started, in start order.
   std::vector<ProcessRecord> records() const;
 
  private:
   ChildProcess& start(const std::string& name, std::vector<std::string> args,
-                      ChildProcess::LineHandler on_stdout = {});
+                      ChildProcess::LineHandler on_stdout = {}, int realtime_priority = 0);
+  static void remove_dangling_links(const std::filesystem::path& dir);
+
+  //! As deploy/systemd/duo-controller@.service runs the agent (CPUSchedulingPolicy=fifo, 30):
+  //! a process's DDS and publishing threads at normal priority hold locks its real-time loop
+  //! then waits for on a busy machine (the bridge's cycle thread runs at its own 40, the
+  //! simulator's servos at 45).
+  static constexpr int kRobotPriority = 30;
+  int robot_priority();
 
   std::filesystem::path bin_dir_, out_dir_;
   std::string domain_;
