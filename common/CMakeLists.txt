@@ -9,6 +9,7 @@ add_library(duo_common
   src/config/print.cpp
   src/robot_description.cpp
   src/app.cpp
+  src/input.cpp
   src/rate_loop.cpp
   src/domain_lock.cpp)
 target_include_directories(duo_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

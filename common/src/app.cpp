@@ -2,6 +2,8 @@
 
 #include <systemd/sd-daemon.h>
 
+#include <cerrno>
+#include <cmath>
 #include <condition_variable>
 #include <csignal>
 #include <cstdlib>
@@ -10,6 +12,7 @@
 #include <stdexcept>
 
 #include "duo/common/config/error.hpp"
+#include "duo/common/input.hpp"
 #include "duo/common/log.hpp"
 
 #ifndef DUO_VERSION
@@ -19,11 +22,22 @@
 namespace duo::app {
 namespace {
 
+constexpr std::size_t kMaxErrorLine = 400;  // characters of one refusal
+
 std::atomic<bool> g_shutdown{false};
+std::atomic<int> g_signals{0};
 std::mutex g_mutex;
 std::condition_variable g_cv;
-// Only an atomic store is async-signal-safe here; waiters poll the flag (wait_for_shutdown).
-extern "C" void on_signal(int) { g_shutdown.store(true); }
+// Only atomics, signal() and raise() are async-signal-safe here; waiters poll the flag
+// (wait_for_shutdown). A second signal takes the default action: the program ends at once
+// even when whatever should poll the flag does not.
+extern "C" void on_signal(int sig) {
+  g_shutdown.store(true);
+  if (g_signals.fetch_add(1) >= 1) {
+    std::signal(sig, SIG_DFL);
+    std::raise(sig);
+  }
+}
 
 int parse_domain(const char* name, const char* text) {
   try {
@@ -45,7 +59,7 @@ void add_common_options(CLI::App& app, CommonOptions& options) {
       ->check(CLI::Range(0, 232));
   app.add_option("--log-level", options.log_level, "trace|debug|info|warn|error")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
-  app.add_option("--config", options.config, "YAML config file")->check(CLI::ExistingFile);
+  app.add_option("--config", options.config, "YAML config file")->check(readable_file());
   app.add_flag("--print-config", options.print_config,
                "Print the effective configuration (defaults, then --config, then flags) and exit");
 }
@@ -53,7 +67,48 @@ void add_common_options(CLI::App& app, CommonOptions& options) {
 void add_robot_description_option(CLI::App& app, std::string& file) {
   app.add_option("--robot-description", file,
                  "Robot description YAML (default: the built-in TurtleBot3 Waffle Pi)")
-      ->check(CLI::ExistingFile);
+      ->check(readable_file());
+}
+
+CLI::Validator readable_file() {
+  return CLI::Validator(
+      [](const std::string& path) { return input::path_message(path, input::file_problem(path)); },
+      "FILE");
+}
+
+CLI::Validator output_file() {
+  return CLI::Validator(
+      [](const std::string& path) {
+        return input::path_message(path, input::output_problem(path));
+      },
+      "FILE");
+}
+
+CLI::Validator number_in(const config::Rule& rule, const std::string& unit) {
+  return CLI::Validator(
+      [rule, unit](const std::string& text) -> std::string {
+        // strtod reads what CLI11 would convert (nan, inf and 1e308 included).
+        char* end = nullptr;
+        errno = 0;
+        const double v = std::strtod(text.c_str(), &end);
+        if (text.empty() || end != text.c_str() + text.size()) {
+          return "expected a number, got '" + input::printable(text, 40) + "'";
+        }
+        if (!std::isfinite(v)) return "must be a finite number, got " + input::number(v);
+        const std::string why = rule.check(v, unit);
+        return why.empty() ? ""
+                           : "must be " + rule.summary() + (unit.empty() ? "" : " " + unit) +
+                                 ", got " + input::number(v);
+      },
+      rule.summary());
+}
+
+CLI::Validator not_empty() {
+  return CLI::Validator(
+      [](const std::string& text) -> std::string {
+        return text.empty() ? "must not be empty" : "";
+      },
+      "TEXT");
 }
 
 bool print_config(const CLI::App& app, const CommonOptions& options, const std::string& yaml) {
@@ -66,7 +121,8 @@ bool print_config(const CLI::App& app, const CommonOptions& options, const std::
 }
 
 std::string error_line(const std::string& what) {
-  return what.rfind("error: ", 0) == 0 ? what : "error: " + what;
+  const std::string safe = input::printable(config::one_line(what), kMaxErrorLine);
+  return safe.rfind("error: ", 0) == 0 ? safe : "error: " + safe;
 }
 
 int resolve_domain(const std::optional<int>& flag) {
@@ -80,6 +136,10 @@ int resolve_domain(const std::optional<int>& flag) {
 
 int run(CLI::App& app, int argc, char** argv, CommonOptions& options,
         const std::function<int()>& body) {
+  // Until the program installs its handlers a signal ends it (the default action), even when
+  // the parent left SIGINT ignored (a shell's background job): every phase answers it.
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -3,12 +3,20 @@
 #include <algorithm>
 #include <vector>
 
+#include "duo/common/input.hpp"
+
 namespace duo::config {
+namespace {
+constexpr std::size_t kMaxLine = 400;  // characters of one refusal
+}  // namespace
 
 ConfigError::ConfigError(const std::string& file, const std::string& key_path,
                          const std::string& what)
-    : std::runtime_error(one_line("error: " + (file.empty() ? "" : file + ": ") +
-                                  (key_path.empty() ? "" : key_path + ": ") + what)),
+    // The parts may hold raw bytes of the input (a key, a value, a file name): escaped.
+    : std::runtime_error(
+          input::printable(one_line("error: " + (file.empty() ? "" : file + ": ") +
+                                    (key_path.empty() ? "" : key_path + ": ") + what),
+                           kMaxLine)),
       file_(file),
       key_path_(key_path) {}
 

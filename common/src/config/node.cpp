@@ -5,6 +5,8 @@
 #include <set>
 #include <sstream>
 
+#include "duo/common/input.hpp"
+
 namespace duo::config {
 namespace {
 
@@ -185,10 +187,8 @@ Field load_text(const std::string& text, const std::string& file) {
 
 Field load_file(const std::filesystem::path& file, std::size_t max_bytes) {
   if (file.empty()) return Field{YAML::Node(YAML::NodeType::Undefined), "<defaults>", ""};
-  std::error_code ec;
-  if (!std::filesystem::exists(file, ec)) throw ConfigError(file.string(), "", "no such file");
-  if (std::filesystem::is_directory(file, ec)) {
-    throw ConfigError(file.string(), "", "is a directory, not a file");
+  if (const std::string why = input::file_problem(file); !why.empty()) {
+    throw ConfigError(file.string(), "", why);
   }
   std::ifstream in(file, std::ios::binary);
   if (!in) throw ConfigError(file.string(), "", "cannot be read");

@@ -9,6 +9,8 @@
 #include <optional>
 #include <string>
 
+#include "duo/common/config/rule.hpp"
+
 namespace duo::app {
 
 //! Exit codes of cli.md.
@@ -32,6 +34,17 @@ void add_common_options(CLI::App& app, CommonOptions& options);
 //! TurtleBot3 Waffle Pi) to a program that needs the robot's dimensions.
 void add_robot_description_option(CLI::App& app, std::string& file);
 
+//! The checks of a path option, worded as duo::input words them (one line, exit 2):
+//! a file the program reads ("no such file", "is a directory, not a file", ...) ...
+CLI::Validator readable_file();
+//! ... and a file the program writes (its directory must exist; not a directory itself).
+CLI::Validator output_file();
+//! A numeric option's range, stated once as a config Rule: refuses NaN, infinities and what
+//! the rule refuses ("must be in (0, 86400] s, got 1e+308").
+CLI::Validator number_in(const config::Rule& rule, const std::string& unit = "");
+//! A text option that must not be empty (`--port ''`).
+CLI::Validator not_empty();
+
 //! The domain id of cli.md/topics.md. Throws std::invalid_argument on a bad environment value.
 int resolve_domain(const std::optional<int>& flag);
 
@@ -45,10 +58,14 @@ int run(CLI::App& app, int argc, char** argv, CommonOptions& options,
 //! and log level, and returns true: the program then exits 0 without starting anything.
 bool print_config(const CLI::App& app, const CommonOptions& options, const std::string& yaml);
 
-//! The one line a refusal prints: "error: <what>", prefixed once whatever `what` holds.
+//! The one line a refusal prints: "error: <what>", prefixed once whatever `what` holds, with
+//! control characters and non-UTF-8 bytes escaped and at most a few hundred characters.
 std::string error_line(const std::string& what);
 
 //! Installs SIGINT/SIGTERM handlers that set a flag (and wake wait_for_shutdown). Idempotent.
+//! Until it is called a signal ends the program at once (the default action), so a program
+//! calls it where it starts polling shutdown_requested(), not before a long set-up. A second
+//! signal after the flag is set ends the program at once too: nothing can make it deaf.
 void install_signal_handlers();
 bool shutdown_requested();
 //! Asks for shutdown from inside the process (as a signal would).

@@ -11,7 +11,8 @@ namespace duo::config {
 class ConfigError : public std::runtime_error {
  public:
   //! `file` names the source ("lab-8.yaml", "request"); an empty one or an empty `key_path`
-  //! is left out of the line. Newlines in any part become spaces: the refusal stays one line.
+  //! is left out of the line. Newlines in any part become spaces: the refusal stays one line;
+  //! other control characters and bad UTF-8 are escaped (duo::input::printable).
   ConfigError(const std::string& file, const std::string& key_path, const std::string& what);
   const std::string& file() const { return file_; }
   const std::string& key_path() const { return key_path_; }
