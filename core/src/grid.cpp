@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "duo/common/input.hpp"
+
 namespace duo::core {
 
 OccupancyGrid::OccupancyGrid(int width, int height, double resolution, Vec2 origin)
@@ -15,7 +17,7 @@ OccupancyGrid::OccupancyGrid(int width, int height, double resolution, Vec2 orig
   }
   if (!(resolution > 0) || !std::isfinite(resolution)) {
     throw std::invalid_argument("grid resolution must be positive, got " +
-                                std::to_string(resolution));
+                                input::number(resolution));
   }
   cells_.assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), 0);
 }

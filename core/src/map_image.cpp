@@ -6,6 +6,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "duo/common/input.hpp"
+
 namespace duo::core {
 namespace {
 
@@ -150,11 +152,8 @@ GrayImage parse_png(const std::string& bytes) {
 }
 
 GrayImage read_map_image(const std::filesystem::path& file) {
+  if (const std::string why = input::file_problem(file); !why.empty()) throw MapImageError(why);
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec)) {
-    throw MapImageError(std::filesystem::exists(file, ec) ? "is not a regular file"
-                                                          : "does not exist");
-  }
   const auto size = std::filesystem::file_size(file, ec);
   if (ec) throw MapImageError("cannot be read: " + ec.message());
   if (size > 64u * 1024u * 1024u) throw MapImageError("is larger than 64 MiB");

@@ -7,6 +7,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "duo/common/input.hpp"
 #include "duo/core/plan.hpp"
 
 namespace duo::core {
@@ -334,10 +335,8 @@ void save_plan(const Plan& plan, const std::filesystem::path& file) {
 
 Plan load_plan(const std::filesystem::path& file) {
   const std::string display = file.string();
+  if (const std::string why = input::file_problem(file); !why.empty()) fail(display, "", why);
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec)) {
-    fail(display, "", std::filesystem::exists(file, ec) ? "is not a regular file" : "no such file");
-  }
   if (std::filesystem::file_size(file, ec) > kMaxPlanBytes) {
     fail(display, "", "the file is larger than 64 MiB");
   }

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "duo/common/config/fields.hpp"
+#include "duo/common/input.hpp"
 #include "duo/common/log.hpp"
 #include "duo/core/map_image.hpp"
 #include "duo/core/scenario.hpp"
@@ -81,7 +82,7 @@ OccupancyGrid grid_from_image_keys(const Mapping& map, const Field& image,
   try {
     picture = read_map_image(path);
   } catch (const MapImageError& e) {
-    image.fail("image '" + path.string() + "' " + e.what());
+    image.fail("image '" + path.string() + "': " + e.what());
   }
   OccupancyGrid grid = grid_from_image(picture, resolution, origin, thresholds);
   if (const auto size = map.optional("size")) {
@@ -143,6 +144,10 @@ OccupancyGrid read_map(const Mapping& map, const std::filesystem::path& base_dir
     throw ScenarioError(map.self().file, "map.resolution", "is required with map.image");
   }
   const double resolution = resolution_field ? positive(*resolution_field) : kDefaultResolution;
+  if (resolution > kMaxResolution) {
+    resolution_field->fail("must be at most " + fmt(kMaxResolution) + " m per cell, got " +
+                           fmt(resolution) + " m");
+  }
 
   Vec2 origin = Vec2::Zero();
   if (const auto f = map.optional("origin")) {
@@ -168,6 +173,10 @@ NetSpec default_net(double robot_radius) {
 
 void read_net(const Field& field, const std::string& display_name, Scenario& s) {
   s.net = default_net(s.robot_radius);
+  // The default range ends within the map's diagonal (the bound of every net length), unless
+  // the map is too small for even its lower end: that is then refused by name.
+  const double diagonal = s.grid.size_m().norm();
+  if (s.net.search_max > diagonal && diagonal > s.net.search_min) s.net.search_max = diagonal;
   config::read_into(field, s.net);
   if (s.net.length && !field.child("search").absent()) {
     log::get("core")->warn("{}: net.search is ignored: net.length is fixed at {} m", display_name,
@@ -230,11 +239,10 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& display
 
 Scenario load_scenario(const std::filesystem::path& file, const RobotDescription& described) {
   const std::string display = file.string();
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec)) {
-    throw ScenarioError(
-        display, "", std::filesystem::exists(file, ec) ? "is not a regular file" : "no such file");
+  if (const std::string why = input::file_problem(file); !why.empty()) {
+    throw ScenarioError(display, "", why);  // worded as every program words it
   }
+  std::error_code ec;
   if (std::filesystem::file_size(file, ec) > kMaxFileBytes) {
     throw ScenarioError(display, "", "the file is larger than 4 MiB");
   }

@@ -108,6 +108,39 @@ bool valid_name(const std::string& name) {
   return true;
 }
 
+// The bounds of scenario.hpp (kMax...): what no task needs and every reader refuses, before
+// anything sized by them is built (docs/configuration.md, "Bounds").
+void check_bounds(const Rules& rules, const Scenario& s) {
+  if (s.grid.resolution() > kMaxResolution) {
+    rules.fail("map.resolution", "must be at most " + fmt(kMaxResolution) + " m per cell, got " +
+                                     fmt(s.grid.resolution()) + " m");
+  }
+  const Vec2 size = s.grid.size_m();
+  if (size.x() > kMaxMapSide || size.y() > kMaxMapSide) {
+    rules.fail("map", "must be at most " + fmt(kMaxMapSide) + " m a side, got " + fmt(size.x()) +
+                          " x " + fmt(size.y()) + " m");
+  }
+  if (s.objects.size() > static_cast<std::size_t>(kMaxObjects)) {
+    rules.fail("objects", "has " + std::to_string(s.objects.size()) + " objects, more than " +
+                              std::to_string(kMaxObjects));
+  }
+  if (s.obstacles.size() > static_cast<std::size_t>(kMaxObstacles)) {
+    rules.fail("map.obstacles", "has " + std::to_string(s.obstacles.size()) +
+                                    " obstacles, more than " + std::to_string(kMaxObstacles));
+  }
+  // Both robots stay on the map, so no net longer than its diagonal can ever be stretched: a
+  // longer one is a typo (1450 for 1.45) that would cost the simulator a link per 10 cm.
+  const double diagonal = size.norm();
+  const std::string within = "must be at most the map's diagonal (" + fmt(diagonal) + " m), got ";
+  if (s.net.length && *s.net.length > diagonal) {
+    rules.fail("net.length", within + fmt(*s.net.length) + " m");
+  }
+  if (!s.net.length && s.net.search_max > diagonal) {
+    rules.fail("net.search",
+               within + "[" + fmt(s.net.search_min) + ", " + fmt(s.net.search_max) + "] m");
+  }
+}
+
 }  // namespace
 
 void validate_and_finish(Scenario& s, const std::string& display_name) {
@@ -116,6 +149,7 @@ void validate_and_finish(Scenario& s, const std::string& display_name) {
     rules.fail("name", "must be letters, digits, '_', '.' or '-', got '" + s.name + "'");
   }
   if (s.grid.width() <= 0 || s.grid.height() <= 0) rules.fail("map", "the map is empty");
+  check_bounds(rules, s);
 
   // The ranges of the options (their field lists in scenario.hpp), as the reader applies them.
   config::validate(RobotSpec{s.robot_radius}, display_name, "robot");

@@ -204,13 +204,13 @@ INSTANTIATE_TEST_SUITE_P(
         Broken{"net: {length: 1.45}", "net: {length: auto, search: [0.45, 0.48]}",
                "net.search: the net (0.48 m) cannot span the circle of objects[0]"},
         Broken{"net: {length: 1.45}", "net: {length: 1.45}\nplanner: {N: 1}",
-               "planner.N: must be >= 2, got 1"},
+               "planner.N: must be in [2, 10000], got 1"},
         Broken{"net: {length: 1.45}", "net: {length: 1.45}\nplanner: {N: 2.5}",
                "planner.N: expected a whole number"},
         Broken{"net: {length: 1.45}", "net: {length: 1.45}\nplanner: {step_time: 0}",
-               "planner.step_time: must be > 0 s, got 0"},
+               "planner.step_time: must be in (0, 10] s, got 0"},
         Broken{"net: {length: 1.45}", "net: {length: 1.45}\nplanner: {iterations: 0}",
-               "planner.iterations: must be >= 1, got 0"},
+               "planner.iterations: must be in [1, 1000], got 0"},
         Broken{"net: {length: 1.45}", "net: {length: 1.45}\nplanner: {expansion_cost: wide}",
                "planner.expansion_cost: must be one of u_shape, none, fixed, got wide"},
         Broken{"net: {length: 1.45}", "net: {length: 1.45}\nplanner: {weights: {K4: 1}}",
@@ -314,7 +314,7 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         BadFile{"goal-outside.yaml", "goal.left", "(5.4, 1.8) lies outside the map"},
         BadFile{"missing-goal.yaml", "goal", "is required"},
-        BadFile{"missing-image.yaml", "map.image", "nowhere.pgm' does not exist"},
+        BadFile{"missing-image.yaml", "map.image", "nowhere.pgm': no such file"},
         BadFile{"misspelt-key.yaml", "robot.radious", "unknown key (did you mean 'radius'?)"},
         BadFile{"nan-object.yaml", "objects[1].position", "must be finite numbers"},
         BadFile{"negative-resolution.yaml", "map.resolution", "must be positive, got -0.05"},
@@ -337,6 +337,74 @@ TEST(SharedBadScenario, CoversEveryFileInTheFolder) {
     ++count;
   }
   EXPECT_EQ(count, 10);
+}
+
+// The bounds of scenario.hpp (kMax...), which scenario.md leaves to us (docs/configuration.md):
+// each file is a typo a person makes, refused before anything sized by it is built.
+const fs::path kOwnBad = fs::path(DUO_SOURCE_DIR) / "tests/core/scenarios/bad";
+
+class OwnBadScenario : public ::testing::TestWithParam<BadFile> {};
+
+TEST_P(OwnBadScenario, IsRefusedByItsBound) {
+  const BadFile b = GetParam();
+  const fs::path file = kOwnBad / b.file;
+  try {
+    load_scenario(file);
+    FAIL() << file << " was accepted";
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(e.key_path(), b.key_path) << e.what();
+    EXPECT_EQ(std::string(e.what()),
+              "error: " + file.string() + ": " + b.key_path + ": " + b.fault);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    EveryBound, OwnBadScenario,
+    ::testing::Values(
+        BadFile{"net-in-millimetres.yaml", "net.length",
+                "must be at most the map's diagonal (5.831 m), got 1450 m"},
+        BadFile{"search-past-the-map.yaml", "net.search",
+                "must be at most the map's diagonal (5.831 m), got [0.6, 1000] m"},
+        BadFile{"too-many-points.yaml", "planner.N", "must be in [2, 10000], got 1e+06"},
+        BadFile{"too-many-iterations.yaml", "planner.iterations",
+                "must be in [1, 1000], got 1e+05"},
+        BadFile{"step-time-in-millis.yaml", "planner.step_time", "must be in (0, 10] s, got 200"},
+        BadFile{"resolution-in-millimetres.yaml", "map.resolution",
+                "must be at most 1 m per cell, got 50 m"},
+        BadFile{"map-too-wide.yaml", "map", "must be at most 1000 m a side, got 2000 x 3 m"},
+        BadFile{"too-many-objects.yaml", "objects", "has 1001 objects, more than 1000"}),
+    [](const auto& info) {
+      std::string name = info.param.file;
+      name = name.substr(0, name.find('.'));
+      for (auto& c : name) c = c == '-' ? '_' : c;
+      return name;
+    });
+
+TEST(OwnBadScenario, CoversEveryFileInTheFolder) {
+  int count = 0;
+  for (const auto& entry : fs::directory_iterator(kOwnBad)) {
+    EXPECT_THROW(load_scenario(entry.path()), ScenarioError) << entry.path();
+    ++count;
+  }
+  EXPECT_EQ(count, 8);
+}
+
+TEST(ScenarioBounds, TheDefaultSearchRangeEndsWithinASmallMap) {
+  // A 2 m x 1.5 m map (diagonal 2.5 m): the default range [0.6, 4] would reach past it.
+  const std::string small = replace(
+      replace(replace(replace(replace(kBase, "size: [5.0, 3.0]", "size: [2.0, 1.5]"),
+                              "  obstacles:\n    - {center: [2.5, 2.7], size: [0.4, 0.2]}\n", ""),
+                      "  - {position: [2.5, 1.7], size: 0.08, mass: 0.03}\n", ""),
+              "net: {length: 1.45}", "net: {length: auto}"),
+      "  left:  [4.4, 1.8, 0.0]\n  right: [4.4, 1.2, 0.0]",
+      "  left:  [1.7, 1.0, 0.0]\n  right: [1.7, 0.5, 0.0]");
+  const std::string placed =
+      replace(replace(replace(small, "left:  [0.6, 1.8, 0.0]", "left:  [0.3, 1.0, 0.0]"),
+                      "right: [0.6, 1.2, 0.0]", "right: [0.3, 0.5, 0.0]"),
+              "{position: [1.6, 1.5]}", "{position: [1.0, 0.75]}");
+  const Scenario s = parse_scenario(placed, "t.yaml");
+  EXPECT_DOUBLE_EQ(s.net.search_max, 2.5);
+  EXPECT_DOUBLE_EQ(s.net.search_min, 0.6);
 }
 
 TEST(OwnScenarios, ShipTheSharedOnesAndTheirMap) {
@@ -384,7 +452,7 @@ TEST(ValidateAndFinish, AppliesTheOptionsFieldListsToAScenarioBuiltInMemory) {
   };
   Scenario s = parse_scenario(kBase, "t.yaml");
   s.planner.N = 1;
-  EXPECT_EQ(refused(s), "error: request: planner.N: must be >= 2, got 1");
+  EXPECT_EQ(refused(s), "error: request: planner.N: must be in [2, 10000], got 1");
   s = parse_scenario(kBase, "t.yaml");
   s.planner.weights.b2 = -3;
   EXPECT_EQ(refused(s), "error: request: planner.weights.b2: must be >= 0, got -3");
@@ -480,7 +548,7 @@ TEST_F(ImageScenario, RefusesInconsistentThresholdsAndAMissingResolution) {
 TEST_F(ImageScenario, RefusesAnUnreadableImageNamingIt) {
   std::ofstream(dir_ / "room.pgm", std::ios::binary) << "P5\n40 30\n255\nshort";
   EXPECT_THAT(refusal_of(yaml("")), HasSubstr("map.image: image '" + (dir_ / "room.pgm").string() +
-                                              "' PGM pixel data is truncated"));
+                                              "': PGM pixel data is truncated"));
 }
 
 }  // namespace

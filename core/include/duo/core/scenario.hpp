@@ -3,6 +3,7 @@
 
 #include <array>
 #include <filesystem>
+#include <numbers>
 #include <optional>
 #include <string>
 #include <utility>
@@ -44,6 +45,16 @@ constexpr auto enum_table(ExpansionCost) {
 }
 static_assert(enum_table_complete(enum_table(ExpansionCost{}), ExpansionCost::kFixed));
 inline const char* to_string(ExpansionCost e) { return config::enum_name(e); }
+
+//! The largest task any reader accepts, file or request (docs/configuration.md, "Bounds"):
+//! past these a value is a typo, not a task, and accepting it would only exhaust the machine.
+inline constexpr int kMaxObjects = 1000;
+inline constexpr int kMaxObstacles = 10000;
+inline constexpr int kMaxPoints = 10000;     // N per trajectory the planner can hold
+inline constexpr int kMaxIterations = 1000;  // N_total of Algorithm 1
+inline constexpr double kMaxMapSide = 1000;  // [m], either side of the map
+inline constexpr double kMaxResolution = 1;  // [m] per cell
+inline constexpr double kMaxStepTime = 10;   // [s] between two points
 
 // The field lists below are the rules of scenario.md for the options a scenario file and a
 // planning request share: the scenario reader reads them (config::read_into) and the request
@@ -91,12 +102,14 @@ struct PlannerOptions {
   template <typename Archive>
   void describe(Archive& a) {
     using config::Rule;
-    a.field("N", N, "", Rule::at_least(2), "points per robot trajectory; auto sizes it");
+    a.field("N", N, "", Rule::in(2, kMaxPoints), "points per robot trajectory; auto sizes it");
     a.field("safety_margin", safety_margin, "m", Rule::positive(), "gamma");
     a.field("step_length_max", step_length_max, "m", Rule::positive(), "Delta L_max per step");
-    a.field("step_turn_max", step_turn_max, "rad", Rule::positive(), "Delta phi_max per step");
-    a.field("step_time", step_time, "s", Rule::positive(), "between consecutive points");
-    a.field("iterations", iterations, "", Rule::at_least(1), "N_total of Algorithm 1");
+    a.field("step_turn_max", step_turn_max, "rad", Rule::above_up_to(0, std::numbers::pi),
+            "Delta phi_max per step");
+    a.field("step_time", step_time, "s", Rule::above_up_to(0, kMaxStepTime),
+            "between consecutive points");
+    a.field("iterations", iterations, "", Rule::in(1, kMaxIterations), "N_total of Algorithm 1");
     a.field("expansion_cost", expansion, "", {}, "u_shape (Eq. 8), none or fixed (Baselines)");
     a.section("weights", weights, "the paper's Eqs. 4-10");
   }
