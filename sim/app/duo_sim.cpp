@@ -19,6 +19,7 @@
 #include "duo/core/scenario.hpp"
 #include "duo/services/node.hpp"
 #include "duo/services/time.hpp"
+#include "duo/sim/net_layout.hpp"
 #include "duo/sim/pacer.hpp"
 #include "duo/sim/params.hpp"
 #include "duo/sim/scenario_setup.hpp"
@@ -56,6 +57,8 @@ duo_msgs::msg::ObjectStates to_objects_msg(const std::vector<duo::sim::ObjectSta
   return msg;
 }
 
+constexpr double kMaxDuration = 86400;  // [s] of simulated time: a day
+
 //! The command line beyond the common options.
 struct Args {
   std::string scenario_file;
@@ -68,16 +71,24 @@ struct Args {
 };
 
 void add_options(CLI::App& app, Args& args) {
+  using duo::config::Rule;
   // Not CLI11-required: --print-config needs no scenario (main refuses its absence otherwise).
+  // Its file is checked by the scenario reader, in the words of every program that reads one.
   app.add_option("SCENARIO", args.scenario_file, "the scenario file (scenario.md)");
   app.add_option("--speed", args.speed_text,
-                 "simulated seconds per wall second, or \"max\" (default 1: real time)");
+                 "simulated seconds per wall second in [0.01, 1000], or \"max\" (default 1: "
+                 "real time)");
   app.add_option("--pty-dir", args.pty_dir,
-                 "write a symlink per robot (DIR/left, DIR/right) to its pty");
+                 "write a symlink per robot (DIR/left, DIR/right) to its pty (DIR is created)")
+      ->check(duo::app::not_empty());
+  // Its upper bound, the map's diagonal, is the scenario's: checked by choose_net_length.
   app.add_option("--net-length", args.net_length,
-                 "net length in metres (the plan's; needed when the scenario says auto)");
-  app.add_option("--trace", args.trace, "write every body at 50 Hz to FILE (JSON lines)");
-  app.add_option("--duration", args.duration, "stop after this many simulated seconds");
+                 "net length in metres (the plan's; needed when the scenario says auto)")
+      ->check(duo::app::number_in(Rule::positive(), "m"));
+  app.add_option("--trace", args.trace, "write every body at 50 Hz to FILE (JSON lines)")
+      ->check(duo::app::output_file());
+  app.add_option("--duration", args.duration, "stop after this many simulated seconds")
+      ->check(duo::app::number_in(Rule::above_up_to(0, kMaxDuration), "s"));
   duo::app::add_robot_description_option(app, args.robot_description);
 }
 
@@ -106,13 +117,6 @@ duo::sim::SimulationOptions make_options(const Args& args, const duo::sim::SimCo
   options.trace = args.trace;
   options.rates = config.rates;
   options.duration = args.duration;
-  if (!args.trace.empty()) {
-    const auto parent = std::filesystem::absolute(args.trace).parent_path();
-    if (!std::filesystem::is_directory(parent)) {
-      throw std::invalid_argument("--trace " + args.trace + ": the directory " + parent.string() +
-                                  " does not exist");
-    }
-  }
   return options;
 }
 
@@ -172,9 +176,15 @@ int simulate(const duo::app::CommonOptions& common, const Args& args, const Inpu
   auto log = duo::log::get("sim");
   const duo::sim::SimulationOptions options = make_options(args, in.config);
   const double length = duo::sim::choose_net_length(scenario, args.net_length);
+  (void)duo::sim::net_link_count(length, in.config.physics.net.link_length);  // bounded, or refused
+  log->info("{}: building the world ({} x {} map cells, net {:.3f} m)", scenario.name,
+            scenario.grid.width(), scenario.grid.height(), length);
   duo::services::Node node("sim", "/duo", duo::app::resolve_domain(common.domain));
   Publishers publishers(node);
   duo::sim::Simulation sim(scenario, length, in.config.physics, options, in.robot);
+  // From here on a signal ends the run loop, which polls for it; until here (reading, the
+  // world's set-up, DDS) a signal ends the program at once, as no loop would see the flag.
+  duo::app::install_signal_handlers();
   announce_ptys(sim, args);
   log->info("{}: net {:.3f} m in {} links, {} objects, speed {}, robot {}", scenario.name, length,
             sim.world().net_links(), scenario.objects.size(), args.speed_text, in.robot.model);
@@ -200,7 +210,6 @@ int main(int argc, char** argv) {
   Args args;
   add_options(app, args);
   return duo::app::run(app, argc, argv, common, [&]() -> int {
-    duo::app::install_signal_handlers();
     const Inputs in = load_inputs(common, args);
     if (duo::app::print_config(app, common, effective_config(in))) return duo::app::kExitOk;
     if (args.scenario_file.empty()) {

@@ -4,13 +4,23 @@
 #include <stdexcept>
 #include <string>
 
+#include "duo/common/input.hpp"
+
 namespace duo::sim {
 
 int net_link_count(double length, double nominal_link_length) {
   if (!(length > 0.0) || !(nominal_link_length > 0.0)) {
     throw std::invalid_argument("net length and link length must be positive");
   }
-  return std::max(1, static_cast<int>(std::lround(length / nominal_link_length + 1e-9)));
+  const double links = std::round(length / nominal_link_length + 1e-9);
+  if (!(links <= kMaxNetLinks)) {
+    throw std::invalid_argument("a net of " + input::number(length) + " m in links of " +
+                                input::number(nominal_link_length) +
+                                " m (physics.net.link_length) " + "would have " +
+                                input::number(links) + " links, more than the " +
+                                std::to_string(kMaxNetLinks) + " the simulator holds");
+  }
+  return std::max(1, static_cast<int>(links));
 }
 
 std::vector<core::Vec2> lay_out_net(const core::Vec2& left_anchor, const core::Vec2& right_anchor,
@@ -22,8 +32,8 @@ std::vector<core::Vec2> lay_out_net(const core::Vec2& left_anchor, const core::V
   const double c = chord.norm();
   const double span = links * link_length;
   if (c > span * (1.0 + 1e-9)) {
-    throw std::invalid_argument("the robots' anchor points are " + std::to_string(c) +
-                                " m apart, more than the net's length " + std::to_string(span) +
+    throw std::invalid_argument("the robots' anchor points are " + input::number(c) +
+                                " m apart, more than the net's length " + input::number(span) +
                                 " m");
   }
   if (c < 1e-9) throw std::invalid_argument("the robots' anchor points coincide");

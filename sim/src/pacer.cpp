@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <thread>
 
+#include "duo/common/input.hpp"
+
 namespace duo::sim {
 
 std::optional<double> parse_speed(const std::string& text) {
@@ -15,9 +17,14 @@ std::optional<double> parse_speed(const std::string& text) {
   } catch (const std::exception&) {
     used = 0;
   }
-  if (used != text.size() || text.empty() || !std::isfinite(value) || value <= 0.0) {
-    throw std::invalid_argument("--speed: expected a positive number or \"max\", got \"" + text +
-                                "\"");
+  if (used != text.size() || text.empty()) {
+    throw std::invalid_argument("--speed: expected a number or \"max\", got '" +
+                                input::printable(text, 40) + "'");
+  }
+  if (!(value >= kMinSpeed && value <= kMaxSpeed)) {
+    throw std::invalid_argument("--speed: must be in [" + input::number(kMinSpeed) + ", " +
+                                input::number(kMaxSpeed) + "] or \"max\", got " +
+                                input::number(value));
   }
   return value;
 }

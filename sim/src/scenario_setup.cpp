@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "duo/common/input.hpp"
+
 namespace duo::sim {
 
 double choose_net_length(const core::Scenario& scenario, std::optional<double> override_length) {
@@ -13,9 +15,17 @@ double choose_net_length(const core::Scenario& scenario, std::optional<double> o
                                 ": net.length is auto; give the plan's net "
                                 "length with --net-length METRES");
   }
+  const std::string what = override_length ? "--net-length" : scenario.name + ": net.length";
   if (!std::isfinite(*length) || *length <= 0.0) {
-    throw std::invalid_argument("the net length must be a positive number of metres, got " +
-                                std::to_string(*length));
+    throw std::invalid_argument(what + ": must be a positive number of metres, got " +
+                                input::number(*length));
+  }
+  // The bound every reader of a scenario applies to its net.length (scenario_rules.cpp).
+  const double diagonal = scenario.grid.size_m().norm();
+  if (*length > diagonal) {
+    throw std::invalid_argument(what + ": must be at most the map's diagonal (" +
+                                input::number(diagonal) + " m), got " + input::number(*length) +
+                                " m");
   }
   return *length;
 }

@@ -77,7 +77,16 @@ TEST(DuoSimProgramTest, RefusesBadOptionsWithExitTwo) {
                                                 {"--net-length", "-1"},
                                                 {"--duration", "nope"},
                                                 {"--no-such-option"},
-                                                {"--trace", "/nonexistent-dir/trace.jsonl"}}) {
+                                                {"--trace", "/nonexistent-dir/trace.jsonl"},
+                                                // issue 13: accepted before, and then some
+                                                {"--net-length", "10000"},  // 1e5 links
+                                                {"--net-length", "nan"},
+                                                {"--speed", "1e-9"},
+                                                {"--speed", "1e308"},
+                                                {"--duration", "nan"},
+                                                {"--duration", "1e308"},
+                                                {"--trace", "/tmp"},  // a directory
+                                                {"--pty-dir", ""}}) {
     std::vector<std::string> argv{test::bin("duo-sim"), kLab8.string(), "--net-length", "1.45",
                                   "--duration",         "0.01"};
     argv.insert(argv.end(), extra.begin(), extra.end());
@@ -86,6 +95,68 @@ TEST(DuoSimProgramTest, RefusesBadOptionsWithExitTwo) {
                               << r.err;
     EXPECT_EQ(count_lines(r.err), 1) << r.err;
   }
+}
+
+TEST(DuoSimProgramTest, TheRefusalsOfIssue13SayWhatIsWrongInOneLine) {
+  const std::vector<std::string> base{test::bin("duo-sim"), kLab8.string(), "--duration", "0.01"};
+  auto refusal = [&](std::vector<std::string> extra) {
+    std::vector<std::string> argv = base;
+    argv.insert(argv.end(), extra.begin(), extra.end());
+    const auto r = test::run(argv, 20s);
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    return r.err;
+  };
+  EXPECT_EQ(refusal({"--net-length", "10000"}),
+            "error: --net-length: must be at most the map's diagonal (6.10328 m), got 10000 m\n");
+  EXPECT_EQ(refusal({"--net-length", "1.45", "--speed", "1e-9"}),
+            "error: --speed: must be in [0.01, 1000] or \"max\", got 1e-09\n");
+  EXPECT_EQ(refusal({"--net-length", "1.45", "--trace", "/tmp"}),
+            "error: duo-sim: --trace: /tmp: is a directory, not a file\n");
+  // Raw bytes of an argument come back escaped.
+  EXPECT_EQ(refusal({"--net-length", "1.45", "--speed", "fast\x1b[2J"}),
+            "error: --speed: expected a number or \"max\", got 'fast\\x1B[2J'\n");
+}
+
+TEST(DuoSimProgramTest, ANetOfTooManyLinksIsRefusedBeforeTheWorldIsBuilt) {
+  const fs::path dir = scratch("links");
+  std::ofstream(dir / "sim.yaml") << "physics: {net: {link_length: 0.01}}\n";
+  std::ofstream(dir / "wide.yaml") << R"(name: wide
+map: {resolution: 0.1, size: [20.0, 20.0]}
+objects: [{position: [10.0, 10.0]}]
+start: {left: [1.0, 10.5, 0.0], right: [1.0, 9.5, 0.0]}
+goal: {left: [19.0, 10.5, 0.0], right: [19.0, 9.5, 0.0]}
+net: {length: auto}
+)";
+  const auto r = test::run({test::bin("duo-sim"), (dir / "wide.yaml").string(), "--net-length",
+                            "20", "--duration", "0.01", "--config", (dir / "sim.yaml").string()},
+                           20s);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(r.err,
+            "error: a net of 20 m in links of 0.01 m (physics.net.link_length) would have 2000 "
+            "links, more than the 1000 the simulator holds\n");
+  fs::remove_all(dir);
+}
+
+TEST(DuoSimProgramTest, OurBadScenariosExitTwoWithTheReadersOneLine) {
+  int seen = 0;
+  for (const auto& entry :
+       fs::directory_iterator(fs::path(DUO_SOURCE_DIR) / "tests/core/scenarios/bad")) {
+    ++seen;
+    std::string expected;
+    try {
+      core::load_scenario(entry.path());
+      ADD_FAILURE() << entry.path() << " was accepted by the reader";
+      continue;
+    } catch (const core::ScenarioError& e) {
+      expected = std::string(e.what()) + "\n";
+    }
+    const auto r = test::run({test::bin("duo-sim"), entry.path().string(), "--net-length", "1.0",
+                              "--duration", "0.01", "--speed", "max"},
+                             20s);
+    EXPECT_EQ(r.exit_code, 2) << entry.path() << "\n" << r.err;
+    EXPECT_EQ(r.err, expected) << entry.path();
+  }
+  EXPECT_GE(seen, 8);
 }
 
 TEST(DuoSimProgramTest, ABadConfigIsRefusedWithOneLineAndExitTwo) {
@@ -167,6 +238,54 @@ TEST(DuoSimProgramTest, StopsCleanlyOnSigtermAndRemovesItsPtyLinks) {
   EXPECT_FALSE(fs::exists(dir / "pty" / "left"));
   EXPECT_FALSE(fs::exists(dir / "pty" / "right"));
   EXPECT_NE(sim.out().find("summary {"), std::string::npos) << sim.out();
+  fs::remove_all(dir);
+}
+
+// A 50 m x 50 m map image whose far part is a checkerboard of obstacle cells: half a million
+// map boxes for the physics, a set-up of seconds. The task sits in the free 10 m corner.
+fs::path checkerboard_scenario(const fs::path& dir) {
+  constexpr int kSide = 1000;
+  constexpr int kFree = 200;  // cells of the free corner, at the bottom left
+  std::ofstream pgm(dir / "checkers.pgm", std::ios::binary);
+  pgm << "P5\n" << kSide << " " << kSide << "\n255\n";
+  for (int row = 0; row < kSide; ++row) {
+    const int y = kSide - 1 - row;  // row 0 is the top of the picture
+    for (int x = 0; x < kSide; ++x) {
+      const bool free = (x < kFree && y < kFree) || (x + y) % 2 == 0;
+      pgm.put(static_cast<char>(free ? 255 : 0));
+    }
+  }
+  pgm.close();
+  std::ofstream(dir / "checkers.yaml") << R"(name: checkers
+map: {image: checkers.pgm, resolution: 0.05}
+objects: [{position: [4.5, 2.5]}]
+start: {left: [1.0, 3.0, 0.0], right: [1.0, 2.0, 0.0]}
+goal: {left: [8.0, 3.0, 0.0], right: [8.0, 2.0, 0.0]}
+net: {length: 1.45}
+)";
+  return dir / "checkers.yaml";
+}
+
+// Issue 13: SIGINT during the set-up (here: building half a million map boxes) ends the
+// program at once; before, the handler only set a flag that no loop was polling yet.
+TEST(DuoSimProgramTest, SigintDuringTheSetUpEndsItAtOnce) {
+  test::DomainLease domain;
+  const fs::path dir = scratch("setup");
+  const fs::path scenario = checkerboard_scenario(dir);
+  for (const int sig : {SIGINT, SIGTERM}) {
+    test::Process sim({test::bin("duo-sim"), scenario.string(), "--domain",
+                       std::to_string(domain.id()), "--pty-dir", (dir / "pty").string()});
+    ASSERT_TRUE(test::wait_until(
+        [&] { return sim.err().find("building the world") != std::string::npos; }, 60s))
+        << sim.err();
+    sim.signal(sig);
+    const auto code = sim.wait(20s);
+    ASSERT_TRUE(code.has_value()) << "duo-sim did not answer signal " << sig << " in its set-up";
+    EXPECT_EQ(sim.out().find("ready"), std::string::npos)
+        << "the signal came after the set-up: the test proves nothing\n"
+        << sim.out();
+    EXPECT_EQ(*code, 128 + sig) << sim.err();
+  }
   fs::remove_all(dir);
 }
 

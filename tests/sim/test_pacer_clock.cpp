@@ -22,7 +22,8 @@ TEST(SpeedTest, ParsesNumbersAndMax) {
 }
 
 TEST(SpeedTest, RefusesWhatIsNotAPositiveNumber) {
-  for (const char* bad : {"", "0", "-2", "fast", "3x", "nan", "inf", "Max"}) {
+  for (const char* bad :
+       {"", "0", "-2", "fast", "3x", "nan", "inf", "Max", "1e-9", "1e308", "5000", "1e400"}) {
     try {
       parse_speed(bad);
       FAIL() << "accepted \"" << bad << "\"";

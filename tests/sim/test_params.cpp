@@ -79,7 +79,7 @@ TEST(SimParamsTest, RefusesValuesOutOfTheirRange) {
   EXPECT_EQ(refusal("physics: {step: 0.05}"),
             "error: duo-sim.yaml: physics.step: must be in (0, 0.01] s, got 0.05");
   EXPECT_EQ(refusal("physics: {net: {link_length: -0.1}}"),
-            "error: duo-sim.yaml: physics.net.link_length: must be > 0 m, got -0.1");
+            "error: duo-sim.yaml: physics.net.link_length: must be in [0.01, 1] m, got -0.1");
   EXPECT_EQ(refusal("physics: {velocity_iterations: 0}"),
             "error: duo-sim.yaml: physics.velocity_iterations: must be >= 1, got 0");
 }

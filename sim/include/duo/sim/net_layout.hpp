@@ -15,7 +15,12 @@ namespace duo::sim {
 std::vector<core::Vec2> lay_out_net(const core::Vec2& left_anchor, const core::Vec2& right_anchor,
                                     const core::Vec2& backward, int links, double link_length);
 
-//! Number of links for a net of `length`: round(length / nominal), at least 1.
+//! The most links a simulated net may have (100 m of the default 10 cm links): past it the
+//! physics step alone takes longer than real time, and the net is a typo (docs/simulator.md).
+inline constexpr int kMaxNetLinks = 1000;
+
+//! Number of links for a net of `length`: round(length / nominal), at least 1. Throws
+//! std::invalid_argument beyond kMaxNetLinks, naming the length and the link length.
 int net_link_count(double length, double nominal_link_length);
 
 }  // namespace duo::sim

@@ -10,8 +10,13 @@
 
 namespace duo::sim {
 
-//! "max" -> nullopt; a positive finite number -> that factor. Throws std::invalid_argument
-//! naming the bad text.
+//! The speeds --speed accepts besides "max": slower than 1/100 of real time a second takes
+//! minutes (1e-9 is a typo, not a speed); faster than 1000x no machine keeps up anyway.
+inline constexpr double kMinSpeed = 0.01;
+inline constexpr double kMaxSpeed = 1000;
+
+//! "max" -> nullopt; a number in [kMinSpeed, kMaxSpeed] -> that factor. Throws
+//! std::invalid_argument naming the bad text (escaped, cut short).
 std::optional<double> parse_speed(const std::string& text);
 
 class Pacer {

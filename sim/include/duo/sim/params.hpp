@@ -46,7 +46,7 @@ struct NetParams {
   template <typename Archive>
   void describe(Archive& a) {
     using config::Rule;
-    a.field("link_length", link_length, "m", Rule::positive(),
+    a.field("link_length", link_length, "m", Rule::in(0.01, 1),
             "nominal; the count is round(length / link_length)");
     a.field("link_width", link_width, "m", Rule::positive(), "top-down thickness, Table I");
     a.field("link_mass", link_mass, "kg", Rule::positive(), "Table I");
