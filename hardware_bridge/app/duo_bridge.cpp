@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <optional>
 #include <thread>
 
 #include "bridge_messages.hpp"
@@ -25,8 +26,9 @@ using duo::services::QosProfile;
 struct Options {
   duo::app::CommonOptions common;
   std::string robot;
-  std::string port;
-  int baud = 0;
+  // Unset unless given: a given value, even "" or 0, is checked like the config file's.
+  std::optional<std::string> port;
+  std::optional<int> baud;
   std::string robot_description;
 };
 
@@ -52,8 +54,8 @@ Setup load_setup(const Options& o) {
   Setup s;
   s.config = hb::load_bridge_config(o.common.config);
   s.config.robot = o.robot;
-  if (!o.port.empty()) s.config.port = o.port;
-  if (o.baud != 0) s.config.baud = o.baud;
+  if (o.port) s.config.port = *o.port;
+  if (o.baud) s.config.baud = *o.baud;
   duo::config::validate(s.config, "command line", "bridge");
   s.robot = duo::load_robot_description(o.robot_description);
   // The XM430 driver's own limits on the robot (its Current Limit range), named by file.

@@ -10,6 +10,8 @@
 #include <filesystem>
 #include <fstream>
 #include <mutex>
+#include <utility>
+#include <vector>
 
 #include "duo/dynamixel_emulation/emulated_bus.hpp"
 #include "duo/hardware_bridge/bridge_config.hpp"  // reads --print-config back
@@ -228,6 +230,36 @@ TEST(DuoBridgeUsage, BadArgumentsAndConfigsExitWithCode2) {
   EXPECT_EQ(r.err,
             "error: command line: bridge.baud: must be a standard rate between 9600 and "
             "4000000, got 1234\n");
+}
+
+// Issue 13: a given --baud 0 or --port '' is checked like the config's value, never read as
+// "not given" (which ran the bridge at 1 Mbps on /dev/ttyUSB0).
+TEST(DuoBridgeUsage, AZeroBaudAndAnEmptyPortAreRefusedNotDefaulted) {
+  auto r = duo::test::run({duo::test::bin("duo-bridge"), "--robot", "left", "--baud", "0"}, 10s);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(r.err,
+            "error: command line: bridge.baud: must be a standard rate between 9600 and "
+            "4000000, got 0\n");
+  r = duo::test::run({duo::test::bin("duo-bridge"), "--robot", "left", "--port", ""}, 10s);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(r.err, "error: command line: bridge.port: must not be empty\n");
+  r = duo::test::run({duo::test::bin("duo-bridge"), "--robot", "left", "--baud", "1e308"}, 10s);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+}
+
+TEST(DuoBridgeUsage, ConfigValuesPastTheirBoundsAreRefused) {
+  for (const auto& [yaml, key] : std::vector<std::pair<std::string, std::string>>{
+           {"bridge: {reconnect_backoff_max: 1.0e308}\n", "bridge.reconnect_backoff_max"},
+           {"bridge: {health_period: 1.0e9}\n", "bridge.health_period"},
+           {"bridge: {max_missed_cycles: 1000000000}\n", "bridge.max_missed_cycles"}}) {
+    const auto config = write_file("bound.yaml", yaml);
+    const auto r = duo::test::run(
+        {duo::test::bin("duo-bridge"), "--robot", "left", "--config", config.string()}, 10s);
+    EXPECT_EQ(r.exit_code, 2) << yaml << r.err;
+    EXPECT_EQ(r.err.rfind("error: " + config.string() + ": " + key + ": must be in ", 0), 0u)
+        << r.err;
+    std::filesystem::remove(config);
+  }
 }
 
 TEST(DuoBridgeUsage, ABadConfigIsOneLinePrefixedOnce) {

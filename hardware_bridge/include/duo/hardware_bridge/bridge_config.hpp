@@ -49,17 +49,17 @@ struct BridgeConfig {
             "without a fresh wheel_torque -> zero current");
     a.field("reply_margin", reply_margin, "s", Rule::in(0, 0.1),
             "added to each exchange's wire time (USB latency)");
-    a.field("max_missed_cycles", max_missed_cycles, "", Rule::at_least(1),
+    a.field("max_missed_cycles", max_missed_cycles, "", Rule::in(1, 10000),
             "unanswered cycles in a row before the port is reopened");
-    a.field("reconnect_backoff_min", reconnect_backoff_min, "s", Rule::positive(),
+    a.field("reconnect_backoff_min", reconnect_backoff_min, "s", Rule::above_up_to(0, 60),
             "first wait before reopening the port or re-initialising");
-    a.field("reconnect_backoff_max", reconnect_backoff_max, "s", Rule::positive(),
+    a.field("reconnect_backoff_max", reconnect_backoff_max, "s", Rule::above_up_to(0, 60),
             "the wait doubles up to this");
     a.field("reboot_on_hardware_error", reboot_on_hardware_error, "", {},
             "reboot a servo in hardware error (else stay in fault)");
-    a.field("max_reboots", max_reboots, "", Rule::non_negative(),
+    a.field("max_reboots", max_reboots, "", Rule::in(0, 1000),
             "per servo, then stay in fault (wheels off) for a human");
-    a.field("health_period", health_period, "s", Rule::positive(),
+    a.field("health_period", health_period, "s", Rule::above_up_to(0, 60),
             "hardware error, bus watchdog, voltage, temperature");
     a.field("realtime_priority", realtime_priority, "", Rule::in(0, 99),
             "SCHED_FIFO priority of the cycle thread (0: normal scheduling)");
