@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "duo/common/input.hpp"
 #include "duo/common/log.hpp"
 #include "duo/core/distance_field.hpp"
 #include "duo/core/feasibility.hpp"
@@ -376,7 +377,7 @@ core::Plan PlanRun::run() {
   } catch (const StopRequested& e) {
     return error_plan(cancelled_ ? std::string("cancelled")
                                  : "planning time limit of " +
-                                       std::to_string(options_.limits.max_planning_time_s) +
+                                       input::number(options_.limits.max_planning_time_s) +
                                        " s exceeded in stage " + e.what());
   } catch (const std::exception& e) {
     return error_plan(e.what());

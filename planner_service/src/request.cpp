@@ -3,6 +3,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "duo/common/input.hpp"
+#include "duo/core/scenario.hpp"
+
 namespace duo::planner {
 
 const char* to_string(Stage s) {
@@ -22,13 +25,20 @@ const char* to_string(Stage s) {
 }
 
 void PlanLimits::validate() const {
-  if (!(max_planning_time_s > 0) || std::isnan(max_planning_time_s)) {
-    throw std::invalid_argument("limits: max_planning_time_s must be positive, got " +
-                                std::to_string(max_planning_time_s));
+  if (!(max_planning_time_s > 0 && max_planning_time_s <= kMaxPlanningTime)) {
+    throw std::invalid_argument("limits: max_planning_time_s must be in (0, " +
+                                input::number(kMaxPlanningTime) + "] s, got " +
+                                input::number(max_planning_time_s));
   }
-  if (max_N < 2)
-    throw std::invalid_argument("limits: max_N must be >= 2, got " + std::to_string(max_N));
-  if (max_threads < 0) throw std::invalid_argument("limits: max_threads must be >= 0");
+  if (max_N < 2 || max_N > core::kMaxPoints) {
+    throw std::invalid_argument("limits: max_N must be in [2, " + std::to_string(core::kMaxPoints) +
+                                "], got " + std::to_string(max_N));
+  }
+  if (max_threads < 0 || max_threads > kMaxThreads) {
+    throw std::invalid_argument("limits: max_threads must be in [0, " +
+                                std::to_string(kMaxThreads) + "], got " +
+                                std::to_string(max_threads));
+  }
 }
 
 }  // namespace duo::planner

@@ -11,4 +11,4 @@ duo_add_test(NAME planner_cover_detour_test SOURCES test_cover_detour.cpp LIBS d
 duo_add_test(NAME planner_net_length_test SOURCES test_net_length.cpp LIBS duo_planner)
 duo_add_test(NAME planner_test SOURCES test_planner.cpp LIBS duo_planner TIMEOUT 300)
 duo_add_test(NAME planner_cmd_plan_test SOURCES test_cmd_plan.cpp LIBS duo_core duo_test_support)
-add_dependencies(planner_cmd_plan_test duo)
+add_dependencies(planner_cmd_plan_test duo duo-sim)

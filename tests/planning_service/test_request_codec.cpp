@@ -102,10 +102,10 @@ TEST(RequestCodec, HugeNAndIterationsAreRefused) {
 TEST(RequestCodec, PlannerNetAndRobotFollowTheScenarioFileFieldLists) {
   auto a = encode_request(lab8(), "x");
   a.n_points(1);
-  expect_refused(a, "error: request x: planner.N: must be >= 2, got 1");
+  expect_refused(a, "error: request x: planner.N: must be in [2, 10000], got 1");
   auto b = encode_request(lab8(), "x");
   b.step_time(0);
-  expect_refused(b, "error: request x: planner.step_time: must be > 0 s, got 0");
+  expect_refused(b, "error: request x: planner.step_time: must be in (0, 10] s, got 0");
   auto c = encode_request(lab8(), "x");
   c.weights()[13] = -1;
   expect_refused(c, "error: request x: planner.weights.a4: must be >= 0, got -1");

@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "duo/planner_service/service_config.hpp"
 #include "duo/test/process.hpp"
@@ -56,12 +59,13 @@ TEST(ServiceConfig, RefusesByKeyPath) {
     }
     return "accepted";
   };
-  EXPECT_THAT(refusal("limits: {max_N: 1}\n"), HasSubstr(": limits.max_N: must be >= 3, got 1"));
-  EXPECT_THAT(refusal("workers: -1\n"), HasSubstr(": workers: must be >= 0, got -1"));
+  EXPECT_THAT(refusal("limits: {max_N: 1}\n"),
+              HasSubstr(": limits.max_N: must be in [3, 10000], got 1"));
+  EXPECT_THAT(refusal("workers: -1\n"), HasSubstr(": workers: must be in [0, 64], got -1"));
   EXPECT_THAT(refusal("progress_rate: 5\n"),
               HasSubstr(": progress_rate: unknown key (did you mean 'progress_rate_hz'?)"));
   EXPECT_THAT(refusal("limits: {max_grid_cells: 0}\n"),
-              HasSubstr(": limits.max_grid_cells: must be > 0 cells, got 0"));
+              HasSubstr(": limits.max_grid_cells: must be in [1, 4e+06] cells, got 0"));
 }
 
 TEST(DuoPlannerProgram, PrintConfigPrintsWhatItReadsAndExitsZero) {
@@ -80,17 +84,46 @@ TEST(DuoPlannerProgram, ABadConfigIsOneLineAndExitTwo) {
   const ConfigFile f("limits: {max_iterations: 0}\n");
   const auto r = duo::test::run({duo::test::bin("duo-planner"), "--config", f.path()}, 20s);
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_EQ(r.err, "error: " + f.path() + ": limits.max_iterations: must be >= 1, got 0\n");
+  EXPECT_EQ(r.err, "error: " + f.path() + ": limits.max_iterations: must be in [1, 1000], got 0\n");
 }
 
 TEST(DuoProgram, PrintConfigPrintsTheCommonOptionsAndExitsZero) {
   const auto r = duo::test::run(
       {duo::test::bin("duo"), "--print-config", "--domain", "17", "--log-level", "warn"}, 20s);
   EXPECT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_THAT(r.out, HasSubstr("domain: 17\nlog_level: warn\n"));
+  EXPECT_THAT(r.out, HasSubstr("\ndomain: 17  #"));
+  EXPECT_THAT(r.out, HasSubstr("\nlog_level: warn  #"));
   const auto none = duo::test::run({duo::test::bin("duo")}, 20s);
   EXPECT_EQ(none.exit_code, 2) << "a subcommand is still required without --print-config";
   EXPECT_THAT(none.err, HasSubstr("error: duo: a subcommand is required"));
+}
+
+}  // namespace
+
+namespace {
+
+// Issue 13: a service cannot be configured into holding what no scenario could ask for, nor
+// into a million threads.
+TEST(ServiceConfig, LimitsPastWhatAnyTaskNeedsAreRefused) {
+  for (const auto& [yaml, line] : std::vector<std::pair<std::string, std::string>>{
+           {"workers: 1000000\n", "workers: must be in [0, 64], got 1e+06"},
+           {"queue_limit: 100000000\n", "queue_limit: must be in [0, 1000], got 1e+08"},
+           {"progress_rate_hz: 1e9\n", "progress_rate_hz: must be in (0, 1000] Hz, got 1e+09"},
+           {"limits: {max_N: 1000000}\n", "limits.max_N: must be in [3, 10000], got 1e+06"},
+           {"limits: {max_grid_cells: 1000000000000}\n",
+            "limits.max_grid_cells: must be in [1, 4e+06] cells, got 1e+12"},
+           {"limits: {max_objects: 1000000}\n",
+            "limits.max_objects: must be in [1, 1000], got 1e+06"},
+           {"limits: {max_planning_time_s: 1e308}\n",
+            "limits.max_planning_time_s: must be in (0, 3600] s, got 1e+308"}}) {
+    const ConfigFile file(yaml);
+    try {
+      load_service_config(file.path());
+      ADD_FAILURE() << yaml << " was accepted";
+    } catch (const duo::config::ConfigError& e) {
+      EXPECT_EQ(std::string(e.what()), "error: " + file.path() + ": " + line);
+    }
+  }
 }
 
 }  // namespace

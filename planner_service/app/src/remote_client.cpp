@@ -7,6 +7,7 @@
 #include <random>
 #include <thread>
 
+#include "duo/common/input.hpp"
 #include "duo/common/log.hpp"
 #include "duo/planner_service/error_code.hpp"
 #include "duo/planner_service/error_plan.hpp"
@@ -62,10 +63,18 @@ core::Plan plan_remote(const core::Scenario& scenario, const RemoteOptions& opti
       "/duo/plan/cancel", services::QosProfile::reliable(10));
   auto client = node.create_client<Request, Response>("/duo/plan");
 
-  if (!client->wait_for_service(options.timeout)) {
+  // In slices, so that a cancel (Ctrl-C) ends the wait at once rather than at the timeout.
+  bool found = false;
+  while (!(found = client->wait_for_service(std::chrono::milliseconds(50))) &&
+         std::chrono::steady_clock::now() < deadline) {
+    if (options.should_cancel && options.should_cancel()) {
+      return error_plan(scenario, "cancelled while waiting for the planning service");
+    }
+  }
+  if (!found) {
     throw NoService("no planning service answered on /duo/plan on DDS domain " +
                     std::to_string(options.domain_id) + " within " +
-                    std::to_string(options.timeout.count() / 1000.0).substr(0, 5) +
+                    input::number(std::chrono::duration<double>(options.timeout).count()) +
                     " s (is duo-planner running on that domain?)");
   }
   // The progress subscription should see the service's writer before the work starts, so

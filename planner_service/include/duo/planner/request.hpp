@@ -21,6 +21,11 @@ struct Progress {
   double net_length{0.0};  // the length being planned for [m]
 };
 
+//! The largest limits a planner takes (docs/planner.md): an hour of planning, and threads
+//! for a big machine; N is bounded by core::kMaxPoints.
+inline constexpr double kMaxPlanningTime = 3600;  // [s]
+inline constexpr int kMaxThreads = 256;
+
 struct PlanLimits {
   double max_planning_time_s{300.0};  // the whole plan(), net search included (the paper: 180 s)
   int max_N{2000};                    // refuse (status error) a scenario needing more points

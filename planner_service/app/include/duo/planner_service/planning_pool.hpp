@@ -20,6 +20,11 @@
 
 namespace duo::planner_service {
 
+//! A thread and a scenario each: more than these is a typo, not a machine
+//! (docs/planning_service.md).
+inline constexpr int kMaxWorkers = 64;
+inline constexpr int kMaxQueue = 1000;
+
 struct PoolConfig {
   int workers{0};      // 0: cores - 1, at least 1
   int queue_limit{8};  // requests waiting beyond the running ones; more are refused (busy)
@@ -28,9 +33,9 @@ struct PoolConfig {
   template <typename Archive>
   void describe(Archive& a) {
     using config::Rule;
-    a.field("workers", workers, "", Rule::non_negative(),
+    a.field("workers", workers, "", Rule::in(0, kMaxWorkers),
             "planning workers; 0 = cores - 1, at least 1");
-    a.field("queue_limit", queue_limit, "", Rule::non_negative(),
+    a.field("queue_limit", queue_limit, "", Rule::in(0, kMaxQueue),
             "requests that may wait beyond the running ones; more get busy");
   }
 };

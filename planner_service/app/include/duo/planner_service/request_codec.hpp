@@ -8,7 +8,9 @@
 #include <string>
 
 #include "duo/common/config/fields.hpp"
+#include "duo/core/map_image.hpp"
 #include "duo/core/scenario.hpp"
+#include "duo/planner/request.hpp"
 #include "duo_msgs/srv/PlanTask.h"
 
 namespace duo::planner_service {
@@ -26,12 +28,19 @@ struct RequestLimits {
   template <typename Archive>
   void describe(Archive& a) {
     using config::Rule;
-    a.field("max_grid_cells", max_grid_cells, "cells", Rule::positive(), "100 m x 100 m at 5 cm");
-    a.field("max_objects", max_objects, "", Rule::positive(), "objects in one request");
-    a.field("max_obstacles", max_obstacles, "", Rule::non_negative(), "rectangles in one request");
-    a.field("max_N", max_N, "", Rule::at_least(3), "points per robot trajectory");
-    a.field("max_iterations", max_iterations, "", Rule::at_least(1), "N_total of Algorithm 1");
-    a.field("max_planning_time_s", max_planning_time_s, "s", Rule::positive(),
+    // Each up to what any reader of a task accepts (core's kMax...): a service cannot be
+    // configured into allocating what no scenario file could ask for.
+    a.field("max_grid_cells", max_grid_cells, "cells", Rule::in(1, core::kMaxMapCells),
+            "100 m x 100 m at 5 cm");
+    a.field("max_objects", max_objects, "", Rule::in(1, core::kMaxObjects),
+            "objects in one request");
+    a.field("max_obstacles", max_obstacles, "", Rule::in(0, core::kMaxObstacles),
+            "rectangles in one request");
+    a.field("max_N", max_N, "", Rule::in(3, core::kMaxPoints), "points per robot trajectory");
+    a.field("max_iterations", max_iterations, "", Rule::in(1, core::kMaxIterations),
+            "N_total of Algorithm 1");
+    a.field("max_planning_time_s", max_planning_time_s, "s",
+            Rule::above_up_to(0, planner::kMaxPlanningTime),
             "per request; a request's own max_time can only lower it");
   }
 };

@@ -18,7 +18,7 @@ struct ServiceConfig {
   void describe(Archive& a) {
     using config::Rule;
     pool.describe(a);  // the pool's settings sit at the top of the file, beside the service's
-    a.field("progress_rate_hz", progress_rate_hz, "Hz", Rule::positive(),
+    a.field("progress_rate_hz", progress_rate_hz, "Hz", Rule::above_up_to(0, 1000),
             "progress messages per request, at most");
     a.section("limits", limits, "a request beyond any of these gets an error reply");
   }
