@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "command.hpp"
+#include "duo/common/input.hpp"
 #include "duo/common/log.hpp"
 #include "duo/core/feasibility.hpp"
 #include "duo/core/plan.hpp"
@@ -31,16 +32,18 @@ int run_check(const CheckArgs& args) {
     scenario = core::load_scenario(args.scenario);
     plan = core::load_plan(args.plan);
   } catch (const core::ScenarioError& e) {
-    std::cerr << e.what() << "\n";
+    std::cerr << app::error_line(e.what()) << "\n";
     return app::kExitBadInput;
   } catch (const core::PlanFileError& e) {
-    std::cerr << e.what() << "\n";
+    std::cerr << app::error_line(e.what()) << "\n";
     return app::kExitBadInput;
   }
   if (plan.left.empty()) {
-    std::cerr << "error: " << args.plan << ": has no trajectories to check (status "
-              << core::to_string(plan.status) << (plan.message.empty() ? "" : ": " + plan.message)
-              << ")\n";
+    std::cerr << app::error_line(input::printable(args.plan) +
+                                 ": has no trajectories to check (status " +
+                                 core::to_string(plan.status) +
+                                 (plan.message.empty() ? "" : ": " + plan.message) + ")")
+              << "\n";
     return app::kExitBadInput;
   }
   if (plan.scenario != scenario.name) {

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "command.hpp"
+#include "duo/common/input.hpp"
 #include "duo/common/log.hpp"
 #include "duo/core/plan.hpp"
 #include "duo/core/plot.hpp"
@@ -20,6 +21,7 @@
 #include "duo/planner_service/remote_client.hpp"
 
 namespace duo::cli {
+
 namespace {
 
 struct PlanArgs {
@@ -51,32 +53,36 @@ void apply_overrides(const PlanArgs& args, core::Scenario& s) {
       }
       if (used != args.net_length.size() || !std::isfinite(v)) {
         throw std::invalid_argument("--net-length: expected metres or 'auto', got '" +
-                                    args.net_length + "'");
+                                    input::printable(args.net_length, 40) + "'");
       }
-      s.net.length = v;
+      s.net.length = v;  // its range (above the robots' width, within the map) is the scenario's
     }
   }
-  if (args.N) {
-    if (*args.N < 5)
-      throw std::invalid_argument("--N: expected at least 5 points, got " +
-                                  std::to_string(*args.N));
-    s.planner.N = *args.N;
-  }
+  if (args.N) s.planner.N = *args.N;  // its range: --N's check
   if (!args.expansion.empty()) {
     const auto e = config::enum_from_name<core::ExpansionCost>(args.expansion);
     if (!e) {
       throw std::invalid_argument("--expansion: expected one of " +
                                   config::enum_names<core::ExpansionCost>() + ", got '" +
-                                  args.expansion + "'");
+                                  input::printable(args.expansion, 40) + "'");
     }
     s.planner.expansion = *e;
   }
   core::validate_and_finish(s, s.source.filename().string());
+  // This process plans with the planner's own limits: a scenario needing more points than they
+  // allow is refused now, as bad input, rather than after the centerline.
+  const int max_N = planner::PlanLimits{}.max_N;
+  if (!args.remote && s.planner.N && *s.planner.N > max_N) {
+    throw std::invalid_argument(
+        s.source.filename().string() + ": planner.N: " + std::to_string(*s.planner.N) +
+        " points, more than the " + std::to_string(max_N) + " duo plan plans in this process");
+  }
 }
 
 void print_summary(const core::Plan& p) {
-  std::cout << fmt::format("{}: {}", p.scenario, core::to_string(p.status));
-  if (!p.message.empty()) std::cout << " (" << p.message << ")";
+  // The message may come from the planning service over DDS: shown escaped, as any input.
+  std::cout << fmt::format("{}: {}", input::printable(p.scenario), core::to_string(p.status));
+  if (!p.message.empty()) std::cout << " (" << input::printable(p.message, 400) << ")";
   std::cout << "\n";
   if (p.left.empty()) return;
   std::cout << fmt::format(
@@ -99,8 +105,8 @@ void print_summary(const core::Plan& p) {
   for (const auto& v : p.violations) {
     std::cout << "  check " << core::check_number(v.check) << " (" << core::to_string(v.check)
               << ")" << (v.robot ? " " + *v.robot : "")
-              << (v.index >= 0 ? " [" + std::to_string(v.index) + "]" : "") << ": " << v.detail
-              << "\n";
+              << (v.index >= 0 ? " [" + std::to_string(v.index) + "]" : "") << ": "
+              << input::printable(v.detail, 400) << "\n";
   }
 }
 
@@ -130,13 +136,12 @@ core::Plan plan_remotely(const core::Scenario& scenario, double timeout_s, int d
 
 int run_plan(const PlanArgs& args) {
   auto log = log::get("planner");
-  app::install_signal_handlers();  // Ctrl-C cancels the plan (locally or on the service)
   core::Scenario scenario;
   try {
     scenario = core::load_scenario(args.scenario, load_robot_description(args.robot_description));
     apply_overrides(args, scenario);
   } catch (const core::ScenarioError& e) {
-    std::cerr << e.what() << "\n";
+    std::cerr << app::error_line(e.what()) << "\n";
     return app::kExitBadInput;
   }
   if (!args.plot.empty()) {
@@ -145,16 +150,21 @@ int run_plan(const PlanArgs& args) {
     std::string lower;
     for (char c : ext) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     if (lower != ".svg" && lower != ".png") {
-      std::cerr << "error: --plot: expected a .svg or .png file, got '" << args.plot << "'\n";
+      std::cerr << app::error_line("--plot: expected a .svg or .png file, got '" +
+                                   input::printable(args.plot) + "'")
+                << "\n";
       return app::kExitBadInput;
     }
   }
+  // From here Ctrl-C cancels the plan (locally or on the service): both poll for it. Until
+  // here (reading the scenario) it ends the program at once.
+  app::install_signal_handlers();
   if (args.remote) {
     core::Plan plan;
     try {
       plan = plan_remotely(scenario, args.timeout, app::resolve_domain(args.domain));
     } catch (const planner_service::NoService& e) {
-      std::cerr << "error: " << e.what() << "\n";
+      std::cerr << app::error_line(e.what()) << "\n";
       return app::kExitBadInput;
     }
     return finish(args, scenario, plan);
@@ -193,15 +203,19 @@ Command add_plan_command(CLI::App& duo, const app::CommonOptions& common) {
                                      "Plan a scenario: exit 0 for an ok plan, 1 when infeasible, "
                                      "2 on bad input or a refused task");
   app->add_option("SCENARIO", args->scenario, "The scenario file (YAML)")->required();
-  app->add_option("--out", args->out, "Write the plan (JSON of plan.md) to this file");
+  app->add_option("--out", args->out, "Write the plan (JSON of plan.md) to this file")
+      ->check(app::output_file());
   app::add_robot_description_option(*app, args->robot_description);
-  app->add_option("--plot", args->plot, "Draw the plan to this .svg or .png file");
-  app->add_option("--net-length", args->net_length, "Net length d_max in metres, or 'auto'");
-  app->add_option("--N", args->N, "Points per robot trajectory");
+  app->add_option("--plot", args->plot, "Draw the plan to this .svg or .png file")
+      ->check(app::output_file());
+  app->add_option("--net-length", args->net_length,
+                  "Net length d_max in metres (within the map's diagonal), or 'auto'");
+  app->add_option("--N", args->N, "Points per robot trajectory")
+      ->check(app::number_in(config::Rule::in(5, core::kMaxPoints)));
   app->add_option("--expansion", args->expansion, "Expansion cost: u_shape | none | fixed");
   app->add_flag("--remote", args->remote, "Ask the planning service over DDS");
   app->add_option("--timeout", args->timeout, "With --remote: seconds to wait for the reply")
-      ->check(CLI::PositiveNumber);
+      ->check(app::number_in(config::Rule::above_up_to(0, kMaxTimeout), "s"));
   return {app, [args, &common] {
             args->domain = common.domain;
             return run_plan(*args);

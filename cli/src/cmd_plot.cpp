@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "command.hpp"
+#include "duo/common/input.hpp"
 #include "duo/common/log.hpp"
 #include "duo/core/feasibility.hpp"
 #include "duo/core/plan.hpp"
@@ -29,13 +30,13 @@ int run_plot(const PlotArgs& args) {
     if (!plan.left.empty()) plan.violations = core::check_plan(scenario, plan).violations;
     core::plot_plan(scenario, &plan, args.out, args.options);
   } catch (const core::ScenarioError& e) {
-    std::cerr << e.what() << "\n";
+    std::cerr << app::error_line(e.what()) << "\n";
     return app::kExitBadInput;
   } catch (const core::PlanFileError& e) {
-    std::cerr << e.what() << "\n";
+    std::cerr << app::error_line(e.what()) << "\n";
     return app::kExitBadInput;
   } catch (const core::PlotError& e) {
-    std::cerr << "error: " << args.out << ": " << e.what() << "\n";
+    std::cerr << app::error_line(input::printable(args.out) + ": " + e.what()) << "\n";
     return app::kExitBadInput;
   }
   log::get("duo")->info("wrote {}", args.out);
@@ -50,7 +51,9 @@ Command add_plot_command(CLI::App& duo, const app::CommonOptions& /*common*/) {
       "plot", "Draw a plan over its scenario (map, objects, trajectories, net) as SVG or PNG");
   app->add_option("SCENARIO", args->scenario, "The scenario file (YAML)")->required();
   app->add_option("PLAN", args->plan, "The plan file (JSON)")->required();
-  app->add_option("FILE", args->out, "Output picture: FILE.svg or FILE.png")->required();
+  app->add_option("FILE", args->out, "Output picture: FILE.svg or FILE.png")
+      ->required()
+      ->check(app::output_file());
   app->add_option("--chord-every", args->options.chord_every, "Draw the net chord every K points")
       ->capture_default_str();
   app->add_option("--scale", args->options.pixels_per_metre, "Pixels per metre")

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "command.hpp"
+#include "duo/common/input.hpp"
 #include "duo/common/log.hpp"
 #include "duo/services/node.hpp"
 
@@ -68,29 +69,33 @@ Command add_service_command(CLI::App& duo, const app::CommonOptions& common) {
   app->require_subcommand(1);
   CLI::App* list = app->add_subcommand("list", "List the services that answer on the domain");
   list->add_option("--wait", args->wait, "Seconds to listen for discovery")
-      ->check(CLI::PositiveNumber);
+      ->check(app::number_in(config::Rule::above_up_to(0, kMaxTimeout), "s"));
   CLI::App* call = app->add_subcommand("call",
                                        "Call a service: call /duo/plan SCENARIO plans "
                                        "remotely (as duo plan --remote)");
   call->add_option("SERVICE", args->service, "The service name")->required();
   call->add_option("SCENARIO", args->scenario, "The scenario file (YAML)")->required();
-  call->add_option("--out", args->out, "Write the plan (JSON of plan.md) to this file");
-  call->add_option("--plot", args->plot, "Draw the plan to this .svg or .png file");
+  call->add_option("--out", args->out, "Write the plan (JSON of plan.md) to this file")
+      ->check(app::output_file());
+  call->add_option("--plot", args->plot, "Draw the plan to this .svg or .png file")
+      ->check(app::output_file());
   call->add_option("--timeout", args->timeout, "Seconds to wait for the reply")
-      ->check(CLI::PositiveNumber);
-  return {app, [args, list, call, &common]() -> int {
-            if (list->parsed()) return list_services(*args, common);
-            if (call->parsed()) {
-              if (args->service != "/duo/plan") {
-                std::cerr << "error: duo service call: only /duo/plan can be called, got '"
-                          << args->service << "'\n";
-                return app::kExitBadInput;
-              }
-              return run_remote_plan(args->scenario, args->out, args->plot, args->timeout,
-                                     common.domain);
-            }
+      ->check(app::number_in(config::Rule::above_up_to(0, kMaxTimeout), "s"));
+  return {
+      app, [args, list, call, &common]() -> int {
+        if (list->parsed()) return list_services(*args, common);
+        if (call->parsed()) {
+          if (args->service != "/duo/plan") {
+            std::cerr << app::error_line("duo service call: only /duo/plan can be called, got '" +
+                                         input::printable(args->service, 40) + "'")
+                      << "\n";
             return app::kExitBadInput;
-          }};
+          }
+          return run_remote_plan(args->scenario, args->out, args->plot, args->timeout,
+                                 common.domain);
+        }
+        return app::kExitBadInput;
+      }};
 }
 
 }  // namespace duo::cli

@@ -11,6 +11,10 @@
 
 namespace duo::cli {
 
+//! The longest any command waits for a reply (--timeout, --wait): a day. Past it the number is
+//! a typo, and its milliseconds would overflow the clock.
+inline constexpr double kMaxTimeout = 86400;  // [s]
+
 struct Command {
   CLI::App* app{nullptr};    // the subcommand (parsed when chosen)
   std::function<int()> run;  // returns the exit code of cli.md

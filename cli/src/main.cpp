@@ -1,16 +1,46 @@
 // duo: the operator's tool (../shared/spec/cli.md).
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "command.hpp"
+#include "duo/common/config.hpp"
+#include "duo/common/log.hpp"
 
 namespace {
 
-// duo reads no config file of its own: the common options are its whole configuration.
-std::string common_options_yaml(const duo::app::CommonOptions& common) {
-  return "domain: " + std::to_string(duo::app::resolve_domain(common.domain)) +
-         "\nlog_level: " + common.log_level + "\n";
+//! duo's own config file (--config): the common options, which are its whole configuration,
+//! so that what --print-config prints reads back. A flag given on the command line wins.
+struct DuoConfig {
+  std::optional<int> domain;  // auto: DUO_DOMAIN_ID, else ROS_DOMAIN_ID, else 0
+  std::string log_level{"info"};
+
+  template <typename Archive>
+  void describe(Archive& a) {
+    using duo::config::Rule;
+    a.field("domain", domain, "", Rule::in(0, 232), "DDS domain id; auto: the environment's");
+    a.field("log_level", log_level, "",
+            Rule::one_of({"trace", "debug", "info", "warn", "error", "off"}), "");
+  }
+};
+
+//! defaults <- --config FILE <- the flags. Throws config::ConfigError for a bad file.
+void apply_config_file(const CLI::App& duo, duo::app::CommonOptions& common) {
+  if (common.config.empty()) return;
+  const auto file = duo::config::read_file<DuoConfig>(common.config);
+  if (!common.domain) common.domain = file.domain;
+  if (duo.count("--log-level") == 0) {
+    common.log_level = file.log_level;
+    duo::log::set_level(common.log_level);
+  }
+}
+
+std::string effective_yaml(const duo::app::CommonOptions& common) {
+  DuoConfig c;
+  c.domain = duo::app::resolve_domain(common.domain);
+  c.log_level = common.log_level;
+  return duo::config::to_yaml(c);
 }
 
 }  // namespace
@@ -30,7 +60,8 @@ int main(int argc, char** argv) {
   };
 
   return duo::app::run(duo, argc, argv, common, [&] {
-    if (duo::app::print_config(duo, common, common_options_yaml(common))) return duo::app::kExitOk;
+    apply_config_file(duo, common);
+    if (duo::app::print_config(duo, common, effective_yaml(common))) return duo::app::kExitOk;
     for (const auto& c : commands) {
       if (c.app->parsed()) return c.run();
     }

@@ -118,6 +118,25 @@ TEST(DemoProgramTest, BadScenarioExits2WithTheReadersLineAndStartsNothing) {
   EXPECT_NE(speed.err.find("--speed: only 1 (real time)"), std::string::npos) << speed.err;
 }
 
+// Issue 13: `duo demo DIR` said "not found" where `duo plan DIR` says "is a directory": now
+// both give the scenario reader's line, and exit 2, starting nothing.
+TEST(DemoProgramTest, AScenarioPathIsRefusedInTheWordsOfDuoPlan) {
+  const fs::path out = temp_dir("paths");
+  const fs::path dir = fs::temp_directory_path();
+  for (const std::string& given : {dir.string(), std::string("/nonexistent/x.yaml")}) {
+    const auto demo = test::run({test::bin("duo"), "demo", given, "--out", out.string()}, 30s);
+    const auto plan = test::run({test::bin("duo"), "plan", given}, 30s);
+    EXPECT_EQ(demo.exit_code, 2) << demo.err;
+    EXPECT_EQ(demo.err, plan.err);
+    EXPECT_EQ(plan.exit_code, 2) << plan.err;
+  }
+  const auto relative =
+      test::run({test::bin("duo"), "demo", "no-such-dir/x.yaml", "--out", out.string()}, 30s);
+  EXPECT_EQ(relative.exit_code, 2);
+  EXPECT_EQ(relative.err.rfind("error: no-such-dir/x.yaml: no such file", 0), 0u) << relative.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
 TEST(DemoProgramTest, SigintMidMissionStopsEveryChildAndStillReports) {
   test::DomainLease domain;
   const fs::path out = temp_dir("sigint");

@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "duo/common/app.hpp"
+#include "duo/common/input.hpp"
 #include "duo/common/log.hpp"
 #include "duo/core/plot.hpp"
 #include "duo/core/scenario.hpp"
@@ -24,7 +25,8 @@ namespace fs = std::filesystem;
 
 void DemoOptions::validate() const {
   if (controller != "mrac" && controller != "model") {
-    throw std::invalid_argument("--controller: expected mrac or model, got '" + controller + "'");
+    throw std::invalid_argument("--controller: expected mrac or model, got '" +
+                                input::printable(controller, 40) + "'");
   }
   std::size_t used = 0;
   double v = 0;
@@ -35,10 +37,14 @@ void DemoOptions::validate() const {
   }
   if (used != speed.size() || v != 1.0) {
     throw std::invalid_argument(
-        "--speed: only 1 (real time) is supported, got '" + speed +
+        "--speed: only 1 (real time) is supported, got '" + input::printable(speed, 40) +
         "': the bridges and controllers run on the wall clock (no /clock topic)");
   }
-  if (out.empty()) throw std::invalid_argument("--out: empty directory name");
+  if (out.empty()) throw std::invalid_argument("--out: must not be empty");
+  std::error_code ec;
+  if (fs::exists(out, ec) && !fs::is_directory(out, ec)) {
+    throw std::invalid_argument("--out " + input::path_message(out, "is a file, not a directory"));
+  }
 }
 
 namespace {
@@ -117,7 +123,6 @@ int finish(Stack& stack, DemoReport& report, const fs::path& out) {
 
 int run_demo(const DemoOptions& options) {
   auto log = log::get("demo");
-  app::install_signal_handlers();
   options.validate();  // std::invalid_argument -> exit 2 with its line
   core::Scenario scenario;
   fs::path scenario_file;
@@ -125,15 +130,19 @@ int run_demo(const DemoOptions& options) {
     scenario_file = find_scenario(options.scenario);
     scenario = core::load_scenario(scenario_file);
   } catch (const core::ScenarioError& e) {
-    std::cerr << e.what() << "\n";
+    std::cerr << app::error_line(e.what()) << "\n";
     return app::kExitBadInput;
   }
+  // From here every phase polls for a signal (and stops what it started); before, a signal
+  // ends the program at once.
+  app::install_signal_handlers();
   const fs::path out(options.out);
   std::error_code ec;
   fs::create_directories(out / "logs", ec);
-  if (ec)
-    throw std::invalid_argument("--out: cannot create " + (out / "logs").string() + ": " +
-                                ec.message());
+  if (ec) {
+    throw std::invalid_argument(
+        "--out " + input::path_message(out / "logs", "cannot be created: " + ec.message()));
+  }
 
   std::optional<DomainClaim> claim;
   if (!options.domain) claim.emplace();

@@ -4,6 +4,8 @@
 
 #include <stdexcept>
 
+#include "duo/common/input.hpp"
+
 namespace duo::cli::demo {
 namespace fs = std::filesystem;
 
@@ -21,15 +23,18 @@ fs::path program_dir() {
 
 fs::path find_scenario(const std::string& given) {
   const fs::path p(given);
-  if (fs::is_regular_file(p)) return p;
+  // What exists is the reader's to refuse (a directory, an unreadable file), in its words.
+  std::error_code ec;
+  if (fs::exists(p, ec)) return p;
   if (p.is_relative()) {
     const fs::path in_tree = program_dir().parent_path().parent_path() / p;
-    if (fs::is_regular_file(in_tree)) return in_tree;
-    throw std::invalid_argument("scenario '" + given + "' not found: neither " +
-                                (fs::current_path() / p).string() + " nor " + in_tree.string() +
-                                " exists (run from the repository root or give its path)");
+    if (fs::exists(in_tree, ec)) return in_tree;
+    throw std::invalid_argument(input::path_message(
+        p, "no such file, here (" + input::printable((fs::current_path() / p).string()) +
+               ") or in the tree (" + input::printable(in_tree.string()) +
+               "): run from the repository root or give its path"));
   }
-  throw std::invalid_argument("scenario '" + given + "' not found");
+  throw std::invalid_argument(input::path_message(p, "no such file"));
 }
 
 }  // namespace duo::cli::demo
