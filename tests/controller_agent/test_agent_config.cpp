@@ -82,12 +82,17 @@ TEST(ControllerConfig, OutOfRangeValuesAreRefusedInOneShape) {
             "error: test.yaml: mrac.bound_m: must be in (0, 1], got 1.5");
   EXPECT_EQ(refusal("controller: {kind: pid}\n"),
             "error: test.yaml: controller.kind: must be one of mrac, model, got pid");
-  EXPECT_NE(refusal("safety: {pose_timeout: 0}\n").find("safety.pose_timeout: must be > 0"),
+  EXPECT_NE(refusal("safety: {pose_timeout: 0}\n").find("safety.pose_timeout: must be in (0, 10]"),
             std::string::npos);
   EXPECT_NE(refusal("controller: {rate_hz: 20, status_rate_hz: 50}\n")
                 .find("controller.status_rate_hz: must be at most rate_hz"),
             std::string::npos);
   EXPECT_NE(refusal("mrac: {k: [1, 2, 3]}\n").find("mrac.k"), std::string::npos);
+  // Issue 13: a safety timeout past any sane value is one switched off: refused.
+  EXPECT_EQ(refusal("safety: {partner_timeout: 1.0e308}\n"),
+            "error: test.yaml: safety.partner_timeout: must be in (0, 10] s, got 1e+308");
+  EXPECT_EQ(refusal("safety: {max_start_delay: 1.0e9}\n"),
+            "error: test.yaml: safety.max_start_delay: must be in (0, 3600] s, got 1e+09");
 }
 
 TEST(ControllerConfig, PrintedConfigReadsBackToTheSameValues) {

@@ -71,21 +71,23 @@ struct SafetyConfig {
   double clock_jump{0.100};
   double hold_time{2.0};
 
+  // Each bounded above too (issue 13): a safety timeout of 1e308 s is one switched off.
   template <typename Archive>
   void describe(Archive& a) {
     using duo::config::Rule;
-    a.field("pose_timeout", pose_timeout, "s", Rule::positive(), "no pose for longer -> stop");
-    a.field("velocity_timeout", velocity_timeout, "s", Rule::positive(),
+    a.field("pose_timeout", pose_timeout, "s", Rule::above_up_to(0, 10),
+            "no pose for longer -> stop");
+    a.field("velocity_timeout", velocity_timeout, "s", Rule::above_up_to(0, 10),
             "no wheel odometry for longer -> stop");
-    a.field("partner_timeout", partner_timeout, "s", Rule::positive(),
+    a.field("partner_timeout", partner_timeout, "s", Rule::above_up_to(0, 10),
             "no partner controller_status for longer -> stop");
-    a.field("tracking_error_max", tracking_error_max, "m", Rule::positive(),
+    a.field("tracking_error_max", tracking_error_max, "m", Rule::above_up_to(0, 10),
             "position error that stops the robot");
-    a.field("max_start_delay", max_start_delay, "s", Rule::positive(),
+    a.field("max_start_delay", max_start_delay, "s", Rule::above_up_to(0, 3600),
             "a plan starting further ahead is refused");
-    a.field("clock_jump", clock_jump, "s", Rule::positive(),
+    a.field("clock_jump", clock_jump, "s", Rule::above_up_to(0, 60),
             "wall clock vs steady clock step that invalidates the running plan");
-    a.field("hold_time", hold_time, "s", Rule::non_negative(),
+    a.field("hold_time", hold_time, "s", Rule::in(0, 3600),
             "holding the final pose before zero torque");
   }
 };
