@@ -15,6 +15,7 @@ namespace {
 
 constexpr double kMarginLeft = 64, kMarginBottom = 48, kMarginTop = 36, kLegendWidth = 200;
 constexpr double kMaxSidePixels = 4000;  // large maps are drawn at a smaller scale
+constexpr std::size_t kMaxTitle = 200;    // bytes: one line above the map
 
 struct Rgb {
   double r, g, b;
@@ -381,6 +382,10 @@ void PlotOptions::validate() const {
     throw PlotError("chord_every must be at least 1, got " + std::to_string(chord_every));
   if (!(pixels_per_metre > 0) || !std::isfinite(pixels_per_metre) || pixels_per_metre > 2000) {
     throw PlotError("pixels_per_metre must be in (0, 2000], got " + fmt(pixels_per_metre, 3));
+  }
+  if (title.size() > kMaxTitle) {
+    throw PlotError("the title must be at most " + std::to_string(kMaxTitle) + " bytes, got " +
+                    std::to_string(title.size()));
   }
 }
 

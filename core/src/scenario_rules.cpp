@@ -180,7 +180,13 @@ void validate_and_finish(Scenario& s, const std::string& display_name) {
     const ObjectSpec& o = s.objects[i];
     rules.finite_point(key + ".position", o.position);
     rules.positive(key + ".size", o.size);
-    if (o.mass) rules.positive(key + ".mass", *o.mass);
+    if (o.mass) {
+      rules.positive(key + ".mass", *o.mass);
+      if (*o.mass > kMaxObjectMass) {
+        rules.fail(key + ".mass", "must be at most " + fmt(kMaxObjectMass) + " kg, got " +
+                                      fmt(*o.mass) + " kg");
+      }
+    }
     if (!s.grid.contains(o.position)) {
       rules.fail(key + ".position", fmt(o.position) + " lies outside the map " + rules.bounds());
     }

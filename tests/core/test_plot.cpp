@@ -81,6 +81,11 @@ TEST_F(Plot, RefusesUnknownExtensionsBadOptionsAndUnwritableFiles) {
   bad = {};
   bad.pixels_per_metre = -1;
   EXPECT_THROW(bad.validate(), PlotError);
+  bad = {};
+  bad.title = std::string(100000, 'x');  // issue 13: a string option has a bound too
+  EXPECT_THROW(bad.validate(), PlotError);
+  bad.title = std::string(200, 'x');
+  EXPECT_NO_THROW(bad.validate());
   EXPECT_THROW(plot_plan(lab_, nullptr, "/nonexistent/dir/lab.png"), PlotError);
   EXPECT_THROW(plot_plan(lab_, nullptr, "/nonexistent/dir/lab.svg"), PlotError);
 }

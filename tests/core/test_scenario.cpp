@@ -372,7 +372,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadFile{"resolution-in-millimetres.yaml", "map.resolution",
                 "must be at most 1 m per cell, got 50 m"},
         BadFile{"map-too-wide.yaml", "map", "must be at most 1000 m a side, got 2000 x 3 m"},
-        BadFile{"too-many-objects.yaml", "objects", "has 1001 objects, more than 1000"}),
+        BadFile{"too-many-objects.yaml", "objects", "has 1001 objects, more than 1000"},
+        BadFile{"mass-in-grams.yaml", "objects[1].mass", "must be at most 100 kg, got 3e+04 kg"}),
     [](const auto& info) {
       std::string name = info.param.file;
       name = name.substr(0, name.find('.'));
@@ -386,7 +387,7 @@ TEST(OwnBadScenario, CoversEveryFileInTheFolder) {
     EXPECT_THROW(load_scenario(entry.path()), ScenarioError) << entry.path();
     ++count;
   }
-  EXPECT_EQ(count, 8);
+  EXPECT_EQ(count, 9);
 }
 
 TEST(ScenarioBounds, TheDefaultSearchRangeEndsWithinASmallMap) {

@@ -156,7 +156,7 @@ TEST(DuoSimProgramTest, OurBadScenariosExitTwoWithTheReadersOneLine) {
     EXPECT_EQ(r.exit_code, 2) << entry.path() << "\n" << r.err;
     EXPECT_EQ(r.err, expected) << entry.path();
   }
-  EXPECT_GE(seen, 8);
+  EXPECT_GE(seen, 9);
 }
 
 TEST(DuoSimProgramTest, ABadConfigIsRefusedWithOneLineAndExitTwo) {

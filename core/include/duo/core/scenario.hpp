@@ -55,6 +55,7 @@ inline constexpr int kMaxIterations = 1000;  // N_total of Algorithm 1
 inline constexpr double kMaxMapSide = 1000;  // [m], either side of the map
 inline constexpr double kMaxResolution = 1;  // [m] per cell
 inline constexpr double kMaxStepTime = 10;   // [s] between two points
+inline constexpr double kMaxObjectMass = 100;  // [kg]: a cube two small robots can still push
 
 // The field lists below are the rules of scenario.md for the options a scenario file and a
 // planning request share: the scenario reader reads them (config::read_into) and the request
