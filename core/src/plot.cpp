@@ -15,7 +15,7 @@ namespace {
 
 constexpr double kMarginLeft = 64, kMarginBottom = 48, kMarginTop = 36, kLegendWidth = 200;
 constexpr double kMaxSidePixels = 4000;  // large maps are drawn at a smaller scale
-constexpr std::size_t kMaxTitle = 200;    // bytes: one line above the map
+constexpr std::size_t kMaxTitle = 200;   // bytes: one line above the map
 
 struct Rgb {
   double r, g, b;

@@ -183,8 +183,8 @@ void validate_and_finish(Scenario& s, const std::string& display_name) {
     if (o.mass) {
       rules.positive(key + ".mass", *o.mass);
       if (*o.mass > kMaxObjectMass) {
-        rules.fail(key + ".mass", "must be at most " + fmt(kMaxObjectMass) + " kg, got " +
-                                      fmt(*o.mass) + " kg");
+        rules.fail(key + ".mass",
+                   "must be at most " + fmt(kMaxObjectMass) + " kg, got " + fmt(*o.mass) + " kg");
       }
     }
     if (!s.grid.contains(o.position)) {

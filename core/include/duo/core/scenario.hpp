@@ -50,11 +50,11 @@ inline const char* to_string(ExpansionCost e) { return config::enum_name(e); }
 //! past these a value is a typo, not a task, and accepting it would only exhaust the machine.
 inline constexpr int kMaxObjects = 1000;
 inline constexpr int kMaxObstacles = 10000;
-inline constexpr int kMaxPoints = 10000;     // N per trajectory the planner can hold
-inline constexpr int kMaxIterations = 1000;  // N_total of Algorithm 1
-inline constexpr double kMaxMapSide = 1000;  // [m], either side of the map
-inline constexpr double kMaxResolution = 1;  // [m] per cell
-inline constexpr double kMaxStepTime = 10;   // [s] between two points
+inline constexpr int kMaxPoints = 10000;       // N per trajectory the planner can hold
+inline constexpr int kMaxIterations = 1000;    // N_total of Algorithm 1
+inline constexpr double kMaxMapSide = 1000;    // [m], either side of the map
+inline constexpr double kMaxResolution = 1;    // [m] per cell
+inline constexpr double kMaxStepTime = 10;     // [s] between two points
 inline constexpr double kMaxObjectMass = 100;  // [kg]: a cube two small robots can still push
 
 // The field lists below are the rules of scenario.md for the options a scenario file and a
