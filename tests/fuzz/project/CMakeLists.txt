@@ -17,11 +17,13 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 set(sanitize -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
-# core and the parts of the common library it uses: logging, the config library, the robot.
+# core and the parts of the common library it uses: logging, the config library, the robot,
+# the input helpers (duo/common/input.hpp).
 file(GLOB core_sources CONFIGURE_DEPENDS ${DUO_SOURCE_DIR}/core/src/*.cpp
      ${DUO_SOURCE_DIR}/common/src/config/*.cpp)
 add_library(fuzz_core STATIC ${core_sources} ${DUO_SOURCE_DIR}/common/src/log.cpp
-                             ${DUO_SOURCE_DIR}/common/src/robot_description.cpp)
+                             ${DUO_SOURCE_DIR}/common/src/robot_description.cpp
+                             ${DUO_SOURCE_DIR}/common/src/input.cpp)
 target_include_directories(fuzz_core PUBLIC ${DUO_SOURCE_DIR}/core/include
                                             ${DUO_SOURCE_DIR}/common/include)
 target_compile_options(fuzz_core PUBLIC ${sanitize} -fsanitize=fuzzer-no-link)
