@@ -12,6 +12,17 @@ target_link_libraries(services_silent_server PRIVATE duo_services)
 set_target_properties(services_silent_server PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 add_dependencies(services_service_test services_silent_server)
+
+# A fresh latched /duo/plan writer and a plan reader, as separate processes (test_latched_plan).
+foreach(program plan_writer plan_reader)
+  add_executable(services_${program} programs/${program}.cpp)
+  target_link_libraries(services_${program} PRIVATE duo_services)
+  set_target_properties(services_${program} PROPERTIES
+    RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+endforeach()
+duo_add_test(NAME services_latched_plan_test SOURCES test_latched_plan.cpp
+             LIBS duo_test_support TIMEOUT 300)
+add_dependencies(services_latched_plan_test services_plan_writer services_plan_reader)
 add_dependencies(services_processes_test duo-example-talker duo-example-listener)
 
 # No public header of the middleware reaches Fast DDS, directly or through another header
@@ -20,3 +31,31 @@ file(GLOB_RECURSE services_public_headers CONFIGURE_DEPENDS
      ${DUO_SOURCE_DIR}/services/include/*.hpp)
 duo_add_include_check(NAME services.PublicHeadersIncludeNoFastDds TARGET duo_services INTERFACE
                       FILES ${services_public_headers} FORBID "${DUO_FAST_DDS_HEADERS}")
+
+# A writer built with an unbounded copy of DuoPlan (same DDS type name), as a foreign
+# participant's would be: the oversize plan of tests/controller_agent/test_plan_limits.cpp.
+set(unbounded_gen ${CMAKE_CURRENT_BINARY_DIR}/unbounded_plan)
+set(unbounded_outputs ${unbounded_gen}/UnboundedDuoPlan.h ${unbounded_gen}/UnboundedDuoPlan.cxx
+                      ${unbounded_gen}/UnboundedDuoPlanPubSubTypes.h
+                      ${unbounded_gen}/UnboundedDuoPlanPubSubTypes.cxx)
+add_custom_command(
+  OUTPUT ${unbounded_outputs}
+  COMMAND ${CMAKE_COMMAND} -E rm -rf ${unbounded_gen}/all
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${unbounded_gen}/all
+  COMMAND ${FASTDDSGEN} -typeros2 -cs -replace -I ${DUO_SOURCE_DIR}/idl -d ${unbounded_gen}/all
+          -t ${unbounded_gen}/all ${CMAKE_CURRENT_SOURCE_DIR}/idl/UnboundedDuoPlan.idl
+  # Only its own files: the included types come from duo_msgs.
+  COMMAND ${CMAKE_COMMAND} -E copy ${unbounded_gen}/all/UnboundedDuoPlan.h
+          ${unbounded_gen}/all/UnboundedDuoPlan.cxx ${unbounded_gen}/all/UnboundedDuoPlanPubSubTypes.h
+          ${unbounded_gen}/all/UnboundedDuoPlanPubSubTypes.cxx ${unbounded_gen}
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/idl/UnboundedDuoPlan.idl
+  COMMENT "fastddsgen UnboundedDuoPlan.idl"
+  VERBATIM)
+add_executable(services_unbounded_plan_writer programs/unbounded_plan_writer.cpp
+               ${unbounded_gen}/UnboundedDuoPlan.cxx ${unbounded_gen}/UnboundedDuoPlanPubSubTypes.cxx)
+set_source_files_properties(${unbounded_gen}/UnboundedDuoPlan.cxx
+                            ${unbounded_gen}/UnboundedDuoPlanPubSubTypes.cxx PROPERTIES COMPILE_OPTIONS -w)
+target_include_directories(services_unbounded_plan_writer SYSTEM PRIVATE ${unbounded_gen})
+target_link_libraries(services_unbounded_plan_writer PRIVATE duo_common duo_msgs fastrtps fastcdr)
+set_target_properties(services_unbounded_plan_writer PROPERTIES
+  RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)

@@ -1,0 +1,27 @@
+// A /duo/plan reader that prints "plan <id> <left points> <right points>" per sample on stdout
+// until SIGINT/SIGTERM: a stand-in for a controller agent in test_latched_plan.cpp.
+#include <iostream>
+
+#include "duo/common/app.hpp"
+#include "duo/services/node.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"print every plan received on /duo/plan, for tests", "services_plan_reader"};
+  duo::app::CommonOptions common;
+  duo::app::add_common_options(app, common);
+  std::string name = "plan_reader";
+  app.add_option("--name", name, "the node's name");
+  return duo::app::run(app, argc, argv, common, [&] {
+    duo::app::install_signal_handlers();
+    duo::services::Node node(name, "/", duo::app::resolve_domain(common.domain));
+    auto sub = node.create_subscription<duo_msgs::msg::DuoPlan>(
+        "/duo/plan", duo::services::QosProfile::latched(1), [](const duo_msgs::msg::DuoPlan& m) {
+          std::cout << "plan " << m.plan_id() << " " << m.left().size() << " " << m.right().size()
+                    << std::endl;
+        });
+    std::cout << "ready" << std::endl;
+    while (!duo::app::wait_for_shutdown(std::chrono::milliseconds(200))) {
+    }
+    return duo::app::kExitOk;
+  });
+}
