@@ -2,6 +2,7 @@
 // events (private to the middleware, so no public header needs Fast DDS).
 #include <fastdds/rtps/common/WriteParams.h>
 
+#include <atomic>
 #include <fastdds/dds/core/status/StatusMask.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/DataWriterListener.hpp>
@@ -19,6 +20,13 @@ namespace duo::services {
 
 namespace dds = eprosima::fastdds::dds;
 namespace rtps = eprosima::fastrtps::rtps;
+
+namespace {
+// How long a reliable writer being deleted waits for its readers to acknowledge what it wrote
+// (docs/middleware.md, "Leaving"): a repair takes a heartbeat period (100 ms) after the reader
+// has matched us; a reader that died waits out the whole of it.
+constexpr std::chrono::milliseconds kLeaveTimeout{1500};
+}  // namespace
 
 class WriterEndpoint::Impl : public dds::DataWriterListener {
  public:
@@ -38,6 +46,15 @@ class WriterEndpoint::Impl : public dds::DataWriterListener {
   }
 
   ~Impl() override {
+    // A writer matches a reader before that reader has matched the writer: the reader drops
+    // what we sent it meanwhile and asks for it again on our next heartbeat. Deleting the
+    // writer now would take those samples with it (a one-shot /duo/plan writer lost 2 of 60
+    // plans this way, 33 of 40 when large), so wait, bounded, until every reader has them.
+    if (qos_.reliability == QosProfile::Reliability::kReliable && wrote_ &&
+        !wait_for_acknowledgments(kLeaveTimeout)) {
+      core_->log().warn("leaving {} before every reader acknowledged it (waited {} ms): {}", topic_,
+                        kLeaveTimeout.count(), core_->describe_peers(topic_, false));
+    }
     writer_->set_listener(nullptr);
     core_->publisher()->delete_datawriter(writer_);
     core_->release_topic(dds_topic_);
@@ -45,6 +62,7 @@ class WriterEndpoint::Impl : public dds::DataWriterListener {
 
   bool write(const void* sample) {
     // DDS takes a non-const pointer but only reads the sample.
+    wrote_ = true;
     if (writer_->write(const_cast<void*>(sample))) return true;
     core_->log().warn("write on {} failed", topic_);
     return false;
@@ -53,6 +71,7 @@ class WriterEndpoint::Impl : public dds::DataWriterListener {
   bool write(const void* sample, const SampleId& related, SampleId* written) {
     rtps::WriteParams params;
     params.related_sample_identity(to_dds(related));
+    wrote_ = true;
     if (!writer_->write(const_cast<void*>(sample), params)) {
       core_->log().warn("write on {} failed", topic_);
       return false;
@@ -97,6 +116,7 @@ class WriterEndpoint::Impl : public dds::DataWriterListener {
   dds::DataWriter* writer_{nullptr};
   Guid guid_;
   MatchTracker matches_;
+  std::atomic<bool> wrote_{false};  // anything to wait for when leaving
 };
 
 WriterEndpoint::WriterEndpoint(std::shared_ptr<NodeCore> core, const std::string& dds_topic,
