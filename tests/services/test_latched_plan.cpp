@@ -34,9 +34,8 @@ int deliveries(int rounds, int points, std::string& misses) {
       << a.err() << b.err();
   int delivered = 0;
   for (int id = 1; id <= rounds; ++id) {
-    Process writer({program("services_plan_writer"), "--domain", d, "--plan-id",
-                    std::to_string(id), "--points", std::to_string(points), "--readers", "2",
-                    "--leave"});
+    Process writer({program("services_plan_writer"), "--domain", d, "--plan-id", std::to_string(id),
+                    "--points", std::to_string(points), "--readers", "2", "--leave"});
     const auto code = writer.wait(20s);
     if (code != std::optional<int>(0) ||
         writer.out().find("published " + std::to_string(id)) == std::string::npos) {

@@ -47,8 +47,8 @@ int main(int argc, char** argv) {
     duo::app::install_signal_handlers();
     const auto plan = make_plan(plan_id, points);
     duo::services::Node node("plan_writer", "/", duo::app::resolve_domain(common.domain));
-    auto pub = node.create_publisher<duo_msgs::msg::DuoPlan>(
-        "/duo/plan", duo::services::QosProfile::latched(1));
+    auto pub = node.create_publisher<duo_msgs::msg::DuoPlan>("/duo/plan",
+                                                             duo::services::QosProfile::latched(1));
     while (!pub->wait_for_subscribers(readers, std::chrono::milliseconds(100))) {
       if (duo::app::shutdown_requested()) return duo::app::kExitFailed;
     }

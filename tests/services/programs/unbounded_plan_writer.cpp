@@ -2,6 +2,7 @@
 // DuoPlan's DDS type name), on raw Fast DDS as a foreign participant would be: it waits until
 // it has matched --readers readers, publishes one plan of --points points per robot starting
 // --start-in seconds from now, prints "published <id>" and stays until SIGINT/SIGTERM.
+#include <cmath>
 #include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
@@ -9,7 +10,6 @@
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
-#include <cmath>
 #include <iostream>
 
 #include "UnboundedDuoPlanPubSubTypes.h"
@@ -70,14 +70,13 @@ int main(int argc, char** argv) {
     duo::app::install_signal_handlers();
     auto plan = make_plan(plan_id, points, start_in);
     auto* factory = fdds::DomainParticipantFactory::get_instance();
-    auto* participant =
-        factory->create_participant(duo::app::resolve_domain(common.domain),
-                                    factory->get_default_participant_qos());
+    auto* participant = factory->create_participant(duo::app::resolve_domain(common.domain),
+                                                    factory->get_default_participant_qos());
     if (participant == nullptr) throw std::runtime_error("could not create the participant");
     fdds::TypeSupport type(new UnboundedPlanType());
     type.register_type(participant);
-    auto* topic = participant->create_topic("rt/duo/plan", type.get_type_name(),
-                                            fdds::TOPIC_QOS_DEFAULT);
+    auto* topic =
+        participant->create_topic("rt/duo/plan", type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
     auto* publisher = participant->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
     fdds::DataWriterQos qos = publisher->get_default_datawriter_qos();
     qos.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
