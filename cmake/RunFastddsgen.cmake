@@ -26,6 +26,45 @@ if(stripped MATCHES "fixed_string|fastrtps|fastdds")
                       "message types must stay DDS-free (docs/middleware.md)")
 endif()
 file(WRITE ${tmp}/${stem}.h "${stripped}")
+# A bounded sequence (sequence<T, N> name;) is read with its bound enforced: fastddsgen 2.3.0's
+# deserializer does not check it, and fastcdr resizes a sequence to the count it reads, one
+# element per remaining byte at most (a 6 MB payload could claim 6 M points: 200 MB). Before each
+# bounded member is read, the inserted code peeks at its count and refuses one over the bound
+# (a NotEnoughMemoryException: the PubSubType then reports the sample as not deserialisable).
+file(READ ${IDL_ROOT}/${IDL} idl_text)
+string(REGEX MATCHALL "sequence<[^<>,]+,[ ]*[0-9]+[ ]*>[ \t\r\n]+[A-Za-z_][A-Za-z0-9_]*" bounded
+       "${idl_text}")
+file(READ ${tmp}/${stem}.cxx source)
+foreach(member IN LISTS bounded)
+  string(REGEX REPLACE ".*,[ ]*([0-9]+)[ ]*>[ \t\r\n]+([A-Za-z0-9_]+)$" "\\1;\\2" parts "${member}")
+  list(GET parts 0 bound)
+  list(GET parts 1 name)
+  set(read "dcdr >> m_${name};")
+  string(FIND "${source}" "${read}" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "${IDL}: no '${read}' in the generated deserializer (fastddsgen changed?)")
+  endif()
+  string(REPLACE "${read}" "{
+        // cmake/RunFastddsgen.cmake: refuse a count over the IDL's bound before fastcdr
+        // allocates that many elements.
+        eprosima::fastcdr::Cdr::state before_count(dcdr);
+        uint32_t count = 0;
+        dcdr >> count;
+        dcdr.setState(before_count);
+        if (count > ${bound}u)
+        {
+            throw eprosima::fastcdr::exception::NotEnoughMemoryException(
+                \"${name}: more than ${bound} elements\");
+        }
+    }
+    ${read}" source "${source}")
+endforeach()
+if(bounded)
+  string(REPLACE "#include <fastcdr/Cdr.h>" "#include <fastcdr/Cdr.h>
+#include <fastcdr/exceptions/NotEnoughMemoryException.h>" source "${source}")
+endif()
+file(WRITE ${tmp}/${stem}.cxx "${source}")
+
 foreach(suffix .h .cxx PubSubTypes.h PubSubTypes.cxx)
   file(COPY_FILE ${tmp}/${stem}${suffix} ${OUT_ROOT}/${rel_dir}/${stem}${suffix}
        ONLY_IF_DIFFERENT)

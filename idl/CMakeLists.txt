@@ -57,6 +57,17 @@ foreach(idl IN LISTS idl_files)
   get_filename_component(rel_dir ${idl} DIRECTORY)   # pkg/msg or pkg/srv
   get_filename_component(stem ${idl} NAME_WE)
   string(REPLACE "/" "::" ns ${rel_dir})
+  # A bounded type (docs/middleware.md, "Bounded types"): its file bounds its sequences
+  # (sequence<T, N>), and then every one of them, so that the type's maximum size is real.
+  file(READ ${CMAKE_CURRENT_SOURCE_DIR}/${idl} idl_text)
+  set(bounded false)
+  if(idl_text MATCHES "sequence<[^<>,]+,[ ]*[0-9]+[ ]*>")
+    if(idl_text MATCHES "sequence<[^<>,]+>")
+      message(FATAL_ERROR "${idl}: bounds some of its sequences but not all; a bounded type "
+                          "bounds every one (docs/middleware.md, \"Bounded types\")")
+    endif()
+    set(bounded true)
+  endif()
   string(APPEND all_includes "#include \"${rel_dir}/${stem}.h\"\n")
   string(APPEND typesupport_includes "#include \"${rel_dir}/${stem}PubSubTypes.h\"\n")
   if(rel_dir MATCHES "/srv$")
@@ -66,7 +77,10 @@ foreach(idl IN LISTS idl_files)
   endif()
   foreach(name IN LISTS names)
     string(APPEND all_traits
-      "template <> struct PubSubTypeOf<${ns}::${name}> { using type = ${ns}::${name}PubSubType; };\n")
+      "template <> struct PubSubTypeOf<${ns}::${name}> {\n"
+      "  using type = ${ns}::${name}PubSubType;\n"
+      "  static constexpr bool bounded = ${bounded};\n"
+      "};\n")
     string(APPEND type_defs "DUO_MSGS_TYPE(${ns}::${name})\n")
     if(all_types STREQUAL "")
       set(all_types "${ns}::${name}")
@@ -97,7 +111,8 @@ file(CONFIGURE OUTPUT ${gen_root}/duo/msgs/typesupport.hpp CONTENT [=[
 @typesupport_includes@
 namespace duo::msgs {
 
-//! Maps a generated message type to its Fast DDS TopicDataType.
+//! Maps a generated message type to its Fast DDS TopicDataType; `bounded`: its IDL bounds
+//! its sequences, so its readers keep fixed-size payloads (docs/middleware.md).
 template <typename T> struct PubSubTypeOf;
 @all_traits@
 }  // namespace duo::msgs

@@ -21,6 +21,10 @@ if(TARGET duo_services AND TARGET duo-controller)
   duo_add_test(NAME controller_process_test SOURCES test_processes.cpp
                LIBS duo_controller duo_services duo_test_support TIMEOUT 60)
   add_dependencies(controller_process_test duo-controller duo-fake-duo)
+  # A plan over DuoPlan's bound, from a writer of an unbounded copy (tests/services).
+  duo_add_test(NAME controller_plan_limits_test SOURCES test_plan_limits.cpp
+               LIBS duo_services duo_test_support TIMEOUT 120)
+  add_dependencies(controller_plan_limits_test duo-controller services_unbounded_plan_writer)
   duo_add_test(NAME controller_messages_test
                SOURCES test_messages.cpp ${DUO_SOURCE_DIR}/controller_agent/app/messages.cpp
                LIBS duo_controller duo_services)

@@ -122,3 +122,44 @@ TEST(Graph, NodesSeeEachOtherByName) {
 }
 
 }  // namespace
+
+namespace {
+
+// cmake/RunFastddsgen.cmake: a count over a sequence's IDL bound does not deserialise (the
+// generated code alone would resize the sequence to whatever count a sample claims).
+template <typename T>
+bool round_trips(T message) {
+  typename duo::msgs::PubSubTypeOf<T>::type type;
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(type.getSerializedSizeProvider(&message)());
+  if (!type.serialize(&message, &payload)) return false;  // it does not check bounds
+  T decoded;
+  return type.deserialize(&payload, &decoded) && decoded == message;
+}
+
+TEST(BoundedTypes, ASequenceOverItsBoundDoesNotDeserialise) {
+  duo_msgs::msg::ControllerStatus status;
+  status.delta_x() = {1, 2, 3, 4};
+  status.delta_m() = {1, 2, 3, 4};
+  EXPECT_TRUE(round_trips(status));
+  status.delta_m().push_back(5);
+  EXPECT_FALSE(round_trips(status));
+
+  duo_msgs::msg::DuoPlan plan;
+  plan.left().resize(100000);
+  plan.right().resize(100000);
+  EXPECT_TRUE(round_trips(plan));
+  plan.right().resize(100001);
+  EXPECT_FALSE(round_trips(plan));
+}
+
+TEST(BoundedTypes, TypesThatBoundTheirSequencesAreMarkedBounded) {
+  using duo::msgs::PubSubTypeOf;
+  static_assert(PubSubTypeOf<duo_msgs::msg::DuoPlan>::bounded);
+  static_assert(PubSubTypeOf<duo_msgs::msg::ControllerStatus>::bounded);
+  static_assert(!PubSubTypeOf<duo_msgs::msg::Stop>::bounded);  // no sequence at all
+  static_assert(!PubSubTypeOf<sensor_msgs::msg::JointState>::bounded);
+  // The payload a bounded type's readers keep: its maximum size, a plan of 2 x 100 000 points.
+  EXPECT_GT(PubSubTypeOf<duo_msgs::msg::DuoPlan>::type().m_typeSize, 2u * 100000 * 32);
+}
+
+}  // namespace

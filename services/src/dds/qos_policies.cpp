@@ -28,4 +28,18 @@ const char* policy_name(eprosima::fastdds::dds::QosPolicyId_t id) {
   }
 }
 
+const char* rejection_reason(eprosima::fastdds::dds::SampleRejectedStatusKind kind) {
+  namespace dds = eprosima::fastdds::dds;
+  switch (kind) {
+    case dds::REJECTED_BY_INSTANCES_LIMIT:
+      return "instances limit";
+    case dds::REJECTED_BY_SAMPLES_LIMIT:
+      return "samples limit";
+    case dds::REJECTED_BY_SAMPLES_PER_INSTANCE_LIMIT:
+      return "samples per instance limit";
+    default:
+      return "not rejected";
+  }
+}
+
 }  // namespace duo::services

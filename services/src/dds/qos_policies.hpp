@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <fastdds/dds/core/policy/QosPolicies.hpp>
+#include <fastdds/dds/core/status/SampleRejectedStatus.hpp>
 
 #include "duo/services/qos.hpp"
 
@@ -11,6 +12,8 @@ namespace duo::services {
 
 //! The policy's name as a log line says it ("reliability").
 const char* policy_name(eprosima::fastdds::dds::QosPolicyId_t id);
+//! Why a reader rejected a sample, as a log line says it ("samples limit").
+const char* rejection_reason(eprosima::fastdds::dds::SampleRejectedStatusKind kind);
 
 //! Sets reliability, durability, history and deadline of a DataWriterQos or DataReaderQos.
 template <typename Q>
@@ -29,6 +32,21 @@ void apply_profile(Q& q, const QosProfile& p) {
     q.deadline().period =
         eprosima::fastrtps::Duration_t(std::chrono::duration<double>(*p.deadline).count());
   }
+}
+
+//! A bounded type's writer or reader (docs/middleware.md, "Bounded types"): fixed payloads of
+//! the type's maximum size, so a larger sample is refused (a reader drops it unread, a writer
+//! fails to write it) rather than grown into, and only as many as the history holds plus one
+//! being received (Fast DDS's default preallocates 100: of a 6.4 MB plan, 640 MB).
+template <typename Q>
+void apply_bounded_limits(Q& q, const QosProfile& p) {
+  q.endpoint().history_memory_policy = eprosima::fastrtps::rtps::PREALLOCATED_MEMORY_MODE;
+  const int samples = std::max(p.depth, 1) + 1;
+  q.resource_limits().max_instances = 1;
+  q.resource_limits().max_samples_per_instance = samples;
+  q.resource_limits().max_samples = samples;
+  q.resource_limits().allocated_samples = 1;
+  q.resource_limits().extra_samples = 1;
 }
 
 }  // namespace duo::services

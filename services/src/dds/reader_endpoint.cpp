@@ -12,6 +12,7 @@
 #include "convert.hpp"
 #include "duo/services/endpoint.hpp"
 #include "node_core.hpp"
+#include "oversize_log.hpp"
 #include "qos_policies.hpp"
 #include "type_support_impl.hpp"
 
@@ -22,18 +23,25 @@ namespace rtps = eprosima::fastrtps::rtps;
 
 class ReaderEndpoint::Impl : public dds::DataReaderListener {
  public:
-  Impl(std::shared_ptr<NodeCore> core, const std::string& dds_topic, dds::TypeSupport type,
-       const QosProfile& qos, SampleHandler handler)
+  Impl(std::shared_ptr<NodeCore> core, const std::string& dds_topic,
+       const TypeSupportHandle::Impl& type, const QosProfile& qos, SampleHandler handler)
       : core_(std::move(core)),
         topic_(dds_topic),
         qos_(qos),
-        type_(type),
+        type_(type.type),
         handler_(std::move(handler)) {
-    dds_topic_ = core_->acquire_topic(dds_topic, type);
+    dds_topic_ = core_->acquire_topic(dds_topic, type_);
     dds::DataReaderQos rq = core_->subscriber()->get_default_datareader_qos();
     apply_profile(rq, qos);
+    if (type.bounded) {
+      apply_bounded_limits(rq, qos);
+      // Fast DDS's reader history holds payloads of the type's size + 3 (alignment).
+      payload_max_ = type_->m_typeSize + 3;
+      OversizeLog::add(payload_max_, topic_);
+    }
     reader_ = core_->subscriber()->create_datareader(dds_topic_, rq, this, dds::StatusMask::all());
     if (reader_ == nullptr) {
+      if (payload_max_ != 0) OversizeLog::remove(payload_max_, topic_);
       core_->release_topic(dds_topic_);
       throw std::runtime_error("could not create a DDS reader on " + dds_topic);
     }
@@ -42,6 +50,7 @@ class ReaderEndpoint::Impl : public dds::DataReaderListener {
 
   ~Impl() override {
     close();
+    if (payload_max_ != 0) OversizeLog::remove(payload_max_, topic_);
     core_->subscriber()->delete_datareader(reader_);
     core_->release_topic(dds_topic_);
     if (sample_ != nullptr) type_.delete_data(sample_);
@@ -58,7 +67,12 @@ class ReaderEndpoint::Impl : public dds::DataReaderListener {
     if (closed_) return;
     if (sample_ == nullptr) sample_ = type_.create_data();  // one buffer, reused for every take
     dds::SampleInfo info;
+    // Fast DDS drops a sample that does not deserialise (a sequence over its IDL bound: see
+    // cmake/RunFastddsgen.cmake) without a word: count what there was against what we took.
+    const std::uint64_t unread = reader->get_unread_count();
+    std::uint64_t taken = 0;
     while (reader->take_next_sample(sample_, &info) == ReturnCode_t::RETCODE_OK) {
+      ++taken;
       if (!info.valid_data) continue;
       try {
         handler_(sample_, SampleMeta{to_sample_id(info.sample_identity),
@@ -67,6 +81,12 @@ class ReaderEndpoint::Impl : public dds::DataReaderListener {
         // No exception may escape into the DDS thread.
         core_->log().error("handler of {} threw: {}", topic_, e.what());
       }
+    }
+    if (taken < unread) {
+      core_->log().warn(
+          "dropped {} sample(s) on {} that do not deserialise (a sequence over its "
+          "bound?) from {}",
+          unread - taken, topic_, core_->describe_peers(topic_, true));
     }
   }
 
@@ -94,6 +114,11 @@ class ReaderEndpoint::Impl : public dds::DataReaderListener {
     core_->log().debug("{} samples lost on {}", status.total_count_change, topic_);
   }
 
+  void on_sample_rejected(dds::DataReader*, const dds::SampleRejectedStatus& status) override {
+    core_->log().warn("{} sample(s) rejected on {} ({}; {} in all)", status.total_count_change,
+                      topic_, rejection_reason(status.last_reason), status.total_count);
+  }
+
   const std::string& topic() const { return topic_; }
   const Guid& guid() const { return guid_; }
   MatchTracker& matches() { return matches_; }
@@ -106,6 +131,7 @@ class ReaderEndpoint::Impl : public dds::DataReaderListener {
   dds::Topic* dds_topic_{nullptr};
   dds::DataReader* reader_{nullptr};
   Guid guid_;
+  std::uint32_t payload_max_{0};  // a bounded type's fixed payload size, registered for logs
   SampleHandler handler_;
   void* sample_{nullptr};     // the take buffer, guarded by handler_mutex_
   std::mutex handler_mutex_;  // held while a handler runs, so close() waits for it
@@ -116,7 +142,7 @@ class ReaderEndpoint::Impl : public dds::DataReaderListener {
 ReaderEndpoint::ReaderEndpoint(std::shared_ptr<NodeCore> core, const std::string& dds_topic,
                                const TypeSupportHandle& type, const QosProfile& qos,
                                SampleHandler handler)
-    : impl_(std::make_unique<Impl>(std::move(core), dds_topic, type.impl().type, qos,
+    : impl_(std::make_unique<Impl>(std::move(core), dds_topic, type.impl(), qos,
                                    std::move(handler))) {}
 
 ReaderEndpoint::~ReaderEndpoint() = default;

@@ -8,10 +8,20 @@
 
 namespace duo::services {
 
+namespace {
+// fastddsgen counts every unbounded string of a type as 255 bytes in its maximum size; a bounded
+// type's fixed payload gets this much more, so that its strings may be longer in all (a long
+// status reason) without the sample being refused as oversize.
+constexpr std::uint32_t kStringSlack = 4096;
+}  // namespace
+
 template <typename T>
 TypeSupportHandle type_support_for() {
-  return TypeSupportHandle(std::make_shared<const TypeSupportHandle::Impl>(TypeSupportHandle::Impl{
-      eprosima::fastdds::dds::TypeSupport(new typename msgs::PubSubTypeOf<T>::type())}));
+  using Traits = msgs::PubSubTypeOf<T>;
+  auto* type = new typename Traits::type();
+  if (Traits::bounded) type->m_typeSize += kStringSlack;
+  return TypeSupportHandle(std::make_shared<const TypeSupportHandle::Impl>(
+      TypeSupportHandle::Impl{eprosima::fastdds::dds::TypeSupport(type), Traits::bounded}));
 }
 
 #define DUO_MSGS_TYPE(T) template TypeSupportHandle type_support_for<T>();

@@ -30,12 +30,13 @@ constexpr std::chrono::milliseconds kLeaveTimeout{1500};
 
 class WriterEndpoint::Impl : public dds::DataWriterListener {
  public:
-  Impl(std::shared_ptr<NodeCore> core, const std::string& dds_topic, dds::TypeSupport type,
-       const QosProfile& qos)
+  Impl(std::shared_ptr<NodeCore> core, const std::string& dds_topic,
+       const TypeSupportHandle::Impl& type, const QosProfile& qos)
       : core_(std::move(core)), topic_(dds_topic), qos_(qos) {
-    dds_topic_ = core_->acquire_topic(dds_topic, type);
+    dds_topic_ = core_->acquire_topic(dds_topic, type.type);
     dds::DataWriterQos wq = core_->publisher()->get_default_datawriter_qos();
     apply_profile(wq, qos);
+    if (type.bounded) apply_bounded_limits(wq, qos);
     wq.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 100'000'000);
     writer_ = core_->publisher()->create_datawriter(dds_topic_, wq, this, dds::StatusMask::all());
     if (writer_ == nullptr) {
@@ -121,7 +122,7 @@ class WriterEndpoint::Impl : public dds::DataWriterListener {
 
 WriterEndpoint::WriterEndpoint(std::shared_ptr<NodeCore> core, const std::string& dds_topic,
                                const TypeSupportHandle& type, const QosProfile& qos)
-    : impl_(std::make_unique<Impl>(std::move(core), dds_topic, type.impl().type, qos)) {}
+    : impl_(std::make_unique<Impl>(std::move(core), dds_topic, type.impl(), qos)) {}
 
 WriterEndpoint::~WriterEndpoint() = default;
 
