@@ -26,8 +26,8 @@ if(stripped MATCHES "fixed_string|fastrtps|fastdds")
                       "message types must stay DDS-free (docs/middleware.md)")
 endif()
 file(WRITE ${tmp}/${stem}.h "${stripped}")
-# A bounded sequence (sequence<T, N> name;) is read with its bound enforced: fastddsgen 2.3.0's
-# deserializer does not check it, and fastcdr resizes a sequence to the count it reads, one
+# A bounded sequence (sequence<T, N> name;) is read and written with its bound enforced:
+# fastddsgen 2.3.0's code does not check it, and fastcdr resizes a sequence to the count it reads, one
 # element per remaining byte at most (a 6 MB payload could claim 6 M points: 200 MB). Before each
 # bounded member is read, the inserted code peeks at its count and refuses one over the bound
 # (a NotEnoughMemoryException: the PubSubType then reports the sample as not deserialisable).
@@ -58,6 +58,18 @@ foreach(member IN LISTS bounded)
         }
     }
     ${read}" source "${source}")
+  # And our writers do not send one: serialising it fails (the write fails, logged).
+  set(write "scdr << m_${name};")
+  string(FIND "${source}" "${write}" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "${IDL}: no '${write}' in the generated serializer (fastddsgen changed?)")
+  endif()
+  string(REPLACE "${write}" "if (m_${name}.size() > ${bound}u)
+    {
+        throw eprosima::fastcdr::exception::NotEnoughMemoryException(
+            \"${name}: more than ${bound} elements\");
+    }
+    ${write}" source "${source}")
 endforeach()
 if(bounded)
   string(REPLACE "#include <fastcdr/Cdr.h>" "#include <fastcdr/Cdr.h>

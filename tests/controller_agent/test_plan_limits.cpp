@@ -127,8 +127,8 @@ TEST_F(ControllerPlanLimits, AMillionPointPlanIsDroppedUnreadLoggedAndANormalPla
   ASSERT_GT(right_before, 0);
 
   Process writer({std::string(DUO_TEST_BIN_DIR) + "/services_unbounded_plan_writer", "--domain",
-                  std::to_string(lease_.id()), "--points", "1000000", "--readers", "2",
-                  "--plan-id", "7", "--start-in", "30"});
+                  std::to_string(lease_.id()), "--points", "1000000", "--readers", "2", "--plan-id",
+                  "7", "--start-in", "30"});
   ASSERT_TRUE(
       wait_until([&] { return writer.out().find("published 7") != std::string::npos; }, 60s))
       << writer.err();
@@ -141,7 +141,7 @@ TEST_F(ControllerPlanLimits, AMillionPointPlanIsDroppedUnreadLoggedAndANormalPla
     const auto at = err.find("dropped a sample of");
     EXPECT_NE(err.find("rt/duo/plan", at), std::string::npos) << err;
     EXPECT_EQ(err.find("dropped a sample of", at + 1), std::string::npos) << "logged twice:\n"
-                                                                           << err;
+                                                                          << err;
   }
   // And neither read it: no status, log or reason names plan 7.
   EXPECT_FALSE(read_plan("left", *left, 7)) << left->err();
@@ -167,6 +167,31 @@ TEST_F(ControllerPlanLimits, AMillionPointPlanIsDroppedUnreadLoggedAndANormalPla
     agent->signal(SIGINT);
     EXPECT_EQ(agent->wait(10s), std::optional<int>(0)) << agent->err();
   }
+}
+
+// Within the payload size, a sequence may still claim more points than its bound: 100 001 for
+// the left robot and none for the right is 3.2 MB. It must not deserialise (fastcdr would
+// resize to any count the bytes allow: cmake/RunFastddsgen.cmake checks the bound first).
+TEST_F(ControllerPlanLimits, ASequenceOverItsBoundWithinThePayloadIsDroppedAndLogged) {
+  auto left = start_agent("left");
+  ASSERT_TRUE(wait_until([&] { return reported("left"); }, 20s)) << left->err();
+  Process writer({std::string(DUO_TEST_BIN_DIR) + "/services_unbounded_plan_writer", "--domain",
+                  std::to_string(lease_.id()), "--points", "100001", "--right-points", "0",
+                  "--readers", "1", "--plan-id", "9", "--start-in", "30"});
+  ASSERT_TRUE(
+      wait_until([&] { return writer.out().find("published 9") != std::string::npos; }, 30s))
+      << writer.err();
+  ASSERT_TRUE(wait_until(
+      [&] { return left->err().find("that do not deserialise") != std::string::npos; }, 20s))
+      << left->err();
+  EXPECT_NE(left->err().find("rt/duo/plan"), std::string::npos) << left->err();
+  EXPECT_FALSE(read_plan("left", *left, 9)) << left->err();
+  ASSERT_TRUE(plan_pub_->publish(normal_plan(10)));
+  EXPECT_TRUE(wait_until([&] { return read_plan("left", *left, 10); }, 10s)) << left->err();
+  writer.signal(SIGTERM);
+  EXPECT_EQ(writer.wait(10s), std::optional<int>(0)) << writer.err();
+  left->signal(SIGINT);
+  EXPECT_EQ(left->wait(10s), std::optional<int>(0)) << left->err();
 }
 
 }  // namespace

@@ -1,5 +1,3 @@
-duo_add_test(NAME services_messages_test SOURCES test_message_roundtrip.cpp
-             LIBS duo_services tetherduo::msgs_typesupport duo_test_support)
 duo_add_test(NAME services_qos_test SOURCES test_qos_events.cpp
              LIBS duo_services duo_test_support)
 duo_add_test(NAME services_service_test SOURCES test_service.cpp
@@ -59,3 +57,9 @@ target_include_directories(services_unbounded_plan_writer SYSTEM PRIVATE ${unbou
 target_link_libraries(services_unbounded_plan_writer PRIVATE duo_common duo_msgs fastrtps fastcdr)
 set_target_properties(services_unbounded_plan_writer PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+
+# The round trips, and a sample of the unbounded copy read as the bounded type.
+duo_add_test(NAME services_messages_test SOURCES test_message_roundtrip.cpp
+             ${unbounded_gen}/UnboundedDuoPlan.cxx ${unbounded_gen}/UnboundedDuoPlanPubSubTypes.cxx
+             LIBS duo_services tetherduo::msgs_typesupport duo_test_support)
+target_include_directories(services_messages_test SYSTEM PRIVATE ${unbounded_gen})

@@ -2,6 +2,7 @@
 #include <fastdds/rtps/common/SerializedPayload.h>
 #include <gtest/gtest.h>
 
+#include "UnboundedDuoPlanPubSubTypes.h"
 #include "duo/msgs/typesupport.hpp"
 #include "duo/services/node.hpp"
 #include "duo/test/domain.hpp"
@@ -125,31 +126,46 @@ TEST(Graph, NodesSeeEachOtherByName) {
 
 namespace {
 
-// cmake/RunFastddsgen.cmake: a count over a sequence's IDL bound does not deserialise (the
-// generated code alone would resize the sequence to whatever count a sample claims).
+// cmake/RunFastddsgen.cmake: a count over a sequence's IDL bound neither serialises nor
+// deserialises (the generated code alone would write it, and resize the sequence to whatever
+// count a sample claims when reading).
 template <typename T>
-bool round_trips(T message) {
+bool serialises(T message) {
   typename duo::msgs::PubSubTypeOf<T>::type type;
   eprosima::fastrtps::rtps::SerializedPayload_t payload(type.getSerializedSizeProvider(&message)());
-  if (!type.serialize(&message, &payload)) return false;  // it does not check bounds
-  T decoded;
-  return type.deserialize(&payload, &decoded) && decoded == message;
+  return type.serialize(&message, &payload);
 }
 
-TEST(BoundedTypes, ASequenceOverItsBoundDoesNotDeserialise) {
+TEST(BoundedTypes, ASequenceOverItsBoundDoesNotSerialise) {
   duo_msgs::msg::ControllerStatus status;
   status.delta_x() = {1, 2, 3, 4};
   status.delta_m() = {1, 2, 3, 4};
-  EXPECT_TRUE(round_trips(status));
+  EXPECT_TRUE(serialises(status));
   status.delta_m().push_back(5);
-  EXPECT_FALSE(round_trips(status));
+  EXPECT_FALSE(serialises(status));
 
   duo_msgs::msg::DuoPlan plan;
   plan.left().resize(100000);
   plan.right().resize(100000);
-  EXPECT_TRUE(round_trips(plan));
+  EXPECT_TRUE(serialises(plan));
   plan.right().resize(100001);
-  EXPECT_FALSE(round_trips(plan));
+  EXPECT_FALSE(serialises(plan));
+}
+
+TEST(BoundedTypes, ASequenceOverItsBoundDoesNotDeserialise) {
+  // Written by an unbounded copy of DuoPlan (tests/services/idl/UnboundedDuoPlan.idl).
+  duo_test::msg::UnboundedDuoPlanPubSubType unbounded;
+  duo_msgs::msg::DuoPlanPubSubType bounded;
+  for (const std::size_t points : {100000u, 100001u}) {
+    duo_test::msg::UnboundedDuoPlan sent;
+    sent.left().resize(points);
+    eprosima::fastrtps::rtps::SerializedPayload_t payload(
+        unbounded.getSerializedSizeProvider(&sent)());
+    ASSERT_TRUE(unbounded.serialize(&sent, &payload));
+    duo_msgs::msg::DuoPlan received;
+    EXPECT_EQ(bounded.deserialize(&payload, &received), points <= 100000) << points;
+    EXPECT_EQ(received.left().size(), points <= 100000 ? points : 0u) << points;
+  }
 }
 
 TEST(BoundedTypes, TypesThatBoundTheirSequencesAreMarkedBounded) {

@@ -19,9 +19,10 @@ struct Registry {
   std::once_flag consumer_installed;
 };
 
+// Never destroyed: Fast DDS's log thread may call the consumer while statics are torn down.
 Registry& registry() {
-  static Registry r;  // never destroyed before Fast DDS's log thread: see install()
-  return r;
+  static auto* r = new Registry;
+  return *r;
 }
 
 //! Passes Fast DDS's oversize refusals on to our log; everything else is left to the consumers
@@ -38,9 +39,8 @@ class OversizeConsumer : public dds::LogConsumer {
 
 void OversizeLog::add(std::uint32_t payload_max, const std::string& topic) {
   Registry& r = registry();
-  std::call_once(r.consumer_installed, [] {
-    dds::Log::RegisterConsumer(std::make_unique<OversizeConsumer>());
-  });
+  std::call_once(r.consumer_installed,
+                 [] { dds::Log::RegisterConsumer(std::make_unique<OversizeConsumer>()); });
   std::lock_guard lock(r.mutex);
   r.topics.emplace(payload_max, topic);
 }
@@ -58,12 +58,13 @@ void OversizeLog::remove(std::uint32_t payload_max, const std::string& topic) {
 }
 
 std::string OversizeLog::describe(const std::string& message) {
-  // ReaderHistory::can_change_be_added_nts (Fast DDS 2.9.1, src/cpp/rtps/history/ReaderHistory.cpp).
-  static const std::regex refusal(
+  // ReaderHistory::can_change_be_added_nts (Fast DDS 2.9.1,
+  // src/cpp/rtps/history/ReaderHistory.cpp).
+  static const auto* refusal = new std::regex(  // never destroyed, as the registry
       "Change payload size of '([0-9]+)' bytes is larger than the history payload size of "
       "'([0-9]+)' bytes");
   std::smatch m;
-  if (!std::regex_search(message, m, refusal)) return "";
+  if (!std::regex_search(message, m, *refusal)) return "";
   const auto size = static_cast<std::uint32_t>(std::stoul(m[2].str()));
   Registry& r = registry();
   std::set<std::string> names;  // a topic once, however many of our readers it has
