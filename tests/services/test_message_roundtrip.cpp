@@ -2,6 +2,7 @@
 #include <fastdds/rtps/common/SerializedPayload.h>
 #include <gtest/gtest.h>
 
+#include "UnboundedDuoPlanPubSubTypes.h"
 #include "duo/msgs/typesupport.hpp"
 #include "duo/services/node.hpp"
 #include "duo/test/domain.hpp"
@@ -119,6 +120,62 @@ TEST(Graph, NodesSeeEachOtherByName) {
         return node && topic;
       },
       10s));
+}
+
+}  // namespace
+
+namespace {
+
+// cmake/RunFastddsgen.cmake: a count over a sequence's IDL bound neither serialises nor
+// deserialises (the generated code alone would write it, and resize the sequence to whatever
+// count a sample claims when reading).
+template <typename T>
+bool serialises(T message) {
+  typename duo::msgs::PubSubTypeOf<T>::type type;
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(type.getSerializedSizeProvider(&message)());
+  return type.serialize(&message, &payload);
+}
+
+TEST(BoundedTypes, ASequenceOverItsBoundDoesNotSerialise) {
+  duo_msgs::msg::ControllerStatus status;
+  status.delta_x() = {1, 2, 3, 4};
+  status.delta_m() = {1, 2, 3, 4};
+  EXPECT_TRUE(serialises(status));
+  status.delta_m().push_back(5);
+  EXPECT_FALSE(serialises(status));
+
+  duo_msgs::msg::DuoPlan plan;
+  plan.left().resize(100000);
+  plan.right().resize(100000);
+  EXPECT_TRUE(serialises(plan));
+  plan.right().resize(100001);
+  EXPECT_FALSE(serialises(plan));
+}
+
+TEST(BoundedTypes, ASequenceOverItsBoundDoesNotDeserialise) {
+  // Written by an unbounded copy of DuoPlan (tests/services/idl/UnboundedDuoPlan.idl).
+  duo_test::msg::UnboundedDuoPlanPubSubType unbounded;
+  duo_msgs::msg::DuoPlanPubSubType bounded;
+  for (const std::size_t points : {100000u, 100001u}) {
+    duo_test::msg::UnboundedDuoPlan sent;
+    sent.left().resize(points);
+    eprosima::fastrtps::rtps::SerializedPayload_t payload(
+        unbounded.getSerializedSizeProvider(&sent)());
+    ASSERT_TRUE(unbounded.serialize(&sent, &payload));
+    duo_msgs::msg::DuoPlan received;
+    EXPECT_EQ(bounded.deserialize(&payload, &received), points <= 100000) << points;
+    EXPECT_EQ(received.left().size(), points <= 100000 ? points : 0u) << points;
+  }
+}
+
+TEST(BoundedTypes, TypesThatBoundTheirSequencesAreMarkedBounded) {
+  using duo::msgs::PubSubTypeOf;
+  static_assert(PubSubTypeOf<duo_msgs::msg::DuoPlan>::bounded);
+  static_assert(PubSubTypeOf<duo_msgs::msg::ControllerStatus>::bounded);
+  static_assert(!PubSubTypeOf<duo_msgs::msg::Stop>::bounded);  // no sequence at all
+  static_assert(!PubSubTypeOf<sensor_msgs::msg::JointState>::bounded);
+  // The payload a bounded type's readers keep: its maximum size, a plan of 2 x 100 000 points.
+  EXPECT_GT(PubSubTypeOf<duo_msgs::msg::DuoPlan>::type().m_typeSize, 2u * 100000 * 32);
 }
 
 }  // namespace
