@@ -171,6 +171,13 @@ void NodeCore::on_publisher_discovery(dds::DomainParticipant*, rtps::WriterDisco
   }
 }
 
+std::chrono::steady_clock::time_point NodeCore::leave_deadline(std::chrono::milliseconds window) {
+  std::lock_guard lock(leave_mutex_);
+  const auto now = std::chrono::steady_clock::now();
+  if (leave_deadline_ <= now) leave_deadline_ = now + window;
+  return leave_deadline_;
+}
+
 GraphSnapshot NodeCore::graph() const {
   std::lock_guard lock(graph_mutex_);
   GraphSnapshot g;

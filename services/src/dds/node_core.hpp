@@ -3,6 +3,7 @@
 
 #include <spdlog/logger.h>
 
+#include <chrono>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
@@ -36,6 +37,12 @@ class NodeCore : public eprosima::fastdds::dds::DomainParticipantListener {
                                                eprosima::fastdds::dds::TypeSupport type);
   void release_topic(eprosima::fastdds::dds::Topic* topic);
 
+  //! Until when a reliable writer being deleted now may wait for its readers' acknowledgments:
+  //! `window` from now, unless a window opened by a writer deleted just before is still open.
+  //! The writers a node deletes together (its shutdown) so share one window instead of each
+  //! waiting out its own for a reader that died.
+  std::chrono::steady_clock::time_point leave_deadline(std::chrono::milliseconds window);
+
   GraphSnapshot graph() const;
   //! Names the remote endpoints on `dds_topic` (of the other kind: readers for a writer)
   //! whose reliability differs from `reliable`: who a QoS event is about.
@@ -66,6 +73,8 @@ class NodeCore : public eprosima::fastdds::dds::DomainParticipantListener {
   eprosima::fastdds::dds::Subscriber* subscriber_{nullptr};
   std::mutex topics_mutex_;
   std::map<std::string, TopicEntry> topics_;
+  std::mutex leave_mutex_;
+  std::chrono::steady_clock::time_point leave_deadline_{};
   mutable std::mutex graph_mutex_;
   std::map<eprosima::fastrtps::rtps::GuidPrefix_t, std::string> participants_;
   std::map<eprosima::fastrtps::rtps::GUID_t, RemoteEndpoint> endpoints_;

@@ -2,6 +2,7 @@
 // events (private to the middleware, so no public header needs Fast DDS).
 #include <fastdds/rtps/common/WriteParams.h>
 
+#include <algorithm>
 #include <atomic>
 #include <fastdds/dds/core/status/StatusMask.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
@@ -51,10 +52,13 @@ class WriterEndpoint::Impl : public dds::DataWriterListener {
     // what we sent it meanwhile and asks for it again on our next heartbeat. Deleting the
     // writer now would take those samples with it (a one-shot /duo/plan writer lost 2 of 60
     // plans this way, 33 of 40 when large), so wait, bounded, until every reader has them.
-    if (qos_.reliability == QosProfile::Reliability::kReliable && wrote_ &&
-        !wait_for_acknowledgments(kLeaveTimeout)) {
-      core_->log().warn("leaving {} before every reader acknowledged it (waited {} ms): {}", topic_,
-                        kLeaveTimeout.count(), core_->describe_peers(topic_, false));
+    if (qos_.reliability == QosProfile::Reliability::kReliable && wrote_) {
+      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+          core_->leave_deadline(kLeaveTimeout) - std::chrono::steady_clock::now());
+      if (!wait_for_acknowledgments(std::max(left, std::chrono::milliseconds(0)))) {
+        core_->log().warn("leaving {} before every reader acknowledged it: {}", topic_,
+                          core_->describe_peers(topic_, false));
+      }
     }
     writer_->set_listener(nullptr);
     core_->publisher()->delete_datawriter(writer_);
