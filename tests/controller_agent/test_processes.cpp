@@ -145,6 +145,10 @@ class ControllerProcessTest : public ::testing::Test {
     }
     return p;
   }
+  void expect_neither_robot_drove() {
+    EXPECT_FALSE(views_["left"].first_nonzero().has_value()) << "the left robot drove";
+    EXPECT_FALSE(views_["right"].first_nonzero().has_value()) << "the right robot drove";
+  }
   void expect_exits_cleanly(Process& p) {
     p.signal(SIGINT);
     const auto code = p.wait(10s);
@@ -273,8 +277,7 @@ TEST_F(ControllerProcessTest, APlanTheRightRefusesDrivesNeitherRobot) {
       << views_["left"].reason();
   EXPECT_NE(views_["right"].reason().find("plan 11 refused"), std::string::npos)
       << views_["right"].reason();
-  EXPECT_FALSE(views_["left"].first_nonzero().has_value());
-  EXPECT_FALSE(views_["right"].first_nonzero().has_value());
+  expect_neither_robot_drove();
   EXPECT_FALSE(views_["left"].saw("tracking"));
   expect_exits_cleanly(*left);
   expect_exits_cleanly(*right);
@@ -300,8 +303,7 @@ TEST_F(ControllerProcessTest, APlanOnlyTheLeftReceivedDrivesNeitherRobot) {
   EXPECT_NE(views_["left"].reason().find("plan 12 not started: partner right"), std::string::npos)
       << views_["left"].reason();
   EXPECT_EQ(views_["right"].state(), "idle") << views_["right"].reason();
-  EXPECT_FALSE(views_["left"].first_nonzero().has_value());
-  EXPECT_FALSE(views_["right"].first_nonzero().has_value());
+  expect_neither_robot_drove();
   expect_exits_cleanly(*left);
   expect_exits_cleanly(*right);
   expect_exits_cleanly(*fake);
@@ -321,8 +323,7 @@ TEST_F(ControllerProcessTest, APlanTheRightReceivesAfterItsStartDrivesNeitherRob
       [&] { return views_["right"].reason().find("plan 13 refused") != std::string::npos; }, 15s))
       << views_["right"].state() << ": " << views_["right"].reason();
   EXPECT_NE(views_["right"].reason().find("past"), std::string::npos) << views_["right"].reason();
-  EXPECT_FALSE(views_["left"].first_nonzero().has_value());
-  EXPECT_FALSE(views_["right"].first_nonzero().has_value());
+  expect_neither_robot_drove();
   expect_exits_cleanly(*left);
   expect_exits_cleanly(*right);
   expect_exits_cleanly(*fake);
