@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "duo/common/input.hpp"
 #include "duo/services/time.hpp"
 
 namespace duo::controller::app {
@@ -64,7 +65,9 @@ duo_msgs::msg::ControllerStatus to_message(const AgentStatus& s, const std::stri
   m.stamp() = duo::services::now_stamp();
   m.robot(robot);
   m.state(to_string(s.state));
-  m.reason(s.reason);
+  // Cut to what the bounded type has room for (a reason may quote the partner's): a status
+  // too long to serialise would not be sent, and the partner would take us for silent.
+  m.reason(duo::input::printable(s.reason, kMaxReasonChars));
   m.controller(s.controller);
   m.plan_id(s.plan_id);
   m.plan_time(s.plan_time);

@@ -2,6 +2,7 @@
 // Conversions between the DDS messages and the controller library's types: the only place
 // duo-controller touches both.
 
+#include <cstddef>
 #include <optional>
 #include <string>
 
@@ -30,6 +31,8 @@ struct PartnerStatus {
 };
 PartnerStatus to_partner_status(const duo_msgs::msg::ControllerStatus& m);
 
+//! The longest reason a controller_status carries; a longer one is cut, with "...".
+constexpr std::size_t kMaxReasonChars = 1000;
 duo_msgs::msg::ControllerStatus to_message(const AgentStatus& s, const std::string& robot,
                                            const duo::common::LoopStats& loop);
 

@@ -89,6 +89,16 @@ TEST(ControllerMessages, StatusCarriesTheAdaptedParametersRowMajor) {
   EXPECT_TRUE(to_message(s, "left", loop).delta_x().empty());  // "model": empty
 }
 
+TEST(ControllerMessages, AReasonIsCutToWhatTheBoundedStatusHasRoomFor) {
+  AgentStatus s;
+  s.reason = std::string(5000, 'r');
+  const std::string sent = to_message(s, "left", {}).reason();
+  EXPECT_EQ(sent.size(), kMaxReasonChars + 3);
+  EXPECT_EQ(sent.substr(kMaxReasonChars), "...");
+  s.reason = "plan 7 not started";
+  EXPECT_EQ(to_message(s, "left", {}).reason(), s.reason);
+}
+
 TEST(ControllerMessages, PartnerStateIsParsedAndAnUnknownOneTakenAsStopped) {
   duo_msgs::msg::ControllerStatus m;
   m.state("holding");
