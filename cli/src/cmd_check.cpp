@@ -16,14 +16,6 @@ struct CheckArgs {
   std::string plan;
 };
 
-std::string describe(const core::Violation& v) {
-  std::string out = "check " + std::to_string(core::check_number(v.check)) + " (" +
-                    core::to_string(v.check) + ")";
-  if (v.robot) out += " " + *v.robot;
-  if (v.index >= 0) out += " [" + std::to_string(v.index) + "]";
-  return out + ": " + v.detail;
-}
-
 int run_check(const CheckArgs& args) {
   const auto log = log::get("duo");
   core::Scenario scenario;
@@ -51,7 +43,7 @@ int run_check(const CheckArgs& args) {
               scenario.name);
   }
   const core::FeasibilityReport report = core::check_plan(scenario, plan);
-  for (const auto& v : report.violations) std::cout << describe(v) << "\n";
+  for (const auto& v : report.violations) std::cout << core::describe(v) << "\n";
   std::cout << (report.feasible ? "feasible" : "infeasible") << ": " << report.violations.size()
             << " violation" << (report.violations.size() == 1 ? "" : "s") << " in "
             << plan.left.size() << " points per robot, net " << plan.net_length << " m\n";

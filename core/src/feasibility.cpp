@@ -300,4 +300,12 @@ FeasibilityReport check_plan(const Scenario& scenario, const Plan& plan) {
   return report;
 }
 
+std::string describe(const Violation& v) {
+  std::string out =
+      "check " + std::to_string(check_number(v.check)) + " (" + to_string(v.check) + ")";
+  if (v.robot) out += " " + *v.robot;
+  if (v.index >= 0) out += " [" + std::to_string(v.index) + "]";
+  return out + ": " + v.detail;
+}
+
 }  // namespace duo::core

@@ -2,6 +2,7 @@
 // The eight feasibility checks of ../shared/spec/plan.md, exactly as written.
 
 #include <array>
+#include <string>
 #include <vector>
 
 #include "duo/core/plan.hpp"
@@ -25,5 +26,8 @@ bool in_convex_hull(const Vec2& p, const std::array<Vec2, 4>& quad);
 //! inflation, with the plan's own net_length. Violations come in check order, then robot, then
 //! index. Throws std::invalid_argument unless the trajectories are equal and non-empty.
 FeasibilityReport check_plan(const Scenario& scenario, const Plan& plan);
+
+//! One line for a violation: "check 3 (separation) left [12]: <detail>".
+std::string describe(const Violation& v);
 
 }  // namespace duo::core
