@@ -31,6 +31,7 @@ double wall_seconds() {
 struct Options {
   std::string robot;
   std::optional<std::string> controller;
+  std::optional<double> net_length;
   std::string robot_description;
 };
 
@@ -40,7 +41,7 @@ std::vector<std::string> controller_names() {
   return names;
 }
 
-//! defaults <- --config file <- --robot, --controller.
+//! defaults <- --config file <- --robot, --controller, --net-length.
 ctl::AgentConfig load_config(const Options& options, const duo::app::CommonOptions& common) {
   auto config = duo::config::read_file<ctl::AgentConfig>(common.config);
   config.robot = options.robot;
@@ -48,6 +49,7 @@ ctl::AgentConfig load_config(const Options& options, const duo::app::CommonOptio
     // CLI11 checked the name against the same table.
     config.controller.kind = *duo::config::enum_from_name<ctl::ControllerKind>(*options.controller);
   }
+  if (options.net_length) config.controller.net_length = *options.net_length;
   return config;
 }
 
@@ -237,5 +239,8 @@ int main(int argc, char** argv) {
   app.add_option("--controller", options.controller,
                  duo::config::enum_names<ctl::ControllerKind>() + " (default: the config's)")
       ->check(CLI::IsMember(controller_names()));
+  app.add_option("--net-length", options.net_length,
+                 "[m] the net this robot carries, reported for the mission's preflight "
+                 "(default: the config's controller.net_length)");
   return duo::app::run(app, argc, argv, common, [&] { return run_agent(options, common, app); });
 }

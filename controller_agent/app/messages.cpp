@@ -70,6 +70,7 @@ duo_msgs::msg::ControllerStatus to_message(const AgentStatus& s, const std::stri
   m.reason(duo::input::printable(s.reason, kMaxReasonChars));
   m.controller(s.controller);
   m.plan_id(s.plan_id);
+  m.net_length(s.net_length);
   m.plan_time(s.plan_time);
   m.tracking_error(s.tracking_error);
   m.tracking_error_rms(s.tracking_error_rms);

@@ -36,6 +36,7 @@ Agent::Agent(AgentConfig config, const duo::RobotDescription& robot)
     controller_ = std::make_unique<ModelBasedController>(config_.model_based_config(robot));
   }
   status_.controller = controller_->name();
+  status_.net_length = config_.controller.net_length;
   status_.reason = "no plan yet";
 }
 

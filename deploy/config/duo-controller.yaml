@@ -11,6 +11,7 @@ controller:
   status_rate_hz: 10      # controller_status, at most rate_hz
   realtime_priority: 0    # SCHED_FIFO priority of the loop thread, 1-99; 0 = normal
   point_offset: 0.0       # [m] the model's pose point P0 ahead of the wheel axle midpoint
+  net_length: 0.0         # [m] the net this robot carries (the mission's preflight); 0 = not set
 
 tracking:                 # Eq. 19
   k1: 3.0                 # [1/s]

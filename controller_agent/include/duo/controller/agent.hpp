@@ -53,6 +53,7 @@ struct AgentStatus {
   double plan_time{0};
   double tracking_error{0}, tracking_error_rms{0}, tracking_error_max{0};
   double heading_error{0};
+  double net_length{0};  // [m] controller.net_length, reported as configured
   WheelTorques torque;
   bool saturated{false};
   std::optional<AdaptiveState> adaptive;

@@ -41,6 +41,7 @@ struct ControllerSettings {
   double status_rate_hz{10.0};
   int realtime_priority{0};  // SCHED_FIFO priority of the loop thread; 0 = normal
   double point_offset{0.0};  // the modelled pose point P0 ahead of the axle midpoint [m]
+  double net_length{0.0};    // [m] the net this robot carries; 0 = not configured
 
   template <typename Archive>
   void describe(Archive& a) {
@@ -56,6 +57,10 @@ struct ControllerSettings {
             "SCHED_FIFO priority of the loop thread, 1-99; 0 = normal scheduling");
     a.field("point_offset", point_offset, "m", Rule::in(-0.5, 0.5),
             "the model's pose point P0 ahead of the wheel axle midpoint");
+    // Only reported (controller_status): the mission's preflight warns when a plan's net
+    // differs from the one the robots carry. The tracking laws do not use it.
+    a.field("net_length", net_length, "m", Rule::in(0, 100),
+            "the net this robot carries, reported for the mission's preflight; 0 = not set");
     // The loop publishes controller_status from its cycles, so no faster than them.
     a.check(status_rate_hz <= rate_hz, "status_rate_hz", "must be at most rate_hz");
   }
