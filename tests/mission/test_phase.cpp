@@ -5,16 +5,17 @@
 #include <string_view>
 #include <utility>
 
-#include "demo/mission_monitor.hpp"
+#include "duo/mission/phase.hpp"
 
-namespace duo::cli::demo {
+namespace duo::mission {
 namespace {
 
 TEST(MissionPhase, EveryPhaseRoundTripsThroughItsString) {
   const std::pair<MissionPhase, std::string_view> expected[] = {
-      {MissionPhase::kPlanning, "planning"},   {MissionPhase::kStarting, "starting"},
-      {MissionPhase::kExecuting, "executing"}, {MissionPhase::kDone, "done"},
-      {MissionPhase::kFailed, "failed"},       {MissionPhase::kAborted, "aborted"}};
+      {MissionPhase::kPlanning, "planning"}, {MissionPhase::kPreflight, "preflight"},
+      {MissionPhase::kStarting, "starting"}, {MissionPhase::kExecuting, "executing"},
+      {MissionPhase::kDone, "done"},         {MissionPhase::kFailed, "failed"},
+      {MissionPhase::kAborted, "aborted"}};
   for (const auto& [phase, name] : expected) {
     EXPECT_EQ(to_string(phase), name);
     EXPECT_EQ(parse_mission_phase(name), phase) << name;
@@ -28,4 +29,4 @@ TEST(MissionPhase, AnUnknownStringIsRefused) {
 }
 
 }  // namespace
-}  // namespace duo::cli::demo
+}  // namespace duo::mission

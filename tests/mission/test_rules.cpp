@@ -1,11 +1,11 @@
-// The demo's mission rules: a bridge's grace, a plan's acknowledgement by its id, the wheels at
+// The mission's rules: a bridge's grace, a plan's acknowledgement by its id, the wheels at
 // zero after a stop, and the rules' own bounds.
 #include <gtest/gtest.h>
 
-#include "demo/mission_rules.hpp"
 #include "duo/common/config.hpp"
+#include "duo/mission/rules.hpp"
 
-namespace duo::cli::demo {
+namespace duo::mission {
 namespace {
 
 using controller::AgentState;
@@ -147,4 +147,4 @@ TEST(MissionRulesTest, EachFieldHasItsUnitAndRule) {
 }
 
 }  // namespace
-}  // namespace duo::cli::demo
+}  // namespace duo::mission

@@ -1,0 +1,60 @@
+#pragma once
+// report.json of cli.md: what a mission achieved, field for field. `duo demo` and
+// `duo mission run` write the same file; what only a simulator can tell (objects delivered,
+// collisions) is null where no simulator told it.
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "duo/core/plan.hpp"
+
+namespace duo::mission {
+
+struct ProcessRecord {
+  std::string name;  // "sim", "bridge-left", ...
+  int exit{-1};      // exit code, 128 + signal when killed
+  double max_rss_mb{0};
+};
+
+struct RobotTracking {
+  double rms_m{0};
+  double max_m{0};
+};
+
+struct ObjectCount {
+  int total{0};
+  int delivered{0};
+};
+
+struct Collisions {
+  int robot_robot{0};
+  int robot_obstacle{0};
+};
+
+struct MissionReport {
+  std::string scenario;
+  std::string controller;
+  bool success{false};
+  double net_length{0};
+  double duration_s{0};
+  std::optional<ObjectCount> objects;    // null: no simulator told them
+  std::optional<Collisions> collisions;  // null: no simulator told them
+  RobotTracking left, right;
+  core::PlanStatus plan_status{core::PlanStatus::kError};
+  int plan_N{0};
+  double plan_cost_total{0};
+  double planning_s{0};
+  std::vector<ProcessRecord> processes;  // the processes the command started (none for a mission)
+  // Extensions (cli.md's fields come first and keep their meaning).
+  unsigned plan_id{0};
+  std::vector<std::string> failures;  // why it is not a success
+};
+
+//! The JSON text of cli.md's report.json.
+std::string report_to_json(const MissionReport& report);
+//! Writes it to `file`. Throws std::runtime_error when it cannot.
+void save_report(const MissionReport& report, const std::filesystem::path& file);
+
+}  // namespace duo::mission

@@ -1,0 +1,63 @@
+#pragma once
+// What the mission client knows of the duo: each robot's bridge, controller and pose as last
+// heard, with when each was heard, and the simulator's objects where a simulator runs. A value
+// type, filled by the DDS adapter (cli/src/mission/monitor.cpp) and read by the rules here.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "duo/controller/agent_state.hpp"
+#include "duo/hardware_bridge/bridge_state.hpp"
+#include "duo/mission/phase.hpp"
+
+namespace duo::mission {
+
+//! One pose as the localiser (or the simulator) published it.
+struct PoseSample {
+  double stamp{0};  // the time the pose is for [s since the epoch, the publisher's clock]
+  double x{0}, y{0}, phi{0};
+};
+
+//! What one robot's bridge, controller and localiser last said. A state string is parsed once,
+//! as it arrives; one this build does not know (a newer or broken sender) leaves the state
+//! empty, so it counts as neither ready nor a fault (a deadline then names it).
+//! The `*_heard` times are this machine's steady clock [s] at reception; 0: never.
+struct RobotView {
+  std::optional<hardware_bridge::BridgeState> bridge_state;  // none yet, or not one we know
+  std::string bridge_state_text;                             // as received, for messages
+  std::string bridge_reason;
+  bool bridge_stop_engaged{false};      // a /duo/stop is in force at the bridge
+  std::vector<double> servo_current_a;  // Present Current each servo read back [A]
+  double bridge_heard{0};
+
+  std::optional<controller::AgentState> controller_state;  // none yet, or not one we know
+  std::string controller_state_text;                       // as received, for messages
+  std::string controller_reason;
+  std::string controller_law;  // "mrac" | "model"
+  unsigned plan_id{0};
+  double tracking_error{0};
+  double tracking_error_rms{0};
+  double tracking_error_max{0};
+  double net_length{0};  // [m] the net its agent is configured for; 0: not configured
+  double controller_heard{0};
+
+  std::optional<PoseSample> pose;
+  double pose_heard{0};
+  double pose_rate_hz{0};  // over the last second of poses
+};
+
+struct MonitorSnapshot {
+  RobotView left, right;
+  int objects_total{0};
+  int objects_in_net{0};
+  bool objects_seen{false};                // a simulator publishes /duo/sim/objects
+  unsigned highest_plan_id{0};             // the highest plan id heard on /duo/plan or a controller
+  std::optional<MissionProgress> mission;  // the latest /duo/mission, from whoever runs one
+  double mission_heard{0};
+  double taken{0};  // steady clock [s] when the snapshot was taken
+
+  const RobotView& robot(bool left_robot) const { return left_robot ? left : right; }
+};
+
+}  // namespace duo::mission
