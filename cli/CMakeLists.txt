@@ -1,15 +1,23 @@
 # duo, the operator's tool: one file per subcommand, over the component libraries.
-# `duo demo`'s parts (cli/src/demo/, docs/demo.md) are a library of their own so that
-# tests/demo can test them without running the whole job.
+# The mission client's DDS side (cli/src/mission/: the monitor, the runner over the DDS-free
+# duo_mission) and `duo demo`'s parts (cli/src/demo/, docs/demo.md) are libraries of their
+# own so that tests can use them without running the whole job.
+file(GLOB duo_mission_client_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/mission/*.cpp)
+add_library(duo_mission_client STATIC ${duo_mission_client_sources})
+target_include_directories(duo_mission_client PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(duo_mission_client PUBLIC duo_mission duo_common duo_core duo_services
+                                         PRIVATE Threads::Threads)
+
 file(GLOB duo_demo_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/demo/*.cpp)
 add_library(duo_demo STATIC ${duo_demo_sources})
 target_include_directories(duo_demo PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # duo_hardware_bridge and duo_controller for the state enums of bridge_status and
 # controller_status only (bridge_state.hpp, agent_state.hpp): the demo parses them as they come.
-target_link_libraries(duo_demo PUBLIC duo_common duo_core duo_services duo_planner_service
+target_link_libraries(duo_demo PUBLIC duo_mission_client duo_common duo_core duo_services duo_planner_service
                                duo_hardware_bridge duo_controller
                                PRIVATE nlohmann_json::nlohmann_json Threads::Threads)
 
 file(GLOB duo_cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_executable(duo ${duo_cli_sources})
-target_link_libraries(duo PRIVATE duo_common duo_core duo_planner duo_planner_service duo_demo)
+target_link_libraries(duo PRIVATE duo_common duo_core duo_planner duo_planner_service duo_demo
+                          duo_mission_client)

@@ -5,7 +5,9 @@
 
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <iostream>
+#include <memory>
 
 #include "duo/common/app.hpp"
 #include "duo/common/input.hpp"
@@ -15,8 +17,8 @@
 #include "duo/planner_service/remote_client.hpp"
 #include "duo/services/time.hpp"
 #include "environment.hpp"
-#include "mission.hpp"
-#include "report.hpp"
+#include "mission/monitor.hpp"
+#include "mission/runner.hpp"
 #include "stack.hpp"
 #include "trace_analysis.hpp"
 
@@ -50,14 +52,21 @@ void DemoOptions::validate() const {
 
 namespace {
 
-// What the trace says about the mission, into the report; adds why it is not a success.
+using namespace std::chrono_literals;
+using mission::MissionEnd;
+using mission::MissionPhase;
+using mission::MissionReport;
+
+// What only the simulator knows, into the report: the collisions (its summary line), where the
+// objects ended and where the robots really went (its trace: cli.md defines the demo's tracking
+// error on the simulated positions).
 void analyse_trace(const Stack& stack, const core::Scenario& scenario, const core::Plan& plan,
-                   const MissionTiming& timing, const fs::path& out, DemoReport& report) {
+                   double start_time, const fs::path& out, MissionReport& report) {
   auto log = log::get("demo");
   const auto sim = stack.sim_output().state();
   if (sim.summary) {
-    report.robot_robot = sim.summary->robot_robot;
-    report.robot_obstacle = sim.summary->robot_obstacle;
+    report.collisions =
+        duo::mission::Collisions{sim.summary->robot_robot, sim.summary->robot_obstacle};
   } else {
     report.failures.push_back("no summary line from the simulator (collisions unknown)");
   }
@@ -69,21 +78,16 @@ void analyse_trace(const Stack& stack, const core::Scenario& scenario, const cor
     return;
   }
   // Trace time t is wall time ready_wall + t; plan time is wall time - start_time.
-  const double offset = timing.start_time - sim.ready_wall;
+  const double offset = start_time - sim.ready_wall;
   const double end = report.duration_s;
   const auto l = tracking_error(trace, true, plan.left, offset, end);
   const auto r = tracking_error(trace, false, plan.right, offset, end);
   report.left = {l.rms_m, l.max_m};
   report.right = {r.rms_m, r.max_m};
-  report.objects_delivered = delivered_objects(trace.final_objects, scenario.goal_left,
-                                               scenario.goal_right, plan.net_length);
-  const auto& last = trace.samples.back();
-  const double left_off = (last.left.position() - scenario.goal_left.position()).norm();
-  const double right_off = (last.right.position() - scenario.goal_right.position()).norm();
-  if (left_off > 0.10)
-    report.failures.push_back(fmt::format("left ended {:.3f} m from its goal", left_off));
-  if (right_off > 0.10)
-    report.failures.push_back(fmt::format("right ended {:.3f} m from its goal", right_off));
+  report.objects =
+      duo::mission::ObjectCount{static_cast<int>(scenario.objects.size()),
+                                delivered_objects(trace.final_objects, scenario.goal_left,
+                                                  scenario.goal_right, plan.net_length)};
   try {
     core::PlotOptions po;
     po.title = fmt::format("{} - executed ({}), net {:.2f} m", scenario.name, report.controller,
@@ -95,29 +99,131 @@ void analyse_trace(const Stack& stack, const core::Scenario& scenario, const cor
   }
 }
 
-void judge(DemoReport& report) {
-  if (report.objects_delivered < report.objects_total) {
-    report.failures.push_back(
-        fmt::format("{} of {} objects delivered", report.objects_delivered, report.objects_total));
+// cli.md's success: every object delivered, no collision, both robots within 0.10 m of their
+// goals (the mission's own report has judged the goals and the faults).
+void judge(MissionReport& report) {
+  if (report.objects && report.objects->delivered < report.objects->total) {
+    report.failures.push_back(fmt::format("{} of {} objects delivered", report.objects->delivered,
+                                          report.objects->total));
   }
-  if (report.robot_robot > 0 || report.robot_obstacle > 0) {
+  if (report.collisions &&
+      (report.collisions->robot_robot > 0 || report.collisions->robot_obstacle > 0)) {
     report.failures.push_back(fmt::format("collisions: {} robot-robot, {} robot-obstacle",
-                                          report.robot_robot, report.robot_obstacle));
+                                          report.collisions->robot_robot,
+                                          report.collisions->robot_obstacle));
   }
   report.success = report.failures.empty();
 }
 
-int finish(Stack& stack, DemoReport& report, const fs::path& out) {
+int finish(Stack& stack, MissionReport& report, const fs::path& out) {
   report.processes = stack.records();
   save_report(report, out / "report.json");
   auto log = log::get("demo");
   if (!report.failures.empty()) log->error("not a success: {}", fmt::join(report.failures, "; "));
+  const auto objects = report.objects.value_or(duo::mission::ObjectCount{});
   std::cout << fmt::format("{}: {}, {}/{} objects delivered, tracking rms {:.3f}/{:.3f} m\n",
                            report.scenario, report.success ? "success" : "failed",
-                           report.objects_delivered, report.objects_total, report.left.rms_m,
-                           report.right.rms_m);
+                           objects.delivered, objects.total, report.left.rms_m, report.right.rms_m);
   std::cout << "report: " << (out / "report.json").string() << "\n";
   return report.success ? app::kExitOk : app::kExitFailed;
+}
+
+// 1. Plan on the planning service, as an operator's laptop would.
+core::Plan plan_on_service(Stack& stack, const core::Scenario& scenario, int domain,
+                           double timeout_s) {
+  auto log = log::get("demo");
+  core::Plan failed;
+  failed.scenario = scenario.name;
+  try {
+    stack.start_planner();
+  } catch (const std::runtime_error& e) {
+    failed.message = e.what();
+    return failed;
+  }
+  planner_service::RemoteOptions o;
+  o.domain_id = domain;
+  o.timeout = std::chrono::milliseconds(static_cast<long>(timeout_s * 1000));
+  // The service reports up to 10 times a second; one line a second (and every new stage) is
+  // enough to show it is working. Progress arrives on one DDS thread.
+  auto last = std::make_shared<std::pair<std::string, std::chrono::steady_clock::time_point>>();
+  o.on_progress = [log, last](const planner_service::RemoteProgress& p) {
+    const auto now = std::chrono::steady_clock::now();
+    if (p.stage == last->first && now - last->second < 1s) return;
+    *last = {p.stage, now};
+    log->info("planning {}: iteration {}, cost {:.1f}, {:.1f} s", p.stage, p.iteration, p.cost,
+              p.elapsed_s);
+  };
+  o.should_cancel = [] { return app::shutdown_requested(); };
+  try {
+    core::Plan p = planner_service::plan_remote(scenario, o);
+    if (app::shutdown_requested()) {
+      p.status = core::PlanStatus::kError;
+      p.message = "interrupted while planning";
+    }
+    log->info("plan {}{}: net {:.3f} m, N = {}, {:.1f} s", core::to_string(p.status),
+              p.message.empty() ? "" : " (" + p.message + ")", p.net_length, p.left.size(),
+              p.timing.total);
+    return p;
+  } catch (const planner_service::NoService& e) {
+    failed.message = e.what();
+    return failed;
+  }
+}
+
+// Waits for `ready` with a deadline, failing early on a process that ended or an interrupt;
+// returns an empty string when ready, else why not.
+std::string wait_for(Stack& stack, const mission::MissionMonitor& monitor,
+                     const std::function<bool(const mission::MonitorSnapshot&)>& ready,
+                     double timeout_s, const std::string& what) {
+  const auto deadline = std::chrono::steady_clock::now() +
+                        std::chrono::milliseconds(static_cast<long>(timeout_s * 1000));
+  for (;;) {
+    if (ready(monitor.snapshot())) return {};
+    if (auto ended = stack.first_ended()) return *ended + " while waiting for " + what;
+    if (app::shutdown_requested()) return "interrupted while waiting for " + what;
+    if (std::chrono::steady_clock::now() >= deadline) {
+      return fmt::format("timed out after {:.0f} s waiting for {}", timeout_s, what);
+    }
+    app::wait_for_shutdown(20ms);  // returns at once on SIGINT/SIGTERM
+  }
+}
+
+// 2. The simulator, then a bridge and a controller per robot on its serial lines, until every
+// bridge runs and every controller and pose is heard.
+std::string start_stack(Stack& stack, const mission::MissionMonitor& monitor,
+                        const fs::path& scenario_file, const core::Plan& plan,
+                        const DemoOptions& options) {
+  try {
+    stack.start_sim(scenario_file, plan.net_length);
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  const auto sim_ready = [&](const mission::MonitorSnapshot&) {
+    return stack.sim_output().state().ready;
+  };
+  if (auto why = wait_for(stack, monitor, sim_ready, 30, "the simulator's ready line");
+      !why.empty()) {
+    return why;
+  }
+  const auto sim = stack.sim_output().state();
+  for (const char* robot : {"left", "right"}) {
+    if (!sim.ports.count(robot)) return std::string("the simulator gave no pty for ") + robot;
+  }
+  try {
+    for (const char* robot : {"left", "right"}) {
+      stack.start_robot(robot, sim.ports.at(robot), options.controller, plan.net_length);
+    }
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  const auto stack_up = [](const mission::MonitorSnapshot& s) {
+    const auto up = [](const mission::RobotView& r) {
+      return r.bridge_state == hardware_bridge::BridgeState::kRunning && r.controller_state &&
+             r.pose;
+    };
+    return up(s.left) && up(s.right);
+  };
+  return wait_for(stack, monitor, stack_up, 30, "bridges running, controllers and poses heard");
 }
 
 }  // namespace
@@ -150,46 +256,65 @@ int run_demo(const DemoOptions& options) {
   const int domain = options.domain ? app::resolve_domain(options.domain) : claim->id();
   log->info("{}: DDS domain {}, output in {}", scenario.name, domain, out.string());
 
-  DemoReport report;
+  Stack stack(program_dir(), out, domain);
+  mission::MissionMonitor monitor(domain, "demo");
+  mission::MissionHeartbeat heartbeat(monitor);
+  heartbeat.set_scenario(scenario.name);
+  mission::MissionOptions mission_options;
+  mission_options.rules = options.rules;
+  mission_options.out = out;
+  mission::MissionRunner runner(monitor, heartbeat, mission_options);
+
+  heartbeat.announce(MissionPhase::kPlanning, "planning on the service");
+  const core::Plan plan = plan_on_service(stack, scenario, domain, options.planning_timeout_s);
+  MissionReport report;
   report.scenario = scenario.name;
   report.controller = options.controller;
-  report.objects_total = static_cast<int>(scenario.objects.size());
-
-  Stack stack(program_dir(), out, domain);
-  MissionMonitor monitor(domain);
-  Mission mission(monitor, stack, domain, scenario.name, options);
-
-  // 1. Plan on the planning service, as an operator's laptop would.
-  const core::Plan plan = mission.plan(scenario);
   report.plan_status = plan.status;
   report.plan_N = static_cast<int>(plan.left.size());
   report.plan_cost_total = plan.cost.total;
   report.planning_s = plan.timing.total;
   report.net_length = plan.net_length;
-  if (!plan.left.empty()) {
-    core::save_plan(plan, out / "plan.json");
-    try {
-      core::plot_plan(scenario, &plan, out / "plan.png");
-    } catch (const core::PlotError& e) {
-      log->warn("plan plot: {}", e.what());
-    }
-  }
+  report.objects = duo::mission::ObjectCount{static_cast<int>(scenario.objects.size()), 0};
+  if (!plan.left.empty()) core::save_plan(plan, out / "plan.json");
   if (plan.status != core::PlanStatus::kOk) {
     report.failures.push_back(fmt::format("plan {}{}", core::to_string(report.plan_status),
                                           plan.message.empty() ? "" : ": " + plan.message));
-    mission.publish_final(MissionPhase::kFailed, report.failures.back());
+    heartbeat.finish(MissionPhase::kFailed, report.failures.back());
     stack.stop(std::chrono::seconds(5));  // each, in order
     return finish(stack, report, out);
   }
 
-  // 2-4. Start the stack, publish the plan, follow it to its end or a fault.
-  const MissionOutcome outcome = mission.execute(scenario_file, plan);
-  stack.stop(std::chrono::seconds(5));  // each, in order
-  report.duration_s = outcome.duration_s;
-  for (const auto& f : outcome.failures) report.failures.push_back(f);
+  // 2. The simulated stack, as the Pis run it.
+  heartbeat.announce(MissionPhase::kStarting, "starting the simulator, bridges and controllers");
+  if (auto why = start_stack(stack, monitor, scenario_file, plan, options); !why.empty()) {
+    report.failures.push_back(why);
+    heartbeat.finish(app::shutdown_requested() ? MissionPhase::kAborted : MissionPhase::kFailed,
+                     why);
+    log->error("{}", why);
+    stack.stop(std::chrono::seconds(5));
+    return finish(stack, report, out);
+  }
 
-  // 5. What really happened, from the simulator's own record.
-  if (outcome.timing.started) analyse_trace(stack, scenario, plan, outcome.timing, out, report);
+  // 3. The same mission `duo mission run` runs: preflight, start, follow, report.
+  mission::MissionResult result = runner.run(plan, scenario);
+  report.plan_id = result.report.plan_id;
+  report.duration_s = result.report.duration_s;
+  report.left = result.report.left;
+  report.right = result.report.right;
+  for (const auto& f : result.report.failures) {
+    if (f.find("objects delivered") == std::string::npos) report.failures.push_back(f);
+  }
+  // The demo ends here: the wheels first (/duo/stop, both bridges at zero torque written), then
+  // the processes one by one (docs/demo.md, "Stop").
+  monitor.publish_stop(result.end == MissionEnd::kSucceeded ? "demo done" : "demo ending");
+  if (auto not_stopped = runner.wait_wheels_stopped(); !not_stopped.empty()) {
+    report.failures.push_back(not_stopped);
+  }
+  stack.stop(std::chrono::seconds(5));  // each, in order
+
+  // 4. What really happened, from the simulator's own record.
+  if (result.start_time > 0) analyse_trace(stack, scenario, plan, result.start_time, out, report);
   judge(report);
   return finish(stack, report, out);
 }

@@ -6,7 +6,7 @@
 #include <optional>
 #include <string>
 
-#include "mission_rules.hpp"
+#include "duo/mission/rules.hpp"
 
 namespace duo::cli::demo {
 
@@ -14,11 +14,10 @@ struct DemoOptions {
   std::string scenario{"scenarios/lab-8.yaml"};
   std::string controller{"mrac"};  // mrac | model
   std::string out{"demo-out"};
-  std::string speed{"1"};          // only real time: see docs/demo.md
-  std::optional<int> domain;       // the common --domain; else a free one
-  double planning_timeout_s{180};  // waiting for the service and its plan
-  double settle_s{5};              // after the plan's end: holding (2 s) and done
-  MissionRules rules;              // the plan's handshake, a bridge's grace, the stop
+  std::string speed{"1"};            // only real time: see docs/demo.md
+  std::optional<int> domain;         // the common --domain; else a free one
+  double planning_timeout_s{180};    // waiting for the service and its plan
+  duo::mission::MissionRules rules;  // the preflight, the plan's handshake, faults, the stop
 
   //! Throws std::invalid_argument naming the bad option.
   void validate() const;

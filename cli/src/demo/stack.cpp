@@ -42,13 +42,14 @@ void Stack::start_sim(const fs::path& scenario, double net_length) {
 }
 
 void Stack::start_robot(const std::string& robot, const std::string& port,
-                        const std::string& controller) {
+                        const std::string& controller, double net_length) {
   const int priority = robot_priority();
   start("bridge-" + robot, {(bin_dir_ / "duo-bridge").string(), "--robot", robot, "--port", port},
         {}, priority);
   start("controller-" + robot,
-        {(bin_dir_ / "duo-controller").string(), "--robot", robot, "--controller", controller}, {},
-        priority);
+        {(bin_dir_ / "duo-controller").string(), "--robot", robot, "--controller", controller,
+         "--net-length", fmt::format("{:.17g}", net_length)},
+        {}, priority);
 }
 
 int Stack::robot_priority() {
@@ -102,8 +103,8 @@ void Stack::remove_dangling_links(const fs::path& dir) {
   if (fs::is_empty(dir, ec)) fs::remove(dir, ec);
 }
 
-std::vector<ProcessRecord> Stack::records() const {
-  std::vector<ProcessRecord> out;
+std::vector<duo::mission::ProcessRecord> Stack::records() const {
+  std::vector<duo::mission::ProcessRecord> out;
   for (const auto& c : children_) {
     const auto& e = c->exit();
     out.push_back({c->name(), e ? e->code : -1, e ? e->max_rss_mb : 0.0});

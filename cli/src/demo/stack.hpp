@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "child_process.hpp"
-#include "report.hpp"
+#include "duo/mission/report.hpp"
 #include "sim_output.hpp"
 
 namespace duo::cli::demo {
@@ -28,8 +28,9 @@ class Stack {
   void start_sim(const std::filesystem::path& scenario, double net_length);
   //! A bridge on `port` and a controller agent for `robot`, each process under SCHED_FIFO
   //! kRobotPriority where the system allows it (one warning when not).
-  void start_robot(const std::string& robot, const std::string& port,
-                   const std::string& controller);
+  //! `net_length`: the net the agents report they carry (the plan's, as the simulator's).
+  void start_robot(const std::string& robot, const std::string& port, const std::string& controller,
+                   double net_length);
 
   const SimOutput& sim_output() const { return sim_output_; }
   std::filesystem::path trace_file() const { return out_dir_ / "trace.jsonl"; }
@@ -46,7 +47,7 @@ class Stack {
   //! are removed.
   void stop(std::chrono::milliseconds grace);
   //! Name, exit code and peak RSS of every process started, in start order.
-  std::vector<ProcessRecord> records() const;
+  std::vector<duo::mission::ProcessRecord> records() const;
 
  private:
   ChildProcess& start(const std::string& name, std::vector<std::string> args,
