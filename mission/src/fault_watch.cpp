@@ -3,16 +3,6 @@
 #include <fmt/format.h>
 
 namespace duo::mission {
-namespace {
-
-std::string agent_said(const RobotView& r) {
-  return fmt::format("it reports plan {}, {}{}", r.plan_id,
-                     r.controller_state_text.empty() ? "?" : r.controller_state_text,
-                     r.controller_reason.empty() ? "" : ": " + r.controller_reason);
-}
-
-}  // namespace
-
 FaultWatch::FaultWatch(const MissionRules& rules)
     : rules_(rules),
       bridges_{BridgeWatch("left", rules.bridge_grace), BridgeWatch("right", rules.bridge_grace)} {}

@@ -58,6 +58,12 @@ bool wheels_at_zero(const RobotView& view) {
                      [](double a) { return a == 0.0; });
 }
 
+std::string agent_said(const RobotView& r) {
+  return fmt::format("it reports plan {}, {}{}", r.plan_id,
+                     r.controller_state_text.empty() ? "?" : r.controller_state_text,
+                     r.controller_reason.empty() ? "" : ": " + r.controller_reason);
+}
+
 double age(double heard, double now) {
   return heard > 0 ? now - heard : std::numeric_limits<double>::infinity();
 }

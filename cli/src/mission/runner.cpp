@@ -21,6 +21,7 @@ namespace {
 
 using namespace std::chrono_literals;
 using controller::AgentState;
+using duo::mission::agent_said;
 using duo::mission::CheckLine;
 using duo::mission::has_accepted;
 using duo::mission::robot_name;
@@ -29,11 +30,6 @@ using duo::mission::wheels_at_zero;
 double wall_now() { return services::to_seconds(services::now_stamp()); }
 
 std::string shown(const std::string& received) { return received.empty() ? "?" : received; }
-
-std::string agent_said(const RobotView& r) {
-  return fmt::format("it reports plan {}, {}{}", r.plan_id, shown(r.controller_state_text),
-                     r.controller_reason.empty() ? "" : ": " + r.controller_reason);
-}
 
 // An object counts as delivered when, at the end, its centre lies within net_length of the
 // midpoint of the two goal positions (cli.md).
@@ -188,7 +184,7 @@ MissionResult MissionRunner::run(const core::Plan& plan,
     log->warn("the stop stays engaged: `duo stop --release` once the robots are safe");
   }
   // 4. Report, from what the robots published.
-  report(plan, scenario, result, end_time);
+  report(plan, scenario, result, end_time, why.empty());
   result.end = result.report.success ? MissionEnd::kSucceeded : MissionEnd::kFailed;
   if (why.empty()) {
     heartbeat_.finish(result.report.success ? MissionPhase::kDone : MissionPhase::kFailed,
@@ -306,7 +302,7 @@ std::string MissionRunner::wait_wheels_stopped() {
 }
 
 void MissionRunner::report(const core::Plan& plan, const std::optional<core::Scenario>& scenario,
-                           MissionResult& result, double end_time) {
+                           MissionResult& result, double end_time, bool completed) {
   auto log = log::get("mission");
   MissionReport& r = result.report;
   const double until = end_time - result.start_time;
@@ -319,7 +315,7 @@ void MissionRunner::report(const core::Plan& plan, const std::optional<core::Sce
   const MonitorSnapshot s = monitor_.snapshot();
   if (s.objects_seen) {
     r.objects = duo::mission::ObjectCount{s.objects_total, delivered(monitor_.objects(), plan)};
-    if (r.objects->delivered < r.objects->total) {
+    if (completed && r.objects->delivered < r.objects->total) {
       r.failures.push_back(
           fmt::format("{} of {} objects delivered", r.objects->delivered, r.objects->total));
     }
@@ -333,7 +329,7 @@ void MissionRunner::report(const core::Plan& plan, const std::optional<core::Sce
     }
     const auto& last = track.driven.back();
     const double off = std::hypot(last.x - goal.x, last.y - goal.y);
-    if (off > 0.10) {
+    if (completed && off > 0.10) {
       r.failures.push_back(
           fmt::format("{} ended {:.3f} m from its goal", robot_name(is_left), off));
     }

@@ -90,8 +90,10 @@ class MissionRunner {
   //! Follows it to its end plus the settling time; returns why it ended early, or "".
   std::string follow(const core::Plan& plan, unsigned plan_id, double start_time,
                      MissionResult& result);
+  //! report.json's numbers and the plots; `completed`: the plan ran to its end, so the goals
+  //! and the objects are judged (after a fault its reason says enough).
   void report(const core::Plan& plan, const std::optional<core::Scenario>& scenario,
-              MissionResult& result, double end_time);
+              MissionResult& result, double end_time, bool completed);
   void print_progress(const MonitorSnapshot& s, double elapsed, double duration);
 
   MissionMonitor& monitor_;

@@ -106,6 +106,9 @@ double age(double heard, double now);
 //! second, or a clock behind). So ids also grow across restarts of every program.
 unsigned next_plan_id(double now_wall, unsigned highest_heard);
 
+//! What an agent last said, for a message naming it: "it reports plan 7, stopped: <why>".
+std::string agent_said(const RobotView& view);
+
 //! "left" / "right".
 inline const char* robot_name(bool left) { return left ? "left" : "right"; }
 
