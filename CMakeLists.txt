@@ -45,7 +45,7 @@ endif()
 
 # Components, bottom up. Each is a library with no DDS in it plus a thin program.
 foreach(component IN ITEMS idl common services core hardware_bridge controller_agent
-                           planner_service sim cli)
+                           planner_service sim mission cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
     add_subdirectory(${component})
   endif()
