@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "dds/node_core.hpp"
+#include "dds/raw_type_support.hpp"
 
 namespace duo::services {
 namespace {
@@ -81,6 +82,28 @@ std::shared_ptr<ReaderEndpoint> Node::make_reader(const std::string& dds_topic,
                                                   const QosProfile& qos,
                                                   ReaderEndpoint::SampleHandler handler) {
   return std::make_shared<ReaderEndpoint>(core_, dds_topic, type, qos, std::move(handler));
+}
+
+std::shared_ptr<RawSubscription> Node::create_raw_subscription(const std::string& topic,
+                                                               const std::string& dds_type,
+                                                               const QosProfile& qos,
+                                                               RawSubscription::Callback callback) {
+  const std::string ros = resolve(topic);
+  std::shared_ptr<NodeCore> core;
+  {
+    std::lock_guard lock(raw_mutex_);
+    if (!raw_core_) {
+      NodeOptions options = core_->options();
+      options.name += "_raw";
+      raw_core_ = std::make_shared<NodeCore>(options);
+    }
+    core = raw_core_;
+  }
+  auto sub =
+      std::shared_ptr<RawSubscription>(new RawSubscription(ros, dds_type, std::move(callback)));
+  sub->attach(std::make_shared<ReaderEndpoint>(core, topic_to_dds(ros), raw_type_support(dds_type),
+                                               qos, sub->sample_handler()));
+  return sub;
 }
 
 const char* to_string(CallError e) {

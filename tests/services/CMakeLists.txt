@@ -63,3 +63,7 @@ duo_add_test(NAME services_messages_test SOURCES test_message_roundtrip.cpp
              ${unbounded_gen}/UnboundedDuoPlan.cxx ${unbounded_gen}/UnboundedDuoPlanPubSubTypes.cxx
              LIBS duo_services tetherduo::msgs_typesupport duo_test_support)
 target_include_directories(services_messages_test SYSTEM PRIVATE ${unbounded_gen})
+
+# Raw (generic) subscriptions: the bytes as on the wire, beside a typed reader of the type.
+duo_add_test(NAME services_raw_test SOURCES test_raw_subscription.cpp
+             LIBS duo_services tetherduo::msgs_typesupport duo_test_support)

@@ -75,8 +75,10 @@ class ReaderEndpoint::Impl : public dds::DataReaderListener {
       ++taken;
       if (!info.valid_data) continue;
       try {
+        const std::int64_t source_ns =
+            info.source_timestamp == rtps::c_RTPSTimeInvalid ? 0 : info.source_timestamp.to_ns();
         handler_(sample_, SampleMeta{to_sample_id(info.sample_identity),
-                                     to_sample_id(info.related_sample_identity)});
+                                     to_sample_id(info.related_sample_identity), source_ns});
       } catch (const std::exception& e) {
         // No exception may escape into the DDS thread.
         core_->log().error("handler of {} threw: {}", topic_, e.what());

@@ -48,6 +48,8 @@ class WriterEndpoint {
 struct SampleMeta {
   SampleId identity;  // the sample's own
   SampleId related;   // its related_sample_identity (request/reply)
+  //! The writer's timestamp of it (DDS source timestamp) [ns since the Unix epoch]; 0: none.
+  std::int64_t source_time_ns{0};
 };
 
 class ReaderEndpoint {

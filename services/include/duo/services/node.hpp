@@ -3,12 +3,14 @@
 // other participants (and `duo node list`) see who it is, and the factory of its endpoints.
 
 #include <memory>
+#include <mutex>
 #include <string>
 
 #include "duo/msgs/all.hpp"
 #include "duo/services/graph.hpp"
 #include "duo/services/publisher.hpp"
 #include "duo/services/qos.hpp"
+#include "duo/services/raw_subscription.hpp"
 #include "duo/services/service.hpp"
 #include "duo/services/subscription.hpp"
 #include "duo/services/type_support.hpp"
@@ -61,6 +63,16 @@ class Node {
     return sub;
   }
 
+  //! A raw subscription (raw_subscription.hpp) on `topic`, whose type is `dds_type` (a DDS
+  //! type name, as GraphEndpoint::type). Its readers live on a second participant of this node,
+  //! "<name>_raw", created with the first of them: one participant cannot hold a raw and a
+  //! typed type support under the same type name, and this node may have typed endpoints of
+  //! that type. Throws std::runtime_error when DDS refuses the reader.
+  std::shared_ptr<RawSubscription> create_raw_subscription(const std::string& topic,
+                                                           const std::string& dds_type,
+                                                           const QosProfile& qos,
+                                                           RawSubscription::Callback callback);
+
   template <typename Req, typename Rep>
   std::shared_ptr<ServiceServer<Req, Rep>> create_service(
       const std::string& service, typename ServiceServer<Req, Rep>::Handler handler) {
@@ -97,6 +109,8 @@ class Node {
                                               ReaderEndpoint::SampleHandler handler);
 
   std::shared_ptr<NodeCore> core_;
+  std::mutex raw_mutex_;
+  std::shared_ptr<NodeCore> raw_core_;  // the raw readers' participant, made on first use
 };
 
 }  // namespace duo::services

@@ -23,6 +23,10 @@ class Publisher {
   bool wait_for_subscribers(std::size_t n, std::chrono::milliseconds timeout) const {
     return endpoint_->matches().wait_for(n, timeout);
   }
+  //! Blocks until every reliable reader has acknowledged what was published (or the timeout).
+  bool wait_for_acknowledgments(std::chrono::milliseconds timeout) {
+    return endpoint_->wait_for_acknowledgments(timeout);
+  }
 
  private:
   std::string topic_;
