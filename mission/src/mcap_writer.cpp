@@ -100,6 +100,7 @@ void McapWriter::emit(const std::vector<std::uint8_t>& bytes) {
   errno = 0;
   if (std::fwrite(bytes.data(), 1, bytes.size(), file_) != bytes.size()) fail("cannot write");
   position_ += bytes.size();
+  if (!data_ended_) data_crc_ = crc32(bytes, data_crc_);
 }
 
 void McapWriter::open(const std::filesystem::path& path, const std::string& profile) {
@@ -108,6 +109,8 @@ void McapWriter::open(const std::filesystem::path& path, const std::string& prof
   schemas_.clear();
   channels_.clear();
   message_count_ = first_log_time_ = last_log_time_ = position_ = 0;
+  data_crc_ = 0;
+  data_ended_ = false;
   errno = 0;
   file_ = std::fopen(path.c_str(), "wb");
   if (file_ == nullptr) fail("cannot open for writing");
@@ -176,8 +179,10 @@ void McapWriter::write(std::uint16_t channel, std::uint64_t log_time_ns,
 
 void McapWriter::close() {
   if (file_ == nullptr) return;
-  // Data End: its data-section CRC is optional (0: not computed).
-  emit(Record().u32(0).finish(kDataEnd));
+  // Data End, with the CRC of everything before it (the opening magic and Header included, as
+  // the MCAP reference writers compute it).
+  data_ended_ = true;
+  emit(Record().u32(data_crc_).finish(kDataEnd));
 
   // The summary: every schema and channel again (a reader finds them without scanning), the
   // statistics, then one Summary Offset per group of records. Its CRC covers it all and the

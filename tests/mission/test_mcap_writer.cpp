@@ -130,7 +130,10 @@ TEST_F(McapWriterTest, WritesMagicHeaderRecordsSummaryAndFooter) {
   Reader m_2{bytes, recs[4].content + 2};
   EXPECT_EQ(m_2.uint(4), 1U);  // the channel's next sequence number
 
-  EXPECT_EQ(recs[5].length, 4U);  // Data End: its CRC
+  // Data End: the CRC of everything before it, from the opening magic on.
+  ASSERT_EQ(recs[5].length, 4U);
+  EXPECT_EQ(Reader{bytes, recs[5].content}.uint(4),
+            duo::mission::crc32(std::span<const std::uint8_t>(bytes.data(), recs[5].start)));
 
   Reader st{bytes, recs[8].content};
   EXPECT_EQ(st.uint(8), 2U);     // messages

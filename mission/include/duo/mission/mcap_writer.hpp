@@ -1,11 +1,11 @@
 #pragma once
 // A small MCAP writer (https://mcap.dev/spec, major version 0): what rosbag2 and Foxglove
 // Studio read. Debian has no MCAP library, so this writes the few records a recording needs:
-// magic, Header, Schema, Channel and Message records, Data End, then a summary section (the
-// schemas and channels again, and Statistics) with its Summary Offsets, the Footer (with the
-// summary's CRC-32) and the closing magic. Unchunked and uncompressed; no message indexes, so
-// a reader scans the file (every MCAP reader can). Not thread-safe: one writer per thread, or
-// a lock around it (TopicRecorder holds one).
+// magic, Header, Schema, Channel and Message records, Data End (with the data's CRC-32), then a
+// summary section (the schemas and channels again, and Statistics) with its Summary Offsets, the
+// Footer (with the summary's CRC-32) and the closing magic. Unchunked and uncompressed; no message
+// indexes, so a reader scans the file (every MCAP reader can). Not thread-safe: one writer per
+// thread, or a lock around it (TopicRecorder holds one).
 
 #include <cstdint>
 #include <cstdio>
@@ -91,6 +91,8 @@ class McapWriter {
   std::uint64_t message_count_{0};
   std::uint64_t first_log_time_{0}, last_log_time_{0};
   std::uint64_t position_{0};  // bytes written so far
+  std::uint32_t data_crc_{0};  // of the bytes written before Data End
+  bool data_ended_{false};
 };
 
 }  // namespace duo::mission
