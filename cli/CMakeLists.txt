@@ -10,6 +10,13 @@ target_link_libraries(duo_demo PUBLIC duo_common duo_core duo_services duo_plann
                                duo_hardware_bridge duo_controller
                                PRIVATE nlohmann_json::nlohmann_json Threads::Threads)
 
+# The topic recorder (cli/src/record/): `duo record`'s and `duo mission run`'s recordings.
+file(GLOB duo_record_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/record/*.cpp)
+add_library(duo_record STATIC ${duo_record_sources})
+target_include_directories(duo_record PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(duo_record PUBLIC duo_mission duo_services)
+
 file(GLOB duo_cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_executable(duo ${duo_cli_sources})
-target_link_libraries(duo PRIVATE duo_common duo_core duo_planner duo_planner_service duo_demo)
+target_link_libraries(duo PRIVATE duo_common duo_core duo_planner duo_planner_service duo_demo
+                          duo_record)

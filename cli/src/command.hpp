@@ -25,6 +25,7 @@ Command add_check_command(CLI::App& duo, const app::CommonOptions& common);
 Command add_demo_command(CLI::App& duo, const app::CommonOptions& common);
 Command add_plan_command(CLI::App& duo, const app::CommonOptions& common);
 Command add_plot_command(CLI::App& duo, const app::CommonOptions& common);
+Command add_record_command(CLI::App& duo, const app::CommonOptions& common);
 
 Command add_service_command(CLI::App& duo, const app::CommonOptions& common);
 
