@@ -132,8 +132,9 @@ TEST_F(McapWriterTest, WritesMagicHeaderRecordsSummaryAndFooter) {
 
   // Data End: the CRC of everything before it, from the opening magic on.
   ASSERT_EQ(recs[5].length, 4U);
-  EXPECT_EQ(Reader{bytes, recs[5].content}.uint(4),
-            duo::mission::crc32(std::span<const std::uint8_t>(bytes.data(), recs[5].start)));
+  Reader data_end{bytes, recs[5].content};
+  const std::span<const std::uint8_t> data_section(bytes.data(), recs[5].start);
+  EXPECT_EQ(data_end.uint(4), duo::mission::crc32(data_section));
 
   Reader st{bytes, recs[8].content};
   EXPECT_EQ(st.uint(8), 2U);     // messages
