@@ -11,7 +11,8 @@ add_library(duo_common
   src/app.cpp
   src/input.cpp
   src/rate_loop.cpp
-  src/domain_lock.cpp)
+  src/domain_lock.cpp
+  src/stop_latch.cpp)
 target_include_directories(duo_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # Eigen (headers only) for config/eigen.hpp, the Eigen vector fields of the components' configs.
 target_link_libraries(duo_common PUBLIC spdlog::spdlog yaml-cpp CLI11::CLI11 Threads::Threads
