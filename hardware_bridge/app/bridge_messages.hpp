@@ -2,6 +2,7 @@
 // The bridge's samples and status as the messages of topics.md.
 
 #include "duo/common/rate_loop.hpp"
+#include "duo/common/stop_latch.hpp"
 #include "duo/hardware_bridge/bridge.hpp"
 #include "duo/msgs/all.hpp"
 
@@ -18,5 +19,9 @@ nav_msgs::msg::Odometry to_odometry(const BridgeSample& sample, const BridgeConf
 duo_msgs::msg::BridgeStatus to_bridge_status(const BridgeStatusSnapshot& status,
                                              const duo::common::LoopStats& loop,
                                              const Bridge& bridge);
+
+//! duo_msgs/Stop <-> the latch's command (the stamp as nanoseconds since the epoch).
+duo::common::StopCommand to_stop_command(const duo_msgs::msg::Stop& m);
+duo_msgs::msg::Stop to_stop_message(const duo::common::StopCommand& c);
 
 }  // namespace duo::hardware_bridge::app

@@ -1,9 +1,11 @@
 // duo-bridge: one robot's two wheels on DDS. Subscribes /duo/<robot>/wheel_torque and
-// /duo/stop; publishes joint_states (500 Hz), odom (100 Hz) and bridge_status (10 Hz).
+// /duo/stop; publishes joint_states (500 Hz), odom (100 Hz), bridge_status (10 Hz, and at
+// once when the stop engages or releases) and, on /duo/stop, the relay of its latched stop.
 // Everything that is not DDS lives in tetherduo::hardware_bridge (see docs/hardware_bridge.md).
 
 #include <atomic>
 #include <cmath>
+#include <mutex>
 #include <optional>
 #include <thread>
 
@@ -74,21 +76,28 @@ struct Publishers {
   std::shared_ptr<duo::services::Publisher<sensor_msgs::msg::JointState>> joints;
   std::shared_ptr<duo::services::Publisher<nav_msgs::msg::Odometry>> odom;
   std::shared_ptr<duo::services::Publisher<duo_msgs::msg::BridgeStatus>> status;
+  //! Transient local, keep last 1: the bridge's last word on the stop, for newcomers.
+  std::shared_ptr<duo::services::Publisher<duo_msgs::msg::Stop>> stop_relay;
 };
 
 Publishers advertise(duo::services::Node& node) {
   return {
       node.create_publisher<sensor_msgs::msg::JointState>("joint_states", QosProfile::sensor()),
       node.create_publisher<nav_msgs::msg::Odometry>("odom", QosProfile::sensor()),
-      node.create_publisher<duo_msgs::msg::BridgeStatus>("bridge_status", QosProfile::reliable())};
+      node.create_publisher<duo_msgs::msg::BridgeStatus>("bridge_status", QosProfile::reliable()),
+      node.create_publisher<duo_msgs::msg::Stop>("/duo/stop", QosProfile::latched(1))};
 }
 
 struct Subscriptions {
   std::shared_ptr<duo::services::Subscription<duo_msgs::msg::WheelTorque>> torque;
+  //! Two readers on /duo/stop feeding the one latch (docs/control.md, "The latched stop"): a
+  //! volatile one, which matches every writer (`ros2 topic pub` too), and a transient-local
+  //! one, which at start receives the last word of every live holder and of `duo stop`.
   std::shared_ptr<duo::services::Subscription<duo_msgs::msg::Stop>> stop;
+  std::shared_ptr<duo::services::Subscription<duo_msgs::msg::Stop>> stop_latched;
 };
 
-Subscriptions subscribe(duo::services::Node& node, hb::Bridge& bridge) {
+Subscriptions subscribe(duo::services::Node& node, hb::Bridge& bridge, const Publishers& pub) {
   auto refused = std::make_shared<std::atomic<std::uint64_t>>(0);
   auto on_torque = [&bridge, refused](const duo_msgs::msg::WheelTorque& m) {
     if (!bridge.command(m.left(), m.right(), std::chrono::steady_clock::now()) &&
@@ -97,13 +106,20 @@ Subscriptions subscribe(duo::services::Node& node, hb::Bridge& bridge) {
                                     m.seq(), m.left(), m.right());
     }
   };
-  auto on_stop = [&bridge](const duo_msgs::msg::Stop& m) {
-    bridge.stop(m.engage(), m.who(), m.why());
+  // One lock over apply-and-relay: two readers' callbacks never publish relays out of order.
+  auto relay_mutex = std::make_shared<std::mutex>();
+  auto on_stop = [&bridge, &pub, relay_mutex](const duo_msgs::msg::Stop& m) {
+    std::lock_guard lock(*relay_mutex);
+    if (!bridge.stop(hb::app::to_stop_command(m))) return;
+    if (const auto relay = bridge.stop_relay()) {
+      pub.stop_relay->publish(hb::app::to_stop_message(*relay));
+    }
   };
-  return {node.create_subscription<duo_msgs::msg::WheelTorque>("wheel_torque",
-                                                               QosProfile::reliable(), on_torque),
-          node.create_subscription<duo_msgs::msg::Stop>("/duo/stop", QosProfile::reliable(10),
-                                                        on_stop)};
+  return {
+      node.create_subscription<duo_msgs::msg::WheelTorque>("wheel_torque", QosProfile::reliable(),
+                                                           on_torque),
+      node.create_subscription<duo_msgs::msg::Stop>("/duo/stop", QosProfile::reliable(10), on_stop),
+      node.create_subscription<duo_msgs::msg::Stop>("/duo/stop", QosProfile::latched(10), on_stop)};
 }
 
 std::chrono::nanoseconds cycle_period(const hb::BridgeConfig& config) {
@@ -126,12 +142,15 @@ std::thread start_cycle(hb::Bridge& bridge, duo::common::RateLoop& loop, hb::app
     const auto status_every =
         std::max<long>(1, std::lround(config.cycle_rate / config.status_rate));
     long n = 0;
+    bool stop_shown = false;  // stop_engaged in the last status published
     loop.run([&](auto now) {
       try {
         hb::app::OutboxItem item;
         item.sample = bridge.step(now);
         item.odometry = item.sample && n % odom_every == 0;
-        if (n % status_every == 0) {
+        // A stop engaged or released is told at once, not at the next 10 Hz status.
+        if (n % status_every == 0 || bridge.stop_applied() != stop_shown) {
+          stop_shown = bridge.stop_applied();
           item.status = bridge.status();
           item.loop = loop.stats();
         }
@@ -178,7 +197,7 @@ int run_bridge(const Options& o, const Setup& s) {
                            duo::app::resolve_domain(o.common.domain));
   const Publishers pub = advertise(node);
   hb::Bridge bridge(s.config, s.robot);
-  const Subscriptions subs = subscribe(node, bridge);
+  const Subscriptions subs = subscribe(node, bridge, pub);
   duo::common::RateLoop loop(cycle_period(s.config));
   hb::app::Outbox outbox;
   std::thread cycle = start_cycle(bridge, loop, outbox);

@@ -29,7 +29,8 @@ Bridge::Bridge(BridgeConfig config, const RobotDescription& robot)
     : config_(checked(std::move(config))),
       driver_config_(hardware_bridge::driver_config(config_, robot)),
       backoff_(seconds(config_.reconnect_backoff_min)),
-      odometry_(odometry_config(robot)) {}
+      odometry_(odometry_config(robot)),
+      stop_latch_(config_.robot, "bridge-" + config_.robot) {}
 
 Bridge::~Bridge() { shutdown(); }
 
@@ -43,14 +44,21 @@ bool Bridge::command(double left, double right, Clock::time_point received) {
   return true;
 }
 
-void Bridge::stop(bool engage, const std::string& who, const std::string& why) {
+bool Bridge::stop(const duo::common::StopCommand& command) {
   std::lock_guard lock(command_mutex_);
-  if (engage && !stop_engaged_) {
-    logger()->warn("stop engaged by '{}': {} (wheels at zero until cleared)", who, why);
-  } else if (!engage && stop_engaged_) {
-    logger()->info("stop cleared by '{}': {}", who, why);
+  if (!stop_latch_.apply(command)) return false;
+  const auto from = duo::common::origin(command);
+  if (stop_latch_.engaged()) {
+    logger()->warn("stop engaged by '{}': {} (wheels at zero until released)", from.who, from.why);
+  } else {
+    logger()->info("stop released by '{}': {}", from.who, from.why);
   }
-  stop_engaged_ = engage;
+  return true;
+}
+
+std::optional<duo::common::StopCommand> Bridge::stop_relay() const {
+  std::lock_guard lock(command_mutex_);
+  return stop_latch_.relay();
 }
 
 void Bridge::set_state(BridgeState state, const std::string& reason) {
@@ -182,6 +190,12 @@ void Bridge::check_health(Clock::time_point now) {
 }
 
 std::optional<BridgeSample> Bridge::step(Clock::time_point now) {
+  std::string stop_reason;
+  {
+    std::lock_guard lock(command_mutex_);
+    status_.stop_engaged = stop_latch_.engaged();
+    if (status_.stop_engaged) stop_reason = stop_latch_.reason();
+  }
   if (!initialized_) {
     if (now < next_attempt_) return std::nullopt;
     try_connect(now);
@@ -189,10 +203,9 @@ std::optional<BridgeSample> Bridge::step(Clock::time_point now) {
   }
 
   double left = 0, right = 0;
-  bool stopped;
+  const bool stopped = status_.stop_engaged;
   {
     std::lock_guard lock(command_mutex_);
-    stopped = stop_engaged_;
     const bool fresh = command_time_ && now - *command_time_ <= seconds(config_.command_timeout);
     if (fresh) {
       left = left_;
@@ -204,11 +217,9 @@ std::optional<BridgeSample> Bridge::step(Clock::time_point now) {
                      std::lround(config_.command_timeout * 1000));
     }
   }
-  status_.stop_engaged = stopped;
   if (stopped || status_.state == BridgeState::kFault) left = right = 0;
   if (status_.state != BridgeState::kFault) {
-    set_state(stopped ? BridgeState::kStopped : BridgeState::kRunning,
-              stopped ? "a /duo/stop is engaged" : "");
+    set_state(stopped ? BridgeState::kStopped : BridgeState::kRunning, stopped ? stop_reason : "");
   }
 
   try {
@@ -280,8 +291,6 @@ BridgeStatusSnapshot Bridge::status() const {
     const auto c = bus_->counters();
     s.counters.bus_errors += c.timeouts + c.crc_errors;
   }
-  std::lock_guard lock(command_mutex_);
-  s.stop_engaged = stop_engaged_;
   return s;
 }
 

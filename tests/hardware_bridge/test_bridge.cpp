@@ -52,6 +52,11 @@ std::vector<std::pair<std::chrono::nanoseconds, std::int16_t>> goal_currents(con
   return out;
 }
 
+duo::common::StopCommand stop_command(std::int64_t stamp, bool engage, std::string who,
+                                      std::string why, std::string robot = "") {
+  return {stamp, std::move(who), std::move(why), engage, std::move(robot)};
+}
+
 TEST(Bridge, NoTorqueCommandMeansZeroCurrentWithin60ms) {
   EmulatedBusOptions options;
   options.realtime_priority = 45;  // stamp arrivals promptly, as a servo would see them
@@ -101,7 +106,7 @@ TEST(Bridge, AStopZeroesTheWheelsUntilCleared) {
         return emulator.servo(1).table_value(x::kGoalCurrent, 2) > 0;
       },
       3s));
-  bridge.stop(true, "operator", "test");
+  ASSERT_TRUE(bridge.stop(stop_command(100, true, "operator", "test")));
   EXPECT_TRUE(wait_until(
       [&] {
         keep_commanding();
@@ -110,7 +115,7 @@ TEST(Bridge, AStopZeroesTheWheelsUntilCleared) {
       },
       1s));
   EXPECT_TRUE(runner.status().stop_engaged);
-  bridge.stop(false, "operator", "test over");
+  ASSERT_TRUE(bridge.stop(stop_command(200, false, "operator", "test over")));
   EXPECT_TRUE(wait_until(
       [&] {
         keep_commanding();
@@ -118,6 +123,71 @@ TEST(Bridge, AStopZeroesTheWheelsUntilCleared) {
       },
       1s));
   EXPECT_EQ(runner.status().state, BridgeState::kRunning);
+}
+
+// The latched stop (docs/control.md): the newest command addressed to this robot decides; a
+// change is relayed as "bridge-<robot>" with the original stamp and reported on the status with
+// the original sender's reason.
+TEST(Bridge, TheLatchedStopIsAddressedRelayedAndShownOnTheStatus) {
+  EmulatedBus emulator;
+  Bridge bridge(config_for(emulator));  // robot "left"
+  test::BridgeRunner runner(bridge);
+  auto keep_commanding = [&] {
+    bridge.command(0.3, 0.3, Clock::now());
+    return true;
+  };
+  ASSERT_TRUE(wait_until(
+      [&] { return keep_commanding() && emulator.servo(1).table_value(x::kGoalCurrent, 2) > 0; },
+      3s));
+  EXPECT_FALSE(bridge.stop_relay());
+  EXPECT_FALSE(bridge.stop(stop_command(100, true, "operator", "for right only", "right")));
+  EXPECT_TRUE(bridge.stop(stop_command(100, true, "operator", "check the net", "left")));
+  const auto relay = bridge.stop_relay();
+  ASSERT_TRUE(relay);
+  EXPECT_EQ(relay->stamp_ns, 100);
+  EXPECT_TRUE(relay->engage);
+  EXPECT_EQ(relay->who, "bridge-left");
+  EXPECT_EQ(relay->robot, "left");
+  EXPECT_EQ(relay->why, "relay of operator: check the net");
+  EXPECT_FALSE(bridge.stop(*relay));  // its own relay, heard back
+  EXPECT_TRUE(wait_until(
+      [&] {
+        keep_commanding();
+        const auto s = runner.status();
+        return emulator.servo(1).table_value(x::kGoalCurrent, 2) == 0 &&
+               s.state == BridgeState::kStopped && s.stop_engaged;
+      },
+      1s));
+  EXPECT_EQ(runner.status().reason, "stop from operator: check the net");
+  // Released; the stop's relay from the controller arriving late changes nothing.
+  EXPECT_TRUE(bridge.stop(stop_command(200, false, "operator", "carry on")));
+  EXPECT_FALSE(
+      bridge.stop(stop_command(100, true, "controller-left", "relay of operator: x", "left")));
+  EXPECT_TRUE(wait_until(
+      [&] {
+        keep_commanding();
+        const auto s = runner.status();
+        return emulator.servo(1).table_value(x::kGoalCurrent, 2) > 0 &&
+               s.state == BridgeState::kRunning && !s.stop_engaged;
+      },
+      1s));
+  EXPECT_EQ(bridge.stop_relay()->stamp_ns, 200);
+  EXPECT_FALSE(bridge.stop_relay()->engage);
+}
+
+// A stop engaged before the wheels are even found holds them at zero from the first cycle.
+TEST(Bridge, AStopEngagedBeforeTheWheelsAnswerHoldsFromTheFirstCycle) {
+  EmulatedBus emulator;
+  Bridge bridge(config_for(emulator));
+  ASSERT_TRUE(bridge.stop(stop_command(100, true, "operator", "not yet")));
+  bridge.command(0.3, 0.3, Clock::now());
+  test::BridgeRunner runner(bridge);
+  ASSERT_TRUE(wait_until([&] { return runner.status().state == BridgeState::kStopped; }, 3s));
+  for (int i = 0; i < 20; ++i) {
+    bridge.command(0.3, 0.3, Clock::now());
+    EXPECT_EQ(emulator.servo(1).table_value(x::kGoalCurrent, 2), 0);
+  }
+  EXPECT_TRUE(runner.status().stop_engaged);
 }
 
 TEST(Bridge, RefusesNonFiniteCommands) {

@@ -3,7 +3,8 @@
 //
 // Lifecycle, per step(now) on the loop thread:
 //   disconnected -> (open the port, initialise the wheels) -> running | stopped
-//   running: zero current when no fresh command for command_timeout or a stop is engaged;
+//   running: zero current when no fresh command for command_timeout or a stop is engaged
+//            (the latched /duo/stop of docs/control.md: engaged until a newer release);
 //            Hardware Error Status / Bus Watchdog / voltage / temperature every health_period;
 //            a servo in hardware error is rebooted and re-initialised (up to max_reboots);
 //   any serial failure -> disconnected, retried with exponential backoff; never exits.
@@ -17,6 +18,7 @@
 #include <optional>
 #include <string>
 
+#include "duo/common/stop_latch.hpp"
 #include "duo/hardware_bridge/bridge_config.hpp"
 #include "duo/hardware_bridge/bridge_state.hpp"
 #include "duo/hardware_bridge/dynamixel_bus.hpp"
@@ -67,8 +69,15 @@ class Bridge {
   //! A torque command [N·m, + forward] received at `received`. Non-finite values are refused
   //! (returns false) and do not refresh the command.
   bool command(double left, double right, Clock::time_point received);
-  //! Engages (until cleared) or clears a stop.
-  void stop(bool engage, const std::string& who, const std::string& why);
+  //! A /duo/stop command, applied to the bridge's latch (robot config.robot, relaying as
+  //! "bridge-<robot>"). True when it engaged or released the stop: the caller then publishes
+  //! stop_relay(). The next step() writes zero current.
+  bool stop(const duo::common::StopCommand& command);
+  //! The relay of the command that decided the stop's state (none before the first).
+  std::optional<duo::common::StopCommand> stop_relay() const;
+  //! Whether the last step() ran with the stop engaged (status().stop_engaged; loop thread):
+  //! the program publishes bridge_status at once when it changes.
+  bool stop_applied() const { return status_.stop_engaged; }
 
   //! One cycle. The sample when the wheels answered.
   std::optional<BridgeSample> step(Clock::time_point now);
@@ -108,7 +117,7 @@ class Bridge {
   double left_{0}, right_{0};
   std::optional<Clock::time_point> command_time_;
   bool command_fresh_{false};
-  bool stop_engaged_{false};
+  duo::common::StopLatch stop_latch_;
 
   BridgeStatusSnapshot status_;
 };
