@@ -13,6 +13,7 @@
 
 #include "duo/common/app.hpp"
 #include "duo/common/log.hpp"
+#include "duo/common/stop_latch.hpp"
 #include "duo/controller/control_loop.hpp"
 #include "duo/services/node.hpp"
 #include "duo/services/time.hpp"
@@ -58,7 +59,11 @@ class AgentNode {
       : loop_(loop),
         robot_(robot),
         name_(loop.config().robot),
-        node_("controller", "/duo/" + name_, domain) {
+        node_("controller", "/duo/" + name_, domain),
+        stop_latch_(name_, "controller-" + name_) {
+    // The agent's last word on the stop, for newcomers (docs/control.md, "The latched stop").
+    stop_relay_pub_ =
+        node_.create_publisher<duo_msgs::msg::Stop>("/duo/stop", QosProfile::latched(1));
     torque_pub_ =
         node_.create_publisher<duo_msgs::msg::WheelTorque>("wheel_torque", QosProfile::reliable(1));
     status_pub_ = node_.create_publisher<duo_msgs::msg::ControllerStatus>("controller_status",
@@ -87,6 +92,7 @@ class AgentNode {
   void subscribe_plan_and_stop();
   void subscribe_pose_and_velocity();
   void subscribe_partner();
+  void on_stop(const duo_msgs::msg::Stop& m);
 
   ctl::ControlLoop& loop_;
   duo::RobotDescription robot_;
@@ -94,6 +100,9 @@ class AgentNode {
   duo::services::Node node_;
   std::shared_ptr<duo::services::Publisher<duo_msgs::msg::WheelTorque>> torque_pub_;
   std::shared_ptr<duo::services::Publisher<duo_msgs::msg::ControllerStatus>> status_pub_;
+  std::shared_ptr<duo::services::Publisher<duo_msgs::msg::Stop>> stop_relay_pub_;
+  std::mutex stop_mutex_;  // over apply-and-relay: relays go out in the latch's order
+  duo::common::StopLatch stop_latch_;
   std::vector<std::shared_ptr<void>> subscriptions_;
   std::mutex unknown_mutex_;
   std::string unknown_partner_state_;  // the last unknown partner state logged
@@ -114,10 +123,47 @@ void AgentNode::subscribe_plan_and_stop() {
           duo::log::get("controller")->error("plan {}: {}", m.plan_id(), e.what());
         }
       }));
+  // Two readers feeding the one latch: the volatile one matches every writer (`ros2 topic pub`
+  // too); the transient-local one hears, at start, the last word of every live holder.
+  const auto on_stop = [this](const duo_msgs::msg::Stop& m) { this->on_stop(m); };
   subscriptions_.push_back(node_.create_subscription<duo_msgs::msg::Stop>(
-      "/duo/stop", QosProfile::reliable(10), [this](const duo_msgs::msg::Stop& m) {
-        loop_.on_stop(m.engage(), m.who(), m.why(), Clock::now());
-      }));
+      "/duo/stop", QosProfile::reliable(10), on_stop));
+  subscriptions_.push_back(node_.create_subscription<duo_msgs::msg::Stop>(
+      "/duo/stop", QosProfile::latched(10), on_stop));
+}
+
+duo::common::StopCommand to_stop_command(const duo_msgs::msg::Stop& m) {
+  const auto since_epoch = duo::services::from_stamp(m.stamp()).time_since_epoch();
+  return {std::chrono::duration_cast<std::chrono::nanoseconds>(since_epoch).count(), m.who(),
+          m.why(), m.engage(), m.robot()};
+}
+
+duo_msgs::msg::Stop to_stop_message(const duo::common::StopCommand& c) {
+  duo_msgs::msg::Stop m;
+  m.stamp() = duo::services::to_stamp(std::chrono::system_clock::time_point(
+      std::chrono::duration_cast<std::chrono::system_clock::duration>(
+          std::chrono::nanoseconds(c.stamp_ns))));
+  m.who(c.who);
+  m.why(c.why);
+  m.engage(c.engage);
+  m.robot(c.robot);
+  return m;
+}
+
+//! A change of the latch goes to the agent (its status follows within a cycle: a change of
+//! state is published at once) and out again as this agent's relay.
+void AgentNode::on_stop(const duo_msgs::msg::Stop& m) {
+  std::lock_guard lock(stop_mutex_);
+  if (!stop_latch_.apply(to_stop_command(m))) return;
+  const auto from = duo::common::origin(*stop_latch_.deciding());
+  auto log = duo::log::get("controller");
+  if (stop_latch_.engaged()) {
+    log->warn("{}: stop engaged by '{}': {}", name_, from.who, from.why);
+  } else {
+    log->info("{}: stop released by '{}': {}", name_, from.who, from.why);
+  }
+  loop_.on_stop(stop_latch_.engaged(), from.who, from.why, Clock::now());
+  stop_relay_pub_->publish(to_stop_message(*stop_latch_.relay()));
 }
 
 void AgentNode::subscribe_pose_and_velocity() {

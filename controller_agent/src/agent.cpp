@@ -244,7 +244,21 @@ void Agent::rearm(Clock::time_point now, double wall_now) {
   const double t = wall_now - plan_->start_time;
   if (t < 0) {
     enter(AgentState::kWaiting, "stop cleared");
-  } else if (t <= reference_->end_time()) {
+    return;
+  }
+  // A plan under way is resumed only where the robot still is on it: after a long stop the
+  // reference has moved on (or the robot was carried back), and resuming would only end in a
+  // tracking-error stop that leaves the agent `stopped` for the next mission's preflight.
+  const Vec3 ref = reference_->at(std::min(t, reference_->end_time())).q;
+  const double off = pose_ ? std::hypot(ref.x() - pose_->x(), ref.y() - pose_->y()) : INFINITY;
+  if (off > config_.safety.tracking_error_max) {
+    enter(
+        AgentState::kIdle,
+        "stop cleared; plan " + std::to_string(plan_->plan_id) + " not resumed: " +
+            (pose_ ? "its reference is " + fixed(off, 3) + " m away" : std::string("no pose yet")));
+    return;
+  }
+  if (t <= reference_->end_time()) {
     enter(AgentState::kTracking, "stop cleared");
   } else {
     enter(AgentState::kHolding, "stop cleared");

@@ -182,6 +182,38 @@ TEST_F(ControllerAgentTest, StopMessageHoldsUntilClearedEvenAcrossANewPlan) {
   EXPECT_EQ(a.status().plan_id, 8u);
 }
 
+// A latched stop may last minutes. Its release resumes a plan only where the robot still is
+// on it; else the agent is idle (not stopped on a tracking error, which a mission's preflight
+// would refuse), and the next plan runs.
+TEST_F(ControllerAgentTest, AReleaseAfterALongStopLeavesTheAgentIdleAndTheNextPlanRuns) {
+  Agent a(config());
+  ASSERT_TRUE(a.offer_plan(straight_plan(0.01), kWall0, at(0)).accepted);
+  feed(a, 0.02);
+  step(a, 0.02);
+  ASSERT_EQ(a.status().state, AgentState::kTracking) << a.status().reason;
+  a.on_stop(true, "operator", "check the net", at(0.05));
+  for (double t = 0.05; t < 1.9; t += 0.05) {
+    feed(a, t, Vec3::Zero(), Vec2::Zero(), AgentState::kStopped);  // the robot stays put
+    step(a, t);
+    ASSERT_EQ(a.status().state, AgentState::kStopped);
+  }
+  a.on_stop(false, "operator", "carry on", at(1.9));
+  for (double t = 1.9; t < 2.0; t += 0.01) {
+    feed(a, t);
+    EXPECT_EQ(step(a, t).torque.left, 0.0);
+  }
+  EXPECT_EQ(a.status().state, AgentState::kIdle) << a.status().reason;
+  EXPECT_EQ(a.status().reason, "stop cleared; plan 7 not resumed: its reference is 0.380 m away");
+  ASSERT_TRUE(a.offer_plan(straight_plan(2.5, 8), kWall0 + 2.0, at(2.0)).accepted);
+  feed(a, 2.1);
+  step(a, 2.1);
+  EXPECT_EQ(a.status().state, AgentState::kWaiting) << a.status().reason;
+  feed(a, 2.52);
+  EXPECT_TRUE(step(a, 2.52).from_pose);
+  EXPECT_EQ(a.status().state, AgentState::kTracking) << a.status().reason;
+  EXPECT_EQ(a.status().plan_id, 8u);
+}
+
 TEST_F(ControllerAgentTest, PartnerSilenceStops) {
   Agent a(config());
   ASSERT_TRUE(a.offer_plan(straight_plan(0.01), kWall0, at(0)).accepted);

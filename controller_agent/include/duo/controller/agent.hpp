@@ -80,7 +80,9 @@ class Agent {
   void on_pose(const Vec3& q, double stamp, Clock::time_point received);
   //! (nu, omega) from wheel odometry.
   void on_velocity(const Vec2& v, Clock::time_point received);
-  //! /duo/stop: engage -> safe state until a clear; a clear re-arms the current plan.
+  //! /duo/stop (the latched state, docs/control.md): engage -> safe state until a clear; a
+  //! clear re-arms the current plan where the robot is still on it (within
+  //! safety.tracking_error_max of the reference now), else leaves the agent idle for the next.
   void on_stop(bool engage, const std::string& who, const std::string& why, Clock::time_point now);
   //! The partner agent's controller_status, its state already parsed (the program decides
   //! what a state string it does not know means: see app/messages.hpp).
