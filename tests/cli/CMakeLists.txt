@@ -1,0 +1,17 @@
+# Tests of `duo` commands as real processes against the programs they talk to.
+if(TARGET duo-bridge AND TARGET duo-controller)
+  # duo stop (docs/control.md, "The latched stop"): two duo-bridge on emulated buses, a
+  # duo-controller; SERIAL, since it runs several real-time processes at once.
+  duo_add_test(NAME cli_stop_test SOURCES test_duo_stop.cpp
+               LIBS duo_dynamixel_emulation duo_hardware_bridge duo_services duo_test_support
+               LABELS cli TIMEOUT 90 SERIAL)
+  add_dependencies(cli_stop_test duo duo-bridge duo-controller)
+endif()
+
+# The stop-to-wheels measurement of docs/performance.md (a tool, not a test).
+if(TARGET duo-bridge)
+  add_executable(duo-stop-latency stop_latency.cpp)
+  target_link_libraries(duo-stop-latency PRIVATE duo_dynamixel_emulation duo_hardware_bridge
+                                                 duo_services duo_test_support)
+  set_target_properties(duo-stop-latency PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+endif()
