@@ -13,6 +13,7 @@
 
 #include "duo/common/app.hpp"
 #include "duo/common/log.hpp"
+#include "duo/common/relay_worker.hpp"
 #include "duo/common/stop_latch.hpp"
 #include "duo/controller/control_loop.hpp"
 #include "duo/services/node.hpp"
@@ -73,6 +74,11 @@ class AgentNode {
     subscribe_partner();
   }
 
+  //! The subscriptions go first: no callback may reach relays_ once it is gone.
+  ~AgentNode() { subscriptions_.clear(); }
+  AgentNode(const AgentNode&) = delete;
+  AgentNode& operator=(const AgentNode&) = delete;
+
   int domain_id() const { return node_.domain_id(); }
 
   void publish_status(const ctl::AgentStatus& s) {
@@ -93,6 +99,7 @@ class AgentNode {
   void subscribe_pose_and_velocity();
   void subscribe_partner();
   void on_stop(const duo_msgs::msg::Stop& m);
+  void publish_relay();
 
   ctl::ControlLoop& loop_;
   duo::RobotDescription robot_;
@@ -101,11 +108,13 @@ class AgentNode {
   std::shared_ptr<duo::services::Publisher<duo_msgs::msg::WheelTorque>> torque_pub_;
   std::shared_ptr<duo::services::Publisher<duo_msgs::msg::ControllerStatus>> status_pub_;
   std::shared_ptr<duo::services::Publisher<duo_msgs::msg::Stop>> stop_relay_pub_;
-  std::mutex stop_mutex_;  // over apply-and-relay: relays go out in the latch's order
+  std::mutex stop_mutex_;  // the latch, and the agent's stop in the latch's order
   duo::common::StopLatch stop_latch_;
   std::vector<std::shared_ptr<void>> subscriptions_;
   std::mutex unknown_mutex_;
   std::string unknown_partner_state_;  // the last unknown partner state logged
+  // Last: built after what it uses (the latch, the relay writer), destroyed before them.
+  duo::common::RelayWorker relays_{[this] { publish_relay(); }};
 };
 
 void AgentNode::subscribe_plan_and_stop() {
@@ -152,18 +161,31 @@ duo_msgs::msg::Stop to_stop_message(const duo::common::StopCommand& c) {
 
 //! A change of the latch goes to the agent (its status follows within a cycle: a change of
 //! state is published at once) and out again as this agent's relay.
+//! A change goes to the agent under the latch's lock (in the latch's order), and out again as
+//! this agent's relay from a thread of its own (RelayWorker: not from this DDS callback).
 void AgentNode::on_stop(const duo_msgs::msg::Stop& m) {
-  std::lock_guard lock(stop_mutex_);
-  if (!stop_latch_.apply(to_stop_command(m))) return;
-  const auto from = duo::common::origin(*stop_latch_.deciding());
-  auto log = duo::log::get("controller");
-  if (stop_latch_.engaged()) {
-    log->warn("{}: stop engaged by '{}': {}", name_, from.who, from.why);
-  } else {
-    log->info("{}: stop released by '{}': {}", name_, from.who, from.why);
+  {
+    std::lock_guard lock(stop_mutex_);
+    if (!stop_latch_.apply(to_stop_command(m))) return;
+    const auto from = duo::common::origin(*stop_latch_.deciding());
+    auto log = duo::log::get("controller");
+    if (stop_latch_.engaged()) {
+      log->warn("{}: stop engaged by '{}': {}", name_, from.who, from.why);
+    } else {
+      log->info("{}: stop released by '{}': {}", name_, from.who, from.why);
+    }
+    loop_.on_stop(stop_latch_.engaged(), from.who, from.why, Clock::now());
   }
-  loop_.on_stop(stop_latch_.engaged(), from.who, from.why, Clock::now());
-  stop_relay_pub_->publish(to_stop_message(*stop_latch_.relay()));
+  relays_.changed();
+}
+
+void AgentNode::publish_relay() {
+  std::optional<duo::common::StopCommand> relay;
+  {
+    std::lock_guard lock(stop_mutex_);
+    relay = stop_latch_.relay();
+  }
+  if (relay) stop_relay_pub_->publish(to_stop_message(*relay));
 }
 
 void AgentNode::subscribe_pose_and_velocity() {

@@ -5,7 +5,6 @@
 
 #include <atomic>
 #include <cmath>
-#include <mutex>
 #include <optional>
 #include <thread>
 
@@ -14,6 +13,7 @@
 #include "duo/common/config.hpp"
 #include "duo/common/log.hpp"
 #include "duo/common/rate_loop.hpp"
+#include "duo/common/relay_worker.hpp"
 #include "duo/common/robot_description.hpp"
 #include "duo/hardware_bridge/bridge.hpp"
 #include "duo/hardware_bridge/realtime.hpp"
@@ -106,14 +106,15 @@ Subscriptions subscribe(duo::services::Node& node, hb::Bridge& bridge, const Pub
                                     m.seq(), m.left(), m.right());
     }
   };
-  // One lock over apply-and-relay: two readers' callbacks never publish relays out of order.
-  auto relay_mutex = std::make_shared<std::mutex>();
-  auto on_stop = [&bridge, &pub, relay_mutex](const duo_msgs::msg::Stop& m) {
-    std::lock_guard lock(*relay_mutex);
-    if (!bridge.stop(hb::app::to_stop_command(m))) return;
+  // The relay goes out from a thread of its own (RelayWorker: not from this DDS callback),
+  // and it is the latch's relay at that moment: the last word is always the newest.
+  auto relays = std::make_shared<duo::common::RelayWorker>([&bridge, &pub] {
     if (const auto relay = bridge.stop_relay()) {
       pub.stop_relay->publish(hb::app::to_stop_message(*relay));
     }
+  });
+  auto on_stop = [&bridge, relays](const duo_msgs::msg::Stop& m) {
+    if (bridge.stop(hb::app::to_stop_command(m))) relays->changed();
   };
   return {
       node.create_subscription<duo_msgs::msg::WheelTorque>("wheel_torque", QosProfile::reliable(),

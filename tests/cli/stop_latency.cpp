@@ -61,20 +61,18 @@ int main(int argc, char** argv) {
   std::map<std::string, std::unique_ptr<hb::EmulatedBus>> buses;
   std::vector<std::unique_ptr<duo::test::Process>> bridges;
   duo::services::Node node("stop_latency", "/duo", std::stoi(domain));
-  std::map<std::string,
-           std::shared_ptr<duo::services::Publisher<duo_msgs::msg::WheelTorque>>>
+  std::map<std::string, std::shared_ptr<duo::services::Publisher<duo_msgs::msg::WheelTorque>>>
       torque;
-  std::map<std::string,
-           std::shared_ptr<duo::services::Subscription<duo_msgs::msg::BridgeStatus>>>
+  std::map<std::string, std::shared_ptr<duo::services::Subscription<duo_msgs::msg::BridgeStatus>>>
       status;
   for (const auto& robot : robots) {
     hb::EmulatedBusOptions options;
     options.link = std::filesystem::temp_directory_path() / ("duo-stop-latency-" + robot);
     options.realtime_priority = 45;  // stamp arrivals promptly, as a servo would see them
     buses[robot] = std::make_unique<hb::EmulatedBus>(options);
-    bridges.push_back(std::make_unique<duo::test::Process>(std::vector<std::string>{
-        duo::test::bin("duo-bridge"), "--robot", robot, "--port", buses[robot]->port(),
-        "--domain", domain}));
+    bridges.push_back(std::make_unique<duo::test::Process>(
+        std::vector<std::string>{duo::test::bin("duo-bridge"), "--robot", robot, "--port",
+                                 buses[robot]->port(), "--domain", domain}));
     torque[robot] = node.create_publisher<duo_msgs::msg::WheelTorque>(
         "/duo/" + robot + "/wheel_torque", QosProfile::reliable());
     status[robot] = node.create_subscription<duo_msgs::msg::BridgeStatus>(
@@ -124,9 +122,9 @@ int main(int argc, char** argv) {
     return 1;
   }
   // The wall clock of the Stop's stamp on the steady clock of the emulator's packet stamps.
-  const auto wall_minus_steady = std::chrono::duration_cast<Ns>(
-      std::chrono::system_clock::now().time_since_epoch() -
-      std::chrono::steady_clock::now().time_since_epoch());
+  const auto wall_minus_steady =
+      std::chrono::duration_cast<Ns>(std::chrono::system_clock::now().time_since_epoch() -
+                                     std::chrono::steady_clock::now().time_since_epoch());
   std::vector<double> latencies_ms;
   for (int trial = 0; trial < trials; ++trial) {
     for (auto& [robot, bus] : buses) bus->clear_received();
@@ -150,8 +148,7 @@ int main(int argc, char** argv) {
     }
     if (m) {
       const Ns written =
-          std::chrono::duration_cast<Ns>(
-              duo::services::from_stamp(m->stamp()).time_since_epoch()) -
+          std::chrono::duration_cast<Ns>(duo::services::from_stamp(m->stamp()).time_since_epoch()) -
           wall_minus_steady;
       for (const auto& robot : robots) {
         for (std::uint8_t id : {1, 2}) {
