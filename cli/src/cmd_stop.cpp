@@ -4,6 +4,7 @@
 // and what it last said), 2 on bad usage.
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <condition_variable>
@@ -28,6 +29,8 @@ using services::QosProfile;
 
 //! How long the bridges have to confirm (issue 14): discovery included.
 constexpr std::chrono::milliseconds kConfirmWithin{1000};
+//! At most this long for the writer to match the bridges' readers before it writes anyway.
+constexpr std::chrono::milliseconds kMatchWithin{500};
 
 struct StopArgs {
   std::string robot;  // "": every robot
@@ -77,6 +80,17 @@ class Confirmations {
       return true;
     });
   }
+  //! True when every bridge was heard (any status) before `deadline`: its participant is
+  //! discovered, so its readers match us at about the same time.
+  bool wait_until_heard(Clock::time_point deadline) {
+    std::unique_lock lock(mutex_);
+    return changed_.wait_until(lock, deadline, [&] {
+      for (const auto& [robot, c] : by_robot_) {
+        if (!c.last) return false;
+      }
+      return true;
+    });
+  }
   //! "bridge-left (no status heard), bridge-right (running, stop not engaged)".
   std::string missing() const {
     std::lock_guard lock(mutex_);
@@ -106,6 +120,7 @@ int run_stop(const StopArgs& args, const app::CommonOptions& common) {
                                               ? std::vector<std::string>{"left", "right"}
                                               : std::vector<std::string>{args.robot};
   const bool engage = !args.release;
+  const auto started = Clock::now();
   services::Node node("duo_stop", "/duo", app::resolve_domain(common.domain));
   Confirmations confirmations(robots, engage);
   std::vector<std::shared_ptr<services::Subscription<duo_msgs::msg::BridgeStatus>>> statuses;
@@ -126,7 +141,15 @@ int run_stop(const StopArgs& args, const app::CommonOptions& common) {
             : std::string("duo stop") + (engage ? "" : " --release") + " from " + hostname());
   m.engage(engage);
   m.robot(args.robot);
-  const auto deadline = Clock::now() + kConfirmWithin;
+  // Discovery of this new participant takes tens to hundreds of milliseconds: wait (a part of
+  // the 1 s) for the writer to match as many readers as the addressed bridges have (two each),
+  // so that the write goes straight out to them rather than on their discovery of us.
+  const auto deadline = started + kConfirmWithin;
+  if (confirmations.wait_until_heard(started + kMatchWithin)) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(started + kMatchWithin -
+                                                                            Clock::now());
+    writer->wait_for_subscribers(2 * robots.size(), std::max(left, std::chrono::milliseconds(0)));
+  }
   confirmations.sent();
   m.stamp() = services::now_stamp();
   writer->publish(m);

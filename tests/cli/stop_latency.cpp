@@ -125,13 +125,16 @@ int main(int argc, char** argv) {
   const auto wall_minus_steady =
       std::chrono::duration_cast<Ns>(std::chrono::system_clock::now().time_since_epoch() -
                                      std::chrono::steady_clock::now().time_since_epoch());
-  std::vector<double> latencies_ms;
+  std::vector<double> latencies_ms;   // from the Stop's write
+  std::vector<double> from_start_ms;  // from starting the `duo stop` process
   for (int trial = 0; trial < trials; ++trial) {
     for (auto& [robot, bus] : buses) bus->clear_received();
     const std::size_t heard = [&] {
       std::lock_guard lock(stops_mutex);
       return operator_stops.size();
     }();
+    const auto spawned =
+        std::chrono::duration_cast<Ns>(std::chrono::steady_clock::now().time_since_epoch());
     const auto stop = duo::test::run(
         {duo::test::bin("duo"), "stop", "--domain", domain, "--why", "latency trial"}, 10s);
     if (stop.exit_code != 0) std::cerr << "duo stop: " << stop.err;
@@ -154,6 +157,8 @@ int main(int argc, char** argv) {
         for (std::uint8_t id : {1, 2}) {
           if (const auto t = first_zero(*buses[robot], id, written)) {
             latencies_ms.push_back(std::chrono::duration<double, std::milli>(*t - written).count());
+            from_start_ms.push_back(
+                std::chrono::duration<double, std::milli>(*t - spawned).count());
           } else {
             std::cerr << "trial " << trial << ": no zero Goal Current for " << robot << " servo "
                       << int(id) << "\n";
@@ -171,11 +176,18 @@ int main(int argc, char** argv) {
   done = true;
   controller.join();
   if (latencies_ms.empty()) return 1;
-  std::printf("duo stop -> first Goal Current 0 at a servo: %zu samples (%d trials x 4 servos)\n",
-              latencies_ms.size(), trials);
+  std::printf(
+      "from the Stop's write to the first Goal Current 0 at a servo: %zu samples (%d trials x 4 "
+      "servos)\n",
+      latencies_ms.size(), trials);
   std::printf("  min %.2f ms, median %.2f ms, p90 %.2f ms, max %.2f ms\n",
               *std::min_element(latencies_ms.begin(), latencies_ms.end()),
               percentile(latencies_ms, 0.5), percentile(latencies_ms, 0.9),
               *std::max_element(latencies_ms.begin(), latencies_ms.end()));
+  std::printf("from starting the duo stop process (discovery included):\n");
+  std::printf("  min %.2f ms, median %.2f ms, p90 %.2f ms, max %.2f ms\n",
+              *std::min_element(from_start_ms.begin(), from_start_ms.end()),
+              percentile(from_start_ms, 0.5), percentile(from_start_ms, 0.9),
+              *std::max_element(from_start_ms.begin(), from_start_ms.end()));
   return 0;
 }
