@@ -1,8 +1,13 @@
 #include "duo/sim/servo_link.hpp"
 
+#include <fmt/format.h>
+
+#include <array>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
+#include "duo/hardware_bridge/control_table.hpp"
 #include "duo/sim/realtime_threads.hpp"
 
 namespace duo::sim {
@@ -44,6 +49,20 @@ void ServoLink::report_wheels(const World& world) {
   };
   bus_->servo(options_.left.id).set_shaft_state(shaft(options_.left, s.wheels[0]));
   bus_->servo(options_.right.id).set_shaft_state(shaft(options_.right, s.wheels[1]));
+}
+
+std::optional<std::string> ServoLink::driven(std::chrono::nanoseconds now) {
+  namespace x = hardware_bridge::xm430;
+  const std::array<std::pair<const char*, WheelServo>, 2> wheels{
+      {{"left", options_.left}, {"right", options_.right}}};
+  for (const auto& [wheel, w] : wheels) {
+    auto& servo = bus_->servo(w.id);
+    if (servo.output_torque(now) == 0.0) continue;
+    const std::int32_t goal = servo.table_value(x::kGoalCurrent, 2);
+    return fmt::format("the {} robot's {} wheel (servo {}) is driven: Goal Current {} ({:.1f} mA)",
+                       to_string(side_), wheel, w.id, goal, goal * x::kCurrentUnitA * 1000.0);
+  }
+  return std::nullopt;
 }
 
 }  // namespace duo::sim

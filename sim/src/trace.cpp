@@ -62,4 +62,11 @@ void TraceWriter::write(const World& world) {
   ++samples_;
 }
 
+void TraceWriter::write_reset(const World& world, const std::string& who, std::uint64_t count) {
+  const nlohmann::json line = {
+      {"type", "reset"}, {"t", world.time()}, {"reset", count}, {"by", who}};
+  out_ << line.dump() << '\n';
+  if (!out_) throw std::runtime_error("writing the trace file " + path_.string() + " failed");
+}
+
 }  // namespace duo::sim

@@ -437,6 +437,15 @@ void World::set_wheel_torques(Side side, double left, double right) {
   impl_->robots_[index(side)].torque = {left, right};
 }
 void World::step() { impl_->step(); }
+
+void World::restart_as(World& fresh) {
+  std::swap(impl_, fresh.impl_);
+  // What goes on across the reset: the clock and the encoders.
+  impl_->steps_ = fresh.impl_->steps_;
+  for (Side side : kSides) {
+    impl_->robots_[index(side)].wheel_angle = fresh.impl_->robots_[index(side)].wheel_angle;
+  }
+}
 double World::time() const { return double(impl_->steps_) * impl_->params_.step; }
 std::uint64_t World::steps() const { return impl_->steps_; }
 double World::step_size() const { return impl_->params_.step; }

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "duo/dynamixel_emulation/emulated_bus.hpp"
@@ -43,6 +44,11 @@ class ServoLink {
   void apply_torques(World& world);
   //! After a physics step: the wheels' angle and velocity become the shafts' state.
   void report_wheels(const World& world);
+  //! Why this robot's wheels count as driven now, or nullopt: a servo whose Goal Current would
+  //! come out as torque (non-zero, torque enabled in current mode, no watchdog trip or
+  //! shutdown), i.e. what apply_torques would apply. A Goal Current with torque off drives
+  //! nothing (a mode change sets it to the Current Limit, so an idle servo often has one).
+  std::optional<std::string> driven(std::chrono::nanoseconds now);
 
   hardware_bridge::EmulatedBus& bus() { return *bus_; }
 

@@ -4,9 +4,12 @@
 // what the program publishes (ground-truth poses, object states) at their rates.
 
 #include <array>
+#include <atomic>
+#include <chrono>
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -47,6 +50,13 @@ struct RunStats {
   double wall_time{0.0};  // [s]
   double real_time_factor() const { return wall_time > 0.0 ? sim_time / wall_time : 0.0; }
   std::uint64_t pacing_resets{0};  // times it fell too far behind and re-anchored
+  std::uint64_t resets{0};         // world resets (Simulation::reset) during the run
+};
+
+//! The answer to a reset: done, or why not (one line).
+struct ResetResult {
+  bool ok{false};
+  std::string message;
 };
 
 class Simulation {
@@ -73,15 +83,42 @@ class Simulation {
   //! on return); an unpaced one (--speed max) never does, since it would spin at it.
   RunStats run(const std::function<bool()>& keep_running, const SimulationOutputs& outputs);
 
+  //! Puts both robots (pose, velocities), the net and every object back where the scenario
+  //! starts them, as a freshly built world, while the emulated servos and their ptys go on
+  //! untouched: the bridges' serial lines, the servos' control tables (torque enable,
+  //! operating mode, ...) and their Present Position (the wheels' angles continue, no encoder
+  //! jump). Simulated time goes on too; the contact counts restart; the trace gets a reset
+  //! line. Refused, with the reason, while any wheel is driven (ServoLink::driven; without
+  //! servos: a non-zero wheel torque). `who` is for the log and the trace. Only from the
+  //! thread that steps the simulation, never while run() runs elsewhere: use request_reset.
+  ResetResult reset(const std::string& who);
+  //! Thread-safe: builds the fresh world on the calling thread, hands it to run()'s loop,
+  //! which does the reset between two physics steps (no other thread ever touches the world),
+  //! and waits up to `timeout` for the answer. Refused when run() is not running.
+  ResetResult request_reset(const std::string& who, std::chrono::milliseconds timeout);
+  std::uint64_t resets() const { return resets_; }
+
   World& world() { return *world_; }
   const World& world() const { return *world_; }
   ServoLink* servo_link(Side side) { return links_[index(side)].get(); }
 
  private:
+  struct PendingReset;
+  ResetResult reset_to(const std::string& who, World& fresh);
+  void serve_pending_reset();
+  void end_resets(const std::string& why);
+
   SimParams params_;
   SimulationOptions options_;
   std::string scenario_name_;
+  WorldSetup setup_;        // what a reset rebuilds
+  RobotDescription robot_;  // of both robots
   std::unique_ptr<World> world_;
+  std::uint64_t resets_{0};
+  std::mutex request_mutex_;  // one request_reset at a time
+  std::mutex pending_mutex_;  // guards pending_ and accepting_
+  std::shared_ptr<PendingReset> pending_;
+  bool accepting_{false};  // run()'s loop is there to serve a request
   std::shared_ptr<SimClock> clock_;
   std::array<std::unique_ptr<ServoLink>, 2> links_;
   std::unique_ptr<TraceWriter> trace_;

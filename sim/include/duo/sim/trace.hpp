@@ -1,6 +1,7 @@
 #pragma once
 // The trace file: JSON lines, one header line, then one line per sample of every body
-// (docs/simulator.md gives the format). The demo's report and plots read it.
+// (docs/simulator.md gives the format), and a reset line where the world was put back at
+// the start (Simulation::reset). The demo's report and plots read it.
 
 #include <filesystem>
 #include <fstream>
@@ -19,6 +20,9 @@ class TraceWriter {
               const std::vector<ObjectSetup>& objects);
   //! One sample line: time, both robots, every object, the net's points, the contact counts.
   void write(const World& world);
+  //! A reset line ({"type":"reset",...}: a line with a "type" is no sample, as the header):
+  //! the world was put back at the start at its time t, by `who`, the `count`th reset.
+  void write_reset(const World& world, const std::string& who, std::uint64_t count);
   void flush() { out_.flush(); }
   std::uint64_t samples() const { return samples_; }
 

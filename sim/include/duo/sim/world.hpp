@@ -54,7 +54,8 @@ struct ObjectState {
   bool in_net{false};  // centre inside the polygon of the net closed by its anchors' chord
 };
 
-//! Contact events counted since the start: each begin of touching between two bodies.
+//! Contact events counted since the start or the last reset (World::restart_as): each begin
+//! of touching between two bodies.
 struct ContactCounts {
   std::uint64_t robot_robot{0};
   std::uint64_t robot_obstacle{0};  // walls of the map and its border
@@ -77,6 +78,12 @@ class World {
   void set_wheel_torques(Side side, double left, double right);
   //! Advances one fixed step.
   void step();
+  //! A reset (Simulation::reset): this world takes the bodies of `fresh`, a world just built
+  //! from the same setup (robots, net and objects at their start, at rest, no torque), while
+  //! its own clock (time, steps) and its wheels' integrated angles go on: simulated time never
+  //! runs backwards and the servos' encoders do not jump. The contact counts restart from
+  //! zero (fresh's). `fresh` is left holding this world's old bodies, for its owner to free.
+  void restart_as(World& fresh);
 
   double time() const;  // simulated seconds since the start
   std::uint64_t steps() const;
