@@ -14,6 +14,7 @@
 #include "duo/common/app.hpp"
 #include "duo/common/log.hpp"
 #include "duo/controller/control_loop.hpp"
+#include "duo/services/clock_sync.hpp"
 #include "duo/services/node.hpp"
 #include "duo/services/time.hpp"
 #include "messages.hpp"
@@ -24,9 +25,8 @@ using duo::services::QosProfile;
 using Clock = std::chrono::steady_clock;
 namespace ctl = duo::controller;
 
-double wall_seconds() {
-  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-}
+// The process's wall clock (shifted by DUO_TEST_CLOCK_SHIFT_MS in tests, as its stamps are).
+double wall_seconds() { return duo::services::wall_seconds(); }
 
 struct Options {
   std::string robot;
@@ -66,6 +66,7 @@ class AgentNode {
     subscribe_plan_and_stop();
     subscribe_pose_and_velocity();
     subscribe_partner();
+    clock_ = std::make_unique<duo::services::ClockServer>(node_);  // ~/clock, for the preflight
   }
 
   int domain_id() const { return node_.domain_id(); }
@@ -95,6 +96,7 @@ class AgentNode {
   std::shared_ptr<duo::services::Publisher<duo_msgs::msg::WheelTorque>> torque_pub_;
   std::shared_ptr<duo::services::Publisher<duo_msgs::msg::ControllerStatus>> status_pub_;
   std::vector<std::shared_ptr<void>> subscriptions_;
+  std::unique_ptr<duo::services::ClockServer> clock_;
   std::mutex unknown_mutex_;
   std::string unknown_partner_state_;  // the last unknown partner state logged
 };

@@ -15,6 +15,7 @@
 #include "duo/common/robot_description.hpp"
 #include "duo/hardware_bridge/bridge.hpp"
 #include "duo/hardware_bridge/realtime.hpp"
+#include "duo/services/clock_sync.hpp"
 #include "duo/services/node.hpp"
 #include "outbox.hpp"
 
@@ -177,6 +178,7 @@ int run_bridge(const Options& o, const Setup& s) {
   duo::services::Node node("bridge", "/duo/" + s.config.robot,
                            duo::app::resolve_domain(o.common.domain));
   const Publishers pub = advertise(node);
+  const duo::services::ClockServer clock(node);  // ~/clock: the mission preflight's offset
   hb::Bridge bridge(s.config, s.robot);
   const Subscriptions subs = subscribe(node, bridge);
   duo::common::RateLoop loop(cycle_period(s.config));

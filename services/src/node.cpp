@@ -1,8 +1,12 @@
 #include "duo/services/node.hpp"
 
+#include <cmath>
+#include <mutex>
 #include <stdexcept>
 
 #include "dds/node_core.hpp"
+#include "duo/common/log.hpp"
+#include "duo/services/time.hpp"
 
 namespace duo::services {
 namespace {
@@ -29,9 +33,26 @@ void check_name(const std::string& full) {
   }
 }
 
+// A bad DUO_TEST_CLOCK_SHIFT_MS fails the program when it creates its first node (exit 2, the
+// variable named), never later in a stamp; a good one is announced loudly, once.
+void check_clock_shift() {
+  const auto shift = clock_shift();
+  if (shift.count() == 0) return;
+  static std::once_flag once;
+  std::call_once(once, [shift] {
+    const double ms = static_cast<double>(shift.count()) / 1e6;
+    log::get("services")
+        ->warn(
+            "{}={}: THIS PROCESS'S WALL CLOCK IS SHIFTED {} ms {} the machine's, in every "
+            "stamp and plan time (a test-only option: never set it on a robot)",
+            kClockShiftVariable, ms, std::fabs(ms), ms > 0 ? "ahead of" : "behind");
+  });
+}
+
 }  // namespace
 
 Node::Node(const NodeOptions& options) {
+  check_clock_shift();
   if (!valid_token(options.name)) {
     throw std::invalid_argument("invalid node name '" + options.name + "'");
   }

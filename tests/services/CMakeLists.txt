@@ -4,6 +4,12 @@ duo_add_test(NAME services_service_test SOURCES test_service.cpp
              LIBS duo_services duo_test_support)
 duo_add_test(NAME services_processes_test SOURCES test_two_processes.cpp
              LIBS duo_test_support)
+# The clock offset of the mission preflight (estimator, DUO_TEST_CLOCK_SHIFT_MS, duo-controller).
+duo_add_test(NAME services_clock_test SOURCES test_clock_sync.cpp
+             LIBS duo_services duo_test_support)
+if(TARGET duo-controller)
+  add_dependencies(services_clock_test duo-controller)
+endif()
 
 add_executable(services_silent_server programs/silent_server.cpp)
 target_link_libraries(services_silent_server PRIVATE duo_services)

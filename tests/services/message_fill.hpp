@@ -272,6 +272,21 @@ class Filler {
     for (auto& w : m.weights()) w = d();
     m.max_time(d());
   }
+  void fill(duo_msgs::srv::SimReset_Request& m) { m.who(s()); }
+  void fill(duo_msgs::srv::SimReset_Response& m) {
+    m.ok(b());
+    m.message(s());
+  }
+  void fill(duo_msgs::srv::ClockSync_Request& m) {
+    fill(m.client_send());
+    m.client(s());
+  }
+  void fill(duo_msgs::srv::ClockSync_Response& m) {
+    fill(m.client_send());
+    fill(m.server_receive());
+    fill(m.server_send());
+    m.server(s());
+  }
   void fill(duo_msgs::srv::PlanTask_Response& m) {
     m.request_id(s());
     m.status(s());

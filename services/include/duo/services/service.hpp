@@ -60,6 +60,13 @@ class ServiceServer {
     if (requests_) requests_->close();
   }
 
+  //! Waits (bounded) until our reply writer has matched the reader of the client that asked,
+  //! as reply() does first. A server that stamps its reply's send time calls it before taking
+  //! the stamp, so that a wait for discovery is not counted as time on the wire.
+  bool wait_for_client(const RequestHandle& handle) {
+    return replies_->matches().wait_for_peer(handle.client_reply_reader, detail::kReplyMatchWait);
+  }
+
   //! Sends the reply to the one client that asked. Thread-safe. False if it could not be sent.
   bool reply(const RequestHandle& handle, const Rep& response) {
     // The client saw our writer before it called, but discovery is not symmetric in time: our
