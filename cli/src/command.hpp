@@ -27,6 +27,7 @@ Command add_plan_command(CLI::App& duo, const app::CommonOptions& common);
 Command add_plot_command(CLI::App& duo, const app::CommonOptions& common);
 
 Command add_service_command(CLI::App& duo, const app::CommonOptions& common);
+Command add_sim_command(CLI::App& duo, const app::CommonOptions& common);
 
 //! `duo plan SCENARIO --remote` as a function, for `duo service call /duo/plan SCENARIO`.
 int run_remote_plan(const std::string& scenario, const std::string& out, const std::string& plot,

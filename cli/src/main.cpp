@@ -56,7 +56,7 @@ int main(int argc, char** argv) {
       // one line per subcommand (see command.hpp)
       duo::cli::add_check_command(duo, common),   duo::cli::add_demo_command(duo, common),
       duo::cli::add_plan_command(duo, common),    duo::cli::add_plot_command(duo, common),
-      duo::cli::add_service_command(duo, common),
+      duo::cli::add_service_command(duo, common), duo::cli::add_sim_command(duo, common),
   };
 
   return duo::app::run(duo, argc, argv, common, [&] {

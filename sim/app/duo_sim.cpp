@@ -2,18 +2,22 @@
 //         [--duration S] [--config FILE] [--robot-description FILE] [--print-config]
 // The simulator as a program: the physics of tetherduo::sim, an emulated XM430 pair per robot
 // on a pseudo-terminal for duo-bridge, and the ground truth on DDS (topics.md): each robot's
-// /duo/<robot>/pose at 100 Hz and /duo/sim/objects at 10 Hz, both of simulated time.
+// /duo/<robot>/pose at 100 Hz and /duo/sim/objects at 10 Hz, both of simulated time. It serves
+// /duo/sim/reset: the world back at the scenario's start, the servos running on.
 
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <memory>
+#include <mutex>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 
 #include "duo/common/app.hpp"
 #include "duo/common/config.hpp"
+#include "duo/common/input.hpp"
 #include "duo/common/log.hpp"
 #include "duo/common/robot_description.hpp"
 #include "duo/core/scenario.hpp"
@@ -149,6 +153,46 @@ class Publishers {
   std::shared_ptr<duo::services::Publisher<duo_msgs::msg::ObjectStates>> objects_;
 };
 
+//! /duo/sim/reset (topics.md): each request handed to the simulation's loop, which resets
+//! between two physics steps; the reply says done or why not.
+class ResetService {
+ public:
+  using Request = duo_msgs::srv::SimReset_Request;
+  using Response = duo_msgs::srv::SimReset_Response;
+  using Server = duo::services::ServiceServer<Request, Response>;
+
+  ResetService(duo::services::Node& node, duo::sim::Simulation& sim) : sim_(sim) {
+    // Held while the server is created: a request that arrives meanwhile waits for `server_`.
+    std::unique_lock creating(mutex_);
+    server_ = node.create_service<Request, Response>(
+        "/duo/sim/reset",
+        [this](const duo::services::RequestHandle& h, const Request& req) { on_request(h, req); });
+  }
+  ~ResetService() {
+    std::lock_guard lock(mutex_);
+    server_->flush(std::chrono::seconds(1));  // the last replies reach their clients first
+  }
+
+ private:
+  // On a DDS thread: waits (bounded) for the loop to do it; the fresh world is built here.
+  void on_request(const duo::services::RequestHandle& h, const Request& req) {
+    const auto result = sim_.request_reset(req.who(), std::chrono::seconds(5));
+    if (!result.ok) {
+      duo::log::get("sim")->warn("reset asked by {} refused: {}",
+                                 duo::input::printable(req.who(), 120), result.message);
+    }
+    Response reply;
+    reply.ok(result.ok);
+    reply.message(result.message);
+    std::lock_guard lock(mutex_);
+    server_->reply(h, reply);
+  }
+
+  duo::sim::Simulation& sim_;
+  std::mutex mutex_;
+  std::shared_ptr<Server> server_;
+};
+
 //! The program's output contract (docs/simulator.md): one line per robot, then "ready".
 void announce_ptys(const duo::sim::Simulation& sim, const Args& args) {
   for (Side side : duo::sim::kSides) {
@@ -164,10 +208,11 @@ void print_summary(const duo::sim::Simulation& sim, const duo::sim::RunStats& st
   nlohmann::json summary = {{"sim_time", stats.sim_time},
                             {"wall_time", stats.wall_time},
                             {"real_time_factor", stats.real_time_factor()},
-                            {"contacts",
+                            {"contacts",  // since the start or the last reset
                              {{"robot_robot", c.robot_robot},
                               {"robot_obstacle", c.robot_obstacle},
-                              {"robot_object", c.robot_object}}}};
+                              {"robot_object", c.robot_object}}},
+                            {"resets", sim.resets()}};
   std::cout << "summary " << summary.dump() << std::endl;
 }
 
@@ -183,6 +228,7 @@ int simulate(const duo::app::CommonOptions& common, const Args& args, const Inpu
   duo::services::Node node("sim", "/duo", duo::app::resolve_domain(common.domain));
   Publishers publishers(node);
   duo::sim::Simulation sim(scenario, length, in.config.physics, options, in.robot);
+  const auto reset_service = std::make_unique<ResetService>(node, sim);  // gone before `sim`
   // From here on a signal ends the run loop, which polls for it; until here (reading, the
   // world's set-up, DDS) a signal ends the program at once, as no loop would see the flag.
   duo::app::install_signal_handlers();
