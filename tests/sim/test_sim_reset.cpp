@@ -141,8 +141,7 @@ TEST(SimResetTest, PutsRobotsNetAndObjectsBackAndLeavesTheServosAsTheyWere) {
   steps(sim, 200);
   const double time_before = sim.world().time();
   const auto wheel_angles = sim.world().robot(Side::kLeft).wheels;
-  const std::int32_t position_before =
-      servo(sim, Side::kLeft, 1).table_value(x::kPresentPosition, 4);
+  const std::int32_t position_before = present_position(servo(sim, Side::kLeft, 1));
   ASSERT_GT(wheel_angles[0].angle, 1.0);
 
   const ResetResult done = sim.reset("test");
