@@ -16,6 +16,7 @@
 #include "duo/common/relay_worker.hpp"
 #include "duo/common/stop_latch.hpp"
 #include "duo/controller/control_loop.hpp"
+#include "duo/services/clock_sync.hpp"
 #include "duo/services/node.hpp"
 #include "duo/services/time.hpp"
 #include "messages.hpp"
@@ -26,9 +27,8 @@ using duo::services::QosProfile;
 using Clock = std::chrono::steady_clock;
 namespace ctl = duo::controller;
 
-double wall_seconds() {
-  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-}
+// The process's wall clock (shifted by DUO_TEST_CLOCK_SHIFT_MS in tests, as its stamps are).
+double wall_seconds() { return duo::services::wall_seconds(); }
 
 struct Options {
   std::string robot;
@@ -74,6 +74,7 @@ class AgentNode {
     subscribe_plan_and_stop();
     subscribe_pose_and_velocity();
     subscribe_partner();
+    clock_ = std::make_unique<duo::services::ClockServer>(node_);  // ~/clock, for the preflight
   }
 
   //! The subscriptions go first: no callback may reach relays_ once it is gone.
@@ -113,6 +114,7 @@ class AgentNode {
   std::mutex stop_mutex_;  // the latch, and the agent's stop in the latch's order
   duo::common::StopLatch stop_latch_;
   std::vector<std::shared_ptr<void>> subscriptions_;
+  std::unique_ptr<duo::services::ClockServer> clock_;
   std::mutex unknown_mutex_;
   std::string unknown_partner_state_;  // the last unknown partner state logged
   // Last: built after what it uses (the latch, the relay writer), destroyed before them.
