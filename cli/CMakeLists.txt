@@ -2,10 +2,16 @@
 # The mission client's DDS side (cli/src/mission/: the monitor, the runner over the DDS-free
 # duo_mission) and `duo demo`'s parts (cli/src/demo/, docs/demo.md) are libraries of their
 # own so that tests can use them without running the whole job.
+# The topic recorder (cli/src/record/): `duo record`'s and `duo mission run`'s recordings.
+file(GLOB duo_record_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/record/*.cpp)
+add_library(duo_record STATIC ${duo_record_sources})
+target_include_directories(duo_record PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(duo_record PUBLIC duo_mission duo_services)
+
 file(GLOB duo_mission_client_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/mission/*.cpp)
 add_library(duo_mission_client STATIC ${duo_mission_client_sources})
 target_include_directories(duo_mission_client PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(duo_mission_client PUBLIC duo_mission duo_common duo_core duo_services
+target_link_libraries(duo_mission_client PUBLIC duo_mission duo_record duo_common duo_core duo_services
                                          PRIVATE Threads::Threads)
 
 file(GLOB duo_demo_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/demo/*.cpp)
@@ -17,11 +23,6 @@ target_link_libraries(duo_demo PUBLIC duo_mission_client duo_common duo_core duo
                                duo_hardware_bridge duo_controller
                                PRIVATE nlohmann_json::nlohmann_json Threads::Threads)
 
-# The topic recorder (cli/src/record/): `duo record`'s and `duo mission run`'s recordings.
-file(GLOB duo_record_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/record/*.cpp)
-add_library(duo_record STATIC ${duo_record_sources})
-target_include_directories(duo_record PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(duo_record PUBLIC duo_mission duo_services)
 
 file(GLOB duo_cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_executable(duo ${duo_cli_sources})

@@ -163,37 +163,13 @@ int mission_status(const StatusArgs& args, const app::CommonOptions& common) {
 }
 
 int mission_abort(const AbortArgs& args, const app::CommonOptions& common) {
-  const int domain = app::resolve_domain(common.domain);
-  mission::MissionMonitor monitor(domain, "operator");
-  const std::string why = args.why.empty()
-                              ? fmt::format("mission aborted (duo mission abort on {})", hostname())
-                              : args.why;
-  const double since = mission::steady_now();
-  monitor.publish_stop(why);
-  // The same confirmation as `duo stop`: each bridge reports the stop engaged.
-  const auto confirmed = [since](const mission::MonitorSnapshot& s) {
-    return s.left.bridge_heard > since && s.left.bridge_stop_engaged &&
-           s.right.bridge_heard > since && s.right.bridge_stop_engaged;
-  };
-  if (monitor.wait_until(confirmed, std::chrono::steady_clock::now() + 1s)) {
-    std::cout << "stop engaged on both robots: " << why << "\n";
-    return app::kExitOk;
-  }
-  const mission::MonitorSnapshot s = monitor.snapshot();
-  for (const bool left : {true, false}) {
-    const auto& r = s.robot(left);
-    if (!(r.bridge_heard > since && r.bridge_stop_engaged)) {
-      std::cerr << app::error_line(fmt::format(
-                       "bridge-{} did not confirm the stop within 1 s ({})",
-                       duo::mission::robot_name(left),
-                       r.bridge_heard == 0
-                           ? "no status heard"
-                           : "it reports " + r.bridge_state_text +
-                                 (r.bridge_reason.empty() ? "" : ": " + r.bridge_reason)))
-                << "\n";
-    }
-  }
-  return app::kExitFailed;
+  // The same path as `duo stop`: the latched stop for both robots, confirmed by their bridges.
+  // The running mission client sees its controllers stop and ends `aborted`.
+  return run_stop("",
+                  args.why.empty()
+                      ? fmt::format("mission aborted (duo mission abort on {})", hostname())
+                      : args.why,
+                  false, common);
 }
 
 }  // namespace

@@ -115,7 +115,7 @@ class Confirmations {
   std::map<std::string, Confirmation> by_robot_;
 };
 
-int run_stop(const StopArgs& args, const app::CommonOptions& common) {
+int stop_command(const StopArgs& args, const app::CommonOptions& common) {
   const std::vector<std::string> robots = args.robot.empty()
                                               ? std::vector<std::string>{"left", "right"}
                                               : std::vector<std::string>{args.robot};
@@ -180,7 +180,12 @@ Command add_stop_command(CLI::App& duo, const app::CommonOptions& common) {
   app->add_option("--why", args->why, "The reason, shown in every status and log")
       ->check(app::not_empty());
   app->add_flag("--release", args->release, "Release the stop instead of engaging it");
-  return {app, [args, &common] { return run_stop(*args, common); }};
+  return {app, [args, &common] { return stop_command(*args, common); }};
+}
+
+int run_stop(const std::string& robot, const std::string& why, bool release,
+             const app::CommonOptions& common) {
+  return stop_command({robot, why, release}, common);
 }
 
 }  // namespace duo::cli

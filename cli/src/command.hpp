@@ -32,6 +32,12 @@ Command add_service_command(CLI::App& duo, const app::CommonOptions& common);
 Command add_stop_command(CLI::App& duo, const app::CommonOptions& common);
 Command add_sim_command(CLI::App& duo, const app::CommonOptions& common);
 
+//! `duo stop [--robot R] [--why TEXT] [--release]` as a function, for `duo mission abort`:
+//! engages (or releases) the latched stop of `robot` ("" every robot) and waits up to 1 s for
+//! the bridges to confirm; exit 0 confirmed, 1 not.
+int run_stop(const std::string& robot, const std::string& why, bool release,
+             const app::CommonOptions& common);
+
 //! `duo plan SCENARIO --remote` as a function, for `duo service call /duo/plan SCENARIO`.
 int run_remote_plan(const std::string& scenario, const std::string& out, const std::string& plot,
                     double timeout_s, std::optional<int> domain);

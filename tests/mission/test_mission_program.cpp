@@ -40,16 +40,16 @@ json read_json(const fs::path& file) {
   return json::parse(in);
 }
 
+struct DuoOptions {
+  bool right_bridge{true};
+  std::map<std::string, std::string> right_controller_env;  // e.g. a shifted clock
+};
+
 //! duo-sim on open-3, a bridge per robot on its pty and a controller per robot, each its own
 //! process on a test domain, as the Pis' units start them.
 class DuoOnSim {
  public:
-  struct Options {
-    bool right_bridge{true};
-    std::map<std::string, std::string> right_controller_env;
-  };
-
-  explicit DuoOnSim(const std::string& name, Options options = {})
+  explicit DuoOnSim(const std::string& name, const DuoOptions& options = DuoOptions())
       : dir_(fs::temp_directory_path() / (name + "-" + std::to_string(::getpid()))),
         dom_(std::to_string(domain_.id())) {
     fs::remove_all(dir_);
@@ -178,9 +178,17 @@ TEST(MissionProgramTest, RunsTwiceOnOneStackWithASimResetBetween) {
 
   const auto reset = duo.duo({"sim", "reset"}, 20s);
   ASSERT_EQ(reset.exit_code, 0) << reset.out << reset.err;
-  const auto second = duo.duo({"mission", "run", DuoOnSim::plan().string(), "--scenario",
-                               kOpen3.string(), "--out", (duo.dir() / "m2").string()});
-  expect_success(second, duo.dir() / "m2");
+  // A second laptop watches the mission it did not start, to its end.
+  test::Process second_run({test::bin("duo"), "mission", "run", DuoOnSim::plan().string(),
+                            "--scenario", kOpen3.string(), "--out", (duo.dir() / "m2").string(),
+                            "--domain", std::to_string(duo.domain())});
+  const auto watch = duo.duo({"mission", "status", "--wait", "30"}, 120s);
+  EXPECT_EQ(watch.exit_code, 0) << watch.out << watch.err;
+  EXPECT_NE(watch.out.find("executing"), std::string::npos) << watch.out;
+  EXPECT_NE(watch.out.find(": done"), std::string::npos) << watch.out;
+  const auto second_exit = second_run.wait(120s);
+  ASSERT_TRUE(second_exit.has_value());
+  expect_success({*second_exit, second_run.out(), second_run.err()}, duo.dir() / "m2");
   // A new plan id each time, never 1.
   const auto id1 = read_json(duo.dir() / "m1" / "report.json")["plan_id"].get<unsigned>();
   const auto id2 = read_json(duo.dir() / "m2" / "report.json")["plan_id"].get<unsigned>();
@@ -195,7 +203,7 @@ std::vector<double> torques_at(const DuoOnSim& duo, double at) {
   std::getline(in, line);  // the header
   while (std::getline(in, line)) {
     const json j = json::parse(line, nullptr, false);
-    if (j.is_discarded() || !j.contains("t")) continue;
+    if (j.is_discarded() || !j.contains("t") || !j.contains("left")) continue;  // a reset line
     if (duo.sim_ready_wall() + j["t"].get<double>() < at) continue;
     std::vector<double> out;
     for (const char* robot : {"left", "right"}) {
@@ -243,14 +251,18 @@ TEST(MissionProgramTest, StopInTheMiddleStopsBothAndReleaseLetsTheNextRun) {
 }
 
 TEST(MissionProgramTest, RefusesWithoutABridge) {
-  DuoOnSim duo("duo-mission-no-bridge", {.right_bridge = false});
+  DuoOptions no_right_bridge;
+  no_right_bridge.right_bridge = false;
+  DuoOnSim duo("duo-mission-no-bridge", no_right_bridge);
   expect_refused(duo.duo({"mission", "run", DuoOnSim::plan().string(), "--scenario",
                           kOpen3.string(), "--out", (duo.dir() / "m").string()}),
                  "bridge-right", "no bridge_status heard");
 }
 
 TEST(MissionProgramTest, RefusesAnAgentWhoseClockIsOff) {
-  DuoOnSim duo("duo-mission-clock", {.right_controller_env = {{"DUO_TEST_CLOCK_SHIFT_MS", "50"}}});
+  DuoOptions shifted;
+  shifted.right_controller_env = {{"DUO_TEST_CLOCK_SHIFT_MS", "50"}};
+  DuoOnSim duo("duo-mission-clock", shifted);
   expect_refused(duo.duo({"mission", "run", DuoOnSim::plan().string(), "--scenario",
                           kOpen3.string(), "--out", (duo.dir() / "m").string()}),
                  "clock controller-right", "over 20 ms");

@@ -1,13 +1,18 @@
 #include "monitor.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <condition_variable>
 #include <deque>
+#include <future>
 #include <map>
 #include <mutex>
 
 #include "duo/common/log.hpp"
+#include "duo/common/stop_latch.hpp"
+#include "duo/services/clock_sync.hpp"
 #include "duo/services/node.hpp"
 #include "duo/services/time.hpp"
 
@@ -95,9 +100,11 @@ struct MissionMonitor::Impl {
         }));
     subscriptions.push_back(node.create_subscription<duo_msgs::msg::Stop>(
         "/duo/stop", QosProfile::reliable(10), [this](const duo_msgs::msg::Stop& m) {
-          if (m.who() == who) return;  // our own
+          // A holder's relay names the original sender: report that one (and not our own).
+          const auto from = common::origin({0, m.who(), m.why(), m.engage(), m.robot()});
+          if (from.who == who) return;
           std::lock_guard lock(mutex);
-          stops.push_back({m.who(), m.why(), m.engage(), steady_now()});
+          stops.push_back({from.who, from.why, m.engage(), steady_now()});
           if (stops.size() > 100) stops.erase(stops.begin());
           changed.notify_all();
         }));
@@ -273,8 +280,34 @@ void MissionMonitor::publish_stop(const std::string& why) {
 
 std::vector<duo::mission::ClockReading> MissionMonitor::read_clocks(
     std::chrono::milliseconds timeout) {
-  (void)timeout;
-  return {};  // MERGE: the clock service (helper simreset)
+  // Every agent that stamps what the plan's clock runs on: the controllers (the plan's start)
+  // and the bridges (joint states and odometry). Asked at once, each with its own client.
+  constexpr int kExchanges = 8;
+  std::vector<std::pair<std::string, std::future<services::ClockEstimate>>> asked;
+  for (const char* robot : {"left", "right"}) {
+    for (const char* agent : {"controller", "bridge"}) {
+      const std::string service = fmt::format("/duo/{}/{}/clock", robot, agent);
+      asked.emplace_back(fmt::format("{}-{}", agent, robot),
+                         std::async(std::launch::async, [this, service, timeout] {
+                           return services::estimate_clock_offset(impl_->node, service, kExchanges,
+                                                                  timeout);
+                         }));
+    }
+  }
+  std::vector<duo::mission::ClockReading> out;
+  for (auto& [agent, estimate] : asked) {
+    const services::ClockEstimate e = estimate.get();
+    duo::mission::ClockReading r;
+    r.agent = agent;
+    if (e.ok()) {
+      r.offset = std::chrono::duration<double>(e.offset).count();
+      r.round_trip = std::chrono::duration<double>(e.round_trip).count();
+    } else {
+      r.error = e.error;
+    }
+    out.push_back(std::move(r));
+  }
+  return out;
 }
 
 }  // namespace duo::cli::mission

@@ -15,6 +15,7 @@
 #include "duo/mission/fault_watch.hpp"
 #include "duo/mission/tracking.hpp"
 #include "duo/services/time.hpp"
+#include "record/topic_recorder.hpp"
 
 namespace duo::cli::mission {
 namespace {
@@ -151,6 +152,16 @@ MissionResult MissionRunner::run(const core::Plan& plan,
   }
   const MonitorSnapshot before = monitor_.snapshot();
   result.report.controller = before.left.controller_law;
+  // A recording of every topic heard, from here to the report.
+  std::optional<TopicRecorder> recording;
+  if (options_.record && !options_.out.empty()) {
+    try {
+      recording.emplace(monitor_.node(), options_.out / "mission.mcap");
+    } catch (const std::exception& e) {
+      result.report.failures.push_back(e.what());
+      log->error("no recording: {}", e.what());
+    }
+  }
 
   // 2. Start: a new plan id, a common start time, both agents' acknowledgement.
   const unsigned plan_id = duo::mission::next_plan_id(wall_now(), before.highest_plan_id);
@@ -184,6 +195,16 @@ MissionResult MissionRunner::run(const core::Plan& plan,
     log->warn("the stop stays engaged: `duo stop --release` once the robots are safe");
   }
   // 4. Report, from what the robots published.
+  if (recording) {
+    try {
+      recording->close();
+      log->info("recorded {} messages on {} topics in {}", recording->messages(),
+                recording->recorded().size(), recording->file().string());
+    } catch (const std::exception& e) {
+      result.report.failures.push_back(e.what());
+      log->error("{}", e.what());
+    }
+  }
   report(plan, scenario, result, end_time, why.empty());
   result.end = result.report.success ? MissionEnd::kSucceeded : MissionEnd::kFailed;
   if (why.empty()) {

@@ -95,7 +95,7 @@ void TopicRecorder::subscribe(const std::string& topic,
                 dds_type);
     }
   }
-  const std::string ros_type = mission::ros_type_name(dds_type);
+  const std::string ros_type = duo::mission::ros_type_name(dds_type);
   auto channel = std::make_unique<Channel>();
   channel->info = RecordedTopic{topic, ros_type, 0};
   Channel* c = channel.get();
@@ -106,7 +106,7 @@ void TopicRecorder::subscribe(const std::string& topic,
       std::uint16_t schema = 0;
       if (const auto it = schemas_.find(ros_type); it != schemas_.end()) {
         schema = it->second;
-      } else if (const auto* def = mission::find_message_definition(dds_type)) {
+      } else if (const auto* def = duo::mission::find_message_definition(dds_type)) {
         schema = writer_.add_schema(def->ros_name, "ros2msg", def->full_text);
         schemas_[ros_type] = schema;
       } else {

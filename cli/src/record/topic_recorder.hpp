@@ -68,7 +68,7 @@ class TopicRecorder {
   std::filesystem::path file_;
   std::vector<std::string> wanted_;  // resolved names; empty: every topic
   mutable std::mutex mutex_;         // guards what follows
-  mission::McapWriter writer_;
+  duo::mission::McapWriter writer_;
   std::map<std::string, std::uint16_t> schemas_;              // ROS type name -> schema id
   std::map<std::string, std::unique_ptr<Channel>> channels_;  // by topic
   std::vector<std::string> order_;                            // topics, as subscribed
