@@ -5,5 +5,5 @@ duo_add_test(NAME mission_unit_test
                      test_fault_watch.cpp test_tracking.cpp test_mcap_writer.cpp test_ros2msg.cpp
              LIBS duo_mission nlohmann_json::nlohmann_json duo_test_support LABELS mission)
 duo_add_test(NAME mission_program_test SOURCES test_mission_program.cpp
-             LIBS nlohmann_json::nlohmann_json duo_test_support LABELS mission TIMEOUT 300 SERIAL)
+             LIBS duo_services nlohmann_json::nlohmann_json duo_test_support LABELS mission TIMEOUT 300 SERIAL)
 add_dependencies(mission_program_test duo duo-sim duo-bridge duo-controller)

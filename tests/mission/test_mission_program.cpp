@@ -18,6 +18,8 @@
 #include <string>
 #include <vector>
 
+#include "duo/services/node.hpp"
+#include "duo/services/time.hpp"
 #include "duo/test/domain.hpp"
 #include "duo/test/process.hpp"
 #include "duo/test/wait.hpp"
@@ -223,9 +225,14 @@ TEST(MissionProgramTest, StopInTheMiddleStopsBothAndReleaseLetsTheNextRun) {
   ASSERT_TRUE(test::wait_until(
       [&] { return mission.err().find("mission:   6.") != std::string::npos; }, 60s))
       << mission.err();
-  const double stop_sent = wall_now();
+  // The stop as the operator's `duo stop` writes it; its stamp is when it went out.
+  services::Node node("mission_test", "/duo", duo.domain());
+  auto stops = node.create_subscription<duo_msgs::msg::Stop>("/duo/stop",
+                                                             services::QosProfile::reliable(10));
   const auto stop = duo.duo({"stop", "--why", "test stop"}, 10s);
   EXPECT_EQ(stop.exit_code, 0) << stop.out << stop.err;
+  ASSERT_TRUE(test::wait_until([&] { return stops->latest().has_value(); }, 5s));
+  const double stop_sent = services::to_seconds(stops->latest()->stamp());
   const auto ended = mission.wait(20s);
   ASSERT_TRUE(ended.has_value()) << mission.err();
   EXPECT_EQ(*ended, 1) << mission.err();
@@ -233,8 +240,9 @@ TEST(MissionProgramTest, StopInTheMiddleStopsBothAndReleaseLetsTheNextRun) {
   EXPECT_EQ(report["success"], false);
   EXPECT_NE(report["failures"][0].get<std::string>().find("test stop"), std::string::npos)
       << report.dump(2);
-  // Within 100 ms of the stop every wheel's torque is zero in the simulator's own record (the
-  // trace's lines are 20 ms apart, and flushed as they are written).
+  // Within 100 ms of the stop's write every wheel's torque is zero in the simulator's own
+  // record (its lines are 20 ms apart). A fresh `duo stop` process first needs its discovery,
+  // a few hundred milliseconds (docs/performance.md), before it writes.
   ASSERT_TRUE(test::wait_until([&] { return !torques_at(duo, stop_sent + 0.2).empty(); }, 10s));
   for (const double t : torques_at(duo, stop_sent + 0.1)) EXPECT_EQ(t, 0.0);
 
@@ -272,8 +280,8 @@ TEST(MissionProgramTest, RefusesAnInfeasiblePlan) {
   DuoOnSim duo("duo-mission-infeasible");
   json plan = read_json(DuoOnSim::plan());
   // The left robot's goal 2 m off: the plan no longer ends where the scenario says (check 1).
-  auto& last = plan["left"].back();
-  last["x"] = last["x"].get<double>() + 2.0;
+  auto& last = plan["left"].back();  // [t, x, y, phi]
+  last[1] = last[1].get<double>() + 2.0;
   const fs::path bad = duo.dir() / "infeasible.plan.json";
   std::ofstream(bad) << plan.dump();
   expect_refused(duo.duo({"mission", "run", bad.string(), "--scenario", kOpen3.string(), "--out",
