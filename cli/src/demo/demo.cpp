@@ -298,6 +298,9 @@ int run_demo(const DemoOptions& options) {
 
   // 3. The same mission `duo mission run` runs: preflight, start, follow, report.
   mission::MissionResult result = runner.run(plan, scenario);
+  if (result.end == MissionEnd::kRefused) {
+    heartbeat.finish(MissionPhase::kFailed, "refused by its preflight");
+  }
   report.plan_id = result.report.plan_id;
   report.duration_s = result.report.duration_s;
   report.left = result.report.left;
