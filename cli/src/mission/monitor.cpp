@@ -167,6 +167,7 @@ struct MissionMonitor::Impl {
           const double now = steady_now();
           std::lock_guard lock(mutex);
           RobotView& r = left ? view.left : view.right;
+          if (duo::mission::age(r.pose_heard, now) > 0.5) r.pose_since = now;  // a new stream
           r.pose = p;
           r.pose_heard = now;
           auto& times = pose_times[left ? 0 : 1];

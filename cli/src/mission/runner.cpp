@@ -109,18 +109,19 @@ std::vector<CheckLine> MissionRunner::preflight(const core::Plan& plan,
     in.scenario_problem = scenario_problem;
   }
   in.clocks = monitor_.read_clocks(options_.clock_timeout);
-  // Statuses come at 10 Hz and poses at 30 Hz or more: a fresh view needs a second of them
-  // (the pose rate is counted over the last second) once anything has been heard at all.
+  // Statuses come at 10 Hz and poses at 30 Hz or more; the pose rate is counted over the last
+  // second, so it means something once poses have come for a second. Wait (at most 3 s, then
+  // judge what there is: the checks name what is missing) for every status and a second of
+  // each robot's poses.
   const auto heard_all = [](const MonitorSnapshot& s) {
     for (const bool left : {true, false}) {
       const RobotView& r = s.robot(left);
       if (r.bridge_heard == 0 || r.controller_heard == 0 || !r.pose) return false;
+      if (s.taken - r.pose_since < 1.0) return false;
     }
     return true;
   };
-  monitor_.wait_until(heard_all, std::chrono::steady_clock::now() + 2s);
-  monitor_.wait_until([](const MonitorSnapshot&) { return false; },
-                      std::chrono::steady_clock::now() + 1s);  // the rate's window
+  monitor_.wait_until(heard_all, std::chrono::steady_clock::now() + 3s);
   in.snapshot = monitor_.snapshot();
   return duo::mission::run_preflight(in, options_.rules);
 }

@@ -44,6 +44,7 @@ struct RobotView {
 
   std::optional<PoseSample> pose;
   double pose_heard{0};
+  double pose_since{0};    // when the current stream of poses began (none missing 0.5 s)
   double pose_rate_hz{0};  // over the last second of poses
 };
 
