@@ -18,6 +18,7 @@
 #include "duo/controller/control_loop.hpp"
 #include "duo/services/clock_sync.hpp"
 #include "duo/services/node.hpp"
+#include "duo/services/stop_message.hpp"
 #include "duo/services/time.hpp"
 #include "messages.hpp"
 
@@ -145,24 +146,6 @@ void AgentNode::subscribe_plan_and_stop() {
       "/duo/stop", QosProfile::latched(10), on_stop));
 }
 
-duo::common::StopCommand to_stop_command(const duo_msgs::msg::Stop& m) {
-  const auto since_epoch = duo::services::from_stamp(m.stamp()).time_since_epoch();
-  return {std::chrono::duration_cast<std::chrono::nanoseconds>(since_epoch).count(), m.who(),
-          m.why(), m.engage(), m.robot()};
-}
-
-duo_msgs::msg::Stop to_stop_message(const duo::common::StopCommand& c) {
-  duo_msgs::msg::Stop m;
-  m.stamp() = duo::services::to_stamp(std::chrono::system_clock::time_point(
-      std::chrono::duration_cast<std::chrono::system_clock::duration>(
-          std::chrono::nanoseconds(c.stamp_ns))));
-  m.who(c.who);
-  m.why(c.why);
-  m.engage(c.engage);
-  m.robot(c.robot);
-  return m;
-}
-
 //! A change of the latch goes to the agent (its status follows within a cycle: a change of
 //! state is published at once) and out again as this agent's relay.
 //! A change goes to the agent under the latch's lock (in the latch's order), and out again as
@@ -170,7 +153,7 @@ duo_msgs::msg::Stop to_stop_message(const duo::common::StopCommand& c) {
 void AgentNode::on_stop(const duo_msgs::msg::Stop& m) {
   {
     std::lock_guard lock(stop_mutex_);
-    if (!stop_latch_.apply(to_stop_command(m))) return;
+    if (!stop_latch_.apply(duo::services::to_stop_command(m))) return;
     const auto from = duo::common::origin(*stop_latch_.deciding());
     auto log = duo::log::get("controller");
     if (stop_latch_.engaged()) {
@@ -189,7 +172,7 @@ void AgentNode::publish_relay() {
     std::lock_guard lock(stop_mutex_);
     relay = stop_latch_.relay();
   }
-  if (relay) stop_relay_pub_->publish(to_stop_message(*relay));
+  if (relay) stop_relay_pub_->publish(duo::services::to_stop_message(*relay));
 }
 
 void AgentNode::subscribe_pose_and_velocity() {

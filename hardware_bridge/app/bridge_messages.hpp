@@ -21,7 +21,5 @@ duo_msgs::msg::BridgeStatus to_bridge_status(const BridgeStatusSnapshot& status,
                                              const Bridge& bridge);
 
 //! duo_msgs/Stop <-> the latch's command (the stamp as nanoseconds since the epoch).
-duo::common::StopCommand to_stop_command(const duo_msgs::msg::Stop& m);
-duo_msgs::msg::Stop to_stop_message(const duo::common::StopCommand& c);
 
 }  // namespace duo::hardware_bridge::app

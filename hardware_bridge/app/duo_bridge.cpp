@@ -19,6 +19,7 @@
 #include "duo/hardware_bridge/realtime.hpp"
 #include "duo/services/clock_sync.hpp"
 #include "duo/services/node.hpp"
+#include "duo/services/stop_message.hpp"
 #include "outbox.hpp"
 
 namespace {
@@ -111,11 +112,11 @@ Subscriptions subscribe(duo::services::Node& node, hb::Bridge& bridge, const Pub
   // and it is the latch's relay at that moment: the last word is always the newest.
   auto relays = std::make_shared<duo::common::RelayWorker>([&bridge, &pub] {
     if (const auto relay = bridge.stop_relay()) {
-      pub.stop_relay->publish(hb::app::to_stop_message(*relay));
+      pub.stop_relay->publish(duo::services::to_stop_message(*relay));
     }
   });
   auto on_stop = [&bridge, relays](const duo_msgs::msg::Stop& m) {
-    if (bridge.stop(hb::app::to_stop_command(m))) relays->changed();
+    if (bridge.stop(duo::services::to_stop_command(m))) relays->changed();
   };
   return {
       node.create_subscription<duo_msgs::msg::WheelTorque>("wheel_torque", QosProfile::reliable(),

@@ -14,6 +14,7 @@
 #include "duo/common/stop_latch.hpp"
 #include "duo/services/clock_sync.hpp"
 #include "duo/services/node.hpp"
+#include "duo/services/stop_message.hpp"
 #include "duo/services/time.hpp"
 
 namespace duo::cli::mission {
@@ -101,7 +102,7 @@ struct MissionMonitor::Impl {
     subscriptions.push_back(node.create_subscription<duo_msgs::msg::Stop>(
         "/duo/stop", QosProfile::reliable(10), [this](const duo_msgs::msg::Stop& m) {
           // A holder's relay names the original sender: report that one (and not our own).
-          const auto from = common::origin({0, m.who(), m.why(), m.engage(), m.robot()});
+          const auto from = common::origin(services::to_stop_command(m));
           if (from.who == who) return;
           std::lock_guard lock(mutex);
           stops.push_back({from.who, from.why, m.engage(), steady_now()});
