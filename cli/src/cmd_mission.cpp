@@ -4,7 +4,6 @@
 // A mission on a running duo, from any machine on its domain (docs/operations.md). The work
 // is in mission/ (the rules, DDS-free) and cli/src/mission/ (its DDS side).
 #include <fmt/format.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <iostream>
@@ -41,12 +40,6 @@ struct StatusArgs {
 struct AbortArgs {
   std::string why;
 };
-
-std::string hostname() {
-  char name[256] = {};
-  if (gethostname(name, sizeof name - 1) != 0) return "?";
-  return name;
-}
 
 // The scenario to check the plan against: --scenario, else the one the plan names, looked up
 // as the demo looks one up (scenarios/<name>.yaml). Sets `problem` when there is none.
@@ -167,7 +160,7 @@ int mission_abort(const AbortArgs& args, const app::CommonOptions& common) {
   // The running mission client sees its controllers stop and ends `aborted`.
   return run_stop("",
                   args.why.empty()
-                      ? fmt::format("mission aborted (duo mission abort on {})", hostname())
+                      ? fmt::format("mission aborted (duo mission abort on {})", host_name())
                       : args.why,
                   false, common);
 }

@@ -38,12 +38,6 @@ struct StopArgs {
   bool release{false};
 };
 
-std::string hostname() {
-  std::array<char, 256> name{};
-  if (::gethostname(name.data(), name.size() - 1) != 0) return "an unnamed host";
-  return name.data();
-}
-
 //! What one addressed bridge said since the command went out.
 struct Confirmation {
   std::optional<duo_msgs::msg::BridgeStatus> last;  // the last status heard (any time)
@@ -138,7 +132,7 @@ int stop_command(const StopArgs& args, const app::CommonOptions& common) {
   m.who("operator");
   m.why(!args.why.empty()
             ? args.why
-            : std::string("duo stop") + (engage ? "" : " --release") + " from " + hostname());
+            : std::string("duo stop") + (engage ? "" : " --release") + " from " + host_name());
   m.engage(engage);
   m.robot(args.robot);
   // Discovery of this new participant takes tens to hundreds of milliseconds: wait (a part of
@@ -181,6 +175,12 @@ Command add_stop_command(CLI::App& duo, const app::CommonOptions& common) {
       ->check(app::not_empty());
   app->add_flag("--release", args->release, "Release the stop instead of engaging it");
   return {app, [args, &common] { return stop_command(*args, common); }};
+}
+
+std::string host_name() {
+  std::array<char, 256> name{};
+  if (::gethostname(name.data(), name.size() - 1) != 0) return "an unnamed host";
+  return name.data();
 }
 
 int run_stop(const std::string& robot, const std::string& why, bool release,

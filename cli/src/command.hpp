@@ -32,6 +32,9 @@ Command add_service_command(CLI::App& duo, const app::CommonOptions& common);
 Command add_stop_command(CLI::App& duo, const app::CommonOptions& common);
 Command add_sim_command(CLI::App& duo, const app::CommonOptions& common);
 
+//! This machine's name, for the default reasons of a stop ("an unnamed host" if it has none).
+std::string host_name();
+
 //! `duo stop [--robot R] [--why TEXT] [--release]` as a function, for `duo mission abort`:
 //! engages (or releases) the latched stop of `robot` ("" every robot) and waits up to 1 s for
 //! the bridges to confirm; exit 0 confirmed, 1 not.

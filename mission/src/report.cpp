@@ -1,5 +1,6 @@
 #include "duo/mission/report.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -7,6 +8,14 @@
 #include "duo/common/input.hpp"
 
 namespace duo::mission {
+
+int delivered_objects(const std::vector<core::Vec2>& objects, const core::Vec2& goal_left,
+                      const core::Vec2& goal_right, double net_length) {
+  const core::Vec2 mid = 0.5 * (goal_left + goal_right);
+  return static_cast<int>(std::count_if(objects.begin(), objects.end(), [&](const core::Vec2& o) {
+    return (o - mid).norm() <= net_length;
+  }));
+}
 
 std::string report_to_json(const MissionReport& r) {
   // ordered_json keeps cli.md's order of the fields, so the file reads as the spec does.

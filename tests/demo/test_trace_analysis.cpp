@@ -1,11 +1,13 @@
-// The trace's meaning for the report: reference interpolation, tracking error at the same
-// instant, delivered objects (cli.md), and reading the file (header, cut-short last line).
+// The trace's meaning for the report: tracking error at the same instant, the executed plan,
+// and reading the file (header, cut-short last line). The reference and the delivered rule are
+// the mission's (tests/mission).
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 
 #include "demo/trace_analysis.hpp"
+#include "duo/mission/tracking.hpp"
 
 namespace duo::cli::demo {
 namespace {
@@ -21,15 +23,6 @@ core::Trajectory line_x(double x0, double x1, double y, double duration, int poi
   return t;
 }
 
-TEST(DemoTraceTest, ReferenceInterpolatesBetweenPointsAndHoldsTheEnds) {
-  const auto t = line_x(0.0, 1.0, 2.0, 10.0, 11);  // 0.1 m per second
-  EXPECT_NEAR(reference_at(t, 2.5).x(), 0.25, 1e-12);
-  EXPECT_NEAR(reference_at(t, 2.5).y(), 2.0, 1e-12);
-  EXPECT_NEAR(reference_at(t, -3.0).x(), 0.0, 1e-12);  // waiting: the start pose
-  EXPECT_NEAR(reference_at(t, 99.0).x(), 1.0, 1e-12);  // holding: the goal
-  EXPECT_NEAR(reference_at(t, 10.0).x(), 1.0, 1e-12);
-}
-
 TEST(DemoTraceTest, TrackingErrorComparesAtTheSameInstantOfPlanTime) {
   const auto ref = line_x(0.0, 1.0, 0.0, 10.0, 11);
   Trace trace;
@@ -41,8 +34,8 @@ TEST(DemoTraceTest, TrackingErrorComparesAtTheSameInstantOfPlanTime) {
     const double plan_t = t - 4.0;
     TraceSample s;
     s.t = t;
-    s.left = {reference_at(ref, plan_t - 0.5).x(), 0.0, 0.0};
-    s.right = {reference_at(ref, plan_t).x(), 0.03, 0.0};
+    s.left = {duo::mission::reference_position(ref, plan_t - 0.5).x(), 0.0, 0.0};
+    s.right = {duo::mission::reference_position(ref, plan_t).x(), 0.03, 0.0};
     if (plan_t < 0) s.right.y = 5.0;
     trace.samples.push_back(s);
   }
@@ -54,14 +47,6 @@ TEST(DemoTraceTest, TrackingErrorComparesAtTheSameInstantOfPlanTime) {
   EXPECT_GT(left.rms_m, 0.045);  // 0.05 but for the first half second (0 .. 0.05 m)
   EXPECT_LT(left.rms_m, 0.05);
   EXPECT_NEAR(left.samples, 501, 1);  // the ends fall on the boundaries, give or take rounding
-}
-
-TEST(DemoTraceTest, DeliveredMeansWithinTheNetLengthOfTheGoalsMidpoint) {
-  const core::Pose2 gl{2.0, 2.0, 0.0}, gr{2.0, 1.0, 0.0};  // midpoint (2, 1.5)
-  const std::vector<core::Vec2> objects = {{2.0, 1.5}, {3.0, 1.5}, {3.01, 1.5}, {2.0, 0.0}};
-  EXPECT_EQ(delivered_objects(objects, gl, gr, 1.0), 2);  // the centre and exactly 1.0 m
-  EXPECT_EQ(delivered_objects(objects, gl, gr, 1.5), 4);
-  EXPECT_EQ(delivered_objects({}, gl, gr, 1.0), 0);
 }
 
 TEST(DemoTraceTest, ExecutedPlanSamplesTheTraceAtTheStepTime) {

@@ -54,6 +54,14 @@ TEST(MissionReportTest, HasEveryFieldOfCliMdInItsOrder) {
   EXPECT_TRUE(j["failures"].empty());
 }
 
+TEST(MissionReportTest, DeliveredMeansWithinTheNetLengthOfTheGoalsMidpoint) {
+  const core::Vec2 gl{2.0, 2.0}, gr{2.0, 1.0};  // midpoint (2, 1.5)
+  const std::vector<core::Vec2> objects = {{2.0, 1.5}, {3.0, 1.5}, {3.01, 1.5}, {2.0, 0.0}};
+  EXPECT_EQ(delivered_objects(objects, gl, gr, 1.0), 2);  // the centre and exactly 1.0 m
+  EXPECT_EQ(delivered_objects(objects, gl, gr, 1.5), 4);
+  EXPECT_EQ(delivered_objects({}, gl, gr, 1.0), 0);
+}
+
 TEST(MissionReportTest, ObjectsAndCollisionsAreNullWithoutASimulator) {
   MissionReport r;
   const auto j = nlohmann::json::parse(report_to_json(r));

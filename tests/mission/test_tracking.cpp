@@ -19,6 +19,16 @@ TEST(Tracking, TheReferenceIsLinearAndHeldAtTheEnds) {
   EXPECT_NEAR(reference_position(kLine, 12).x(), 1.0, 1e-12);
 }
 
+TEST(Tracking, ReferenceInterpolatesBetweenPointsAndHoldsTheEnds) {
+  core::Trajectory t;  // 0.1 m per second along y = 2, 11 points
+  for (int i = 0; i <= 10; ++i) t.push_back({1.0 * i, 0.1 * i, 2.0, 0.0});
+  EXPECT_NEAR(reference_position(t, 2.5).x(), 0.25, 1e-12);
+  EXPECT_NEAR(reference_position(t, 2.5).y(), 2.0, 1e-12);
+  EXPECT_NEAR(reference_position(t, -3.0).x(), 0.0, 1e-12);  // waiting: the start pose
+  EXPECT_NEAR(reference_position(t, 99.0).x(), 1.0, 1e-12);  // holding: the goal
+  EXPECT_NEAR(reference_position(t, 10.0).x(), 1.0, 1e-12);
+}
+
 TEST(Tracking, EachPoseIsComparedAtItsOwnStamp) {
   const double start = 1000;
   std::vector<PoseSample> poses;

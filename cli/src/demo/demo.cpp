@@ -84,10 +84,10 @@ void analyse_trace(const Stack& stack, const core::Scenario& scenario, const cor
   const auto r = tracking_error(trace, false, plan.right, offset, end);
   report.left = {l.rms_m, l.max_m};
   report.right = {r.rms_m, r.max_m};
-  report.objects =
-      duo::mission::ObjectCount{static_cast<int>(scenario.objects.size()),
-                                delivered_objects(trace.final_objects, scenario.goal_left,
-                                                  scenario.goal_right, plan.net_length)};
+  report.objects = duo::mission::ObjectCount{
+      static_cast<int>(scenario.objects.size()),
+      duo::mission::delivered_objects(trace.final_objects, scenario.goal_left.position(),
+                                      scenario.goal_right.position(), plan.net_length)};
   try {
     core::PlotOptions po;
     po.title = fmt::format("{} - executed ({}), net {:.2f} m", scenario.name, report.controller,

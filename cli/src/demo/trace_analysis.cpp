@@ -6,6 +6,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "duo/mission/tracking.hpp"
+
 namespace duo::cli::demo {
 namespace {
 
@@ -49,28 +51,16 @@ Trace read_trace(const std::filesystem::path& file) {
   return trace;
 }
 
-core::Vec2 reference_at(const core::Trajectory& trajectory, double plan_time) {
-  if (trajectory.empty()) return {0, 0};
-  if (plan_time <= trajectory.front().t) return {trajectory.front().x, trajectory.front().y};
-  if (plan_time >= trajectory.back().t) return {trajectory.back().x, trajectory.back().y};
-  const auto next =
-      std::upper_bound(trajectory.begin(), trajectory.end(), plan_time,
-                       [](double t, const core::TrajectoryPoint& p) { return t < p.t; });
-  const auto& b = *next;
-  const auto& a = *(next - 1);
-  const double s = (plan_time - a.t) / (b.t - a.t);
-  return {a.x + s * (b.x - a.x), a.y + s * (b.y - a.y)};
-}
-
 TrackingError tracking_error(const Trace& trace, bool left, const core::Trajectory& reference,
                              double plan_offset, double mission_end) {
   TrackingError e;
+  if (reference.empty()) return e;
   double sum_sq = 0;
   for (const auto& s : trace.samples) {
     const double plan_time = s.t - plan_offset;
     if (plan_time < 0 || plan_time > mission_end) continue;
     const core::Pose2& p = left ? s.left : s.right;
-    const double d = (p.position() - reference_at(reference, plan_time)).norm();
+    const double d = (p.position() - duo::mission::reference_position(reference, plan_time)).norm();
     sum_sq += d * d;
     e.max_m = std::max(e.max_m, d);
     ++e.samples;
@@ -99,14 +89,6 @@ core::Plan executed_plan(const Trace& trace, const core::Plan& planned, double p
     while (next < plan_time) next += planned.step_time;
   }
   return p;
-}
-
-int delivered_objects(const std::vector<core::Vec2>& objects, const core::Pose2& goal_left,
-                      const core::Pose2& goal_right, double net_length) {
-  const core::Vec2 mid = 0.5 * (goal_left.position() + goal_right.position());
-  return static_cast<int>(std::count_if(objects.begin(), objects.end(), [&](const core::Vec2& o) {
-    return (o - mid).norm() <= net_length;
-  }));
 }
 
 }  // namespace duo::cli::demo

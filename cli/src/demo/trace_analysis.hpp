@@ -37,12 +37,8 @@ struct TrackingError {
   int samples{0};
 };
 
-//! The reference position of `trajectory` at `plan_time` [s since the plan's start]: linear
-//! between points, the first point before the start and the last after the end (the
-//! controllers hold the start pose while waiting and the goal while holding).
-core::Vec2 reference_at(const core::Trajectory& trajectory, double plan_time);
-
-//! Tracking error of one robot over [0, mission_end] of plan time. `plan_offset` maps the
+//! Tracking error of one robot over [0, mission_end] of plan time, against the reference of
+//! duo::mission::reference_position (linear, held at the ends). `plan_offset` maps the
 //! trace's time onto plan time: plan_time = t - plan_offset.
 TrackingError tracking_error(const Trace& trace, bool left, const core::Trajectory& reference,
                              double plan_offset, double mission_end);
@@ -51,9 +47,5 @@ TrackingError tracking_error(const Trace& trace, bool left, const core::Trajecto
 //! `step_time` of plan time from 0 to `mission_end`.
 core::Plan executed_plan(const Trace& trace, const core::Plan& planned, double plan_offset,
                          double mission_end);
-
-//! Objects counted delivered by cli.md: centre within `net_length` of the goals' midpoint.
-int delivered_objects(const std::vector<core::Vec2>& objects, const core::Pose2& goal_left,
-                      const core::Pose2& goal_right, double net_length);
 
 }  // namespace duo::cli::demo

@@ -28,19 +28,7 @@ using duo::mission::has_accepted;
 using duo::mission::robot_name;
 using duo::mission::wheels_at_zero;
 
-double wall_now() { return services::to_seconds(services::now_stamp()); }
-
 std::string shown(const std::string& received) { return received.empty() ? "?" : received; }
-
-// An object counts as delivered when, at the end, its centre lies within net_length of the
-// midpoint of the two goal positions (cli.md).
-int delivered(const std::vector<core::Vec2>& objects, const core::Plan& plan) {
-  const core::Vec2 mid(0.5 * (plan.left.back().x + plan.right.back().x),
-                       0.5 * (plan.left.back().y + plan.right.back().y));
-  return static_cast<int>(std::count_if(objects.begin(), objects.end(), [&](const core::Vec2& o) {
-    return (o - mid).norm() <= plan.net_length;
-  }));
-}
 
 }  // namespace
 
@@ -165,17 +153,21 @@ MissionResult MissionRunner::run(const core::Plan& plan,
   }
 
   // 2. Start: a new plan id, a common start time, both agents' acknowledgement.
-  const unsigned plan_id = duo::mission::next_plan_id(wall_now(), before.highest_plan_id);
+  const unsigned plan_id =
+      duo::mission::next_plan_id(services::wall_seconds(), before.highest_plan_id);
   result.report.plan_id = plan_id;
-  const double start_time = wall_now() + options_.rules.start_delay;
+  const double start_time = services::wall_seconds() + options_.rules.start_delay;
   result.start_time = start_time;
   follow_since_ = steady_now();
   monitor_.start_pose_log();
   heartbeat_.announce(MissionPhase::kStarting, fmt::format("plan {} starting", plan_id));
-  std::string why = start(plan, plan_id, start_time);
+  // One watch from the first publication to the end: a bridge's dropout keeps its grace across
+  // the plan's start.
+  duo::mission::FaultWatch faults(options_.rules);
+  std::string why = start(plan, plan_id, start_time, faults);
   // 3. Follow it to its end, or the first fault.
-  if (why.empty()) why = follow(plan, plan_id, start_time, result);
-  const double end_time = wall_now();
+  if (why.empty()) why = follow(plan, plan_id, start_time, faults, result);
+  const double end_time = services::wall_seconds();
   result.interrupted = app::shutdown_requested();
   const auto stop = monitor_.stop_heard_since(follow_since_);
   if (!why.empty()) {
@@ -219,15 +211,15 @@ MissionResult MissionRunner::run(const core::Plan& plan,
 
 // The plan, a few seconds ahead, re-sent until both agents acknowledge it (a sample DDS
 // lost, an agent that joined late): an agent answers a duplicate "already accepted".
-std::string MissionRunner::start(const core::Plan& plan, unsigned plan_id, double start_time) {
+std::string MissionRunner::start(const core::Plan& plan, unsigned plan_id, double start_time,
+                                 duo::mission::FaultWatch& faults) {
   auto log = log::get("mission");
   const MissionRules& rules = options_.rules;
   const double ack_by = start_time - rules.ack_margin;
-  duo::mission::FaultWatch faults(rules);
   int sent = 0;
   double next_send = 0;
   for (;;) {
-    const double now = wall_now();
+    const double now = services::wall_seconds();
     const MonitorSnapshot s = monitor_.snapshot();
     const bool left = has_accepted(s.left, plan_id);
     const bool right = has_accepted(s.right, plan_id);
@@ -259,13 +251,12 @@ std::string MissionRunner::start(const core::Plan& plan, unsigned plan_id, doubl
 }
 
 std::string MissionRunner::follow(const core::Plan& plan, unsigned plan_id, double start_time,
-                                  MissionResult& result) {
+                                  duo::mission::FaultWatch& faults, MissionResult& result) {
   const double duration = plan.left.back().t;
   const double end = start_time + duration + options_.rules.settle;
-  duo::mission::FaultWatch faults(options_.rules);
   double next_print = 0;
   for (;;) {
-    const double now = wall_now();
+    const double now = services::wall_seconds();
     const double elapsed = now - start_time;
     result.report.duration_s = std::max(0.0, elapsed);
     const MonitorSnapshot s = monitor_.snapshot();
@@ -336,7 +327,11 @@ void MissionRunner::report(const core::Plan& plan, const std::optional<core::Sce
   r.right = right.summary;
   const MonitorSnapshot s = monitor_.snapshot();
   if (s.objects_seen) {
-    r.objects = duo::mission::ObjectCount{s.objects_total, delivered(monitor_.objects(), plan)};
+    const core::Vec2 goal_left(plan.left.back().x, plan.left.back().y);
+    const core::Vec2 goal_right(plan.right.back().x, plan.right.back().y);
+    r.objects = duo::mission::ObjectCount{
+        s.objects_total, duo::mission::delivered_objects(monitor_.objects(), goal_left, goal_right,
+                                                         plan.net_length)};
     if (completed && r.objects->delivered < r.objects->total) {
       r.failures.push_back(
           fmt::format("{} of {} objects delivered", r.objects->delivered, r.objects->total));

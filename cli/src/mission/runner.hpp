@@ -13,6 +13,7 @@
 
 #include "duo/core/plan.hpp"
 #include "duo/core/scenario.hpp"
+#include "duo/mission/fault_watch.hpp"
 #include "duo/mission/phase.hpp"
 #include "duo/mission/preflight.hpp"
 #include "duo/mission/report.hpp"
@@ -86,10 +87,11 @@ class MissionRunner {
                                                  const std::optional<core::Scenario>& scenario,
                                                  const std::string& scenario_problem);
   //! Publishes the plan until both agents acknowledge it; returns why not, or "".
-  std::string start(const core::Plan& plan, unsigned plan_id, double start_time);
+  std::string start(const core::Plan& plan, unsigned plan_id, double start_time,
+                    duo::mission::FaultWatch& faults);
   //! Follows it to its end plus the settling time; returns why it ended early, or "".
   std::string follow(const core::Plan& plan, unsigned plan_id, double start_time,
-                     MissionResult& result);
+                     duo::mission::FaultWatch& faults, MissionResult& result);
   //! report.json's numbers and the plots; `completed`: the plan ran to its end, so the goals
   //! and the objects are judged (after a fault its reason says enough).
   void report(const core::Plan& plan, const std::optional<core::Scenario>& scenario,

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "duo/core/geometry.hpp"
 #include "duo/core/plan.hpp"
 
 namespace duo::mission {
@@ -51,6 +52,11 @@ struct MissionReport {
   unsigned plan_id{0};
   std::vector<std::string> failures;  // why it is not a success
 };
+
+//! The objects cli.md counts delivered: centre within `net_length` of the midpoint of the two
+//! goal positions.
+int delivered_objects(const std::vector<core::Vec2>& objects, const core::Vec2& goal_left,
+                      const core::Vec2& goal_right, double net_length);
 
 //! The JSON text of cli.md's report.json.
 std::string report_to_json(const MissionReport& report);
