@@ -44,7 +44,7 @@ if(DUO_BUILD_TESTS)
 endif()
 
 # Components, bottom up. Each is a library with no DDS in it plus a thin program.
-foreach(component IN ITEMS idl common services core hardware_bridge controller_agent
+foreach(component IN ITEMS idl common services core hardware_bridge localizer controller_agent
                            planner_service sim mission cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
     add_subdirectory(${component})

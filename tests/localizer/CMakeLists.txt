@@ -1,0 +1,3 @@
+# Tests of tetherduo::localizer: one executable per unit.
+duo_add_test(NAME localizer_odometry_history_test SOURCES test_odometry_history.cpp
+             LIBS duo_localizer LABELS localizer)
