@@ -199,6 +199,19 @@ std::vector<ObjectSpec> read_objects(const Field& objects) {
 
 }  // namespace
 
+OccupancyGrid load_map_file(const std::filesystem::path& file) {
+  const Field root = config::load_file(file);
+  if (root.absent()) throw ScenarioError(file.string(), "", "the file is empty");
+  const Mapping map(
+      root, {"image", "resolution", "origin", "negate", "occupied_thresh", "free_thresh", "mode"});
+  if (!map.has("image")) map.self().fail("needs an image (a map_server map file)");
+  if (const auto mode = map.optional("mode"); mode && mode->text() != "trinary") {
+    mode->fail("only map_server's \"trinary\" mode is read, got \"" + mode->text() + "\"");
+  }
+  std::vector<Box> boxes;
+  return read_map(map, file.parent_path(), boxes);
+}
+
 Scenario parse_scenario(const std::string& yaml_text, const std::string& display_name,
                         const std::filesystem::path& base_dir, const RobotDescription& described) {
   if (yaml_text.size() > kMaxFileBytes) {

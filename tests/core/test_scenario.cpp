@@ -285,6 +285,32 @@ TEST(SharedScenarios, MappedFiveReadsTheImage) {
   EXPECT_FALSE(s.grid.occupied_at(Vec2(s.start_left.x, s.start_left.y)));
 }
 
+// duo-localizer --map: a map_server map file gives the same grid as the scenario's section.
+TEST(MapFile, ReadsAMapServerFileAsTheScenarioReadsItsMap) {
+  const fs::path dir = fs::temp_directory_path() / ("duo-map-file-" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  const auto write = [&dir](const std::string& name, const std::string& text) {
+    std::ofstream(dir / name) << text;
+    return dir / name;
+  };
+  const std::string image = (kShared / "scenarios/maps/room.pgm").string();
+  const fs::path good = write("room.yaml", "image: " + image +
+                                               "\nresolution: 0.05\norigin: [0.0, 0.0, 0.0]\n"
+                                               "negate: 0\noccupied_thresh: 0.65\n"
+                                               "free_thresh: 0.196\nmode: trinary\n");
+  const OccupancyGrid grid = load_map_file(good);
+  EXPECT_EQ(grid.cells(), load_scenario(kShared / "scenarios/mapped-5.yaml").grid.cells());
+
+  const fs::path scaled =
+      write("scale.yaml", "image: " + image + "\nresolution: 0.05\nmode: scale\n");
+  EXPECT_THAT([&] { load_map_file(scaled); },
+              ::testing::ThrowsMessage<ScenarioError>(HasSubstr("trinary")));
+  const fs::path typo = write("typo.yaml", "image: " + image + "\nresolutoin: 0.05\n");
+  EXPECT_THAT([&] { load_map_file(typo); },
+              ::testing::ThrowsMessage<ScenarioError>(HasSubstr("resolutoin")));
+  fs::remove_all(dir);
+}
+
 struct BadFile {
   const char* file;
   const char* key_path;

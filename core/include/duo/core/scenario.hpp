@@ -173,6 +173,11 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& display
                         const std::filesystem::path& base_dir = {},
                         const RobotDescription& described = {});
 
+//! Reads a map_server map file (MAP.yaml: image, resolution, origin, negate, occupied_thresh,
+//! free_thresh, mode trinary) into a grid, with the thresholds of a scenario's map section.
+//! Throws ScenarioError naming the file and the key.
+OccupancyGrid load_map_file(const std::filesystem::path& file);
+
 //! Runs every rule of scenario.md on a scenario built in memory (the planning service builds
 //! one from a request): paints `obstacles` onto the grid (harmless if already painted), wraps
 //! the headings and computes `circles` from `objects`. Throws ScenarioError.
