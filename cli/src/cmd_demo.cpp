@@ -1,4 +1,5 @@
-// duo demo [SCENARIO] [--controller mrac|model] [--out DIR] [--speed X]: the main job of
+// duo demo [SCENARIO] [--controller mrac|model] [--pose lidar|truth] [--out DIR] [--speed X]: the
+// main job of
 // ../shared/spec/cli.md. The work is in demo/ (docs/demo.md); this file is its command line.
 #include <memory>
 
@@ -16,6 +17,9 @@ Command add_demo_command(CLI::App& duo, const app::CommonOptions& common) {
   app->add_option("SCENARIO", options->scenario,
                   "The scenario file (default scenarios/lab-8.yaml)");
   app->add_option("--controller", options->controller, "The controllers' law: mrac | model");
+  app->add_option("--pose", options->pose,
+                  "Where the poses come from: lidar (a duo-localizer per robot on the "
+                  "simulator's scanners) | truth (the simulator's ground truth, the default)");
   app->add_option("--out", options->out,
                   "Directory for report.json, plots and logs (default demo-out)");
   app->add_option("--speed", options->speed,

@@ -48,6 +48,14 @@ std::string report_to_json(const MissionReport& r) {
   }
   j["plan_id"] = r.plan_id;
   j["failures"] = r.failures;
+  if (r.localisation) {
+    const auto accuracy = [](const LocalisationAccuracy& a) {
+      return nlohmann::ordered_json{
+          {"rms_m", a.rms_m}, {"max_m", a.max_m}, {"heading_rms_rad", a.heading_rms_rad}};
+    };
+    j["localisation"] = {{"left", accuracy(r.localisation->first)},
+                         {"right", accuracy(r.localisation->second)}};
+  }
   return j.dump(2) + "\n";
 }
 

@@ -49,6 +49,26 @@ TEST(DemoTraceTest, TrackingErrorComparesAtTheSameInstantOfPlanTime) {
   EXPECT_NEAR(left.samples, 501, 1);  // the ends fall on the boundaries, give or take rounding
 }
 
+TEST(DemoTraceTest, LocalisationErrorComparesEachPoseWithTheTruthAtItsStamp) {
+  // The truth drives along x at 0.5 m/s and turns at 0.1 rad/s; the trace starts at wall 1000.
+  Trace trace;
+  for (int i = 0; i <= 100; ++i) {
+    const double t = i * 0.02;
+    trace.samples.push_back({t, {0.5 * t, 1.0, 0.1 * t}, {0.5 * t, 0.0, 0.0}});
+  }
+  std::vector<duo::mission::PoseSample> poses;
+  for (int i = 0; i < 30; ++i) {
+    const double t = 0.013 + i * 0.05;  // between the trace's samples
+    poses.push_back({1000.0 + t, 0.5 * t + (i == 7 ? 0.05 : 0.01), 1.0, 0.1 * t + 0.002});
+  }
+  poses.push_back({1000.0 + 9.0, 0.0, 0.0, 0.0});  // after the trace: not counted
+  const auto e = localisation_error(trace, true, poses, 1000.0);
+  EXPECT_EQ(e.samples, 30);
+  EXPECT_NEAR(e.max_m, 0.05, 1e-9);
+  EXPECT_NEAR(e.rms_m, std::sqrt((29 * 0.01 * 0.01 + 0.05 * 0.05) / 30), 1e-9);
+  EXPECT_NEAR(e.heading_rms_rad, 0.002, 1e-9);
+}
+
 TEST(DemoTraceTest, ExecutedPlanSamplesTheTraceAtTheStepTime) {
   Trace trace;
   for (int i = 0; i <= 100; ++i)

@@ -68,6 +68,17 @@ TEST(MissionReportTest, ObjectsAndCollisionsAreNullWithoutASimulator) {
   EXPECT_TRUE(j["objects"].is_null());
   EXPECT_TRUE(j["collisions"].is_null());
   EXPECT_TRUE(j["tracking"]["left"]["rms_m"].is_number());
+  EXPECT_FALSE(j.contains("localisation"));  // only where a localiser ran beside a simulator
+}
+
+TEST(MissionReportTest, LocalisationAccuracyPerRobotWhenMeasured) {
+  MissionReport r;
+  r.localisation = std::pair{LocalisationAccuracy{0.012, 0.031, 0.004},
+                             LocalisationAccuracy{0.011, 0.029, 0.005}};
+  const auto j = nlohmann::json::parse(report_to_json(r));
+  EXPECT_DOUBLE_EQ(j["localisation"]["left"]["rms_m"].get<double>(), 0.012);
+  EXPECT_DOUBLE_EQ(j["localisation"]["left"]["max_m"].get<double>(), 0.031);
+  EXPECT_DOUBLE_EQ(j["localisation"]["right"]["heading_rms_rad"].get<double>(), 0.005);
 }
 
 }  // namespace

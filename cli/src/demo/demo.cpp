@@ -30,6 +30,10 @@ void DemoOptions::validate() const {
     throw std::invalid_argument("--controller: expected mrac or model, got '" +
                                 input::printable(controller, 40) + "'");
   }
+  if (pose != "lidar" && pose != "truth") {
+    throw std::invalid_argument("--pose: expected lidar or truth, got '" +
+                                input::printable(pose, 40) + "'");
+  }
   std::size_t used = 0;
   double v = 0;
   try {
@@ -60,8 +64,10 @@ using mission::MissionReport;
 // What only the simulator knows, into the report: the collisions (its summary line), where the
 // objects ended and where the robots really went (its trace: cli.md defines the demo's tracking
 // error on the simulated positions).
-void analyse_trace(const Stack& stack, const core::Scenario& scenario, const core::Plan& plan,
-                   double start_time, const fs::path& out, MissionReport& report) {
+void analyse_trace(const Stack& stack, const mission::MissionMonitor& monitor,
+                   const DemoOptions& options, const core::Scenario& scenario,
+                   const core::Plan& plan, double start_time, const fs::path& out,
+                   MissionReport& report) {
   auto log = log::get("demo");
   const auto sim = stack.sim_output().state();
   if (sim.summary) {
@@ -84,6 +90,13 @@ void analyse_trace(const Stack& stack, const core::Scenario& scenario, const cor
   const auto r = tracking_error(trace, false, plan.right, offset, end);
   report.left = {l.rms_m, l.max_m};
   report.right = {r.rms_m, r.max_m};
+  if (options.pose == "lidar") {
+    const auto accuracy = [&](bool left) {
+      const auto e = localisation_error(trace, left, monitor.pose_log(left), sim.ready_wall);
+      return duo::mission::LocalisationAccuracy{e.rms_m, e.max_m, e.heading_rms_rad};
+    };
+    report.localisation = std::pair{accuracy(true), accuracy(false)};
+  }
   report.objects = duo::mission::ObjectCount{
       static_cast<int>(scenario.objects.size()),
       duo::mission::delivered_objects(trace.final_objects, scenario.goal_left.position(),
@@ -194,7 +207,7 @@ std::string start_stack(Stack& stack, const mission::MissionMonitor& monitor,
                         const fs::path& scenario_file, const core::Plan& plan,
                         const DemoOptions& options) {
   try {
-    stack.start_sim(scenario_file, plan.net_length);
+    stack.start_sim(scenario_file, plan.net_length, options.pose == "truth");
   } catch (const std::runtime_error& e) {
     return e.what();
   }
@@ -212,6 +225,7 @@ std::string start_stack(Stack& stack, const mission::MissionMonitor& monitor,
   try {
     for (const char* robot : {"left", "right"}) {
       stack.start_robot(robot, sim.ports.at(robot), options.controller, plan.net_length);
+      if (options.pose == "lidar") stack.start_localizer(robot, scenario_file);
     }
   } catch (const std::runtime_error& e) {
     return e.what();
@@ -317,7 +331,9 @@ int run_demo(const DemoOptions& options) {
   stack.stop(std::chrono::seconds(5));  // each, in order
 
   // 4. What really happened, from the simulator's own record.
-  if (result.start_time > 0) analyse_trace(stack, scenario, plan, result.start_time, out, report);
+  if (result.start_time > 0) {
+    analyse_trace(stack, monitor, options, scenario, plan, result.start_time, out, report);
+  }
   judge(report);
   return finish(stack, report, out);
 }

@@ -31,14 +31,21 @@ ChildProcess& Stack::start(const std::string& name, std::vector<std::string> arg
 
 void Stack::start_planner() { start("planner", {(bin_dir_ / "duo-planner").string()}); }
 
-void Stack::start_sim(const fs::path& scenario, double net_length) {
-  start("sim",
-        {(bin_dir_ / "duo-sim").string(), fs::absolute(scenario).string(), "--net-length",
-         fmt::format("{:.17g}", net_length), "--pty-dir", (out_dir_ / "pty").string(), "--trace",
-         trace_file().string(), "--speed", "1"},
-        [this](const std::string& line) {
-          sim_output_.on_line(line, services::to_seconds(services::now_stamp()));
-        });
+void Stack::start_sim(const fs::path& scenario, double net_length, bool truth_pose) {
+  std::vector<std::string> args{(bin_dir_ / "duo-sim").string(),
+                                fs::absolute(scenario).string(),
+                                "--net-length",
+                                fmt::format("{:.17g}", net_length),
+                                "--pty-dir",
+                                (out_dir_ / "pty").string(),
+                                "--trace",
+                                trace_file().string(),
+                                "--speed",
+                                "1"};
+  if (!truth_pose) args.emplace_back("--no-pose");
+  start("sim", std::move(args), [this](const std::string& line) {
+    sim_output_.on_line(line, services::to_seconds(services::now_stamp()));
+  });
 }
 
 void Stack::start_robot(const std::string& robot, const std::string& port,
@@ -50,6 +57,14 @@ void Stack::start_robot(const std::string& robot, const std::string& port,
         {(bin_dir_ / "duo-controller").string(), "--robot", robot, "--controller", controller,
          "--net-length", fmt::format("{:.17g}", net_length)},
         {}, priority);
+}
+
+void Stack::start_localizer(const std::string& robot, const fs::path& scenario) {
+  start("localizer-" + robot,
+        {(bin_dir_ / "duo-localizer").string(), "--robot", robot, "--port",
+         (out_dir_ / "pty" / (robot + "-lidar")).string(), "--scenario",
+         fs::absolute(scenario).string()},
+        {}, robot_priority());
 }
 
 int Stack::robot_priority() {
@@ -81,7 +96,7 @@ bool Stack::running(const std::string& name) {
 
 void Stack::stop(std::chrono::milliseconds grace) {
   std::vector<ChildProcess*> order;
-  for (const char* prefix : {"controller-", "bridge-", "sim", "planner"}) {
+  for (const char* prefix : {"controller-", "localizer-", "bridge-", "sim", "planner"}) {
     for (auto& c : children_) {
       if (c->name().rfind(prefix, 0) == 0) order.push_back(c.get());
     }

@@ -24,13 +24,18 @@ class Stack {
   Stack& operator=(const Stack&) = delete;
 
   void start_planner();
-  //! duo-sim at real time with its ptys in <out>/pty and its trace in <out>/trace.jsonl.
-  void start_sim(const std::filesystem::path& scenario, double net_length);
+  //! duo-sim at real time with its ptys in <out>/pty and its trace in <out>/trace.jsonl;
+  //! `truth_pose`: it publishes each robot's /duo/<robot>/pose (else the localisers do).
+  void start_sim(const std::filesystem::path& scenario, double net_length, bool truth_pose);
   //! A bridge on `port` and a controller agent for `robot`, each process under SCHED_FIFO
   //! kRobotPriority where the system allows it (one warning when not).
   //! `net_length`: the net the agents report they carry (the plan's, as the simulator's).
   void start_robot(const std::string& robot, const std::string& port, const std::string& controller,
                    double net_length);
+
+  //! duo-localizer for `robot` on the simulator's scanner <out>/pty/<robot>-lidar, on the
+  //! scenario's map from its start pose.
+  void start_localizer(const std::string& robot, const std::filesystem::path& scenario);
 
   const SimOutput& sim_output() const { return sim_output_; }
   std::filesystem::path trace_file() const { return out_dir_ / "trace.jsonl"; }
@@ -42,9 +47,9 @@ class Stack {
   bool running(const std::string& name);
 
   //! Stops the processes one by one, each SIGTERM then SIGKILL after `grace` before the next:
-  //! controllers, bridges (they release the wheels over the simulator's still open ptys), the
-  //! simulator (it removes its pty links), the planner. Links a killed simulator left behind
-  //! are removed.
+  //! controllers, localisers (their scanners' motors stop), bridges (they release the wheels over
+  //! the simulator's still open ptys), the simulator (it removes its pty links), the planner. Links
+  //! a killed simulator left behind are removed.
   void stop(std::chrono::milliseconds grace);
   //! Name, exit code and peak RSS of every process started, in start order.
   std::vector<duo::mission::ProcessRecord> records() const;

@@ -69,6 +69,38 @@ TrackingError tracking_error(const Trace& trace, bool left, const core::Trajecto
   return e;
 }
 
+LocalisationError localisation_error(const Trace& trace, bool left,
+                                     const std::vector<duo::mission::PoseSample>& poses,
+                                     double trace_epoch) {
+  LocalisationError e;
+  const auto& s = trace.samples;
+  if (s.size() < 2) return e;
+  double sum_sq = 0, heading_sq = 0;
+  std::size_t k = 0;  // poses come in stamp order: the trace is walked once
+  for (const auto& pose : poses) {
+    const double t = pose.stamp - trace_epoch;
+    if (t < s.front().t || t > s.back().t) continue;
+    while (k + 2 < s.size() && s[k + 1].t < t) ++k;
+    const core::Pose2& a = left ? s[k].left : s[k].right;
+    const core::Pose2& b = left ? s[k + 1].left : s[k + 1].right;
+    const double span = s[k + 1].t - s[k].t;
+    const double u = span > 0 ? std::clamp((t - s[k].t) / span, 0.0, 1.0) : 0.0;
+    const core::Vec2 truth = a.position() + u * (b.position() - a.position());
+    const double truth_phi = a.phi + u * core::wrap_angle(b.phi - a.phi);
+    const double d = (core::Vec2(pose.x, pose.y) - truth).norm();
+    const double dphi = core::wrap_angle(pose.phi - truth_phi);
+    sum_sq += d * d;
+    heading_sq += dphi * dphi;
+    e.max_m = std::max(e.max_m, d);
+    ++e.samples;
+  }
+  if (e.samples > 0) {
+    e.rms_m = std::sqrt(sum_sq / e.samples);
+    e.heading_rms_rad = std::sqrt(heading_sq / e.samples);
+  }
+  return e;
+}
+
 core::Plan executed_plan(const Trace& trace, const core::Plan& planned, double plan_offset,
                          double mission_end) {
   core::Plan p;

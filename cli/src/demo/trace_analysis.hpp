@@ -9,6 +9,7 @@
 
 #include "duo/core/geometry.hpp"
 #include "duo/core/plan.hpp"
+#include "duo/mission/robot_view.hpp"
 
 namespace duo::cli::demo {
 
@@ -42,6 +43,20 @@ struct TrackingError {
 //! trace's time onto plan time: plan_time = t - plan_offset.
 TrackingError tracking_error(const Trace& trace, bool left, const core::Trajectory& reference,
                              double plan_offset, double mission_end);
+
+struct LocalisationError {
+  double rms_m{0};
+  double max_m{0};
+  double heading_rms_rad{0};
+  int samples{0};
+};
+
+//! How far the published poses (a localiser's) were from the simulator's truth at their own
+//! stamps: a pose stamped T is compared with the trace at T - `trace_epoch` (the wall time of
+//! the trace's t = 0), interpolated between its samples; poses outside the trace are skipped.
+LocalisationError localisation_error(const Trace& trace, bool left,
+                                     const std::vector<duo::mission::PoseSample>& poses,
+                                     double trace_epoch);
 
 //! The executed trajectories as a plan (for plotting over the map): points every
 //! `step_time` of plan time from 0 to `mission_end`.

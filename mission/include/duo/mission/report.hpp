@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "duo/core/geometry.hpp"
@@ -22,6 +23,13 @@ struct ProcessRecord {
 struct RobotTracking {
   double rms_m{0};
   double max_m{0};
+};
+
+//! The localiser's pose against the simulator's truth (`duo demo --pose lidar`).
+struct LocalisationAccuracy {
+  double rms_m{0};
+  double max_m{0};
+  double heading_rms_rad{0};
 };
 
 struct ObjectCount {
@@ -51,6 +59,8 @@ struct MissionReport {
   // Extensions (cli.md's fields come first and keep their meaning).
   unsigned plan_id{0};
   std::vector<std::string> failures;  // why it is not a success
+  //! Per robot, where the poses came from a localiser and a simulator knows the truth.
+  std::optional<std::pair<LocalisationAccuracy, LocalisationAccuracy>> localisation;
 };
 
 //! The objects cli.md counts delivered: centre within `net_length` of the midpoint of the two
