@@ -3,5 +3,7 @@ duo_add_test(NAME localizer_odometry_history_test SOURCES test_odometry_history.
              LIBS duo_localizer LABELS localizer)
 duo_add_test(NAME localizer_filter_test SOURCES test_pose_filter.cpp test_localization.cpp
              LIBS duo_localizer LABELS localizer)
+duo_add_test(NAME localizer_scan_matcher_test SOURCES test_scan_matcher.cpp
+             LIBS duo_localizer LABELS localizer)
 duo_add_test(NAME localizer_scan_points_test SOURCES test_scan_points.cpp
              LIBS duo_localizer LABELS localizer)
