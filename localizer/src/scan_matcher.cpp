@@ -133,11 +133,13 @@ MatchResult ScanMatcher::measure(std::span<const Vec2> points, const Pose2& pose
   const double k = config_.loss_scale;
   Matrix3 weighted = Matrix3::Zero(), information = Matrix3::Zero();
   double weighted_squares = 0.0, squares = 0.0;
+  int behind = 0;
   for (const Vec2& p : points) {
     const Vec2 rotated(c * p.x() - s * p.y(), s * p.x() + c * p.y());
     Vec2 g;
     const double r = field_.distance(rotated + Vec2(pose.x, pose.y), &g);
     if (std::abs(r) <= config_.inlier_band) ++out.inliers;
+    if (r < -config_.inlier_band) ++behind;
     if (std::abs(r) >= config_.outlier_gate) continue;
     const Vector3 J(g.x(), g.y(), -g.x() * rotated.y() + g.y() * rotated.x());
     const double w = weight(config_.loss, r, k);
@@ -147,7 +149,10 @@ MatchResult ScanMatcher::measure(std::span<const Vec2> points, const Pose2& pose
     squares += r * r;
     ++out.points_used;
   }
-  if (out.points_given > 0) out.quality = static_cast<double>(out.inliers) / out.points_given;
+  if (out.points_given > 0) {
+    out.quality = static_cast<double>(out.inliers) / out.points_given;
+    out.behind_walls = static_cast<double>(behind) / out.points_given;
+  }
   if (out.points_used == 0) return out;
   out.rms = std::sqrt(squares / out.points_used);
   const Matrix3 per_point = information / out.points_used;

@@ -25,6 +25,10 @@ struct MatchResult {
   //! points given (not over those in the fit, so a pose that leaves most points off the map
   //! cannot score well on the few that remain). 0..1.
   double quality{0.0};
+  //! The points given that lie inside an obstacle or off the map by more than inlier_band:
+  //! beams that went through a wall, which no unmapped object explains (it would shorten a
+  //! beam, not lengthen it). Near 0 at a right pose, even in clutter; a wrong pose has many.
+  double behind_walls{0.0};
   int points_given{0};  // points handed to match()
   int points_used{0};   // in the fit at the end: |residual| within outlier_gate
   int inliers{0};       // |residual| within inlier_band
