@@ -7,3 +7,5 @@ duo_add_test(NAME localizer_scan_matcher_test SOURCES test_scan_matcher.cpp
              LIBS duo_localizer LABELS localizer)
 duo_add_test(NAME localizer_scan_points_test SOURCES test_scan_points.cpp
              LIBS duo_localizer LABELS localizer)
+duo_add_test(NAME localizer_coarse_search_test SOURCES test_coarse_search.cpp
+             LIBS duo_localizer LABELS localizer)
