@@ -50,6 +50,21 @@ bool within(const MatchResult& r, const Pose2& truth, double metres, double radi
   return position_error(r.pose, truth) <= metres && heading_error(r.pose, truth) <= radians;
 }
 
+struct Spread {
+  std::vector<double> values;
+  double at(double fraction) {
+    std::sort(values.begin(), values.end());
+    return values[static_cast<std::size_t>(fraction * (values.size() - 1))];
+  }
+  std::string line(const char* name) {
+    std::ostringstream s;
+    s.precision(3);
+    s << name << ": min " << at(0) << ", 5% " << at(0.05) << ", median " << at(0.5) << ", 95% "
+      << at(0.95) << ", max " << at(1) << " (" << values.size() << ")";
+    return s.str();
+  }
+};
+
 TEST(ScanMatcher, ConvergesFrom10cm10DegreesOnEveryShippedMap) {
   ASSERT_GE(shipped_maps().size(), 5u);
   for (const auto& map : shipped_maps()) {
@@ -59,10 +74,12 @@ TEST(ScanMatcher, ConvergesFrom10cm10DegreesOnEveryShippedMap) {
     ASSERT_EQ(truths.size(), 100u) << map->name;
     int good = 0;
     double worst_xy = 0, worst_phi = 0;
+    Spread constraint;
     for (const Pose2& truth : truths) {
       const ScanPoints scan = standing_scan(*map, truth, rng);
       const Pose2 initial = offset(truth, 0.10, 10 * kDeg, rng);
       const MatchResult r = matcher.match(scan, initial);
+      constraint.values.push_back(r.translation_constraint);
       if (within(r, truth, 0.01, 0.5 * kDeg) && r.converged) {
         ++good;
         worst_xy = std::max(worst_xy, position_error(r.pose, truth));
@@ -75,7 +92,8 @@ TEST(ScanMatcher, ConvergesFrom10cm10DegreesOnEveryShippedMap) {
       }
     }
     std::cout << map->name << ": " << good << "/100 within 1 cm / 0.5 deg (worst of those "
-              << worst_xy * 1000 << " mm, " << worst_phi / kDeg << " deg)\n";
+              << worst_xy * 1000 << " mm, " << worst_phi / kDeg << " deg); translation_"
+              << constraint.line("constraint") << "\n";
     EXPECT_GE(good, 95) << map->name;
   }
 }
@@ -168,21 +186,6 @@ TEST(ScanMatcher, BeamsOnTheOtherRobotAreDroppedAndTheMatchHolds) {
     EXPECT_GE(tried, 15) << map->name;
   }
 }
-
-struct Spread {
-  std::vector<double> values;
-  double at(double fraction) {
-    std::sort(values.begin(), values.end());
-    return values[static_cast<std::size_t>(fraction * (values.size() - 1))];
-  }
-  std::string line(const char* name) {
-    std::ostringstream s;
-    s.precision(3);
-    s << name << ": min " << at(0) << ", 5% " << at(0.05) << ", median " << at(0.5) << ", 95% "
-      << at(0.95) << ", max " << at(1) << " (" << values.size() << ")";
-    return s.str();
-  }
-};
 
 //! The map with unmapped clutter: `count` boxes of 0.1-0.4 m (furniture, bags, legs) in the
 //! free space away from `keep_clear`.
