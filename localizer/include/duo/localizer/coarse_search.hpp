@@ -24,6 +24,7 @@ class CoarseSearch {
   //! Keeps a reference to `matcher` (and so to its field); its config's `coarse` part is the
   //! search's.
   explicit CoarseSearch(const ScanMatcher& matcher);
+  explicit CoarseSearch(ScanMatcher&&) = delete;  // it would dangle
 
   //! The best of the refined candidates around `centre`: the highest quality, then the
   //! lowest RMS. Its `iterations` are the refinement's.

@@ -53,6 +53,7 @@ class ScanMatcher {
   //! Keeps a reference to `field`: it must outlive the matcher. Validates `config`
   //! (throws config::ConfigError).
   ScanMatcher(const core::DistanceField& field, MatcherConfig config);
+  ScanMatcher(core::DistanceField&&, MatcherConfig) = delete;  // it would dangle
 
   //! The pose near `initial` that puts `points_in_base` (base_footprint) on the map. The gate
   //! starts at initial_gate and halves each iteration down to outlier_gate, so far points pull
