@@ -66,7 +66,7 @@ std::optional<OtherRobot> Localization::other_robot_at(double time) const {
   if (!other_ || std::abs(time - other_->time) > config_.tracking.other_robot_timeout) {
     return std::nullopt;
   }
-  return OtherRobot{other_->pose.position(), config_.tracking.other_robot_radius};
+  return OtherRobot{other_->pose.position()};
 }
 
 bool Localization::good(const ScanMatch& m, double threshold) const {

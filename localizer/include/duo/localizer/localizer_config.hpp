@@ -2,7 +2,10 @@
 // The localiser's settings (the `localizer:` section of its --config file, docs/localization.md):
 // when a scan is good, when the robot counts as lost, how it comes back, and the filter's.
 
+#include <string>
+
 #include "duo/common/config/fields.hpp"
+#include "duo/localizer/matcher_config.hpp"
 #include "duo/localizer/pose_filter.hpp"
 
 namespace duo::localizer {
@@ -17,7 +20,6 @@ struct TrackingConfig {
   double consistent_position{0.05};  // [m] between two relocalisation candidates
   double consistent_heading{0.05};   // [rad]
   int min_beams{60};                 // fewer valid readings: the revolution is rejected
-  double other_robot_radius{0.25};   // [m] readings within this of the other robot are dropped
   double other_robot_timeout{0.5};   // [s] an older pose of the other robot is not used
 
   template <typename Archive>
@@ -41,8 +43,6 @@ struct TrackingConfig {
             "two relocalisation matches agree when this close in heading");
     a.field("min_beams", min_beams, "", Rule::in(3, 360),
             "a revolution with fewer usable readings is rejected");
-    a.field("other_robot_radius", other_robot_radius, "m", Rule::in(0, 2),
-            "readings within this distance of the other robot's centre are dropped");
     a.field("other_robot_timeout", other_robot_timeout, "s", Rule::above_up_to(0, 10),
             "the other robot's pose is used while younger than this");
     a.check(start_quality >= min_quality, "start_quality", "must be at least min_quality");
@@ -50,7 +50,10 @@ struct TrackingConfig {
 };
 
 struct LocalizerConfig {
+  std::string robot{"left"};         // --robot: topics under /duo/<robot>
+  std::string port{"/dev/ttyUSB0"};  // the LDS-01's USB serial adapter (CP2102)
   TrackingConfig tracking;
+  MatcherConfig matcher;
   FilterConfig filter;
   double publish_rate{100};  // [Hz] of /duo/<robot>/pose: at most every odometry sample
   double status_rate{2};     // [Hz] of the status topic (and on every change of state)
@@ -58,7 +61,10 @@ struct LocalizerConfig {
   template <typename Archive>
   void describe(Archive& a) {
     using config::Rule;
+    a.field("robot", robot, "", Rule::one_of({"left", "right"}), "which robot (--robot)");
+    a.field("port", port, "", Rule::non_empty(), "the LDS-01's serial device (--port)");
     a.section("tracking", tracking, "when a match is good, when the robot is lost");
+    a.section("matcher", matcher, "scan matching on the map's distance field");
     a.section("filter", filter, "the fusion of scan matches with wheel odometry");
     a.field("publish_rate", publish_rate, "Hz", Rule::in(30, 500),
             "the pose's rate; it is published on odometry samples, so at most theirs (100 Hz)");

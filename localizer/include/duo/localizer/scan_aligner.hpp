@@ -24,7 +24,6 @@ struct ScanMatch {
 //! What the aligner knows of the other robot: its map position, to drop the readings on it.
 struct OtherRobot {
   core::Vec2 position{core::Vec2::Zero()};
-  double radius{0.0};  // [m] of the cylinder it is seen as
 };
 
 class ScanAligner {
