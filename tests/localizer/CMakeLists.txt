@@ -1,3 +1,5 @@
 # Tests of tetherduo::localizer: one executable per unit.
 duo_add_test(NAME localizer_odometry_history_test SOURCES test_odometry_history.cpp
              LIBS duo_localizer LABELS localizer)
+duo_add_test(NAME localizer_lds01_protocol_test SOURCES test_lds01_protocol.cpp
+             LIBS duo_localizer LABELS localizer)

@@ -37,3 +37,10 @@ foreach(name IN ITEMS scenario plan map_image)
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
   target_compile_definitions(fuzz_${name} PRIVATE DUO_SOURCE_DIR="${DUO_SOURCE_DIR}")
 endforeach()
+
+# The LDS-01 decoder: DDS-free and dependency-free (its header and revolution.hpp).
+add_executable(fuzz_lds01 ${CMAKE_CURRENT_SOURCE_DIR}/../fuzz_lds01.cpp
+                          ${DUO_SOURCE_DIR}/localizer/src/lds01_protocol.cpp)
+target_include_directories(fuzz_lds01 PRIVATE ${DUO_SOURCE_DIR}/localizer/include)
+target_compile_options(fuzz_lds01 PRIVATE ${sanitize} -fsanitize=fuzzer)
+target_link_options(fuzz_lds01 PRIVATE ${sanitize} -fsanitize=fuzzer)
