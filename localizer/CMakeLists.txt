@@ -4,7 +4,9 @@
 file(GLOB duo_localizer_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(duo_localizer ${duo_localizer_sources})
 target_include_directories(duo_localizer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(duo_localizer PUBLIC duo_common duo_core Eigen3::Eigen Threads::Threads)
+# The driver reads the scanner with the bridge's SerialPort (termios, hang-up detection).
+target_link_libraries(duo_localizer PUBLIC duo_common duo_core Eigen3::Eigen Threads::Threads
+                                    PRIVATE duo_hardware_bridge)
 add_library(tetherduo::localizer ALIAS duo_localizer)
 duo_dds_free(duo_localizer)
 

@@ -3,3 +3,5 @@ duo_add_test(NAME localizer_odometry_history_test SOURCES test_odometry_history.
              LIBS duo_localizer LABELS localizer)
 duo_add_test(NAME localizer_lds01_protocol_test SOURCES test_lds01_protocol.cpp
              LIBS duo_localizer LABELS localizer)
+duo_add_test(NAME localizer_lds01_driver_test SOURCES test_lds01_driver.cpp
+             LIBS duo_localizer duo_lds_emulation duo_test_support LABELS localizer)
