@@ -70,7 +70,8 @@ std::optional<OtherRobot> Localization::other_robot_at(double time) const {
 }
 
 bool Localization::good(const ScanMatch& m, double threshold) const {
-  return m.converged && m.quality >= threshold && m.beams_used >= config_.tracking.min_beams;
+  return m.converged && m.quality >= threshold && m.beams_used >= config_.tracking.min_beams &&
+         m.behind_walls <= config_.tracking.max_behind_walls;
 }
 
 ScanOutcome Localization::change_state(LocalizationState next, std::string reason,

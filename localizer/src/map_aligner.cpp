@@ -10,6 +10,7 @@ ScanMatch to_scan_match(const MatchResult& r) {
   m.covariance = r.covariance;
   m.quality = r.quality;
   m.beams_used = r.points_used;
+  m.behind_walls = r.behind_walls;
   m.converged = r.converged;
   return m;
 }
@@ -26,8 +27,8 @@ MapAligner::MapAligner(const core::DistanceField& field, const MatcherConfig& co
 ScanPoints MapAligner::points(const Revolution& revolution, const OdometryHistory& odometry,
                               const core::Pose2& guess,
                               const std::optional<OtherRobot>& other) const {
-  ScanPoints p = scan_points(revolution, scanner_, odometry, revolution.end_time(),
-                             matcher_.config().scan);
+  ScanPoints p =
+      scan_points(revolution, scanner_, odometry, revolution.end_time(), matcher_.config().scan);
   if (other) {
     // The other robot as the notes see it: a cylinder of the robot's radius.
     drop_points_near(p, guess, other->position, other_radius_,

@@ -13,3 +13,9 @@ duo_add_test(NAME localizer_lds01_protocol_test SOURCES test_lds01_protocol.cpp
              LIBS duo_localizer LABELS localizer)
 duo_add_test(NAME localizer_lds01_driver_test SOURCES test_lds01_driver.cpp
              LIBS duo_localizer duo_lds_emulation duo_test_support LABELS localizer)
+duo_add_test(NAME localizer_config_test SOURCES test_localizer_config.cpp
+             LIBS duo_localizer LABELS localizer)
+# The program (needs duo-localizer built).
+duo_add_test(NAME localizer_program_test SOURCES test_duo_localizer.cpp
+             LIBS duo_test_support LABELS localizer)
+add_dependencies(localizer_program_test duo-localizer)

@@ -11,8 +11,11 @@
 namespace duo::localizer {
 
 struct TrackingConfig {
-  double min_quality{0.6};           // a match below this is rejected
-  double start_quality{0.75};        // the start's coarse search must reach this
+  // Quality of right poses: 1.0 clean, above 0.75 among unmapped clutter; wrong ones reach 0.64
+  // (docs/localization.md, "Scan matching").
+  double min_quality{0.7};           // a match below this is rejected
+  double start_quality{0.7};         // the start's coarse search must reach this
+  double max_behind_walls{0.02};     // a match with more readings through walls is rejected
   double lost_after{1.0};            // [s] of rejected matches: lost
   double max_jump{0.2};              // [m] a good match this far from the prediction: lost
   double max_heading_jump{0.35};     // [rad] likewise
@@ -29,6 +32,8 @@ struct TrackingConfig {
             "a scan match of lower quality (fraction of readings on the map) is rejected");
     a.field("start_quality", start_quality, "", Rule::in(0, 1),
             "the coarse search at the start must reach this quality");
+    a.field("max_behind_walls", max_behind_walls, "", Rule::in(0, 1),
+            "a match with a larger fraction of readings ending inside obstacles is rejected");
     a.field("lost_after", lost_after, "s", Rule::above_up_to(0, 10),
             "rejected scan matches for this long: lost (the pose stops)");
     a.field("max_jump", max_jump, "m", Rule::above_up_to(0, 5),

@@ -18,6 +18,9 @@ struct ScanMatch {
   Eigen::Matrix3d covariance{Eigen::Matrix3d::Identity()};
   double quality{0.0};  // 0..1: the fraction of the used readings that lie on the map
   int beams_used{0};
+  //! The fraction of the readings that land well inside obstacles or off the map: a wrong
+  //! pose's sign (the beams of a right one end on walls, not through them).
+  double behind_walls{0.0};
   bool converged{false};
 };
 
