@@ -5,13 +5,18 @@
 // /duo/<robot>/pose and pose_with_covariance at the odometry's rate while it trusts the pose,
 // /duo/<robot>/scan, and /duo/<robot>/localizer_status.
 
+#include <sys/resource.h>
+
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "duo/common/app.hpp"
 #include "duo/common/config.hpp"
@@ -68,8 +73,8 @@ struct Setup {
 duo::core::Pose2 parse_start(const std::string& text) {
   duo::core::Pose2 p;
   char c1 = 0, c2 = 0, rest = 0;
-  const int n = std::sscanf(text.c_str(), "%lf %c %lf %c %lf %c", &p.x, &c1, &p.y, &c2, &p.phi,
-                            &rest);
+  const int n =
+      std::sscanf(text.c_str(), "%lf %c %lf %c %lf %c", &p.x, &c1, &p.y, &c2, &p.phi, &rest);
   if (n != 5 || c1 != ',' || c2 != ',' || !std::isfinite(p.x) || !std::isfinite(p.y) ||
       !std::isfinite(p.phi)) {
     throw duo::config::ConfigError("command line", "--start",
@@ -115,12 +120,13 @@ class LocalizerNode {
         have_start_(setup.start.has_value()),
         min_publish_gap_(0.9 / setup.config.publish_rate),
         node_("localizer", "/duo/" + robot_, domain) {
-    pose_pub_ = node_.create_publisher<geometry_msgs::msg::PoseStamped>("pose", QosProfile::sensor());
+    pose_pub_ =
+        node_.create_publisher<geometry_msgs::msg::PoseStamped>("pose", QosProfile::sensor());
     pose_cov_pub_ = node_.create_publisher<geometry_msgs::msg::PoseWithCovarianceStamped>(
         "pose_with_covariance", QosProfile::sensor());
     scan_pub_ = node_.create_publisher<sensor_msgs::msg::LaserScan>("scan", QosProfile::sensor());
     status_pub_ = node_.create_publisher<duo_msgs::msg::LocalizerStatus>("localizer_status",
-                                                                          QosProfile::reliable(1));
+                                                                         QosProfile::reliable(1));
     subscriptions_.push_back(node_.create_subscription<nav_msgs::msg::Odometry>(
         "odom", QosProfile::sensor(), [this](const nav_msgs::msg::Odometry& m) { on_odom(m); }));
     subscriptions_.push_back(node_.create_subscription<geometry_msgs::msg::PoseStamped>(
@@ -166,8 +172,9 @@ class LocalizerNode {
     if (points.empty() || (m.left_robot() != robot_ && m.right_robot() != robot_)) return;
     const duo::core::Pose2 start{points.front().x(), points.front().y(), points.front().phi()};
     loc_.set_start(start);
-    duo::log::get("localizer")->info("start pose from plan {}: ({:.3f}, {:.3f}, {:.3f})",
-                                     m.plan_id(), start.x, start.y, start.phi);
+    duo::log::get("localizer")
+        ->info("start pose from plan {}: ({:.3f}, {:.3f}, {:.3f})", m.plan_id(), start.x, start.y,
+               start.phi);
   }
 
   loc::Localization& loc_;
@@ -186,11 +193,13 @@ class LocalizerNode {
   std::vector<std::shared_ptr<void>> subscriptions_;
 };
 
-//! The scan rate over the last revolutions, and the last scan's latency.
+//! The scan rate over the last revolutions, the last scan's latency and all of them (for the
+//! summary at stop).
 class ScanTiming {
  public:
   void record(double end_time, double latency_s) {
     std::lock_guard lock(mutex_);
+    if (latencies_.size() < kKept) latencies_.push_back(latency_s);
     if (last_end_ > 0 && end_time > last_end_) {
       const double rate = 1.0 / (end_time - last_end_);
       rate_ = rate_ > 0 ? 0.8 * rate_ + 0.2 * rate : rate;
@@ -202,11 +211,39 @@ class ScanTiming {
     std::lock_guard lock(mutex_);
     return {rate_, latency_ms_};
   }
+  //! "N scans, latency median/p90/max ..." over every scan so far.
+  std::string summary() const {
+    std::lock_guard lock(mutex_);
+    if (latencies_.empty()) return "no scans";
+    std::vector<double> l = latencies_;
+    std::sort(l.begin(), l.end());
+    const auto at = [&l](double q) {
+      return l[static_cast<std::size_t>(q * (l.size() - 1))] * 1e3;
+    };
+    return fmt::format(
+        "{} scans, scan end to corrected pose median {:.1f} ms, p90 {:.1f} ms, "
+        "max {:.1f} ms",
+        l.size(), at(0.5), at(0.9), l.back() * 1e3);
+  }
 
  private:
+  static constexpr std::size_t kKept = 1 << 20;
   mutable std::mutex mutex_;
+  std::vector<double> latencies_;
   double last_end_{0}, rate_{0}, latency_ms_{0};
 };
+
+//! CPU time as a share of one core since `since`, and the peak RSS: what a Pi must carry.
+std::string resource_use(std::chrono::steady_clock::time_point since) {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  const auto seconds = [](const timeval& t) { return t.tv_sec + t.tv_usec * 1e-6; };
+  const double cpu = seconds(usage.ru_utime) + seconds(usage.ru_stime);
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+  return fmt::format("CPU {:.1f} s in {:.1f} s ({:.1f} % of a core), peak RSS {:.1f} MB", cpu, wall,
+                     wall > 0 ? 100.0 * cpu / wall : 0.0, usage.ru_maxrss / 1024.0);
+}
 
 int run(const Options& o, const Setup& setup) {
   auto log = duo::log::get("localizer");
@@ -225,6 +262,7 @@ int run(const Options& o, const Setup& setup) {
                         : std::string("from /duo/plan"));
 
   ScanTiming timing;
+  const auto started = std::chrono::steady_clock::now();
   std::atomic<bool> status_due{false};
   const auto on_revolution = [&](const loc::Revolution& rev) {
     node.publish_scan(rev);
@@ -232,7 +270,7 @@ int run(const Options& o, const Setup& setup) {
     timing.record(rev.end_time(), duo::services::wall_seconds() - rev.end_time());
     if (out.state_changed) {
       (out.state == loc::LocalizationState::kTracking ? log->info("{}", out.message)
-                                                       : log->warn("{}", out.message));
+                                                      : log->warn("{}", out.message));
       status_due = true;
     }
   };
@@ -248,19 +286,22 @@ int run(const Options& o, const Setup& setup) {
   loc::Lds01DriverOptions driver_options;
   driver_options.port = setup.config.port;
   driver_options.clock = [] { return duo::services::wall_seconds(); };  // the stamps' clock
-  loc::Lds01Driver driver(driver_options, on_revolution, on_state);  // opens, sends 'b'
+  loc::Lds01Driver driver(driver_options, on_revolution, on_state);     // opens, sends 'b'
   duo::app::notify_ready();
 
   const auto extras = [&] {
     const auto stats = driver.stats();
     const auto [rate, latency] = timing.rate_and_latency();
     const auto& d = stats.decoder;
-    return loc::app::StatusExtras{setup.config.robot, setup.config.port,
+    return loc::app::StatusExtras{setup.config.robot,
+                                  setup.config.port,
                                   d.packets_rejected + d.packets_missing + d.revolutions_cut,
-                                  stats.reconnects, rate, latency};
+                                  stats.reconnects,
+                                  rate,
+                                  latency};
   };
-  const auto period = std::chrono::milliseconds(
-      static_cast<long>(std::lround(1000.0 / setup.config.status_rate)));
+  const auto period =
+      std::chrono::milliseconds(static_cast<long>(std::lround(1000.0 / setup.config.status_rate)));
   auto next = std::chrono::steady_clock::now();
   while (!duo::app::shutdown_requested()) {
     node.publish_status(extras());
@@ -275,16 +316,17 @@ int run(const Options& o, const Setup& setup) {
   duo::app::notify_stopping();
   driver.stop();  // 'e': the scanner's motor stops
   node.publish_status(extras());
-  log->info("stopped");
+  log->info("stopped: {}; {}", timing.summary(), resource_use(started));
   return duo::app::kExitOk;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App cli{"duo-localizer: one robot's pose from its LDS-01 on the known map and its wheel "
-               "odometry",
-               "duo-localizer"};
+  CLI::App cli{
+      "duo-localizer: one robot's pose from its LDS-01 on the known map and its wheel "
+      "odometry",
+      "duo-localizer"};
   Options o;
   add_options(cli, o);
   return duo::app::run(cli, argc, argv, o.common, [&]() -> int {

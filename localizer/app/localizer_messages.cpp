@@ -10,7 +10,8 @@ namespace duo::localizer::app {
 namespace {
 
 double yaw_of(const geometry_msgs::msg::Quaternion& q) {
-  return std::atan2(2.0 * (q.w() * q.z() + q.x() * q.y()), 1.0 - 2.0 * (q.y() * q.y() + q.z() * q.z()));
+  return std::atan2(2.0 * (q.w() * q.z() + q.x() * q.y()),
+                    1.0 - 2.0 * (q.y() * q.y() + q.z() * q.z()));
 }
 
 void set_pose(geometry_msgs::msg::Pose& out, const core::Pose2& p) {
@@ -67,8 +68,8 @@ geometry_msgs::msg::PoseStamped to_pose_message(const PoseEstimate& e, double st
   return m;
 }
 
-geometry_msgs::msg::PoseWithCovarianceStamped to_pose_with_covariance_message(
-    const PoseEstimate& e, double stamp) {
+geometry_msgs::msg::PoseWithCovarianceStamped to_pose_with_covariance_message(const PoseEstimate& e,
+                                                                              double stamp) {
   geometry_msgs::msg::PoseWithCovarianceStamped m;
   m.header().stamp() = services::stamp_from_seconds(stamp);
   m.header().frame_id("map");

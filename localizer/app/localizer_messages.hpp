@@ -24,8 +24,8 @@ sensor_msgs::msg::LaserScan to_scan_message(const Revolution& rev, const std::st
 geometry_msgs::msg::PoseStamped to_pose_message(const PoseEstimate& e, double stamp);
 //! The covariance in ROS's 6x6 row-major (x, y, z, roll, pitch, yaw); z, roll and pitch are
 //! not estimated and get a large variance, as a planar localiser's do.
-geometry_msgs::msg::PoseWithCovarianceStamped to_pose_with_covariance_message(
-    const PoseEstimate& e, double stamp);
+geometry_msgs::msg::PoseWithCovarianceStamped to_pose_with_covariance_message(const PoseEstimate& e,
+                                                                              double stamp);
 
 struct StatusExtras {
   std::string robot;

@@ -19,3 +19,7 @@ duo_add_test(NAME localizer_config_test SOURCES test_localizer_config.cpp
 duo_add_test(NAME localizer_program_test SOURCES test_duo_localizer.cpp
              LIBS duo_test_support LABELS localizer)
 add_dependencies(localizer_program_test duo-localizer)
+# The localisation path on the simulator: duo-sim's scanners, duo-bridge, duo-localizer.
+duo_add_test(NAME localizer_on_sim_test SOURCES test_localizer_on_sim.cpp
+             LIBS duo_services duo_test_support LABELS localizer integration SERIAL)
+add_dependencies(localizer_on_sim_test duo-localizer duo-sim duo-bridge duo)
