@@ -44,8 +44,7 @@ Lds01DriverOptions checked(Lds01DriverOptions o) {
 }  // namespace
 
 double system_seconds() {
-  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch())
-      .count();
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
 }
 
 Lds01Driver::Lds01Driver(Lds01DriverOptions options, RevolutionCallback on_revolution,

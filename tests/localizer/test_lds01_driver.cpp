@@ -69,9 +69,9 @@ class Scanner {
         starts_.push_back(host0 + n * kPeriod);
       }
       // Reading 6k+j taken at its instant: the packet is complete at the sixth's instant.
-      std::this_thread::sleep_until(
-          t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                   packet_time * (packet + 1) - packet_time / 6));
+      std::this_thread::sleep_until(t0 +
+                                    std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                        packet_time * (packet + 1) - packet_time / 6));
       const Readings r = distinct_readings(n % 50);
       for (int j = 0; j < 6; ++j) lds_.push(r[static_cast<std::size_t>(6 * k + j)]);
     }
@@ -128,7 +128,8 @@ TEST(Lds01Driver, RevolutionsComeOutAsTheyWentIn) {
   EmulatedLds01 lds({.link = dir / "left-lidar"});
   Received got;
   auto driver = driver_into(got, options_for(lds.port()));
-  ASSERT_TRUE(duo::test::wait_until([&] { return lds.streaming(); }, 5s)) << "no 'b' from the driver";
+  ASSERT_TRUE(duo::test::wait_until([&] { return lds.streaming(); }, 5s))
+      << "no 'b' from the driver";
   EXPECT_EQ(lds.stats().starts, 1u);
   {
     Scanner scanner(lds);
@@ -150,8 +151,8 @@ TEST(Lds01Driver, RevolutionsComeOutAsTheyWentIn) {
       const double truth = scanner.start_of(n);
       EXPECT_GE(r.start_time, truth - 0.003) << n;
       EXPECT_LE(r.start_time, truth + 0.1) << n;
-      std::cout << "revolution " << n << ": start_time - truth = "
-                << (r.start_time - truth) * 1000 << " ms\n";
+      std::cout << "revolution " << n << ": start_time - truth = " << (r.start_time - truth) * 1000
+                << " ms\n";
     }
   }
   const auto s = driver->stats();
@@ -196,7 +197,8 @@ TEST(Lds01Driver, ReconnectsAfterThePtyIsClosedAndReopened) {
   ASSERT_TRUE(duo::test::wait_until([&] { return driver->stats().open_failures >= 2; }, 5s));
   const std::size_t before = got.count();
   lds.plug();
-  ASSERT_TRUE(duo::test::wait_until([&] { return lds.streaming(); }, 5s)) << "no 'b' after reopening";
+  ASSERT_TRUE(duo::test::wait_until([&] { return lds.streaming(); }, 5s))
+      << "no 'b' after reopening";
   EXPECT_EQ(lds.stats().starts, 2u);
   ASSERT_TRUE(duo::test::wait_until([&] { return got.count() >= before + 2; }, 10s));
   const auto s = driver->stats();

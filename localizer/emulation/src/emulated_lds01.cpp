@@ -69,8 +69,8 @@ void EmulatedLds01::open_pty() {
     std::filesystem::create_symlink(name, options_.link, ec);
     if (ec) {
       close_pty();
-      throw std::runtime_error("emulated LDS-01: cannot link " + options_.link.string() +
-                               " -> " + name + ": " + ec.message());
+      throw std::runtime_error("emulated LDS-01: cannot link " + options_.link.string() + " -> " +
+                               name + ": " + ec.message());
     }
   }
 }

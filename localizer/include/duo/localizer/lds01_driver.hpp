@@ -42,14 +42,14 @@ struct Lds01DriverOptions {
 };
 
 struct Lds01DriverStats {
-  bool connected{false};            // the port is open and bytes are coming
-  std::uint64_t opens{0};           // times the port was opened and 'b' sent
-  std::uint64_t reconnects{0};      // connections after the first (bytes flowing again)
-  std::uint64_t losses{0};          // hang-ups, errors, silences of an open port
-  std::uint64_t open_failures{0};   // attempts that could not open the port or send 'b'
-  std::uint64_t bytes{0};           // read from the port
-  std::string last_error;           // the last loss or failure, one line ("" while none)
-  Lds01DecoderStats decoder;        // over every connection
+  bool connected{false};           // the port is open and bytes are coming
+  std::uint64_t opens{0};          // times the port was opened and 'b' sent
+  std::uint64_t reconnects{0};     // connections after the first (bytes flowing again)
+  std::uint64_t losses{0};         // hang-ups, errors, silences of an open port
+  std::uint64_t open_failures{0};  // attempts that could not open the port or send 'b'
+  std::uint64_t bytes{0};          // read from the port
+  std::string last_error;          // the last loss or failure, one line ("" while none)
+  Lds01DecoderStats decoder;       // over every connection
 };
 
 class Lds01Driver {

@@ -32,14 +32,14 @@ struct EmulatedLds01Options {
 };
 
 struct EmulatedLds01Stats {
-  std::uint64_t readings{0};        // pushed
-  std::uint64_t packets_sent{0};    // written whole
-  std::uint64_t packets_silent{0};  // complete while not streaming: not sent, as the scanner
+  std::uint64_t readings{0};         // pushed
+  std::uint64_t packets_sent{0};     // written whole
+  std::uint64_t packets_silent{0};   // complete while not streaming: not sent, as the scanner
   std::uint64_t packets_dropped{0};  // the reader not draining the pty: lost (whole or cut)
   std::uint64_t bytes_out{0};
-  std::uint64_t starts{0};          // 'b' received
-  std::uint64_t stops{0};           // 'e' received
-  std::uint64_t other_bytes{0};     // anything else received (the scanner ignores it)
+  std::uint64_t starts{0};       // 'b' received
+  std::uint64_t stops{0};        // 'e' received
+  std::uint64_t other_bytes{0};  // anything else received (the scanner ignores it)
 };
 
 class EmulatedLds01 {
