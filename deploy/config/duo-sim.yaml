@@ -31,3 +31,9 @@ rates:                        # [Hz of simulated time]
 threads:                      # SCHED_FIFO priorities (0: normal scheduling); refused: one warning
   servos: 45                  # the emulated servos' answering threads (the bridge's cycle: 40)
   physics: 30                 # the paced physics loop (never at --speed max)
+lidar:                        # each robot's emulated LDS-01 on a pty (<pty-dir>/<robot>-lidar)
+  enabled: true
+  rpm: 300                    # a revolution every 60/rpm s (5 Hz)
+  range_noise: 0.01           # [m] standard deviation of the Gaussian range noise
+  dropout: 0                  # probability that a reading is no return
+  seed: 1                     # of the noise and the dropouts (a run is repeatable)

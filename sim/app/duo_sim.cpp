@@ -1,7 +1,8 @@
 // duo-sim SCENARIO [--speed X|max] [--pty-dir DIR] [--net-length M] [--trace FILE]
 //         [--duration S] [--config FILE] [--robot-description FILE] [--print-config]
 // The simulator as a program: the physics of tetherduo::sim, an emulated XM430 pair per robot
-// on a pseudo-terminal for duo-bridge, and the ground truth on DDS (topics.md): each robot's
+// on a pseudo-terminal for duo-bridge, an emulated LDS-01 per robot on another for
+// duo-localizer, and the ground truth on DDS (topics.md): each robot's
 // /duo/<robot>/pose at 100 Hz and /duo/sim/objects at 10 Hz, both of simulated time. It serves
 // /duo/sim/reset: the world back at the scenario's start, the servos running on.
 
@@ -83,7 +84,8 @@ void add_options(CLI::App& app, Args& args) {
                  "simulated seconds per wall second in [0.01, 1000], or \"max\" (default 1: "
                  "real time)");
   app.add_option("--pty-dir", args.pty_dir,
-                 "write a symlink per robot (DIR/left, DIR/right) to its pty (DIR is created)")
+                 "write a symlink per robot to each of its ptys (DIR/left, DIR/right for the "
+                 "servos, DIR/left-lidar, DIR/right-lidar for the scanners; DIR is created)")
       ->check(duo::app::not_empty());
   // Its upper bound, the map's diagonal, is the scenario's: checked by choose_net_length.
   app.add_option("--net-length", args.net_length,
@@ -121,6 +123,7 @@ duo::sim::SimulationOptions make_options(const Args& args, const duo::sim::SimCo
   options.trace = args.trace;
   options.rates = config.rates;
   options.threads = config.threads;
+  options.lidar = config.lidar;
   options.duration = args.duration;
   return options;
 }
@@ -193,11 +196,18 @@ class ResetService {
   std::shared_ptr<Server> server_;
 };
 
-//! The program's output contract (docs/simulator.md): one line per robot, then "ready".
+//! The program's output contract (docs/simulator.md): a "pty" line per robot, a "lidar" line
+//! per robot when the scanners are on, then "ready".
 void announce_ptys(const duo::sim::Simulation& sim, const Args& args) {
   for (Side side : duo::sim::kSides) {
     std::cout << "pty " << duo::sim::to_string(side) << " " << sim.device(side);
     if (!args.pty_dir.empty()) std::cout << " " << sim.port(side);
+    std::cout << "\n";
+  }
+  for (Side side : duo::sim::kSides) {
+    if (sim.lidar_device(side).empty()) continue;
+    std::cout << "lidar " << duo::sim::to_string(side) << " " << sim.lidar_device(side);
+    if (!args.pty_dir.empty()) std::cout << " " << sim.lidar_port(side);
     std::cout << "\n";
   }
   std::cout << "ready" << std::endl;

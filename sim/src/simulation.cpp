@@ -9,6 +9,7 @@
 
 #include "duo/common/input.hpp"
 #include "duo/common/log.hpp"
+#include "duo/sim/lidar_link.hpp"
 #include "duo/sim/realtime_threads.hpp"
 #include "duo/sim/scenario_setup.hpp"
 #include "duo/sim/servo_link.hpp"
@@ -23,6 +24,8 @@ std::uint64_t every(double rate, double step) {
   return std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(1.0 / (rate * step))));
 }
 
+Side other(Side side) { return side == Side::kLeft ? Side::kRight : Side::kLeft; }
+
 }  // namespace
 
 //! A request_reset handed to the loop: the fresh world, built by the requester.
@@ -33,7 +36,7 @@ struct Simulation::PendingReset {
 };
 
 void SimulationOptions::validate(const SimParams& physics) const {
-  config::validate(SimConfig{physics, rates, threads}, "simulation options");
+  config::validate(SimConfig{physics, rates, threads, lidar}, "simulation options");
   if (speed && !(*speed > 0.0 && std::isfinite(*speed))) {
     throw std::invalid_argument("speed must be a positive number");
   }
@@ -49,20 +52,29 @@ Simulation::Simulation(const core::Scenario& scenario, double net_length, const 
   setup_ = setup_from_scenario(scenario, net_length, params_.objects);
   world_ = std::make_unique<World>(setup_, params_, robot_);
   clock_ = std::make_shared<SimClock>(options_.speed);
-  if (options_.servos) {
-    if (!options_.pty_dir.empty()) {
-      std::error_code ec;
-      std::filesystem::create_directories(options_.pty_dir, ec);
-      if (ec) {
-        throw std::runtime_error("--pty-dir " + options_.pty_dir.string() +
-                                 " cannot be created: " + ec.message());
-      }
+  if ((options_.servos || options_.lidar.enabled) && !options_.pty_dir.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(options_.pty_dir, ec);
+    if (ec) {
+      throw std::runtime_error("--pty-dir " + options_.pty_dir.string() +
+                               " cannot be created: " + ec.message());
     }
+  }
+  if (options_.servos) {
     for (Side side : kSides) {
       const auto link =
           options_.pty_dir.empty() ? std::filesystem::path() : options_.pty_dir / to_string(side);
       links_[index(side)] = std::make_unique<ServoLink>(
           side, clock_, ServoLinkOptions::of(world_->sim_robot(), link, options_.threads.servos));
+    }
+  }
+  if (options_.lidar.enabled) {
+    for (Side side : kSides) {
+      const auto link = options_.pty_dir.empty()
+                            ? std::filesystem::path()
+                            : options_.pty_dir / (std::string(to_string(side)) + "-lidar");
+      lidars_[index(side)] = std::make_unique<LidarLink>(
+          side, setup_.grid, LidarLinkOptions::of(options_.lidar, robot_, link));
     }
   }
   if (!options_.trace.empty()) {
@@ -73,6 +85,7 @@ Simulation::Simulation(const core::Scenario& scenario, double net_length, const 
 Simulation::~Simulation() {
   clock_->release();  // a bus thread waiting out a return delay must not wait for us
   for (auto& link : links_) link.reset();
+  for (auto& lidar : lidars_) lidar.reset();
 }
 
 std::string Simulation::port(Side side) const {
@@ -83,6 +96,16 @@ std::string Simulation::port(Side side) const {
 std::string Simulation::device(Side side) const {
   const auto& link = links_[index(side)];
   return link ? link->device() : std::string();
+}
+
+std::string Simulation::lidar_port(Side side) const {
+  const auto& lidar = lidars_[index(side)];
+  return lidar ? lidar->port() : std::string();
+}
+
+std::string Simulation::lidar_device(Side side) const {
+  const auto& lidar = lidars_[index(side)];
+  return lidar ? lidar->device() : std::string();
 }
 
 ResetResult Simulation::reset(const std::string& who) {
@@ -225,6 +248,11 @@ RunStats Simulation::run(const std::function<bool()>& keep_running,
     }
     const std::uint64_t n = world_->steps();
     clock_->set(std::chrono::nanoseconds(std::llround(world_->time() * 1e9)));
+    for (auto& lidar : lidars_) {
+      if (!lidar) continue;
+      const Side side = lidar->side();
+      lidar->step(world_->time(), world_->robot(side).pose, world_->robot(other(side)).pose);
+    }
     if (n % pose_every == 0 && outputs.pose) {
       for (Side side : kSides) outputs.pose(side, world_->robot(side), world_->time());
     }

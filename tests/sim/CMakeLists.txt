@@ -4,7 +4,8 @@ duo_add_test(NAME sim_world_test SOURCES test_world_motion.cpp test_world_net.cp
 duo_add_test(NAME sim_geometry_test SOURCES test_map_rectangles.cpp test_net_layout.cpp
              test_polygon.cpp test_params.cpp LIBS duo_sim LABELS sim)
 duo_add_test(NAME sim_runtime_test SOURCES test_pacer_clock.cpp test_servo_link.cpp
-             test_setup_and_trace.cpp test_sim_reset.cpp LIBS duo_sim duo_hardware_bridge duo_test_support
+             test_setup_and_trace.cpp test_sim_reset.cpp test_lidar_link.cpp
+             LIBS duo_sim duo_hardware_bridge duo_localizer duo_test_support
              nlohmann_json::nlohmann_json
              LABELS sim)
 duo_add_test(NAME sim_program_test SOURCES test_duo_sim_program.cpp

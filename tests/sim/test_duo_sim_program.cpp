@@ -230,6 +230,15 @@ TEST(DuoSimProgramTest, StopsCleanlyOnSigtermAndRemovesItsPtyLinks) {
     const std::string line = std::string("pty ") + robot + " " + fs::read_symlink(link).string() +
                              " " + link.string() + "\n";
     EXPECT_NE(sim.out().find(line), std::string::npos) << sim.out();
+    // And its scanner's, after the servos' lines and before "ready".
+    const fs::path lidar = dir / "pty" / (std::string(robot) + "-lidar");
+    ASSERT_TRUE(fs::is_symlink(lidar)) << lidar;
+    const std::string lidar_line = std::string("lidar ") + robot + " " +
+                                   fs::read_symlink(lidar).string() + " " + lidar.string() + "\n";
+    const auto at = sim.out().find(lidar_line);
+    EXPECT_NE(at, std::string::npos) << sim.out();
+    EXPECT_GT(at, sim.out().find("pty right")) << sim.out();
+    EXPECT_LT(at, sim.out().find("ready")) << sim.out();
   }
   sim.signal(SIGTERM);
   const auto code = sim.wait(10s);
@@ -237,6 +246,8 @@ TEST(DuoSimProgramTest, StopsCleanlyOnSigtermAndRemovesItsPtyLinks) {
   EXPECT_EQ(*code, 0) << sim.err();
   EXPECT_FALSE(fs::exists(dir / "pty" / "left"));
   EXPECT_FALSE(fs::exists(dir / "pty" / "right"));
+  EXPECT_FALSE(fs::is_symlink(dir / "pty" / "left-lidar"));
+  EXPECT_FALSE(fs::is_symlink(dir / "pty" / "right-lidar"));
   EXPECT_NE(sim.out().find("summary {"), std::string::npos) << sim.out();
   fs::remove_all(dir);
 }

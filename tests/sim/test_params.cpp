@@ -91,6 +91,27 @@ TEST(SimParamsTest, RefusesARateFasterThanTheStep) {
             "accepted");
 }
 
+TEST(SimParamsTest, TheLidarSectionReadsAndRefuses) {
+  const LidarParams defaults;
+  EXPECT_TRUE(defaults.enabled);
+  EXPECT_DOUBLE_EQ(defaults.rpm, 300.0);  // 5 Hz, as the real LDS-01
+  EXPECT_DOUBLE_EQ(defaults.range_noise, 0.01);
+  EXPECT_DOUBLE_EQ(defaults.dropout, 0.0);
+  const auto c = config::read_text<SimConfig>(
+      "lidar: {enabled: false, rpm: 250, range_noise: 0.02, dropout: 0.1, seed: 7}", "test.yaml");
+  EXPECT_FALSE(c.lidar.enabled);
+  EXPECT_DOUBLE_EQ(c.lidar.rpm, 250.0);
+  EXPECT_DOUBLE_EQ(c.lidar.range_noise, 0.02);
+  EXPECT_DOUBLE_EQ(c.lidar.dropout, 0.1);
+  EXPECT_EQ(c.lidar.seed, 7u);
+  EXPECT_EQ(refusal("lidar: {dropout: 2}"),
+            "error: duo-sim.yaml: lidar.dropout: must be in [0, 1], got 2");
+  EXPECT_EQ(refusal("lidar: {rpm: 3000}"),
+            "error: duo-sim.yaml: lidar.rpm: must be in [100, 600] rpm, got 3000");
+  EXPECT_EQ(refusal("lidar: {range_nois: 0.01}"),
+            "error: duo-sim.yaml: lidar.range_nois: unknown key (did you mean 'range_noise'?)");
+}
+
 TEST(SimParamsTest, ValidateAppliesTheSameRulesToParamsBuiltInCode) {
   SimParams p;
   p.robot.traction_friction = -1.0;

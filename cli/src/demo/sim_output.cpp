@@ -7,15 +7,16 @@ namespace duo::cli::demo {
 
 void SimOutput::on_line(const std::string& line, double wall_now) {
   std::lock_guard lock(mutex_);
-  if (line.rfind("pty ", 0) == 0) {
-    std::istringstream in(line.substr(4));
+  const bool servos = line.rfind("pty ", 0) == 0;
+  if (servos || line.rfind("lidar ", 0) == 0) {
+    std::istringstream in(line.substr(line.find(' ') + 1));
     std::string robot, device, link;
     in >> robot >> device >> link;
     if (robot.empty() || device.empty()) {
       if (state_.bad_line.empty()) state_.bad_line = line;
       return;
     }
-    state_.ports[robot] = link.empty() ? device : link;
+    (servos ? state_.ports : state_.lidar_ports)[robot] = link.empty() ? device : link;
   } else if (line == "ready") {
     state_.ready = true;
     state_.ready_wall = wall_now;

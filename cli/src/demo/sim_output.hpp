@@ -1,6 +1,7 @@
 #pragma once
 // duo-sim's standard output contract (docs/simulator.md, "Paths"): "pty <robot> <device>
-// [<link>]" per robot, then "ready", and on exit "summary {json}". Fed line by line from the
+// [<link>]" per robot, "lidar <robot> <device> [<link>]" per robot when the scanners are on,
+// then "ready", and on exit "summary {json}". Fed line by line from the
 // reader thread of the simulator's pipe; read from the demo's thread.
 
 #include <map>
@@ -17,7 +18,8 @@ struct SimContacts {
 };
 
 struct SimOutputState {
-  std::map<std::string, std::string> ports;  // robot -> the link (or the device without one)
+  std::map<std::string, std::string> ports;        // robot -> the link (or the device without one)
+  std::map<std::string, std::string> lidar_ports;  // robot -> its scanner's link (or device)
   bool ready{false};
   //! Wall clock [s since the epoch] when "ready" arrived: the simulator stamps its outputs with
   //! the wall clock read just after printing it, plus simulated time; so trace time t is at

@@ -11,6 +11,7 @@
 
 #include "duo/common/config/fields.hpp"
 #include "duo/common/robot_description.hpp"
+#include "duo/localizer/lds01_protocol.hpp"
 
 namespace duo::sim {
 
@@ -136,17 +137,43 @@ struct ThreadPriorities {
   }
 };
 
-//! duo-sim's config file (deploy/config/duo-sim.yaml): `physics:`, `rates:` and `threads:`.
+//! The simulated LDS-01 of each robot (`lidar:`, docs/simulator.md "The laser scanners"): an
+//! emulated scanner on a pty, its readings ray-cast at their own instants.
+struct LidarParams {
+  bool enabled{true};
+  double rpm{300.0};         // a revolution every 60/rpm s: 5 Hz, as the real one turns
+  double range_noise{0.01};  // [m] standard deviation of the Gaussian noise on each range
+  double dropout{0.0};       // probability that a reading is no return
+  std::uint32_t seed{1};     // of the noise and the dropouts: a run is repeatable
+
+  template <typename Archive>
+  void describe(Archive& a) {
+    using config::Rule;
+    a.field("enabled", enabled, "", {},
+            "an emulated LDS-01 per robot on a pty (<pty-dir>/<robot>-lidar)");
+    a.field("rpm", rpm, "rpm", Rule::in(localizer::lds01::kMinRpm, localizer::lds01::kMaxRpm),
+            "motor speed: a revolution every 60/rpm s (what the decoder accepts)");
+    a.field("range_noise", range_noise, "m", Rule::in(0, 1),
+            "standard deviation of the Gaussian noise on each range");
+    a.field("dropout", dropout, "", Rule::in(0, 1), "probability that a reading is no return");
+    a.field("seed", seed, "", {}, "of the noise and the dropouts (a run is repeatable)");
+  }
+};
+
+//! duo-sim's config file (deploy/config/duo-sim.yaml): `physics:`, `rates:`, `threads:` and
+//! `lidar:`.
 struct SimConfig {
   SimParams physics;
   OutputRates rates;
   ThreadPriorities threads;
+  LidarParams lidar;
 
   template <typename Archive>
   void describe(Archive& a) {
     a.section("physics", physics, "the simulation's own constants (docs/simulator.md)");
     a.section("rates", rates, "Hz of simulated time");
     a.section("threads", threads, "real-time priorities of the servo and physics threads");
+    a.section("lidar", lidar, "each robot's simulated LDS-01 laser scanner");
     // An output happens on a step: none can be faster than the physics.
     const std::string at_most =
         "must be at most 1 / physics.step (" + config::format_number(1.0 / physics.step) + " Hz)";

@@ -1,7 +1,8 @@
 #pragma once
 // The whole simulator without DDS: the world built from a scenario, one emulated servo pair
-// per robot on a pseudo-terminal, the simulated clock, pacing, the trace, and callbacks for
-// what the program publishes (ground-truth poses, object states) at their rates.
+// and one emulated LDS-01 per robot on pseudo-terminals, the simulated clock, pacing, the
+// trace, and callbacks for what the program publishes (ground-truth poses, object states) at
+// their rates.
 
 #include <array>
 #include <atomic>
@@ -21,6 +22,7 @@
 
 namespace duo::sim {
 
+class LidarLink;
 class ServoLink;
 class SimClock;
 class TraceWriter;
@@ -32,6 +34,7 @@ struct SimulationOptions {
   bool servos{true};                 // emulated servos on ptys (off: torques set by the caller)
   OutputRates rates;                 // the config's `rates:`
   ThreadPriorities threads;          // the config's `threads:` (real-time priorities)
+  LidarParams lidar;                 // the config's `lidar:` (<dir>/<robot>-lidar when enabled)
   std::optional<double> duration;    // stop at this simulated time [s]
   //! Throws config::ConfigError for rates that break their rules with `physics` (the fields of
   //! SimConfig) and std::invalid_argument for a bad speed or duration.
@@ -77,6 +80,10 @@ class Simulation {
   std::string port(Side side) const;
   //! The pty's device (/dev/pts/N); empty without servos.
   std::string device(Side side) const;
+  //! What `duo-localizer --port` opens for a robot's scanner (the link <pty-dir>/<robot>-lidar
+  //! when there is one) and its pty's device; empty with lidar.enabled false.
+  std::string lidar_port(Side side) const;
+  std::string lidar_device(Side side) const;
 
   //! Steps until `keep_running` says no (checked every step) or `duration` is reached. A paced
   //! run puts the calling thread under threads.physics for the loop (normal scheduling again
@@ -101,6 +108,7 @@ class Simulation {
   World& world() { return *world_; }
   const World& world() const { return *world_; }
   ServoLink* servo_link(Side side) { return links_[index(side)].get(); }
+  LidarLink* lidar_link(Side side) { return lidars_[index(side)].get(); }
 
  private:
   struct PendingReset;
@@ -121,6 +129,7 @@ class Simulation {
   bool accepting_{false};  // run()'s loop is there to serve a request
   std::shared_ptr<SimClock> clock_;
   std::array<std::unique_ptr<ServoLink>, 2> links_;
+  std::array<std::unique_ptr<LidarLink>, 2> lidars_;
   std::unique_ptr<TraceWriter> trace_;
 };
 
