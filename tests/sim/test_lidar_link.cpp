@@ -44,10 +44,10 @@ TEST(LidarLinkTest, RangesInAKnownRoomAtTheExpectedAngles) {
   const Pose2 east{2.0, 1.0, 0.0};
   // Reading i points i degrees clockwise from the robot's heading.
   const auto range = [&](int i, const Pose2& pose) { return lidar.true_range(i, pose, kAway); };
-  EXPECT_NEAR(range(0, east), 4.0 - 1.936, 1e-9);    // ahead: the wall at x = 4
-  EXPECT_NEAR(range(90, east), 1.0, 1e-9);           // clockwise = to the right: y = 0
-  EXPECT_NEAR(range(180, east), 1.936, 1e-9);        // behind: x = 0
-  EXPECT_NEAR(range(270, east), 2.0, 1e-9);          // to the left: y = 3
+  EXPECT_NEAR(range(0, east), 4.0 - 1.936, 1e-9);            // ahead: the wall at x = 4
+  EXPECT_NEAR(range(90, east), 1.0, 1e-9);                   // clockwise = to the right: y = 0
+  EXPECT_NEAR(range(180, east), 1.936, 1e-9);                // behind: x = 0
+  EXPECT_NEAR(range(270, east), 2.0, 1e-9);                  // to the left: y = 3
   EXPECT_NEAR(range(45, east), 1.0 * std::sqrt(2.0), 1e-9);  // ahead right, to y = 0
   // Facing +y (north) at the same point: the mounting offset turns with the robot, so the
   // scanner is at (2.0, 0.936).
@@ -218,7 +218,8 @@ TEST(LidarLinkTest, TheDriverReadsWhatTheRaysSawAndStopsItWithE) {
   driver->stop();
   ASSERT_TRUE(test::wait_until([&] { return !lidar.scanner().streaming(); }, 5s));
   const auto before = lidar.scanner().stats();
-  for (int step = 1; step <= 200; ++step) lidar.step(0.6 + step * 0.001, Pose2{2.0, 1.0, 0.0}, kAway);
+  for (int step = 1; step <= 200; ++step)
+    lidar.step(0.6 + step * 0.001, Pose2{2.0, 1.0, 0.0}, kAway);
   EXPECT_EQ(lidar.scanner().stats().bytes_out, before.bytes_out);
   EXPECT_EQ(lidar.scanner().stats().packets_silent, before.packets_silent + 60);
 }
@@ -237,8 +238,8 @@ TEST(LidarLinkTest, TheSimulationRunsAScannerPerRobot) {
   EXPECT_EQ(sim.lidar_port(Side::kLeft), sim.lidar_device(Side::kLeft));  // no --pty-dir
   Received got;
   auto driver = driver_on(sim.lidar_port(Side::kLeft), got);
-  ASSERT_TRUE(test::wait_until([&] { return sim.lidar_link(Side::kLeft)->scanner().streaming(); },
-                               5s));
+  ASSERT_TRUE(
+      test::wait_until([&] { return sim.lidar_link(Side::kLeft)->scanner().streaming(); }, 5s));
   std::atomic<bool> stop{false};
   std::thread runner([&] { sim.run([&] { return !stop.load(); }, {}); });
   const bool two = test::wait_until([&] { return got.count() >= 2; }, 10s);

@@ -35,8 +35,8 @@ struct LidarLinkOptions {
 
   static LidarLinkOptions of(const LidarParams& params, const RobotDescription& robot,
                              std::filesystem::path link = {}) {
-    return {params, robot.scanner, robot.radius,
-            (robot.footprint_back + robot.footprint_front) / 2, std::move(link)};
+    return {params, robot.scanner, robot.radius, (robot.footprint_back + robot.footprint_front) / 2,
+            std::move(link)};
   }
 };
 
