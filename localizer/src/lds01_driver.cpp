@@ -152,8 +152,14 @@ void Lds01Driver::read_once() {
     ever_connected_ = true;
     report(true, options_.port);
   }
-  if (on_revolution_) {
-    for (const auto& r : revolutions) on_revolution_(r);
+  if (!on_revolution_) return;
+  for (const auto& r : revolutions) {
+    try {
+      on_revolution_(r);
+    } catch (const std::exception& e) {
+      // The owner's failure must not end the reading: the next revolution may go through.
+      logger()->error("LDS-01: the revolution's consumer failed: {}", e.what());
+    }
   }
 }
 

@@ -238,6 +238,18 @@ TEST(Lds01Driver, APortThatIsNotThereIsRetried) {
   EXPECT_FALSE(got.states[0].first);
 }
 
+TEST(Lds01Driver, AConsumerThatThrowsDoesNotEndTheReading) {
+  EmulatedLds01 lds;
+  std::atomic<int> calls{0};
+  Lds01Driver driver(options_for(lds.port()), [&](const Revolution&) {
+    if (calls.fetch_add(1) == 0) throw std::runtime_error("the consumer's own failure");
+  });
+  ASSERT_TRUE(duo::test::wait_until([&] { return lds.streaming(); }, 5s));
+  Scanner scanner(lds);
+  ASSERT_TRUE(duo::test::wait_until([&] { return calls.load() >= 2; }, 10s));
+  EXPECT_EQ(driver.stats().losses, 0u);
+}
+
 TEST(Lds01Driver, BadOptionsAreRefused) {
   const auto make = [](Lds01DriverOptions o) { Lds01Driver d(std::move(o), {}); };
   Lds01DriverOptions o = options_for("/dev/null");

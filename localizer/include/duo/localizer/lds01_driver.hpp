@@ -56,7 +56,8 @@ class Lds01Driver {
  public:
   //! Both run on the driver's thread. on_state(connected, why): true when bytes start to flow
   //! (why: the port), false on a loss or a failure to open (why: what went wrong), once per
-  //! change and again only when the reason changes.
+  //! change and again only when the reason changes. An exception from on_revolution is
+  //! logged and the reading goes on.
   using RevolutionCallback = std::function<void(const Revolution&)>;
   using StateCallback = std::function<void(bool connected, const std::string& why)>;
 
