@@ -1,9 +1,10 @@
 // duo-sim SCENARIO [--speed X|max] [--pty-dir DIR] [--net-length M] [--trace FILE]
-//         [--duration S] [--config FILE] [--robot-description FILE] [--print-config]
+//         [--duration S] [--no-pose] [--config FILE] [--robot-description FILE] [--print-config]
 // The simulator as a program: the physics of tetherduo::sim, an emulated XM430 pair per robot
 // on a pseudo-terminal for duo-bridge, an emulated LDS-01 per robot on another for
-// duo-localizer, and the ground truth on DDS (topics.md): each robot's
-// /duo/<robot>/pose at 100 Hz and /duo/sim/objects at 10 Hz, both of simulated time. It serves
+// duo-localizer, and the ground truth on DDS (topics.md): each robot's /duo/sim/<robot>/pose
+// and (unless --no-pose: the localisers publish it) /duo/<robot>/pose at 100 Hz, and
+// /duo/sim/objects at 10 Hz, all of simulated time. It serves
 // /duo/sim/reset: the world back at the scenario's start, the servos running on.
 
 #include <chrono>
@@ -73,6 +74,7 @@ struct Args {
   std::string trace;
   std::optional<double> duration;
   std::string robot_description;
+  bool no_pose{false};
 };
 
 void add_options(CLI::App& app, Args& args) {
@@ -95,6 +97,9 @@ void add_options(CLI::App& app, Args& args) {
       ->check(duo::app::output_file());
   app.add_option("--duration", args.duration, "stop after this many simulated seconds")
       ->check(duo::app::number_in(Rule::above_up_to(0, kMaxDuration), "s"));
+  app.add_flag("--no-pose", args.no_pose,
+               "publish the ground truth only on /duo/sim/<robot>/pose, not on "
+               "/duo/<robot>/pose (a duo-localizer per robot publishes that)");
   duo::app::add_robot_description_option(app, args.robot_description);
 }
 
@@ -132,17 +137,25 @@ duo::sim::SimulationOptions make_options(const Args& args, const duo::sim::SimCo
 //! time at --speed 1).
 class Publishers {
  public:
-  explicit Publishers(duo::services::Node& node)
-      : pose_{node.create_publisher<geometry_msgs::msg::PoseStamped>("left/pose", qos()),
-              node.create_publisher<geometry_msgs::msg::PoseStamped>("right/pose", qos())},
-        objects_(node.create_publisher<duo_msgs::msg::ObjectStates>("/duo/sim/objects", qos())) {}
+  //! `robot_pose`: also each robot's /duo/<robot>/pose (the truth stands in for a localiser).
+  Publishers(duo::services::Node& node, bool robot_pose)
+      : truth_{node.create_publisher<geometry_msgs::msg::PoseStamped>("/duo/sim/left/pose", qos()),
+               node.create_publisher<geometry_msgs::msg::PoseStamped>("/duo/sim/right/pose",
+                                                                      qos())},
+        objects_(node.create_publisher<duo_msgs::msg::ObjectStates>("/duo/sim/objects", qos())) {
+    if (robot_pose) {
+      pose_ = {node.create_publisher<geometry_msgs::msg::PoseStamped>("left/pose", qos()),
+               node.create_publisher<geometry_msgs::msg::PoseStamped>("right/pose", qos())};
+    }
+  }
 
   duo::sim::SimulationOutputs outputs() {
     const double epoch = duo::services::to_seconds(duo::services::now_stamp());
     duo::sim::SimulationOutputs out;
     out.pose = [this, epoch](Side side, const duo::sim::RobotState& s, double t) {
-      pose_[duo::sim::index(side)]->publish(
-          to_pose_msg(s, duo::services::stamp_from_seconds(epoch + t)));
+      const auto msg = to_pose_msg(s, duo::services::stamp_from_seconds(epoch + t));
+      truth_[duo::sim::index(side)]->publish(msg);
+      if (const auto& robot = pose_[duo::sim::index(side)]) robot->publish(msg);
     };
     out.objects = [this, epoch](const std::vector<duo::sim::ObjectState>& objects, double t) {
       objects_->publish(to_objects_msg(objects, duo::services::stamp_from_seconds(epoch + t)));
@@ -152,7 +165,9 @@ class Publishers {
 
  private:
   static duo::services::QosProfile qos() { return duo::services::QosProfile::sensor(); }
-  std::array<std::shared_ptr<duo::services::Publisher<geometry_msgs::msg::PoseStamped>>, 2> pose_;
+  using PosePublisher = duo::services::Publisher<geometry_msgs::msg::PoseStamped>;
+  std::array<std::shared_ptr<PosePublisher>, 2> truth_;  // /duo/sim/<robot>/pose
+  std::array<std::shared_ptr<PosePublisher>, 2> pose_;   // /duo/<robot>/pose; null: --no-pose
   std::shared_ptr<duo::services::Publisher<duo_msgs::msg::ObjectStates>> objects_;
 };
 
@@ -236,7 +251,7 @@ int simulate(const duo::app::CommonOptions& common, const Args& args, const Inpu
   log->info("{}: building the world ({} x {} map cells, net {:.3f} m)", scenario.name,
             scenario.grid.width(), scenario.grid.height(), length);
   duo::services::Node node("sim", "/duo", duo::app::resolve_domain(common.domain));
-  Publishers publishers(node);
+  Publishers publishers(node, !args.no_pose);
   duo::sim::Simulation sim(scenario, length, in.config.physics, options, in.robot);
   const auto reset_service = std::make_unique<ResetService>(node, sim);  // gone before `sim`
   // From here on a signal ends the run loop, which polls for it; until here (reading, the

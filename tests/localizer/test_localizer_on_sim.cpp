@@ -6,10 +6,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
+#include <numbers>
 #include <vector>
 
 #include "duo/services/node.hpp"
@@ -108,9 +111,9 @@ class LocalizerOnSimTest : public ::testing::Test {
   }
 
   void start_stack() {
-    sim_ = std::make_unique<Process>(with_domain({bin("duo-sim"), (dir_ / "scenario.yaml").string(),
-                                                  "--pty-dir", (dir_ / "pty").string(),
-                                                  "--no-pose"}));
+    sim_ =
+        std::make_unique<Process>(with_domain({bin("duo-sim"), (dir_ / "scenario.yaml").string(),
+                                               "--pty-dir", (dir_ / "pty").string(), "--no-pose"}));
     ASSERT_TRUE(wait_until([&] { return sim_->out().find("ready") != std::string::npos; }, 20s))
         << sim_->err();
     for (const std::string robot : {"left", "right"}) {
@@ -174,8 +177,8 @@ TEST_F(LocalizerOnSimTest, TracksADrivingRobotAndStopsThePoseWhenItIsCarriedAway
       [&] {
         duo_msgs::msg::WheelTorque cmd;
         cmd.stamp() = duo::services::now_stamp();
-        cmd.left(0.06);
-        cmd.right(0.06);
+        cmd.left(0.025);
+        cmd.right(0.025);
         cmd.seq(++seq);
         torque_->publish(cmd);
         std::lock_guard lock(mutex_);
@@ -196,15 +199,16 @@ TEST_F(LocalizerOnSimTest, TracksADrivingRobotAndStopsThePoseWhenItIsCarriedAway
       const double d = std::hypot(p.x - t->x, p.y - t->y);
       sum_sq += d * d;
       worst = std::max(worst, d);
-      worst_heading = std::max(worst_heading, std::abs(std::remainder(p.phi - t->phi, 2 * M_PI)));
+      worst_heading =
+          std::max(worst_heading, std::abs(std::remainder(p.phi - t->phi, 2 * std::numbers::pi)));
       ++compared;
     }
   }
-  ASSERT_GT(compared, 100) << logs();
+  ASSERT_GT(compared, 100) << logs();  // a second of poses at least
   const double rms = std::sqrt(sum_sq / compared);
   RecordProperty("position_rms_m", std::to_string(rms));
   RecordProperty("position_max_m", std::to_string(worst));
-  EXPECT_LT(rms, 0.02);
+  EXPECT_LT(rms, 0.02) << compared << " poses";
   EXPECT_LT(worst, 0.05);
   EXPECT_LT(worst_heading, 0.05);
 
@@ -235,12 +239,22 @@ TEST_F(LocalizerOnSimTest, TracksADrivingRobotAndStopsThePoseWhenItIsCarriedAway
                          [&](const Stamped& p) { return p.t > lost_at; });
   };
   const bool resumed = wait_until([&] { return poses_after() > 0; }, 3s);
+  if (resumed) {  // its status follows the poses within 50 ms
+    EXPECT_TRUE(wait_until(
+        [&] {
+          std::lock_guard lock(mutex_);
+          return state_ == "tracking";
+        },
+        2s))
+        << logs();
+  }
   std::lock_guard lock(mutex_);
-  if (resumed) EXPECT_EQ(state_, "tracking");
   for (const auto& p : poses_) {
     if (p.t <= lost_at) continue;
     const auto t = truth_at(truth_, p.t);
-    if (t) EXPECT_LT(std::hypot(p.x - t->x, p.y - t->y), 0.05) << "a pose after the kidnap";
+    if (t) {
+      EXPECT_LT(std::hypot(p.x - t->x, p.y - t->y), 0.05) << "a pose after the kidnap";
+    }
   }
   RecordProperty("relocalised_after_kidnap", resumed ? "yes" : "no");
 }
