@@ -65,6 +65,38 @@ class Filler {
     fill(m.pose());
     for (auto& c : m.covariance()) c = d();
   }
+  void fill(geometry_msgs::msg::PoseWithCovarianceStamped& m) {
+    fill(m.header());
+    fill(m.pose());
+  }
+  void fill(sensor_msgs::msg::LaserScan& m) {
+    fill(m.header());
+    m.angle_min(f());
+    m.angle_max(f());
+    m.angle_increment(f());
+    m.time_increment(f());
+    m.scan_time(f());
+    m.range_min(f());
+    m.range_max(f());
+    m.ranges().resize(360);
+    for (auto& r : m.ranges()) r = f();
+    m.intensities() = {f(), f(), f()};
+  }
+  void fill(duo_msgs::msg::LocalizerStatus& m) {
+    fill(m.stamp());
+    m.robot(s());
+    m.state(s());
+    m.reason(s());
+    m.port(s());
+    m.match_quality(d());
+    m.beams_used(u());
+    m.scans(u64());
+    m.scans_rejected(u64());
+    m.decode_errors(u64());
+    m.reconnects(u64());
+    m.scan_rate_hz(d());
+    m.latency_ms(d());
+  }
   void fill(geometry_msgs::msg::Twist& m) {
     fill(m.linear());
     fill(m.angular());
