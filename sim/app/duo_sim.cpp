@@ -174,7 +174,7 @@ class ResetService {
   }
 
  private:
-  // On a DDS thread: waits (bounded) for the loop to do it; the fresh world is built here.
+  // On the server's thread: waits (bounded) for the loop to do it; the fresh world is built here.
   void on_request(const duo::services::RequestHandle& h, const Request& req) {
     const auto result = sim_.request_reset(req.who(), std::chrono::seconds(5));
     if (!result.ok) {

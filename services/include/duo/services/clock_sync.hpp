@@ -67,9 +67,10 @@ ClockEstimate estimate_from_samples(const std::string& service,
 ClockEstimate estimate_clock_offset(Node& node, const std::string& service, int samples,
                                     std::chrono::milliseconds timeout);
 
-//! The server side: answers every ClockSync request at once from the DDS thread, stamping
-//! t2 on arrival and t3 just before the reply (after waiting for the client's reader, so that
-//! a discovery wait is not taken for time on the wire).
+//! The server side: answers every ClockSync request at once from the server's thread,
+//! stamping t2 as its handler starts (the hop from the DDS thread counts as time on the wire,
+//! so it is within the delay bound) and t3 just before the reply (after waiting for the
+//! client's reader, so that a discovery wait is not taken for time on the wire).
 class ClockServer {
  public:
   using Request = duo_msgs::srv::ClockSync_Request;

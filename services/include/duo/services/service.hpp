@@ -3,7 +3,8 @@
 // rr/<name>Reply, each reply carrying the request's sample identity as its
 // related_sample_identity. The client also puts its reply reader's GUID in the request's
 // related_sample_identity, so that a server can wait until its reply writer has matched that
-// very reader before it answers: the first call after start-up is never lost.
+// very reader before it answers: the first call after start-up is never lost. A server's
+// handler runs on the server's own thread, never on a DDS thread (request_worker.hpp says why).
 
 #include <atomic>
 #include <chrono>
@@ -16,6 +17,7 @@
 #include <string>
 
 #include "duo/services/endpoint.hpp"
+#include "duo/services/request_worker.hpp"
 
 namespace duo::services {
 
@@ -52,12 +54,16 @@ inline constexpr std::chrono::milliseconds kReplyMatchWait{2000};
 template <typename Req, typename Rep>
 class ServiceServer {
  public:
-  //! Runs on a DDS thread per request. Reply now (server.reply(handle, rep)) or later from a
-  //! worker thread: the handler need not block.
+  //! Runs on the server's own thread, one request at a time in the order they came, holding no
+  //! DDS lock. Reply now (server.reply(handle, rep)) or later from any thread: long work
+  //! (planning) goes to workers so that the next request need not wait for it.
   using Handler = std::function<void(const RequestHandle&, const Req&)>;
 
+  //! Waits for a handler that is running; requests still queued are dropped (their clients
+  //! time out, or see the server gone).
   ~ServiceServer() {
     if (requests_) requests_->close();
+    worker_.stop();
   }
 
   //! Waits (bounded) until our reply writer has matched the reader of the client that asked,
@@ -86,12 +92,16 @@ class ServiceServer {
  private:
   friend class Node;
   ServiceServer(std::string name, Handler handler)
-      : name_(std::move(name)), handler_(std::move(handler)) {}
+      : name_(std::move(name)), handler_(std::move(handler)), worker_(name_) {}
 
   ReaderEndpoint::SampleHandler sample_handler() {
+    // On a DDS thread that holds DDS's locks: only queue the request (a copy: the sample's
+    // buffer is reused) for our worker.
     return [this](void* sample, const SampleMeta& meta) {
       RequestHandle handle{meta.identity, meta.related.writer};
-      handler_(handle, *static_cast<const Req*>(sample));
+      worker_.post([this, handle, request = *static_cast<const Req*>(sample)] {
+        handler_(handle, request);
+      });
     };
   }
   void attach(std::shared_ptr<WriterEndpoint> replies, std::shared_ptr<ReaderEndpoint> requests) {
@@ -101,6 +111,7 @@ class ServiceServer {
 
   std::string name_;
   Handler handler_;
+  detail::RequestWorker worker_;  // runs handler_
   std::shared_ptr<WriterEndpoint> replies_;
   std::shared_ptr<ReaderEndpoint> requests_;
 };
