@@ -135,8 +135,9 @@ class ServiceClient {
     return requests_->matches().count() > 0 && replies_->matches().count() > 0;
   }
 
-  //! Sends a request and blocks for its reply, up to `timeout` in all. Thread-safe: many
-  //! threads may call at once, each gets its own reply.
+  //! Sends a request and blocks for its reply, up to `timeout` in all, whatever becomes of the
+  //! request or its reply (lost: kTimedOut). Thread-safe: many threads may call at once, each
+  //! gets its own reply.
   CallResult<Rep> call(const Req& request, std::chrono::milliseconds timeout) {
     CallResult<Rep> result;
     const auto deadline = std::chrono::steady_clock::now() + timeout;
@@ -151,8 +152,14 @@ class ServiceClient {
     {
       // Never hold mutex_ while calling into DDS: its threads take it in our handlers. Writes
       // are serialised so sequence numbers register in order, and a reply that overtakes its
-      // registration waits in early_.
-      std::lock_guard write_lock(write_mutex_);
+      // registration waits in early_. A call waits for its turn no longer than its deadline.
+      std::unique_lock write_lock(write_mutex_, deadline);
+      if (!write_lock.owns_lock()) {
+        result.error = CallError::kTimedOut;
+        result.message = "could not send the request to " + name_ + " within " +
+                         std::to_string(timeout.count()) + " ms (other calls were sending)";
+        return result;
+      }
       SampleId related;  // only its writer: our reply reader, for the server to wait for
       related.writer = replies_->guid();
       SampleId written;
@@ -167,8 +174,9 @@ class ServiceClient {
       if (auto early = early_.find(key); early != early_.end()) {
         pending->reply = std::move(early->second);
         pending->done = true;
-        early_.erase(early);
       }
+      // Every call before this one has registered: what is left below is no one's.
+      early_.erase(early_.begin(), early_.upper_bound(key));
       pending_[key] = pending;
     }
     std::unique_lock lock(mutex_);
@@ -232,8 +240,8 @@ class ServiceClient {
   }
 
   std::string name_;
-  std::mutex write_mutex_;  // serialises request writes (taken before mutex_)
-  std::mutex mutex_;        // guards the maps below; never held across a DDS call
+  std::timed_mutex write_mutex_;  // serialises request writes (taken before mutex_)
+  std::mutex mutex_;              // guards the maps below; never held across a DDS call
   std::condition_variable cv_;
   std::map<std::uint64_t, std::shared_ptr<Pending>> pending_;
   std::map<std::uint64_t, Rep> early_;
