@@ -44,13 +44,14 @@ RequestWorker::RequestWorker(std::string name) : state_(std::make_shared<State>(
 
 RequestWorker::~RequestWorker() { stop(); }
 
-void RequestWorker::post(std::function<void()> task) {
+bool RequestWorker::post(std::function<void()> task) {
   {
     std::lock_guard lock(state_->mutex);
-    if (state_->stopping) return;
+    if (state_->stopping) return false;
     state_->tasks.push_back(std::move(task));
   }
   state_->wake.notify_one();
+  return true;
 }
 
 void RequestWorker::stop() {

@@ -2,6 +2,8 @@ duo_add_test(NAME services_qos_test SOURCES test_qos_events.cpp
              LIBS duo_services duo_test_support)
 duo_add_test(NAME services_service_test SOURCES test_service.cpp
              LIBS duo_services duo_test_support)
+duo_add_test(NAME services_request_worker_test SOURCES test_request_worker.cpp
+             LIBS duo_services duo_test_support)
 duo_add_test(NAME services_processes_test SOURCES test_two_processes.cpp
              LIBS duo_test_support)
 # The clock offset of the mission preflight (estimator, DUO_TEST_CLOCK_SHIFT_MS, duo-controller).

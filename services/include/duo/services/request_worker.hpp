@@ -22,8 +22,9 @@ class RequestWorker {
   RequestWorker(const RequestWorker&) = delete;
   RequestWorker& operator=(const RequestWorker&) = delete;
 
-  //! Queues a task (from any thread, at once); dropped once stop() has begun.
-  void post(std::function<void()> task);
+  //! Queues a task (from any thread, at once). False once stop() has begun: the task is
+  //! dropped.
+  bool post(std::function<void()> task);
   //! Drops the queued tasks, waits for the running one and ends the thread. Called from a task
   //! (a handler that drops the last reference to its server), it does not wait for itself: the
   //! thread ends once that task returns, touching nothing of ours.
