@@ -3,7 +3,8 @@
 // rr/<name>Reply, each reply carrying the request's sample identity as its
 // related_sample_identity. The client also puts its reply reader's GUID in the request's
 // related_sample_identity, so that a server can wait until its reply writer has matched that
-// very reader before it answers: the first call after start-up is never lost.
+// very reader before it answers: the first call after start-up is never lost. A server's
+// handler runs on the server's own thread, never on a DDS thread (request_worker.hpp says why).
 
 #include <atomic>
 #include <chrono>
@@ -16,6 +17,7 @@
 #include <string>
 
 #include "duo/services/endpoint.hpp"
+#include "duo/services/request_worker.hpp"
 
 namespace duo::services {
 
@@ -52,12 +54,16 @@ inline constexpr std::chrono::milliseconds kReplyMatchWait{2000};
 template <typename Req, typename Rep>
 class ServiceServer {
  public:
-  //! Runs on a DDS thread per request. Reply now (server.reply(handle, rep)) or later from a
-  //! worker thread: the handler need not block.
+  //! Runs on the server's own thread, one request at a time in the order they came, holding no
+  //! DDS lock. Reply now (server.reply(handle, rep)) or later from any thread: long work
+  //! (planning) goes to workers so that the next request need not wait for it.
   using Handler = std::function<void(const RequestHandle&, const Req&)>;
 
+  //! Waits for a handler that is running; requests still queued are dropped (their clients
+  //! time out, or see the server gone).
   ~ServiceServer() {
     if (requests_) requests_->close();
+    worker_.stop();
   }
 
   //! Waits (bounded) until our reply writer has matched the reader of the client that asked,
@@ -86,12 +92,16 @@ class ServiceServer {
  private:
   friend class Node;
   ServiceServer(std::string name, Handler handler)
-      : name_(std::move(name)), handler_(std::move(handler)) {}
+      : name_(std::move(name)), handler_(std::move(handler)), worker_(name_) {}
 
   ReaderEndpoint::SampleHandler sample_handler() {
+    // On a DDS thread that holds DDS's locks: only queue the request (a copy: the sample's
+    // buffer is reused) for our worker.
     return [this](void* sample, const SampleMeta& meta) {
       RequestHandle handle{meta.identity, meta.related.writer};
-      handler_(handle, *static_cast<const Req*>(sample));
+      worker_.post([this, handle, request = *static_cast<const Req*>(sample)] {
+        handler_(handle, request);
+      });
     };
   }
   void attach(std::shared_ptr<WriterEndpoint> replies, std::shared_ptr<ReaderEndpoint> requests) {
@@ -101,6 +111,7 @@ class ServiceServer {
 
   std::string name_;
   Handler handler_;
+  detail::RequestWorker worker_;  // runs handler_
   std::shared_ptr<WriterEndpoint> replies_;
   std::shared_ptr<ReaderEndpoint> requests_;
 };
@@ -124,8 +135,9 @@ class ServiceClient {
     return requests_->matches().count() > 0 && replies_->matches().count() > 0;
   }
 
-  //! Sends a request and blocks for its reply, up to `timeout` in all. Thread-safe: many
-  //! threads may call at once, each gets its own reply.
+  //! Sends a request and blocks for its reply, up to `timeout` in all, whatever becomes of the
+  //! request or its reply (lost: kTimedOut). Thread-safe: many threads may call at once, each
+  //! gets its own reply.
   CallResult<Rep> call(const Req& request, std::chrono::milliseconds timeout) {
     CallResult<Rep> result;
     const auto deadline = std::chrono::steady_clock::now() + timeout;
@@ -140,8 +152,14 @@ class ServiceClient {
     {
       // Never hold mutex_ while calling into DDS: its threads take it in our handlers. Writes
       // are serialised so sequence numbers register in order, and a reply that overtakes its
-      // registration waits in early_.
-      std::lock_guard write_lock(write_mutex_);
+      // registration waits in early_. A call waits for its turn no longer than its deadline.
+      std::unique_lock write_lock(write_mutex_, deadline);
+      if (!write_lock.owns_lock()) {
+        result.error = CallError::kTimedOut;
+        result.message = "could not send the request to " + name_ + " within " +
+                         std::to_string(timeout.count()) + " ms (other calls were sending)";
+        return result;
+      }
       SampleId related;  // only its writer: our reply reader, for the server to wait for
       related.writer = replies_->guid();
       SampleId written;
@@ -156,8 +174,9 @@ class ServiceClient {
       if (auto early = early_.find(key); early != early_.end()) {
         pending->reply = std::move(early->second);
         pending->done = true;
-        early_.erase(early);
       }
+      // Every call before this one has registered: what is left below is no one's.
+      early_.erase(early_.begin(), early_.upper_bound(key));
       pending_[key] = pending;
     }
     std::unique_lock lock(mutex_);
@@ -221,8 +240,8 @@ class ServiceClient {
   }
 
   std::string name_;
-  std::mutex write_mutex_;  // serialises request writes (taken before mutex_)
-  std::mutex mutex_;        // guards the maps below; never held across a DDS call
+  std::timed_mutex write_mutex_;  // serialises request writes (taken before mutex_)
+  std::mutex mutex_;              // guards the maps below; never held across a DDS call
   std::condition_variable cv_;
   std::map<std::uint64_t, std::shared_ptr<Pending>> pending_;
   std::map<std::uint64_t, Rep> early_;
