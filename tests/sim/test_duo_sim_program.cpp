@@ -372,5 +372,28 @@ TEST(DuoSimProgramTest, PublishesGroundTruthPosesAndObjects) {
   EXPECT_EQ(sim.wait(10s), std::optional<int>(0));
 }
 
+TEST(DuoSimProgramTest, NoPoseLeavesTheRobotsPoseToALocaliser) {
+  // The truth is on /duo/sim/<robot>/pose; /duo/<robot>/pose has no publisher at all.
+  test::DomainLease domain;
+  services::Node node("sim_test", "/duo", domain.id());
+  auto truth = node.create_subscription<geometry_msgs::msg::PoseStamped>(
+      "/duo/sim/left/pose", services::QosProfile::sensor());
+  auto pose = node.create_subscription<geometry_msgs::msg::PoseStamped>(
+      "/duo/left/pose", services::QosProfile::sensor());
+  test::Process sim({test::bin("duo-sim"), kLab8.string(), "--net-length", "1.45", "--no-pose",
+                     "--domain", std::to_string(domain.id())});
+  auto objects = node.create_subscription<duo_msgs::msg::ObjectStates>(
+      "/duo/sim/objects", services::QosProfile::sensor());
+  ASSERT_TRUE(
+      test::wait_until([&] { return truth->latest().has_value() && objects->latest(); }, 30s))
+      << sim.err();
+  EXPECT_NEAR(truth->latest()->pose().position().x(), 0.6, 1e-3);  // lab-8's start
+  // The simulator is up (its truth and objects heard): /duo/left/pose has no publisher.
+  EXPECT_EQ(pose->publisher_count(), 0u);
+  EXPECT_FALSE(pose->latest().has_value());
+  sim.signal(SIGTERM);
+  EXPECT_EQ(sim.wait(10s), std::optional<int>(0));
+}
+
 }  // namespace
 }  // namespace duo::sim
