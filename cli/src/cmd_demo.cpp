@@ -19,7 +19,7 @@ Command add_demo_command(CLI::App& duo, const app::CommonOptions& common) {
   app->add_option("--controller", options->controller, "The controllers' law: mrac | model");
   app->add_option("--pose", options->pose,
                   "Where the poses come from: lidar (a duo-localizer per robot on the "
-                  "simulator's scanners) | truth (the simulator's ground truth, the default)");
+                  "simulator's scanners, the default) | truth (the simulator's ground truth)");
   app->add_option("--out", options->out,
                   "Directory for report.json, plots and logs (default demo-out)");
   app->add_option("--speed", options->speed,

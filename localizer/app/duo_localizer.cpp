@@ -222,8 +222,8 @@ class ScanTiming {
     };
     return fmt::format(
         "{} scans, scan end to corrected pose median {:.1f} ms, p90 {:.1f} ms, "
-        "max {:.1f} ms",
-        l.size(), at(0.5), at(0.9), l.back() * 1e3);
+        "max {:.1f} ms (the first, with the start's search: {:.1f} ms)",
+        l.size(), at(0.5), at(0.9), l.back() * 1e3, latencies_.front() * 1e3);
   }
 
  private:

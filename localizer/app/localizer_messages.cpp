@@ -96,6 +96,7 @@ duo_msgs::msg::LocalizerStatus to_status_message(const LocalizationStatus& s,
   m.beams_used(static_cast<std::uint32_t>(s.beams_used));
   m.scans(s.scans);
   m.scans_rejected(s.scans_rejected);
+  m.relocalisations(s.relocalisations);
   m.decode_errors(extras.decode_errors);
   m.reconnects(extras.reconnects);
   m.scan_rate_hz(extras.scan_rate_hz);

@@ -125,9 +125,23 @@ TEST(DemoProgramTest, OpenThreeRunsToSuccessAndWritesReportPlotsAndLogs) {
     EXPECT_TRUE(fs::file_size(out / "logs" / (p["name"].get<std::string>() + ".log")) > 0)
         << p["name"];
   }
-  const std::set<std::string> expected = {
-      "planner", "sim", "bridge-left", "bridge-right", "controller-left", "controller-right"};
+  const std::set<std::string> expected = {"planner",         "sim",
+                                          "bridge-left",     "bridge-right",
+                                          "controller-left", "controller-right",
+                                          "localizer-left",  "localizer-right"};
   EXPECT_EQ(names, expected);
+  // The poses were the localisers' (--pose lidar, the default), against the simulator's truth:
+  // the bars, RMS 2 cm, max 5 cm, heading RMS 1 degree.
+  for (const char* robot : {"left", "right"}) {
+    const auto& l = j["localisation"][robot];
+    EXPECT_LT(l["rms_m"].get<double>(), 0.02) << robot;
+    EXPECT_LT(l["max_m"].get<double>(), 0.05) << robot;
+    EXPECT_LT(l["heading_rms_rad"].get<double>(), 0.01745) << robot;
+    const std::string log = slurp(out / "logs" / (std::string("localizer-") + robot + ".log"));
+    EXPECT_NE(log.find("tracking: localised at"), std::string::npos) << log;
+    EXPECT_EQ(log.find("lost:"), std::string::npos) << log;
+    EXPECT_NE(log.find("stopped: "), std::string::npos) << log;  // its scanner's motor off
+  }
   for (const char* f : {"plan.json", "plan.png", "executed.png", "trace.jsonl"}) {
     EXPECT_TRUE(fs::exists(out / f)) << f;
   }
@@ -193,7 +207,7 @@ TEST(DemoProgramTest, SigintMidMissionStopsEveryChildAndStillReports) {
   ASSERT_TRUE(fs::exists(out / "report.json"));
   const auto j = read_json(out / "report.json");
   EXPECT_EQ(j["success"], false);
-  EXPECT_EQ(j["processes"].size(), 6u);
+  EXPECT_EQ(j["processes"].size(), 8u);
   EXPECT_NE(j["failures"].dump().find("interrupted"), std::string::npos) << j.dump(2);
   expect_stopped_in_order(out, demo.err());
   EXPECT_TRUE(test::wait_until(

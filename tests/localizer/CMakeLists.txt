@@ -23,3 +23,8 @@ add_dependencies(localizer_program_test duo-localizer)
 duo_add_test(NAME localizer_on_sim_test SOURCES test_localizer_on_sim.cpp
              LIBS duo_services duo_test_support LABELS localizer integration SERIAL)
 add_dependencies(localizer_on_sim_test duo-localizer duo-sim duo-bridge duo)
+# The program's conversions, compiled from its own source.
+duo_add_test(NAME localizer_messages_test
+             SOURCES test_localizer_messages.cpp ${DUO_SOURCE_DIR}/localizer/app/localizer_messages.cpp
+             LIBS duo_localizer duo_services LABELS localizer)
+target_include_directories(localizer_messages_test PRIVATE ${DUO_SOURCE_DIR}/localizer/app)

@@ -92,6 +92,7 @@ class Filler {
     m.beams_used(u());
     m.scans(u64());
     m.scans_rejected(u64());
+    m.relocalisations(u64());
     m.decode_errors(u64());
     m.reconnects(u64());
     m.scan_rate_hz(d());

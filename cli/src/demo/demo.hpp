@@ -13,7 +13,7 @@ namespace duo::cli::demo {
 struct DemoOptions {
   std::string scenario{"scenarios/lab-8.yaml"};
   std::string controller{"mrac"};  // mrac | model
-  std::string pose{"truth"};       // lidar: a duo-localizer per robot; truth: the simulator's
+  std::string pose{"lidar"};       // lidar: a duo-localizer per robot; truth: the simulator's
   std::string out{"demo-out"};
   std::string speed{"1"};            // only real time: see docs/demo.md
   std::optional<int> domain;         // the common --domain; else a free one
