@@ -274,14 +274,8 @@ int run(const Options& o, const Setup& setup) {
       status_due = true;
     }
   };
-  const auto on_state = [&](bool connected, const std::string& why) {
-    if (connected) {
-      log->info("scanner streaming on {}", why);
-    } else {
-      log->warn("scanner: {}", why);
-    }
-    status_due = true;
-  };
+  // The driver logs the scanner's comings and goings; the status goes out at once.
+  const auto on_state = [&](bool, const std::string&) { status_due = true; };
   duo::app::install_signal_handlers();
   loc::Lds01DriverOptions driver_options;
   driver_options.port = setup.config.port;
@@ -304,12 +298,22 @@ int run(const Options& o, const Setup& setup) {
       std::chrono::milliseconds(static_cast<long>(std::lround(1000.0 / setup.config.status_rate)));
   auto next = std::chrono::steady_clock::now();
   while (!duo::app::shutdown_requested()) {
+    if (const auto out = localization.check_silence(duo::services::wall_seconds());
+        out.state_changed) {
+      log->warn("{}", out.message);
+    }
     node.publish_status(extras());
     duo::app::notify_watchdog();
     next += period;
-    // A change of state goes out within 50 ms, not at the next tick.
+    // A change of state goes out within 50 ms, not at the next tick; a silent scanner is
+    // found lost within 50 ms too.
     while (!status_due && std::chrono::steady_clock::now() < next &&
            !duo::app::wait_for_shutdown(std::chrono::milliseconds(50))) {
+      if (const auto out = localization.check_silence(duo::services::wall_seconds());
+          out.state_changed) {
+        log->warn("{}", out.message);
+        status_due = true;
+      }
     }
     status_due = false;
   }

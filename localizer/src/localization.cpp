@@ -279,9 +279,25 @@ ScanOutcome Localization::relocalise(const Revolution& rev, const OdometryHistor
   return out;
 }
 
+ScanOutcome Localization::check_silence(double time) {
+  double silent_for = 0;
+  {
+    std::lock_guard lock(mutex_);
+    silent_for = time - last_good_time_;
+    if (status_.state != LocalizationState::kTracking ||
+        silent_for <= config_.tracking.lost_after) {
+      return unchanged(status_.state);
+    }
+  }
+  const std::string why =
+      fmt::format("no revolution fused for {:.1f} s (is the scanner streaming?)", silent_for);
+  return change_state(LocalizationState::kLost, why, "lost: " + why + "; the pose stops");
+}
+
 std::optional<PoseEstimate> Localization::pose_for(const TimedPose& odom) const {
   std::lock_guard lock(mutex_);
   if (status_.state != LocalizationState::kTracking) return std::nullopt;
+  if (odom.time - last_good_time_ > config_.tracking.lost_after) return std::nullopt;
   return filter_.predict(odom, true);
 }
 

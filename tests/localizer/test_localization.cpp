@@ -192,6 +192,22 @@ TEST_F(LocalizationTest, ARevolutionWithTooFewReadingsOrNoOdometryIsRejected) {
   EXPECT_EQ(state(), LocalizationState::kTracking);  // one revolution is not a second
 }
 
+TEST_F(LocalizationTest, ASilentScannerStopsThePoseAndIsLost) {
+  loc_.set_start(scene_.truth);
+  scan();
+  ASSERT_EQ(state(), LocalizationState::kTracking);
+  const double last_end = next_scan_ - 0.2;
+  odometry_until(last_end + 0.9);  // the wheels go on, no revolution comes
+  EXPECT_TRUE(loc_.pose_for({last_end + 0.9, odom_}).has_value());
+  EXPECT_EQ(loc_.check_silence(last_end + 0.9).state, LocalizationState::kTracking);
+  odometry_until(last_end + 1.2);
+  EXPECT_FALSE(loc_.pose_for({last_end + 1.2, odom_}).has_value());
+  const auto out = loc_.check_silence(last_end + 1.2);
+  EXPECT_EQ(out.state, LocalizationState::kLost);
+  EXPECT_NE(out.message.find("scanner"), std::string::npos) << out.message;
+  EXPECT_NE(loc_.status().reason.find("no revolution"), std::string::npos);
+}
+
 TEST_F(LocalizationTest, TheOtherRobotIsPassedOnWhileFresh) {
   loc_.set_start(scene_.truth);
   loc_.set_other_robot({next_scan_, {3.0, 2.0, 0.0}});

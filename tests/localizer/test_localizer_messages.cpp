@@ -1,13 +1,12 @@
 // duo-localizer's messages: the LaserScan layout of our angle convention, the covariance's
 // place in ROS's 6x6, the pose's stamp and yaw.
-#include "localizer_messages.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 
 #include "duo/services/time.hpp"
+#include "localizer_messages.hpp"
 
 namespace duo::localizer::app {
 namespace {

@@ -12,6 +12,7 @@
 #include <system_error>
 
 #include "duo/common/log.hpp"
+#include "duo/common/pty.hpp"
 #include "duo/hardware_bridge/line_speed.hpp"
 #include "duo/hardware_bridge/realtime.hpp"
 
@@ -85,25 +86,10 @@ EmulatedBus::~EmulatedBus() {
 }
 
 void EmulatedBus::open_pty() {
-  int master = -1;
-  int slave = -1;
-  char name[256] = {};
-  if (openpty(&master, &slave, name, nullptr, nullptr) != 0) {
-    throw std::system_error(errno, std::generic_category(), "emulated bus: openpty");
-  }
-  // Raw from the start: a line discipline that echoes or maps CR would corrupt packets before
-  // the program under test has configured the port.
-  struct termios tio {};
-  tcgetattr(slave, &tio);
-  cfmakeraw(&tio);
-  cfsetispeed(&tio, B1000000);
-  cfsetospeed(&tio, B1000000);
-  tcsetattr(slave, TCSANOW, &tio);
-  fcntl(master, F_SETFL, fcntl(master, F_GETFL) | O_NONBLOCK);
-  // Not inherited by child processes: a child holding the master open would keep the pty
-  // alive after unplug(), and the program under test would never see the hang-up.
-  fcntl(master, F_SETFD, FD_CLOEXEC);
-  fcntl(slave, F_SETFD, FD_CLOEXEC);
+  const common::RawPty pty = common::open_raw_pty(B1000000, "emulated bus");
+  const int master = pty.master;
+  const int slave = pty.slave;
+  const char* name = pty.slave_path.c_str();
   {
     std::lock_guard lock(pty_mutex_);
     master_ = master;
@@ -115,6 +101,7 @@ void EmulatedBus::open_pty() {
     std::filesystem::remove(options_.link, ec);
     std::filesystem::create_symlink(name, options_.link, ec);
     if (ec) {
+      close_pty();
       throw std::runtime_error("emulated bus: cannot link " + options_.link.string() + " -> " +
                                name + ": " + ec.message());
     }

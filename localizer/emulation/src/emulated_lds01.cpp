@@ -11,6 +11,8 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "duo/common/pty.hpp"
+
 namespace duo::localizer {
 namespace {
 
@@ -39,24 +41,10 @@ EmulatedLds01::~EmulatedLds01() {
 }
 
 void EmulatedLds01::open_pty() {
-  int master = -1;
-  int slave = -1;
-  char name[256] = {};
-  if (openpty(&master, &slave, name, nullptr, nullptr) != 0) {
-    throw std::system_error(errno, std::generic_category(), "emulated LDS-01: openpty");
-  }
-  // Raw from the start: a line discipline that echoes or maps CR would corrupt the packets
-  // before the program under test has configured the port.
-  struct termios tio {};
-  tcgetattr(slave, &tio);
-  cfmakeraw(&tio);
-  cfsetispeed(&tio, B230400);
-  cfsetospeed(&tio, B230400);
-  tcsetattr(slave, TCSANOW, &tio);
-  fcntl(master, F_SETFL, fcntl(master, F_GETFL) | O_NONBLOCK);
-  // Not inherited by child processes, which would keep the pty alive after unplug().
-  fcntl(master, F_SETFD, FD_CLOEXEC);
-  fcntl(slave, F_SETFD, FD_CLOEXEC);
+  const common::RawPty pty = common::open_raw_pty(B230400, "emulated LDS-01");
+  const int master = pty.master;
+  const int slave = pty.slave;
+  const char* name = pty.slave_path.c_str();
   {
     std::lock_guard lock(pty_mutex_);
     master_ = master;

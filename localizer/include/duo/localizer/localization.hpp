@@ -7,7 +7,8 @@
 //                 reaches start_quality: then tracking
 //   tracking      each revolution matched from the filter's prediction and fused; the pose
 //                 is published at every odometry sample
-//   lost          matches rejected for lost_after seconds, or a good match that jumps where
+//   lost          matches rejected for lost_after seconds, no revolution fused for that long
+//                 (a silent scanner: check_silence), or a good match that jumps where
 //                 the odometry cannot have gone: the pose stops (the controllers stop on its
 //                 absence); each revolution is searched around the last estimate (moved on by
 //                 the odometry) and around the jump's match, and tracking resumes after
@@ -72,8 +73,13 @@ class Localization {
   //! Matches one revolution and moves the state on. Called from one thread at a time.
   ScanOutcome process(const Revolution& revolution);
 
-  //! The map pose at the instant of odometry sample `odom` while tracking; nullopt otherwise.
+  //! The map pose at the instant of odometry sample `odom` while tracking, and while that
+  //! instant is within lost_after of the last fused revolution's end; nullopt otherwise.
   std::optional<PoseEstimate> pose_for(const TimedPose& odom) const;
+  //! While tracking, no revolution fused within lost_after before `time` (the host clock):
+  //! lost, as on rejected matches. The program calls it on its status ticks, since a scanner
+  //! that went silent brings no revolution to process(); pose_for already gives nothing then.
+  ScanOutcome check_silence(double time);
   LocalizationStatus status() const;
   const LocalizerConfig& config() const { return config_; }
 
