@@ -2,13 +2,15 @@
 
 #include <fcntl.h>
 #include <pty.h>
+#include <unistd.h>
 
 #include <cerrno>
+#include <stdexcept>
 #include <system_error>
 
 namespace duo::common {
 
-RawPty open_raw_pty(speed_t speed, const std::string& what) {
+RawPty open_raw_pty(speed_t speed, const std::filesystem::path& link, const std::string& what) {
   int master = -1;
   int slave = -1;
   char name[256] = {};
@@ -24,7 +26,29 @@ RawPty open_raw_pty(speed_t speed, const std::string& what) {
   fcntl(master, F_SETFL, fcntl(master, F_GETFL) | O_NONBLOCK);
   fcntl(master, F_SETFD, FD_CLOEXEC);
   fcntl(slave, F_SETFD, FD_CLOEXEC);
-  return {master, slave, name};
+  RawPty pty{master, slave, name};
+  if (!link.empty()) {
+    std::error_code ec;
+    std::filesystem::remove(link, ec);
+    std::filesystem::create_symlink(name, link, ec);
+    if (ec) {
+      close_raw_pty(pty, {});
+      throw std::runtime_error(what + ": cannot link " + link.string() + " -> " + name + ": " +
+                               ec.message());
+    }
+  }
+  return pty;
+}
+
+void close_raw_pty(RawPty& pty, const std::filesystem::path& link) {
+  if (pty.master >= 0) ::close(pty.master);
+  if (pty.slave >= 0) ::close(pty.slave);
+  pty.master = -1;
+  pty.slave = -1;
+  if (!link.empty()) {
+    std::error_code ec;
+    std::filesystem::remove(link, ec);
+  }
 }
 
 }  // namespace duo::common

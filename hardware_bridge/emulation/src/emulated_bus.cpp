@@ -86,39 +86,19 @@ EmulatedBus::~EmulatedBus() {
 }
 
 void EmulatedBus::open_pty() {
-  const common::RawPty pty = common::open_raw_pty(B1000000, "emulated bus");
-  const int master = pty.master;
-  const int slave = pty.slave;
-  const char* name = pty.slave_path.c_str();
-  {
-    std::lock_guard lock(pty_mutex_);
-    master_ = master;
-    slave_keepalive_ = slave;
-    slave_path_ = name;
-  }
-  if (!options_.link.empty()) {
-    std::error_code ec;
-    std::filesystem::remove(options_.link, ec);
-    std::filesystem::create_symlink(name, options_.link, ec);
-    if (ec) {
-      close_pty();
-      throw std::runtime_error("emulated bus: cannot link " + options_.link.string() + " -> " +
-                               name + ": " + ec.message());
-    }
-  }
-  parser_.clear();
+  const common::RawPty pty = common::open_raw_pty(B1000000, options_.link, "emulated bus");
+  std::lock_guard lock(pty_mutex_);
+  master_ = pty.master;
+  slave_keepalive_ = pty.slave;
+  slave_path_ = pty.slave_path;
 }
 
 void EmulatedBus::close_pty() {
   std::lock_guard lock(pty_mutex_);
-  if (master_ >= 0) ::close(master_);
-  if (slave_keepalive_ >= 0) ::close(slave_keepalive_);
-  master_ = -1;
-  slave_keepalive_ = -1;
-  if (!options_.link.empty()) {
-    std::error_code ec;
-    std::filesystem::remove(options_.link, ec);
-  }
+  common::RawPty pty{master_, slave_keepalive_, slave_path_};
+  common::close_raw_pty(pty, options_.link);
+  master_ = pty.master;
+  slave_keepalive_ = pty.slave;
 }
 
 std::string EmulatedBus::port() const {
