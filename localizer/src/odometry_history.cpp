@@ -41,9 +41,7 @@ void OdometryHistory::add(const TimedPose& sample) {
 namespace {
 
 Pose2 interpolate(const TimedPose& a, const TimedPose& b, double time) {
-  const double u = (time - a.time) / (b.time - a.time);
-  return {a.pose.x + u * (b.pose.x - a.pose.x), a.pose.y + u * (b.pose.y - a.pose.y),
-          wrap_angle(a.pose.phi + u * wrap_angle(b.pose.phi - a.pose.phi))};
+  return core::interpolate(a.pose, b.pose, (time - a.time) / (b.time - a.time));
 }
 
 }  // namespace

@@ -52,10 +52,7 @@ Pose2 PoseFilter::published_correction(double time) const {
   if (config_.blend_time <= 0) return map_from_odom_;
   const double u = std::clamp((time - blend_start_) / config_.blend_time, 0.0, 1.0);
   if (u >= 1.0) return map_from_odom_;
-  const Pose2& a = blend_from_;
-  const Pose2& b = map_from_odom_;
-  return {a.x + u * (b.x - a.x), a.y + u * (b.y - a.y),
-          wrap_angle(a.phi + u * wrap_angle(b.phi - a.phi))};
+  return core::interpolate(blend_from_, map_from_odom_, u);
 }
 
 PoseEstimate PoseFilter::predict(const TimedPose& odom, bool blended) const {

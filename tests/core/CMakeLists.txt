@@ -6,7 +6,8 @@ duo_add_test(NAME core_scenario_test SOURCES test_scenario.cpp test_map_image.cp
 duo_add_test(NAME core_plan_json_test SOURCES test_plan_json.cpp
              LIBS duo_core nlohmann_json::nlohmann_json LABELS core)
 duo_add_test(NAME core_feasibility_test SOURCES test_feasibility.cpp LIBS duo_core LABELS core)
-duo_add_test(NAME core_raycast_test SOURCES test_raycast.cpp LIBS duo_core LABELS core)
+duo_add_test(NAME core_geometry_test SOURCES test_geometry.cpp test_raycast.cpp LIBS duo_core
+             LABELS core)
 duo_add_test(NAME core_plot_test SOURCES test_plot.cpp LIBS duo_core LABELS core)
 # The operator's view: runs the real `duo` program.
 duo_add_test(NAME core_cmd_check_test SOURCES test_cmd_check.cpp

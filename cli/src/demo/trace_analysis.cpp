@@ -85,10 +85,9 @@ LocalisationError localisation_error(const Trace& trace, bool left,
     const core::Pose2& b = left ? s[k + 1].left : s[k + 1].right;
     const double span = s[k + 1].t - s[k].t;
     const double u = span > 0 ? std::clamp((t - s[k].t) / span, 0.0, 1.0) : 0.0;
-    const core::Vec2 truth = a.position() + u * (b.position() - a.position());
-    const double truth_phi = a.phi + u * core::wrap_angle(b.phi - a.phi);
-    const double d = (core::Vec2(pose.x, pose.y) - truth).norm();
-    const double dphi = core::wrap_angle(pose.phi - truth_phi);
+    const core::Pose2 truth = core::interpolate(a, b, u);
+    const double d = (core::Vec2(pose.x, pose.y) - truth.position()).norm();
+    const double dphi = core::wrap_angle(pose.phi - truth.phi);
     sum_sq += d * d;
     heading_sq += dphi * dphi;
     e.max_m = std::max(e.max_m, d);

@@ -20,4 +20,8 @@ struct Pose2 {
 //! Wraps an angle into (-pi, pi].
 double wrap_angle(double a);
 
+//! The pose a fraction `u` of the way from `a` to `b`: position linear, heading along the
+//! shorter way, wrapped. u outside [0, 1] extrapolates.
+Pose2 interpolate(const Pose2& a, const Pose2& b, double u);
+
 }  // namespace duo::core
