@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "duo/common/input.hpp"
+#include "duo/services/planar_orientation.hpp"
 #include "duo/services/time.hpp"
 
 namespace duo::controller::app {
@@ -28,10 +29,8 @@ AgentPlan to_agent_plan(const duo_msgs::msg::DuoPlan& m) {
 }
 
 Vec3 to_pose(const geometry_msgs::msg::PoseStamped& m) {
-  const auto& q = m.pose().orientation();
-  const double yaw = std::atan2(2.0 * (q.w() * q.z() + q.x() * q.y()),
-                                1.0 - 2.0 * (q.y() * q.y() + q.z() * q.z()));
-  return {m.pose().position().x(), m.pose().position().y(), yaw};
+  return {m.pose().position().x(), m.pose().position().y(),
+          duo::services::yaw_of(m.pose().orientation())};
 }
 
 Vec2 to_velocity(const nav_msgs::msg::Odometry& m) {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "duo/services/planar_orientation.hpp"
 #include "duo/services/time.hpp"
 
 namespace duo::hardware_bridge::app {
@@ -27,8 +28,7 @@ nav_msgs::msg::Odometry to_odometry(const BridgeSample& sample, const BridgeConf
   const auto& o = sample.odometry;
   m.pose().pose().position().x(o.x);
   m.pose().pose().position().y(o.y);
-  m.pose().pose().orientation().z(std::sin(o.theta / 2));
-  m.pose().pose().orientation().w(std::cos(o.theta / 2));
+  m.pose().pose().orientation() = duo::services::orientation_of_yaw(o.theta);
   m.twist().twist().linear().x(o.linear);
   m.twist().twist().angular().z(o.angular);
   return m;

@@ -3,25 +3,18 @@
 #include <cmath>
 #include <numbers>
 
+#include "duo/services/planar_orientation.hpp"
 #include "duo/services/time.hpp"
 
 namespace duo::localizer::app {
 
 namespace {
 
-double yaw_of(const geometry_msgs::msg::Quaternion& q) {
-  return std::atan2(2.0 * (q.w() * q.z() + q.x() * q.y()),
-                    1.0 - 2.0 * (q.y() * q.y() + q.z() * q.z()));
-}
-
 void set_pose(geometry_msgs::msg::Pose& out, const core::Pose2& p) {
   out.position().x(p.x);
   out.position().y(p.y);
   out.position().z(0.0);
-  out.orientation().x(0.0);
-  out.orientation().y(0.0);
-  out.orientation().z(std::sin(p.phi / 2));
-  out.orientation().w(std::cos(p.phi / 2));
+  out.orientation() = services::orientation_of_yaw(p.phi);
 }
 
 constexpr double kUnestimatedVariance = 1e6;  // z, roll, pitch
@@ -29,14 +22,15 @@ constexpr double kUnestimatedVariance = 1e6;  // z, roll, pitch
 }  // namespace
 
 TimedPose to_timed_pose(const geometry_msgs::msg::PoseStamped& m) {
-  return {services::to_seconds(m.header().stamp()),
-          {m.pose().position().x(), m.pose().position().y(), yaw_of(m.pose().orientation())}};
+  return {
+      services::to_seconds(m.header().stamp()),
+      {m.pose().position().x(), m.pose().position().y(), services::yaw_of(m.pose().orientation())}};
 }
 
 TimedPose to_timed_pose(const nav_msgs::msg::Odometry& m) {
   const auto& p = m.pose().pose();
   return {services::to_seconds(m.header().stamp()),
-          {p.position().x(), p.position().y(), yaw_of(p.orientation())}};
+          {p.position().x(), p.position().y(), services::yaw_of(p.orientation())}};
 }
 
 sensor_msgs::msg::LaserScan to_scan_message(const Revolution& rev, const std::string& frame_id) {

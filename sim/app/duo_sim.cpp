@@ -24,6 +24,7 @@
 #include "duo/common/robot_description.hpp"
 #include "duo/core/scenario.hpp"
 #include "duo/services/node.hpp"
+#include "duo/services/planar_orientation.hpp"
 #include "duo/services/time.hpp"
 #include "duo/sim/net_layout.hpp"
 #include "duo/sim/pacer.hpp"
@@ -43,8 +44,7 @@ geometry_msgs::msg::PoseStamped to_pose_msg(const duo::sim::RobotState& s,
   msg.pose().position().x(s.pose.x);
   msg.pose().position().y(s.pose.y);
   msg.pose().position().z(0.0);
-  msg.pose().orientation().z(std::sin(s.pose.phi / 2));
-  msg.pose().orientation().w(std::cos(s.pose.phi / 2));
+  msg.pose().orientation() = duo::services::orientation_of_yaw(s.pose.phi);
   return msg;
 }
 

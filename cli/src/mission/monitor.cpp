@@ -14,6 +14,7 @@
 #include "duo/common/stop_latch.hpp"
 #include "duo/services/clock_sync.hpp"
 #include "duo/services/node.hpp"
+#include "duo/services/planar_orientation.hpp"
 #include "duo/services/stop_message.hpp"
 #include "duo/services/time.hpp"
 
@@ -34,10 +35,6 @@ std::vector<duo_msgs::msg::TrajectoryPoint> to_points(const core::Trajectory& in
     out.push_back(m);
   }
   return out;
-}
-
-double yaw_of(const geometry_msgs::msg::Quaternion& q) {
-  return std::atan2(2 * (q.w() * q.z() + q.x() * q.y()), 1 - 2 * (q.y() * q.y() + q.z() * q.z()));
 }
 
 }  // namespace
@@ -164,7 +161,7 @@ struct MissionMonitor::Impl {
           p.stamp = services::to_seconds(m.header().stamp());
           p.x = m.pose().position().x();
           p.y = m.pose().position().y();
-          p.phi = yaw_of(m.pose().orientation());
+          p.phi = services::yaw_of(m.pose().orientation());
           const double now = steady_now();
           std::lock_guard lock(mutex);
           RobotView& r = left ? view.left : view.right;
