@@ -116,7 +116,6 @@ class LocalizerNode {
   LocalizerNode(loc::Localization& localization, const Setup& setup, int domain)
       : loc_(localization),
         robot_(setup.config.robot),
-        port_(setup.config.port),
         have_start_(setup.start.has_value()),
         min_publish_gap_(0.9 / setup.config.publish_rate),
         node_("localizer", "/duo/" + robot_, domain) {
@@ -179,7 +178,6 @@ class LocalizerNode {
 
   loc::Localization& loc_;
   std::string robot_;
-  std::string port_;
   bool have_start_;
   double min_publish_gap_;
   std::mutex publish_mutex_;

@@ -69,6 +69,12 @@ std::optional<OtherRobot> Localization::other_robot_at(double time) const {
   return OtherRobot{other_->pose.position()};
 }
 
+void Localization::record(const ScanMatch& m, bool accepted) {
+  status_.match_quality = m.quality;
+  status_.beams_used = m.beams_used;
+  if (!accepted) ++status_.scans_rejected;
+}
+
 bool Localization::good(const ScanMatch& m, double threshold) const {
   return m.converged && m.quality >= threshold && m.beams_used >= config_.tracking.min_beams &&
          m.behind_walls <= config_.tracking.max_behind_walls;
@@ -131,7 +137,7 @@ ScanOutcome Localization::process(const Revolution& rev) {
         return change_state(LocalizationState::kWaiting,
                             "no start pose yet (the scenario's or the plan's)", "");
       }
-      return initialise(rev, odometry, odom_at_end, other);
+      return initialise(rev, odometry, odom_at_end, other, *start);
     case LocalizationState::kTracking:
       return track(rev, odometry, odom_at_end, other);
     case LocalizationState::kLost:
@@ -142,20 +148,14 @@ ScanOutcome Localization::process(const Revolution& rev) {
 
 ScanOutcome Localization::initialise(const Revolution& rev, const OdometryHistory& odometry,
                                      const TimedPose& odom_at_end,
-                                     const std::optional<OtherRobot>& other) {
-  Pose2 start;
-  {
-    std::lock_guard lock(mutex_);
-    start = *start_;
-  }
+                                     const std::optional<OtherRobot>& other, const Pose2& start) {
   const ScanMatch m = aligner_->search(rev, odometry, start, other);
+  const bool found = good(m, config_.tracking.start_quality);
   {
     std::lock_guard lock(mutex_);
-    status_.match_quality = m.quality;
-    status_.beams_used = m.beams_used;
-    if (!good(m, config_.tracking.start_quality)) ++status_.scans_rejected;
+    record(m, found);
   }
-  if (!good(m, config_.tracking.start_quality)) {
+  if (!found) {
     return change_state(
         LocalizationState::kInitializing,
         fmt::format("no match around the start pose {} (best quality {:.2f}, needs {:.2f})",
@@ -188,10 +188,9 @@ ScanOutcome Localization::track(const Revolution& rev, const OdometryHistory& od
   }
   const ScanMatch m = aligner_->align(rev, odometry, prior, other);
   std::unique_lock lock(mutex_);
-  status_.match_quality = m.quality;
-  status_.beams_used = m.beams_used;
-  if (!good(m, config_.tracking.min_quality)) {
-    ++status_.scans_rejected;
+  const bool matched = good(m, config_.tracking.min_quality);
+  record(m, matched);
+  if (!matched) {
     const double bad_for = rev.end_time() - last_good_time_;
     if (bad_for < config_.tracking.lost_after) return unchanged(LocalizationState::kTracking);
     lock.unlock();
@@ -251,10 +250,8 @@ ScanOutcome Localization::relocalise(const Revolution& rev, const OdometryHistor
   const bool found = followed || good(m, config_.tracking.start_quality);
 
   std::unique_lock lock(mutex_);
-  status_.match_quality = m.quality;
-  status_.beams_used = m.beams_used;
+  record(m, found);
   if (!found) {
-    ++status_.scans_rejected;
     candidate_.reset();
     return unchanged(LocalizationState::kLost);
   }

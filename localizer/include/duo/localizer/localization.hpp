@@ -91,12 +91,15 @@ class Localization {
   };
   ScanOutcome change_state(LocalizationState next, std::string reason, std::string message);
   ScanOutcome initialise(const Revolution& rev, const OdometryHistory& odometry,
-                         const TimedPose& odom_at_end, const std::optional<OtherRobot>& other);
+                         const TimedPose& odom_at_end, const std::optional<OtherRobot>& other,
+                         const core::Pose2& start);
   ScanOutcome track(const Revolution& rev, const OdometryHistory& odometry,
                     const TimedPose& odom_at_end, const std::optional<OtherRobot>& other);
   ScanOutcome relocalise(const Revolution& rev, const OdometryHistory& odometry,
                          const TimedPose& odom_at_end, const std::optional<OtherRobot>& other);
   bool good(const ScanMatch& m, double threshold) const;
+  //! The last match into the status (the lock held); a match not `accepted` counts rejected.
+  void record(const ScanMatch& m, bool accepted);
   std::optional<OtherRobot> other_robot_at(double time) const;
 
   LocalizerConfig config_;
