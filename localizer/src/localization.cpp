@@ -100,6 +100,7 @@ ScanOutcome Localization::process(const Revolution& rev) {
   {
     std::lock_guard lock(mutex_);
     ++status_.scans;
+    last_revolution_end_ = rev.end_time();
     odometry = odometry_;
     start = start_;
     other = other_robot_at(rev.end_time());
@@ -280,14 +281,15 @@ ScanOutcome Localization::check_silence(double time) {
   double silent_for = 0;
   {
     std::lock_guard lock(mutex_);
-    silent_for = time - last_good_time_;
+    // Revolutions that come but match poorly are process()'s to judge, with their own reason.
+    silent_for = time - last_revolution_end_;
     if (status_.state != LocalizationState::kTracking ||
         silent_for <= config_.tracking.lost_after) {
       return unchanged(status_.state);
     }
   }
   const std::string why =
-      fmt::format("no revolution fused for {:.1f} s (is the scanner streaming?)", silent_for);
+      fmt::format("no revolution for {:.1f} s (is the scanner streaming?)", silent_for);
   return change_state(LocalizationState::kLost, why, "lost: " + why + "; the pose stops");
 }
 

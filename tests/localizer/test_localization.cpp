@@ -208,6 +208,19 @@ TEST_F(LocalizationTest, ASilentScannerStopsThePoseAndIsLost) {
   EXPECT_NE(loc_.status().reason.find("no revolution"), std::string::npos);
 }
 
+TEST_F(LocalizationTest, PoorMatchesAreLostForTheirQualityNotForSilence) {
+  loc_.set_start(scene_.truth);
+  scan();
+  ASSERT_EQ(state(), LocalizationState::kTracking);
+  scene_.quality = 0.3;
+  for (int k = 0; k < 4; ++k) scan();  // revolutions keep coming, none fused: 0.8 s
+  // Between two revolutions, past a second since the last fused one: not silence.
+  EXPECT_EQ(loc_.check_silence(next_scan_ + 0.05).state, LocalizationState::kTracking);
+  scan();  // 1.0 s of poor matches
+  EXPECT_EQ(state(), LocalizationState::kLost);
+  EXPECT_NE(loc_.status().reason.find("quality"), std::string::npos) << loc_.status().reason;
+}
+
 TEST_F(LocalizationTest, TheOtherRobotIsPassedOnWhileFresh) {
   loc_.set_start(scene_.truth);
   loc_.set_other_robot({next_scan_, {3.0, 2.0, 0.0}});

@@ -7,8 +7,8 @@
 //                 reaches start_quality: then tracking
 //   tracking      each revolution matched from the filter's prediction and fused; the pose
 //                 is published at every odometry sample
-//   lost          matches rejected for lost_after seconds, no revolution fused for that long
-//                 (a silent scanner: check_silence), or a good match that jumps where
+//   lost          matches rejected for lost_after seconds, no revolution for that long (a
+//                 silent scanner: check_silence), or a good match that jumps where
 //                 the odometry cannot have gone: the pose stops (the controllers stop on its
 //                 absence); each revolution is searched around the last estimate (moved on by
 //                 the odometry) and around the jump's match, and tracking resumes after
@@ -76,7 +76,7 @@ class Localization {
   //! The map pose at the instant of odometry sample `odom` while tracking, and while that
   //! instant is within lost_after of the last fused revolution's end; nullopt otherwise.
   std::optional<PoseEstimate> pose_for(const TimedPose& odom) const;
-  //! While tracking, no revolution fused within lost_after before `time` (the host clock):
+  //! While tracking, no revolution at all within lost_after before `time` (the host clock):
   //! lost, as on rejected matches. The program calls it on its status ticks, since a scanner
   //! that went silent brings no revolution to process(); pose_for already gives nothing then.
   ScanOutcome check_silence(double time);
@@ -110,6 +110,7 @@ class Localization {
   std::optional<core::Pose2> start_;
   std::optional<TimedPose> other_;
   LocalizationStatus status_;
+  double last_revolution_end_{0.0};     // [s] end of the last revolution processed
   double last_good_time_{0.0};          // [s] end of the last fused revolution
   std::optional<Candidate> candidate_;  // while lost: where the matches say the robot is
 };
