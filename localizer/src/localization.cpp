@@ -69,6 +69,17 @@ std::optional<OtherRobot> Localization::other_robot_at(double time) const {
   return OtherRobot{other_->pose.position()};
 }
 
+void Localization::restart_filter(const ScanMatch& m, const TimedPose& odom_at_end) {
+  filter_.reset(m.pose, start_covariance(), odom_at_end);
+  last_good_time_ = odom_at_end.time;  // the revolution's end
+}
+
+ScanOutcome Localization::now_tracking(std::string message) {
+  ScanOutcome out = change_state(LocalizationState::kTracking, "", std::move(message));
+  out.fused = true;
+  return out;
+}
+
 void Localization::record(const ScanMatch& m, bool accepted) {
   status_.match_quality = m.quality;
   status_.beams_used = m.beams_used;
@@ -165,18 +176,14 @@ ScanOutcome Localization::initialise(const Revolution& rev, const OdometryHistor
   }
   {
     std::lock_guard lock(mutex_);
-    filter_.reset(m.pose, start_covariance(), odom_at_end);
-    last_good_time_ = rev.end_time();
+    restart_filter(m, odom_at_end);
   }
-  ScanOutcome out = change_state(
-      LocalizationState::kTracking, "",
+  return now_tracking(
       fmt::format("tracking: localised at {} (quality {:.2f}, {} readings), {:.3f} m and "
                   "{:.1f} deg from the start pose",
                   describe_pose(m.pose), m.quality, m.beams_used,
                   std::hypot(m.pose.x - start.x, m.pose.y - start.y),
                   core::wrap_angle(m.pose.phi - start.phi) * kDegrees));
-  out.fused = true;
-  return out;
 }
 
 ScanOutcome Localization::track(const Revolution& rev, const OdometryHistory& odometry,
@@ -264,17 +271,13 @@ ScanOutcome Localization::relocalise(const Revolution& rev, const OdometryHistor
   const int count = agrees ? candidate->count + 1 : 1;
   candidate_ = Candidate{m.pose, odom_at_end, count};
   if (count < config_.tracking.relocalise_scans) return unchanged(LocalizationState::kLost);
-  filter_.reset(m.pose, start_covariance(), odom_at_end);
-  last_good_time_ = rev.end_time();
+  restart_filter(m, odom_at_end);
   candidate_.reset();
   ++status_.relocalisations;
   lock.unlock();
-  ScanOutcome out = change_state(
-      LocalizationState::kTracking, "",
+  return now_tracking(
       fmt::format("tracking again: relocalised at {} (quality {:.2f}) after {} agreeing matches",
                   describe_pose(m.pose), m.quality, count));
-  out.fused = true;
-  return out;
 }
 
 ScanOutcome Localization::check_silence(double time) {

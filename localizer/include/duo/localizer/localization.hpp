@@ -98,6 +98,10 @@ class Localization {
   ScanOutcome relocalise(const Revolution& rev, const OdometryHistory& odometry,
                          const TimedPose& odom_at_end, const std::optional<OtherRobot>& other);
   bool good(const ScanMatch& m, double threshold) const;
+  //! The filter started afresh at match `m` (the lock held): the start, a relocalisation.
+  void restart_filter(const ScanMatch& m, const TimedPose& odom_at_end);
+  //! Into tracking with `message` for the log, the revolution fused.
+  ScanOutcome now_tracking(std::string message);
   //! The last match into the status (the lock held); a match not `accepted` counts rejected.
   void record(const ScanMatch& m, bool accepted);
   std::optional<OtherRobot> other_robot_at(double time) const;
