@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "duo/common/log.hpp"
-#include "duo/core/plan.hpp"
+#include "duo/core/plan_json.hpp"
 #include "duo/core/scenario.hpp"
 #include "duo/planner/planner.hpp"
 

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "duo/common/app.hpp"
+#include "duo/core/plan_json.hpp"
 #include "duo/planner/planner.hpp"
 #include "duo/planner_service/remote_client.hpp"
 #include "duo/planner_service/request_codec.hpp"

@@ -15,7 +15,7 @@
 #include "duo/common/app.hpp"
 #include "duo/common/input.hpp"
 #include "duo/common/log.hpp"
-#include "duo/core/plan.hpp"
+#include "duo/core/plan_json.hpp"
 #include "duo/core/scenario.hpp"
 #include "mission/monitor.hpp"
 #include "mission/runner.hpp"

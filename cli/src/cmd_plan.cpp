@@ -14,7 +14,7 @@
 #include "command.hpp"
 #include "duo/common/input.hpp"
 #include "duo/common/log.hpp"
-#include "duo/core/plan.hpp"
+#include "duo/core/plan_json.hpp"
 #include "duo/core/plot.hpp"
 #include "duo/core/scenario.hpp"
 #include "duo/planner/planner.hpp"

@@ -1,17 +1,15 @@
 #include "duo/core/map_image.hpp"
 
-#include <png.h>
-
 #include <cctype>
 #include <fstream>
 #include <sstream>
 
 #include "duo/common/input.hpp"
+#include "map_image_png.hpp"
 
 namespace duo::core {
-namespace {
 
-void check_dimensions(long width, long height) {
+void check_map_dimensions(long width, long height) {
   if (width <= 0 || height <= 0) {
     throw MapImageError("image size must be positive, got " + std::to_string(width) + " x " +
                         std::to_string(height));
@@ -22,6 +20,8 @@ void check_dimensions(long width, long height) {
                         " cells a map may have");
   }
 }
+
+namespace {
 
 // Reads the whitespace- and comment-separated tokens of a PGM header.
 class PgmHeader {
@@ -80,7 +80,7 @@ GrayImage parse_pgm(const std::string& bytes) {
   const long width = header.number("width");
   const long height = header.number("height");
   const long maxval = header.number("maxval");
-  check_dimensions(width, height);
+  check_map_dimensions(width, height);
   if (maxval < 1 || maxval > 65535) {
     throw MapImageError("PGM maxval must be 1..65535, got " + std::to_string(maxval));
   }
@@ -116,38 +116,6 @@ GrayImage parse_pgm(const std::string& bytes) {
       image.level[i] = v * scale;
     }
   }
-  return image;
-}
-
-GrayImage parse_png(const std::string& bytes) {
-  png_image png{};
-  png.version = PNG_IMAGE_VERSION;
-  if (!png_image_begin_read_from_memory(&png, bytes.data(), bytes.size())) {
-    const std::string why = png.message;
-    png_image_free(&png);
-    throw MapImageError("not a readable PNG image: " + why);
-  }
-  try {
-    check_dimensions(png.width, png.height);
-  } catch (...) {
-    png_image_free(&png);
-    throw;
-  }
-  png.format = PNG_FORMAT_RGBA;  // 8 bits per channel, whatever the file holds
-  std::vector<unsigned char> rgba(PNG_IMAGE_SIZE(png));
-  if (!png_image_finish_read(&png, nullptr, rgba.data(), 0, nullptr)) {
-    const std::string why = png.message;
-    png_image_free(&png);
-    throw MapImageError("PNG image data cannot be decoded: " + why);
-  }
-  GrayImage image{static_cast<int>(png.width), static_cast<int>(png.height), {}};
-  const std::size_t count = static_cast<std::size_t>(image.width) * image.height;
-  image.level.resize(count);
-  for (std::size_t i = 0; i < count; ++i) {
-    const unsigned char* px = &rgba[4 * i];
-    image.level[i] = (px[0] + px[1] + px[2]) / (3.0 * 255.0);  // map_server: channel mean
-  }
-  png_image_free(&png);
   return image;
 }
 

@@ -1,6 +1,8 @@
 // The plan JSON of ../shared/spec/plan.md. Reading is strict: every key of plan.md must be
 // there and nothing else, every number finite, the trajectories of equal length with t = i *
 // step_time and phi in (-pi, pi].
+#include "duo/core/plan_json.hpp"
+
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -8,7 +10,6 @@
 #include <sstream>
 
 #include "duo/common/input.hpp"
-#include "duo/core/plan.hpp"
 
 namespace duo::core {
 namespace {

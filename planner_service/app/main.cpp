@@ -8,7 +8,7 @@
 
 #include "duo/common/app.hpp"
 #include "duo/common/log.hpp"
-#include "duo/core/plan.hpp"
+#include "duo/core/plan_json.hpp"
 #include "duo/planner_service/error_code.hpp"
 #include "duo/planner_service/request_codec.hpp"
 #include "duo/planner_service/service_config.hpp"

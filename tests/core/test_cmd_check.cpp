@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "duo/core/plan.hpp"
+#include "duo/core/plan_json.hpp"
 #include "duo/core/scenario.hpp"
 #include "duo/test/process.hpp"
 

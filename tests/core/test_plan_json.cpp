@@ -8,7 +8,7 @@
 #include <string_view>
 #include <utility>
 
-#include "duo/core/plan.hpp"
+#include "duo/core/plan_json.hpp"
 
 namespace duo::core {
 namespace {

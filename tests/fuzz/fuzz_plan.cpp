@@ -6,7 +6,7 @@
 
 #include "duo/common/log.hpp"
 #include "duo/core/feasibility.hpp"
-#include "duo/core/plan.hpp"
+#include "duo/core/plan_json.hpp"
 #include "duo/core/scenario.hpp"
 
 namespace {

@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "duo/core/plan.hpp"
+#include "duo/core/plan_json.hpp"
 #include "duo/test/domain.hpp"
 #include "duo/test/process.hpp"
 #include "duo/test/wait.hpp"

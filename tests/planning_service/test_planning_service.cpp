@@ -6,6 +6,7 @@
 #include <functional>
 #include <thread>
 
+#include "duo/core/plan_json.hpp"
 #include "duo/planner/planner.hpp"
 #include "duo/planner_service/remote_client.hpp"
 #include "duo/planner_service/request_codec.hpp"

@@ -12,6 +12,7 @@
 #include "duo/common/app.hpp"
 #include "duo/common/input.hpp"
 #include "duo/common/log.hpp"
+#include "duo/core/plan_json.hpp"
 #include "duo/core/plot.hpp"
 #include "duo/core/scenario.hpp"
 #include "duo/planner_service/remote_client.hpp"

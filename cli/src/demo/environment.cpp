@@ -27,11 +27,16 @@ fs::path find_scenario(const std::string& given) {
   std::error_code ec;
   if (fs::exists(p, ec)) return p;
   if (p.is_relative()) {
+    // build/bin/duo finds the tree's scenarios/, /usr/bin/duo the package's
+    // /usr/share/tetherduo/scenarios/ (tetherduo-tools).
     const fs::path in_tree = program_dir().parent_path().parent_path() / p;
     if (fs::exists(in_tree, ec)) return in_tree;
+    const fs::path installed = program_dir().parent_path() / "share" / "tetherduo" / p;
+    if (fs::exists(installed, ec)) return installed;
     throw std::invalid_argument(input::path_message(
         p, "no such file, here (" + input::printable((fs::current_path() / p).string()) +
-               ") or in the tree (" + input::printable(in_tree.string()) +
+               "), in the tree (" + input::printable(in_tree.string()) + ") or installed (" +
+               input::printable(installed.string()) +
                "): run from the repository root or give its path"));
   }
   throw std::invalid_argument(input::path_message(p, "no such file"));

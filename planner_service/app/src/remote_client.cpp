@@ -9,6 +9,7 @@
 
 #include "duo/common/input.hpp"
 #include "duo/common/log.hpp"
+#include "duo/core/plan_json.hpp"
 #include "duo/planner_service/error_code.hpp"
 #include "duo/planner_service/error_plan.hpp"
 #include "duo/planner_service/request_codec.hpp"

@@ -21,6 +21,7 @@ set(sanitize -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-o
 # the input helpers (duo/common/input.hpp).
 file(GLOB core_sources CONFIGURE_DEPENDS ${DUO_SOURCE_DIR}/core/src/*.cpp
      ${DUO_SOURCE_DIR}/common/src/config/*.cpp)
+list(FILTER core_sources EXCLUDE REGEX "map_image_no_png[.]cpp$")  # the fuzzers read PNG maps
 add_library(fuzz_core STATIC ${core_sources} ${DUO_SOURCE_DIR}/common/src/log.cpp
                              ${DUO_SOURCE_DIR}/common/src/robot_description.cpp
                              ${DUO_SOURCE_DIR}/common/src/input.cpp)

@@ -32,7 +32,8 @@ inline constexpr long kMaxMapCells = 4'000'000;
 //! PGM: P5 with maxval up to 65535 (two bytes, big-endian, above 255) or P2; comments allowed
 //! in the header. Throws MapImageError naming what is wrong.
 GrayImage parse_pgm(const std::string& bytes);
-//! PNG of any colour type or bit depth, through libpng.
+//! PNG of any colour type or bit depth, through libpng; a build without libpng throws
+//! MapImageError saying so.
 GrayImage parse_png(const std::string& bytes);
 //! Picks the format by its magic bytes ("P5", "P2", "\x89PNG"); throws MapImageError.
 GrayImage read_map_image(const std::filesystem::path& file);
