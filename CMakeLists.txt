@@ -16,9 +16,23 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
-option(DUO_BUILD_TESTS "Build the test suite" ON)
-option(DUO_BUILD_BENCH "Build the benchmarks" ON)
-option(DUO_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" ON)
+# A robot Pi needs only the bridge, the controller and the localiser: DUO_ROBOT_ONLY builds those
+# (and their libraries) from Fast DDS, Eigen, spdlog, yaml-cpp, CLI11 and libsystemd alone, with
+# no planner, simulator, operator's tool, tests or benchmarks (docs/deploy.md).
+option(DUO_ROBOT_ONLY "Build only the robots' programs (bridge, controller, localiser)" OFF)
+if(DUO_ROBOT_ONLY)
+  set(duo_full_build OFF)
+else()
+  set(duo_full_build ON)
+endif()
+option(DUO_BUILD_TESTS "Build the test suite" ${duo_full_build})
+option(DUO_BUILD_BENCH "Build the benchmarks" ${duo_full_build})
+option(DUO_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" ${duo_full_build})
+if(DUO_ROBOT_ONLY AND (DUO_BUILD_TESTS OR DUO_BUILD_BENCH OR DUO_BUILD_FUZZERS))
+  message(FATAL_ERROR "DUO_ROBOT_ONLY builds no tests, benchmarks or fuzzers (they need the "
+                      "desktop libraries): leave DUO_BUILD_TESTS, DUO_BUILD_BENCH and "
+                      "DUO_BUILD_FUZZERS off")
+endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(Dependencies)
@@ -44,12 +58,17 @@ if(DUO_BUILD_TESTS)
 endif()
 
 # Components, bottom up. Each is a library with no DDS in it plus a thin program.
-foreach(component IN ITEMS idl common services core hardware_bridge localizer controller_agent
-                           planner_service sim mission cli)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
-    add_subdirectory(${component})
-  endif()
+set(duo_components idl common services core hardware_bridge localizer controller_agent)
+if(NOT DUO_ROBOT_ONLY)
+  list(APPEND duo_components planner_service sim mission cli)
+endif()
+foreach(component IN LISTS duo_components)
+  add_subdirectory(${component})
 endforeach()
+
+# Where everything goes on a Pi or a laptop, and the Debian packages made of it (docs/deploy.md).
+include(Install)
+include(Packaging)
 
 if(DUO_BUILD_TESTS)
   add_subdirectory(tests)

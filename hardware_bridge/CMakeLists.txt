@@ -8,7 +8,9 @@ target_link_libraries(duo_hardware_bridge PUBLIC duo_common Threads::Threads)
 add_library(tetherduo::hardware_bridge ALIAS duo_hardware_bridge)
 duo_dds_free(duo_hardware_bridge)
 
-add_subdirectory(emulation)
+if(NOT DUO_ROBOT_ONLY)
+  add_subdirectory(emulation)
+endif()
 
 if(TARGET duo_services AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/duo_bridge.cpp)
   add_executable(duo-bridge app/duo_bridge.cpp app/bridge_messages.cpp)

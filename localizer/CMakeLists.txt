@@ -10,7 +10,7 @@ target_link_libraries(duo_localizer PUBLIC duo_common duo_core Eigen3::Eigen Thr
 add_library(tetherduo::localizer ALIAS duo_localizer)
 duo_dds_free(duo_localizer)
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/emulation/CMakeLists.txt)
+if(NOT DUO_ROBOT_ONLY)
   add_subdirectory(emulation)
 endif()
 

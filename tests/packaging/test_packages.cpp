@@ -1,0 +1,222 @@
+// The Debian packages of `cmake --build build --target package` (docs/deploy.md), made afresh
+// from this build into a scratch folder: each holds what its role needs and nothing another
+// holds, marks every file under /etc a conffile, depends on tetherduo of the same version,
+// passes lintian without errors, and its units verify against a root the packages were
+// unpacked into.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "shell.hpp"
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+using duo::test::first_line;
+using duo::test::printed;
+using duo::test::sh;
+
+namespace {
+
+struct Expected {
+  std::string package;
+  std::vector<std::string> files;  // some of what it must hold, as dpkg-deb -c lists them
+  bool has_scripts;
+};
+
+const std::vector<Expected> kPackages = {
+    {"tetherduo",
+     {"./etc/duo/robot.yaml", "./etc/duo/environment", "./etc/duo/dds/lan.xml",
+      "./etc/duo/dds/discovery-client.xml", "./etc/duo/dds/discovery-super-client.xml",
+      "./usr/lib/sysctl.d/90-tetherduo.conf", "./usr/share/doc/tetherduo/deploy.md",
+      "./usr/share/doc/tetherduo/copyright"},
+     true},
+    {"tetherduo-robot",
+     {"./usr/bin/duo-bridge", "./usr/bin/duo-controller", "./usr/bin/duo-localizer",
+      "./lib/systemd/system/duo-bridge@.service", "./lib/systemd/system/duo-controller@.service",
+      "./lib/systemd/system/duo-localizer@.service", "./lib/systemd/system/duo-robot@.target",
+      "./lib/udev/rules.d/99-duo-wheels.rules", "./lib/udev/rules.d/99-duo-lidar.rules",
+      "./etc/duo/duo-bridge.yaml", "./etc/duo/duo-controller.yaml", "./etc/duo/duo-localizer.yaml",
+      "./usr/share/doc/tetherduo-robot/copyright"},
+     true},
+    {"tetherduo-planner",
+     {"./usr/bin/duo-planner", "./lib/systemd/system/duo-planner.service",
+      "./lib/systemd/system/duo-discovery.service", "./etc/duo/duo-planner.yaml",
+      "./usr/share/doc/tetherduo-planner/copyright"},
+     true},
+    {"tetherduo-tools",
+     {"./usr/bin/duo", "./usr/bin/duo-sim", "./etc/duo/duo-sim.yaml",
+      "./usr/share/tetherduo/scenarios/lab-8.yaml", "./usr/share/doc/tetherduo-tools/copyright"},
+     false},
+};
+
+std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    if (!line.empty()) out.push_back(line);
+  }
+  return out;
+}
+
+// The packages, made once for all the tests of this file.
+class Packages : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    scratch_ = fs::path(DUO_TEST_BIN_DIR) / "packages";
+    fs::remove_all(scratch_);
+    fs::create_directories(scratch_);
+    made_ = sh("nice -n 10 cpack --config " + std::string(DUO_BUILD_DIR) +
+                   "/CPackConfig.cmake -B " + scratch_.string(),
+               900s);
+  }
+
+  void SetUp() override { ASSERT_EQ(made_.exit_code, 0) << printed(made_); }
+
+  static fs::path deb(const std::string& package) {
+    const std::string arch =
+        package == "tetherduo" ? "all" : first_line(sh("dpkg --print-architecture", 10s).out);
+    return scratch_ / (package + "_" DUO_PACKAGE_VERSION "_" + arch + ".deb");
+  }
+
+  // The paths of a package's files and symlinks (not its folders), as ./path.
+  static std::vector<std::string> contents(const std::string& package) {
+    const auto listed =
+        sh("dpkg-deb --fsys-tarfile " + deb(package).string() + " | tar -t | grep -v '/$'", 60s);
+    EXPECT_EQ(listed.exit_code, 0) << printed(listed);
+    return lines(listed.out);
+  }
+
+  static std::string field(const std::string& package, const std::string& name) {
+    return first_line(sh("dpkg-deb -f " + deb(package).string() + " " + name, 30s).out);
+  }
+
+  static std::string control_file(const std::string& package, const std::string& name) {
+    return sh("dpkg-deb --ctrl-tarfile " + deb(package).string() + " | tar -xO ./" + name, 30s).out;
+  }
+
+  static inline fs::path scratch_;
+  static inline duo::test::RunResult made_;
+};
+
+TEST_F(Packages, EachHoldsWhatItsRoleNeeds) {
+  for (const auto& expected : kPackages) {
+    SCOPED_TRACE(expected.package);
+    ASSERT_TRUE(fs::exists(deb(expected.package))) << deb(expected.package);
+    EXPECT_EQ(field(expected.package, "Package"), expected.package);
+    EXPECT_EQ(field(expected.package, "Version"), DUO_PACKAGE_VERSION);
+    const auto files = contents(expected.package);
+    for (const auto& file : expected.files) {
+      EXPECT_NE(std::find(files.begin(), files.end(), file), files.end()) << "missing " << file;
+    }
+  }
+}
+
+TEST_F(Packages, NoFileIsInTwoPackages) {
+  std::map<std::string, std::string> owner;
+  for (const auto& expected : kPackages) {
+    for (const auto& file : contents(expected.package)) {
+      if (file.rfind("./usr/share/doc/", 0) == 0 && file.find("/copyright") != std::string::npos)
+        continue;  // each package's own copyright, under its own name
+      const auto [it, fresh] = owner.emplace(file, expected.package);
+      EXPECT_TRUE(fresh) << file << " is in " << it->second << " and " << expected.package;
+    }
+  }
+}
+
+TEST_F(Packages, EveryFileUnderEtcIsAConffile) {
+  for (const auto& expected : kPackages) {
+    SCOPED_TRACE(expected.package);
+    std::set<std::string> in_etc;
+    for (const auto& file : contents(expected.package)) {
+      if (file.rfind("./etc/", 0) == 0) in_etc.insert(file.substr(1));
+    }
+    const auto conffiles = lines(control_file(expected.package, "conffiles"));
+    EXPECT_EQ(std::set<std::string>(conffiles.begin(), conffiles.end()), in_etc);
+  }
+}
+
+TEST_F(Packages, RolesDependOnTheSharedPackageOfTheirVersion) {
+  for (const auto& expected : kPackages) {
+    if (expected.package == "tetherduo") continue;
+    SCOPED_TRACE(expected.package);
+    const std::string depends = field(expected.package, "Depends");
+    EXPECT_NE(depends.find("tetherduo (= " DUO_PACKAGE_VERSION ")"), std::string::npos) << depends;
+  }
+  EXPECT_NE(field("tetherduo-robot", "Depends").find("libfastrtps"), std::string::npos)
+      << "dpkg-shlibdeps found the programs' libraries";
+  EXPECT_EQ(field("tetherduo", "Architecture"), "all");
+}
+
+// The robot's postinst makes the units' user, in dialout for the serial ports, and enables
+// nothing: a robot that drives after `apt install` would be a surprise.
+TEST_F(Packages, MaintainerScriptsMakeTheUserAndEnableNothing) {
+  for (const auto& expected : kPackages) {
+    if (!expected.has_scripts) continue;
+    SCOPED_TRACE(expected.package);
+    const std::string postinst = control_file(expected.package, "postinst");
+    ASSERT_FALSE(postinst.empty());
+    EXPECT_EQ(postinst.find("systemctl enable"), std::string::npos);
+    EXPECT_EQ(postinst.find("systemctl start"), std::string::npos);
+    const auto syntax = sh("dpkg-deb --ctrl-tarfile " + deb(expected.package).string() +
+                               " | tar -xO ./postinst | sh -n",
+                           30s);
+    EXPECT_EQ(syntax.exit_code, 0) << printed(syntax);
+  }
+  const std::string robot = control_file("tetherduo-robot", "postinst");
+  EXPECT_NE(robot.find("adduser --quiet --system --group"), std::string::npos);
+  EXPECT_NE(robot.find("adduser --quiet duo dialout"), std::string::npos);
+}
+
+TEST_F(Packages, LintianFindsNoErrors) {
+  if (!duo::test::have("lintian"))
+    GTEST_SKIP() << "lintian is not installed (scripts/install-deps)";
+  for (const auto& expected : kPackages) {
+    SCOPED_TRACE(expected.package);
+    const auto report =
+        sh("lintian --no-tag-display-limit " + deb(expected.package).string(), 300s);
+    for (const auto& line : lines(report.out)) {
+      EXPECT_NE(line.rfind("E: ", 0), 0u) << line;
+    }
+  }
+}
+
+// Unpacked into one root, as dpkg would install them, every unit verifies: its programs are
+// there, its dependencies exist, its settings parse.
+TEST_F(Packages, UnitsVerifyInTheUnpackedRoot) {
+  if (!duo::test::have("systemd-analyze")) GTEST_SKIP() << "systemd-analyze is not installed";
+  const fs::path root = scratch_ / "root";
+  fs::remove_all(root);
+  for (const auto& expected : kPackages) {
+    const auto unpacked =
+        sh("dpkg-deb -x " + deb(expected.package).string() + " " + root.string(), 60s);
+    ASSERT_EQ(unpacked.exit_code, 0) << printed(unpacked);
+  }
+  // The discovery server comes from fastdds-tools, a dependency dpkg would install.
+  fs::create_directories(root / "usr/bin");
+  const auto server = sh("command -v fast-discovery-server", 10s);
+  if (server.exit_code == 0)
+    fs::copy_file(first_line(server.out), root / "usr/bin/fast-discovery-server");
+  std::vector<std::string> units;
+  for (const auto& entry : fs::directory_iterator(root / "lib/systemd/system")) {
+    std::string name = entry.path().filename().string();
+    const auto at = name.find("@.");
+    if (at != std::string::npos) name.insert(at + 1, "left");  // a template needs an instance
+    units.push_back(name);
+  }
+  ASSERT_GE(units.size(), 6u);
+  for (const auto& unit : units) {
+    SCOPED_TRACE(unit);
+    if (unit == "duo-discovery.service" && server.exit_code != 0) continue;
+    const auto verified = sh("systemd-analyze verify --root=" + root.string() + " " + unit, 60s);
+    EXPECT_EQ(verified.exit_code, 0) << printed(verified);
+    EXPECT_EQ(verified.err, "") << printed(verified);
+  }
+}
+
+}  // namespace
