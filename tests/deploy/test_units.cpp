@@ -23,7 +23,7 @@ using namespace std::chrono_literals;
 // setting dropped.
 constexpr const char* kMaxExposureTenths = "25";
 
-class Units : public ::testing::Test {
+class SystemdAnalyze : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     if (const auto found = duo::test::find_program("systemd-analyze")) {
@@ -44,10 +44,10 @@ class Units : public ::testing::Test {
   static std::string analyze_;
   static std::unique_ptr<duo::test::ScratchRoot> root_;
 };
-std::string Units::analyze_;
-std::unique_ptr<duo::test::ScratchRoot> Units::root_;
+std::string SystemdAnalyze::analyze_;
+std::unique_ptr<duo::test::ScratchRoot> SystemdAnalyze::root_;
 
-class EveryUnit : public Units, public ::testing::WithParamInterface<UnitFile> {};
+class EveryUnit : public SystemdAnalyze, public ::testing::WithParamInterface<UnitFile> {};
 
 TEST_P(EveryUnit, SystemdAnalyzeVerifyIsSilent) {
   // A template is verified as the left robot's instance. verify exits 0 on some faults (an
@@ -69,7 +69,7 @@ std::string test_name(const ::testing::TestParamInfo<UnitFile>& info) {
 INSTANTIATE_TEST_SUITE_P(DeploySystemd, EveryUnit, ::testing::ValuesIn(duo::test::deploy_units()),
                          test_name);
 
-TEST_F(Units, EveryServiceIsExposedAtMostTheThreshold) {
+TEST_F(SystemdAnalyze, EveryServiceIsExposedAtMostTheThreshold) {
   int services = 0;
   for (const auto& unit : duo::test::deploy_units()) {
     if (unit.type() != "service") continue;
@@ -88,10 +88,10 @@ TEST_F(Units, EveryServiceIsExposedAtMostTheThreshold) {
 }
 
 // `systemctl --root=` edits the links offline, as on the Pi, without a running systemd.
-class Enable : public Units {
+class SystemctlEnable : public SystemdAnalyze {
  protected:
   void SetUp() override {
-    Units::SetUp();
+    SystemdAnalyze::SetUp();
     if (IsSkipped()) return;
     const auto found = duo::test::find_program("systemctl");
     if (!found) GTEST_SKIP() << "systemctl not found on PATH: enabling not checked";
@@ -103,7 +103,7 @@ class Enable : public Units {
   std::string systemctl_;
 };
 
-TEST_F(Enable, TheRobotTargetIsTheOneSwitch) {
+TEST_F(SystemctlEnable, TheRobotTargetIsTheOneSwitch) {
   const fs::path link =
       root_->path() / "etc/systemd/system/multi-user.target.wants/duo-robot@left.target";
   const auto enabled = systemctl("enable", "duo-robot@left.target");
@@ -121,7 +121,7 @@ TEST_F(Enable, TheRobotTargetIsTheOneSwitch) {
   EXPECT_FALSE(fs::exists(fs::symlink_status(link)));
 }
 
-TEST_F(Enable, TheTargetWithoutARobotIsRefused) {
+TEST_F(SystemctlEnable, TheTargetWithoutARobotIsRefused) {
   // No DefaultInstance=: the robot must be named.
   const auto r = systemctl("enable", "duo-robot@.target");
   EXPECT_NE(r.exit_code, 0) << r.out << r.err;
