@@ -18,7 +18,7 @@ using duo::test::UnitFile;
 using namespace std::chrono_literals;
 
 // The security exposure (0 safe ... 10 unsafe) each service must stay within, in the tenths
-// `systemd-analyze security --threshold=` counts in: 2.5. systemd 252 scores ours 1.6 to 1.9
+// `systemd-analyze security --threshold=` counts in: 2.5. systemd 252 scores ours 1.4 to 1.7
 // (docs/deploy.md, "Hardening"); the margin is for another systemd's weights, not for a sandbox
 // setting dropped.
 constexpr const char* kMaxExposureTenths = "25";
