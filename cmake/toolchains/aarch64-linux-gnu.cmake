@@ -16,6 +16,9 @@ set(CMAKE_LIBRARY_ARCHITECTURE aarch64-linux-gnu)
 
 set(CMAKE_C_COMPILER aarch64-linux-gnu-gcc)
 set(CMAKE_CXX_COMPILER aarch64-linux-gnu-g++)
+# GCC notes that passing some structs (std::pair<double, double>) changed ABI in GCC 10.1 on
+# AArch64: everything on the Pi is built by GCC 12 (ours and Debian's), so the note says nothing.
+set(CMAKE_CXX_FLAGS_INIT -Wno-psabi)
 
 # Read again by every try_compile, which sees only the variables listed here.
 list(APPEND CMAKE_TRY_COMPILE_PLATFORM_VARIABLES DUO_CROSS_EXTRA_ROOT)
@@ -44,14 +47,6 @@ list(JOIN _duo_pc_dirs ":" _duo_pc_libdir)
 set(ENV{PKG_CONFIG_LIBDIR} "${_duo_pc_libdir}")
 unset(ENV{PKG_CONFIG_PATH})
 
-# Run arm64 test programs (try_run, a custom command running a built tool) under qemu when it
-# is installed; nothing in the robot-only build needs it.
-find_program(_duo_qemu qemu-aarch64-static)
-if(_duo_qemu)
-  set(CMAKE_CROSSCOMPILING_EMULATOR ${_duo_qemu})
-endif()
-
-# The Debian packages CPack makes are for arm64 (CPack would otherwise ask the host's
-# dpkg --print-architecture, amd64). dpkg-shlibdeps finds the arm64 libraries' packages
-# through the multiarch dpkg database.
-set(CPACK_DEBIAN_PACKAGE_ARCHITECTURE arm64 CACHE STRING "Debian architecture of the packages")
+# The Debian packages CPack makes say arm64: cmake/Packaging.cmake derives it from
+# CMAKE_SYSTEM_PROCESSOR when cross-compiling. dpkg-shlibdeps finds the arm64 libraries' packages
+# (their Depends) in the multiarch dpkg database.
