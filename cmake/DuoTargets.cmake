@@ -1,11 +1,13 @@
 # Small helpers so every component's CMakeLists reads the same way.
 
-# duo_add_test(NAME name SOURCES a.cpp b.cpp LIBS lib1 lib2 [LABELS l] [TIMEOUT s] [SERIAL])
+# duo_add_test(NAME name SOURCES a.cpp b.cpp LIBS lib1 lib2 [LABELS l] [TIMEOUT s] [SERIAL]
+#              [FIXTURES f])
 # One GoogleTest executable; each TEST is discovered as its own CTest test. SERIAL: its tests
 # run alone (ctest -j runs nothing beside them), for tests of many real-time processes whose
-# deadlines (100 ms stale-pose limits) a loaded 2-core machine would miss.
+# deadlines (100 ms stale-pose limits) a loaded 2-core machine would miss. FIXTURES: the CTest
+# fixtures its tests need (a test that FIXTURES_SETUP f runs first, once, for all of them).
 function(duo_add_test)
-  cmake_parse_arguments(ARG "SERIAL" "NAME;TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "SERIAL" "NAME;TIMEOUT" "SOURCES;LIBS;LABELS;FIXTURES" ${ARGN})
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 120)
   endif()
@@ -19,9 +21,13 @@ function(duo_add_test)
   if(ARG_SERIAL)
     set(serial RUN_SERIAL TRUE)
   endif()
+  set(fixtures)
+  if(ARG_FIXTURES)
+    set(fixtures FIXTURES_REQUIRED "${ARG_FIXTURES}")
+  endif()
   gtest_discover_tests(${ARG_NAME}
     DISCOVERY_TIMEOUT 60
-    PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS "${ARG_LABELS}" ${serial})
+    PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS "${ARG_LABELS}" ${serial} ${fixtures})
 endfunction()
 
 # duo_dds_free(target): the DDS-free libraries stay DDS-free (enforced; see the file).

@@ -1,8 +1,8 @@
 // The Debian packages of `cmake --build build --target package` (docs/deploy.md), made afresh
-// from this build into a scratch folder: each holds what its role needs and nothing another
-// holds, marks every file under /etc a conffile, depends on tetherduo of the same version,
-// passes lintian without errors, and its units verify against a root the packages were
-// unpacked into.
+// from this build into a scratch folder by packaging.MakePackages: each holds what its role needs
+// and nothing another holds, marks every file under /etc a conffile, depends on tetherduo of the
+// same version, passes lintian without errors, and its units verify against a root the packages
+// were unpacked into.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -64,24 +64,13 @@ std::vector<std::string> lines(const std::string& text) {
   return out;
 }
 
-// The packages, made once for all the tests of this file.
+// The packages, made by the test packaging.MakePackages (tests/packaging/CMakeLists.txt).
 class Packages : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
-    scratch_ = fs::path(DUO_TEST_BIN_DIR) / "packages";
-    fs::remove_all(scratch_);
-    fs::create_directories(scratch_);
-    made_ = sh("nice -n 10 cpack --config " + std::string(DUO_BUILD_DIR) +
-                   "/CPackConfig.cmake -B " + scratch_.string(),
-               900s);
-  }
-
-  void SetUp() override { ASSERT_EQ(made_.exit_code, 0) << printed(made_); }
-
   static fs::path deb(const std::string& package) {
     const std::string arch =
         package == "tetherduo" ? "all" : first_line(sh("dpkg --print-architecture", 10s).out);
-    return scratch_ / (package + "_" DUO_PACKAGE_VERSION "_" + arch + ".deb");
+    return fs::path(DUO_PACKAGES_DIR) / (package + "_" DUO_PACKAGE_VERSION "_" + arch + ".deb");
   }
 
   // The paths of a package's files and symlinks (not its folders), as ./path.
@@ -99,9 +88,6 @@ class Packages : public ::testing::Test {
   static std::string control_file(const std::string& package, const std::string& name) {
     return sh("dpkg-deb --ctrl-tarfile " + deb(package).string() + " | tar -xO ./" + name, 30s).out;
   }
-
-  static inline fs::path scratch_;
-  static inline duo::test::RunResult made_;
 };
 
 TEST_F(Packages, EachHoldsWhatItsRoleNeeds) {
@@ -161,8 +147,14 @@ TEST_F(Packages, MaintainerScriptsMakeTheUserAndEnableNothing) {
     SCOPED_TRACE(expected.package);
     const std::string postinst = control_file(expected.package, "postinst");
     ASSERT_FALSE(postinst.empty());
-    EXPECT_EQ(postinst.find("systemctl enable"), std::string::npos);
-    EXPECT_EQ(postinst.find("systemctl start"), std::string::npos);
+    for (const auto& line : lines(postinst)) {
+      if (line.find_first_not_of(' ') != std::string::npos &&
+          line[line.find_first_not_of(' ')] == '#')
+        continue;  // a comment may tell the admin what to enable
+      EXPECT_EQ(line.find("systemctl enable"), std::string::npos) << line;
+      EXPECT_EQ(line.find("systemctl start"), std::string::npos) << line;
+      EXPECT_EQ(line.find("--now"), std::string::npos) << line;
+    }
     const auto syntax = sh("dpkg-deb --ctrl-tarfile " + deb(expected.package).string() +
                                " | tar -xO ./postinst | sh -n",
                            30s);
@@ -190,21 +182,32 @@ TEST_F(Packages, LintianFindsNoErrors) {
 // there, its dependencies exist, its settings parse.
 TEST_F(Packages, UnitsVerifyInTheUnpackedRoot) {
   if (!duo::test::have("systemd-analyze")) GTEST_SKIP() << "systemd-analyze is not installed";
-  const fs::path root = scratch_ / "root";
+  const fs::path root = fs::path(DUO_TEST_BIN_DIR) / "packages-root";
   fs::remove_all(root);
   for (const auto& expected : kPackages) {
     const auto unpacked =
         sh("dpkg-deb -x " + deb(expected.package).string() + " " + root.string(), 60s);
     ASSERT_EQ(unpacked.exit_code, 0) << printed(unpacked);
   }
-  // The discovery server comes from fastdds-tools, a dependency dpkg would install.
+  // What the machine itself has: the units ours are ordered against (sysinit.target, ...),
+  // and the discovery server from fastdds-tools, a dependency dpkg would install.
+  std::vector<std::string> ours;
+  for (const auto& entry : fs::directory_iterator(root / "lib/systemd/system")) {
+    ours.push_back(entry.path().filename().string());
+  }
+  for (const char* host : {"/usr/lib/systemd/system", "/lib/systemd/system"}) {
+    std::error_code ec;
+    fs::copy(host, root / "lib/systemd/system",
+             fs::copy_options::recursive | fs::copy_options::copy_symlinks |
+                 fs::copy_options::skip_existing,
+             ec);
+  }
   fs::create_directories(root / "usr/bin");
   const auto server = sh("command -v fast-discovery-server", 10s);
   if (server.exit_code == 0)
     fs::copy_file(first_line(server.out), root / "usr/bin/fast-discovery-server");
   std::vector<std::string> units;
-  for (const auto& entry : fs::directory_iterator(root / "lib/systemd/system")) {
-    std::string name = entry.path().filename().string();
+  for (std::string name : ours) {
     const auto at = name.find("@.");
     if (at != std::string::npos) name.insert(at + 1, "left");  // a template needs an instance
     units.push_back(name);
