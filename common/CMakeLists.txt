@@ -9,6 +9,8 @@ add_library(duo_common
   src/config/print.cpp
   src/robot_description.cpp
   src/app.cpp
+  src/dds_profile.cpp
+  src/machine_environment.cpp
   src/input.cpp
   src/rate_loop.cpp
   src/domain_lock.cpp

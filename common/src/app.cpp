@@ -14,6 +14,7 @@
 #include "duo/common/config/error.hpp"
 #include "duo/common/input.hpp"
 #include "duo/common/log.hpp"
+#include "duo/common/machine_environment.hpp"
 
 #ifndef DUO_VERSION
 #define DUO_VERSION "0.0.0"
@@ -39,14 +40,15 @@ extern "C" void on_signal(int sig) {
   }
 }
 
-int parse_domain(const char* name, const char* text) {
+// `name`: the variable, or "<file>: <variable>" for the machine's file.
+int parse_domain(const std::string& name, const std::string& text) {
   try {
     std::size_t used = 0;
     const int v = std::stoi(text, &used);
-    if (used != std::string(text).size() || v < 0 || v > 232) throw std::out_of_range("");
+    if (used != text.size() || v < 0 || v > 232) throw std::out_of_range("");
     return v;
   } catch (const std::exception&) {
-    throw std::invalid_argument(std::string(name) + "='" + text +
+    throw std::invalid_argument(name + "='" + input::printable(text, 40) +
                                 "' is not a DDS domain id (0-232)");
   }
 }
@@ -55,8 +57,12 @@ int parse_domain(const char* name, const char* text) {
 
 void add_common_options(CLI::App& app, CommonOptions& options) {
   app.set_version_flag("--version", std::string("tetherduo ") + DUO_VERSION);
-  app.add_option("--domain", options.domain, "DDS domain id (else DUO_DOMAIN_ID, ROS_DOMAIN_ID, 0)")
+  app.add_option("--domain", options.domain,
+                 "DDS domain id (else DUO_DOMAIN_ID, ROS_DOMAIN_ID, /etc/duo/environment's, 0)")
       ->check(CLI::Range(0, 232));
+  app.add_option("--dds-profile", options.dds_profile,
+                 "Fast DDS XML profile (else DUO_DDS_PROFILE, /etc/duo/environment's, none)")
+      ->check(readable_file());
   app.add_option("--log-level", options.log_level, "trace|debug|info|warn|error")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
   app.add_option("--config", options.config, "YAML config file")->check(readable_file());
@@ -114,7 +120,8 @@ CLI::Validator not_empty() {
 bool print_config(const CLI::App& app, const CommonOptions& options, const std::string& yaml) {
   if (!options.print_config) return false;
   std::cout << "# " << app.get_name() << ": effective configuration (domain "
-            << resolve_domain(options.domain) << ", log level " << options.log_level
+            << resolve_domain(options.domain) << ", dds profile " << describe(dds_profile())
+            << ", log level " << options.log_level
             << (options.config.empty() ? "" : ", from " + options.config) << ")\n"
             << yaml << std::flush;
   return true;
@@ -130,6 +137,9 @@ int resolve_domain(const std::optional<int>& flag) {
   for (const char* name : {"DUO_DOMAIN_ID", "ROS_DOMAIN_ID"}) {
     const char* v = std::getenv(name);
     if (v != nullptr && *v != '\0') return parse_domain(name, v);
+  }
+  if (const auto v = machine_setting("DUO_DOMAIN_ID"); v && !v->empty()) {
+    return parse_domain(machine_environment_path() + ": DUO_DOMAIN_ID", *v);
   }
   return 0;
 }
@@ -154,6 +164,7 @@ int run(CLI::App& app, int argc, char** argv, CommonOptions& options,
   }
   try {
     log::set_level(options.log_level);
+    set_dds_profile(resolve_dds_profile(options.dds_profile));
     return body();
   } catch (const config::ConfigError& e) {
     std::cerr << error_line(e.what()) << "\n";

@@ -11,6 +11,7 @@
 namespace {
 
 TEST(Domain, FlagThenDuoThenRosThenZero) {
+  ::setenv("DUO_ENVIRONMENT_FILE", "/nonexistent/duo-environment", 1);  // not this machine's
   ::unsetenv("DUO_DOMAIN_ID");
   ::unsetenv("ROS_DOMAIN_ID");
   EXPECT_EQ(duo::app::resolve_domain(std::nullopt), 0);
@@ -23,6 +24,7 @@ TEST(Domain, FlagThenDuoThenRosThenZero) {
   EXPECT_THROW(duo::app::resolve_domain(std::nullopt), std::invalid_argument);
   ::unsetenv("DUO_DOMAIN_ID");
   ::unsetenv("ROS_DOMAIN_ID");
+  ::unsetenv("DUO_ENVIRONMENT_FILE");
 }
 
 TEST(Logging, OneNamedLoggerPerComponentAndLevelsAreChecked) {

@@ -32,15 +32,17 @@ TEST(TwoProcesses, TalkerAndListenerExchangeEveryMessage) {
 TEST(TwoProcesses, TheDeploymentDdsProfileLoadsAndTalks) {
   duo::test::DomainLease domain;
   const std::string d = std::to_string(domain.id());
-  const std::map<std::string, std::string> env = {
-      {"FASTRTPS_DEFAULT_PROFILES_FILE",
-       std::string(DUO_SOURCE_DIR) + "/deploy/dds/fastdds-profile.xml"}};
+  const std::string lan = std::string(DUO_SOURCE_DIR) + "/deploy/dds/lan.xml";
+  const std::map<std::string, std::string> env = {{"DUO_DDS_PROFILE", lan}};
   duo::test::Process listener(
       {duo::test::bin("duo-example-listener"), "--domain", d, "--count", "20", "--timeout", "30"},
       env);
   duo::test::Process talker(
       {duo::test::bin("duo-example-talker"), "--domain", d, "--count", "20", "--rate", "200"}, env);
   EXPECT_EQ(listener.wait(40s), std::optional<int>(0)) << listener.err();
+  EXPECT_NE(listener.err().find("DDS profile: " + lan + " (from DUO_DDS_PROFILE)"),
+            std::string::npos)
+      << listener.err();
   // Fast DDS reports a bad profile as XMLPARSER errors on stdout.
   EXPECT_EQ(listener.out().find("XMLPARSER"), std::string::npos) << listener.out();
   EXPECT_EQ(talker.wait(10s), std::optional<int>(0)) << talker.out();

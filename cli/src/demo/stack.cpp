@@ -4,6 +4,7 @@
 
 #include <utility>
 
+#include "duo/common/dds_profile.hpp"
 #include "duo/common/log.hpp"
 #include "duo/services/time.hpp"
 
@@ -19,6 +20,11 @@ ChildProcess& Stack::start(const std::string& name, std::vector<std::string> arg
                            ChildProcess::LineHandler on_stdout, int realtime_priority) {
   args.push_back("--domain");
   args.push_back(domain_);
+  // The demo's DDS profile, wherever it came from, is its programs' too.
+  if (const auto profile = app::dds_profile()) {
+    args.push_back("--dds-profile");
+    args.push_back(profile->path);
+  }
   const fs::path log_file = out_dir_ / "logs" / (name + ".log");
   children_.push_back(std::make_unique<ChildProcess>(name, std::move(args), log_file,
                                                      std::move(on_stdout), realtime_priority));

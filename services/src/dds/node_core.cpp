@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "dds_profile.hpp"
 #include "duo/common/log.hpp"
 
 namespace duo::services {
@@ -27,8 +28,9 @@ std::string guid_string(const rtps::GUID_t& guid) {
 
 NodeCore::NodeCore(const NodeOptions& options) : options_(options), log_(log::get("dds")) {
   auto* factory = dds::DomainParticipantFactory::get_instance();
-  // Start from the default profile so a deployment's XML (FASTRTPS_DEFAULT_PROFILES_FILE,
-  // see deploy/dds/) can set transports and discovery servers.
+  // Start from the default profile so the process's XML (--dds-profile, DUO_DDS_PROFILE, the
+  // machine's: deploy/dds/) can set transports and discovery servers.
+  apply_dds_profile();
   dds::DomainParticipantQos qos = factory->get_default_participant_qos();
   qos.name(fully_qualified_name());
   // ROS 2 puts the enclave in user data; we also put the node's name and namespace there so

@@ -54,6 +54,9 @@ Process::Process(std::vector<std::string> argv, std::map<std::string, std::strin
     const int err = ::open(err_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     ::dup2(out, STDOUT_FILENO);
     ::dup2(err, STDERR_FILENO);
+    // Never this machine's /etc/duo/environment (its domain, its DDS profile): a test says
+    // what its programs use, or sets DUO_ENVIRONMENT_FILE itself.
+    ::setenv("DUO_ENVIRONMENT_FILE", "/nonexistent/duo-environment", 0);
     for (const auto& [k, v] : env) ::setenv(k.c_str(), v.c_str(), 1);
     std::vector<char*> args;
     for (auto& a : argv) args.push_back(a.data());

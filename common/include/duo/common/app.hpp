@@ -10,6 +10,7 @@
 #include <string>
 
 #include "duo/common/config/rule.hpp"
+#include "duo/common/dds_profile.hpp"
 
 namespace duo::app {
 
@@ -20,14 +21,15 @@ inline constexpr int kExitBadInput = 2;  // bad input or usage
 
 //! Options every program takes.
 struct CommonOptions {
-  std::optional<int> domain;  // --domain; else DUO_DOMAIN_ID, else ROS_DOMAIN_ID, else 0
+  std::optional<int> domain;  // --domain; else DUO_DOMAIN_ID, ROS_DOMAIN_ID, the machine's, 0
+  std::optional<std::string> dds_profile;  // --dds-profile FILE (dds_profile.hpp)
   std::string log_level{"info"};
   std::string config;        // --config FILE
   bool print_config{false};  // --print-config: print the effective configuration, exit 0
 };
 
-//! Adds --version, --domain, --log-level, --config and --print-config to `app` (its --help is
-//! CLI11's).
+//! Adds --version, --domain, --dds-profile, --log-level, --config and --print-config to `app`
+//! (its --help is CLI11's).
 void add_common_options(CLI::App& app, CommonOptions& options);
 
 //! Adds --robot-description FILE (the robot of docs/robot.md; without it, the shipped
@@ -45,17 +47,21 @@ CLI::Validator number_in(const config::Rule& rule, const std::string& unit = "")
 //! A text option that must not be empty (`--port ''`).
 CLI::Validator not_empty();
 
-//! The domain id of cli.md/topics.md. Throws std::invalid_argument on a bad environment value.
+//! The domain id of cli.md/topics.md: `flag`, else $DUO_DOMAIN_ID, else $ROS_DOMAIN_ID, else
+//! the machine's DUO_DOMAIN_ID (machine_environment.hpp), else 0. Throws std::invalid_argument
+//! naming the variable (and file) on a bad value.
 int resolve_domain(const std::optional<int>& flag);
 
-//! Parses argv, applies --log-level, then runs `body`, mapping failures onto exit codes:
-//! usage errors and std::invalid_argument -> 2 with one line on stderr; other exceptions -> 1.
+//! Parses argv, applies --log-level and the DDS profile (resolve_dds_profile, then
+//! set_dds_profile), then runs `body`, mapping failures onto exit codes: usage errors and
+//! std::invalid_argument -> 2 with one line on stderr; other exceptions -> 1.
 int run(CLI::App& app, int argc, char** argv, CommonOptions& options,
         const std::function<int()>& body);
 
 //! With --print-config, writes the effective configuration (`yaml`, from config::to_yaml of
-//! each of the program's config structs) to stdout under a header naming the program, its domain
-//! and log level, and returns true: the program then exits 0 without starting anything.
+//! each of the program's config structs) to stdout under a header naming the program, its
+//! domain, DDS profile and log level, and returns true: the program then exits 0 without starting
+//! anything.
 bool print_config(const CLI::App& app, const CommonOptions& options, const std::string& yaml);
 
 //! The one line a refusal prints: "error: <what>", prefixed once whatever `what` holds, with

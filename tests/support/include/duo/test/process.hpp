@@ -15,7 +15,9 @@ namespace duo::test {
 //! and reaps a child still running, so a failing test leaves nothing behind.
 class Process {
  public:
-  //! Starts `argv[0]` (a path) with `argv`, the parent's environment plus `env`.
+  //! Starts `argv[0]` (a path) with `argv`, the parent's environment plus `env`; unless one of
+  //! them sets DUO_ENVIRONMENT_FILE, it names a file that does not exist, so no test program
+  //! reads the machine's /etc/duo/environment.
   Process(std::vector<std::string> argv, std::map<std::string, std::string> env = {});
   ~Process();
   Process(const Process&) = delete;
