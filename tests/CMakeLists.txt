@@ -1,7 +1,7 @@
 # Tests mirror the components: tests/<component>/test_<unit>.cpp.
 add_subdirectory(support)
 foreach(component IN ITEMS idl common services core hardware_bridge localizer controller_agent
-                           planner_service planning_service sim mission mcap cli demo)
+                           planner_service planning_service sim mission mcap cli demo network)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
     add_subdirectory(${component})
   endif()
