@@ -40,7 +40,10 @@ void remove_stale_namespaces() {
     const std::string rest = name.substr(std::string(kPrefix).size());
     const pid_t pid = static_cast<pid_t>(std::atol(rest.substr(0, rest.find('-')).c_str()));
     if (pid <= 0 || pid == ::getpid()) continue;
-    if (::kill(pid, 0) != 0 && errno == ESRCH) shell("ip netns del " + name);
+    if (::kill(pid, 0) != 0 && errno == ESRCH) {
+      // What that run started and could not stop (its programs were its children).
+      shell("for p in $(ip netns pids " + name + "); do kill -9 $p; done; ip netns del " + name);
+    }
   }
 }
 
@@ -137,6 +140,17 @@ void Hosts::remove_namespaces() {
   }
 }
 
+std::vector<std::string> Hosts::enter(const Host& h) {
+  std::vector<std::string> out{
+      find_program("nsenter"), "-t", std::to_string(h.holder->pid()), "-m", "-n", "--"};
+  // A test killed by its timeout takes its programs with it (else they would run on in the
+  // namespaces; the next run's cleanup would still find them).
+  if (const auto setpriv = find_program("setpriv"); !setpriv.empty()) {
+    out.insert(out.end(), {setpriv, "--pdeathsig", "KILL", "--"});
+  }
+  return out;
+}
+
 Hosts::Host& Hosts::host(const std::string& name) {
   const auto it = hosts_.find(name);
   if (it == hosts_.end()) throw std::invalid_argument("no host " + name);
@@ -154,8 +168,7 @@ std::string Hosts::netns(const std::string& name) const { return host(name).netn
 Process& Hosts::start(const std::string& name, std::vector<std::string> argv,
                       std::map<std::string, std::string> env) {
   const Host& h = host(name);
-  std::vector<std::string> full{
-      find_program("nsenter"), "-t", std::to_string(h.holder->pid()), "-m", "-n", "--"};
+  std::vector<std::string> full = enter(h);
   full.insert(full.end(), argv.begin(), argv.end());
   processes_.push_back(std::make_unique<Process>(std::move(full), std::move(env)));
   return *processes_.back();
@@ -164,8 +177,7 @@ Process& Hosts::start(const std::string& name, std::vector<std::string> argv,
 RunResult Hosts::run(const std::string& name, std::vector<std::string> argv,
                      std::chrono::milliseconds timeout, std::map<std::string, std::string> env) {
   const Host& h = host(name);
-  std::vector<std::string> full{
-      find_program("nsenter"), "-t", std::to_string(h.holder->pid()), "-m", "-n", "--"};
+  std::vector<std::string> full = enter(h);
   full.insert(full.end(), argv.begin(), argv.end());
   return test::run(std::move(full), timeout, std::move(env));
 }

@@ -60,6 +60,7 @@ class Hosts {
     std::string address;
     std::unique_ptr<Process> holder;  // keeps the host's mount namespace (its /dev/shm)
   };
+  static std::vector<std::string> enter(const Host& h);  // nsenter ... -- (the host's)
   Host& host(const std::string& name);
   const Host& host(const std::string& name) const;
   void remove_namespaces();

@@ -89,6 +89,15 @@ class BadProfile : public ::testing::Test {
                                std::to_string(domain_.id()), "--count", "1"});
     return duo::test::run(args, 20s, std::move(env));
   }
+  //! A talker's stderr once it has its node (it then waits for a listener: it is killed).
+  std::string started_talker(const std::string& profile) {
+    duo::test::Process p({duo::test::bin("duo-example-talker"), "--domain",
+                          std::to_string(domain_.id()), "--dds-profile", profile});
+    EXPECT_TRUE(duo::test::wait_until(
+        [&] { return p.err().find("waiting for a listener") != std::string::npos; }, 20s))
+        << p.err();
+    return p.err();
+  }
   duo::test::DomainLease domain_;
   fs::path dir_;
 };
@@ -124,6 +133,23 @@ TEST_F(BadProfile, AMissingProfileIsNamedWithWhereItWasNamed) {
   EXPECT_EQ(last_line(file.err), "error: dds profile " + (dir_ / "none.xml").string() + " (from " +
                                      machine.string() + "): no such file")
       << file.err;
+}
+
+TEST_F(BadProfile, AProfileWithoutADefaultParticipantIsNamedInAWarning) {
+  const fs::path named = dir_ / "named.xml";
+  std::ofstream(named) << "<dds xmlns=\"http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles\">"
+                          "<profiles><participant profile_name=\"not_default\"><rtps>"
+                          "<name>x</name></rtps></participant></profiles></dds>\n";
+  const std::string err = started_talker(named.string());
+  EXPECT_NE(err.find("dds profile " + named.string() +
+                     " (from --dds-profile): changes no participant (no participant profile "
+                     "in it is marked is_default_profile=\"true\")"),
+            std::string::npos)
+      << err;
+  // The shipped one does change it: no such warning.
+  const std::string lan = started_talker((kProfiles / "lan.xml").string());
+  EXPECT_NE(lan.find("DDS profile: "), std::string::npos) << lan;
+  EXPECT_EQ(lan.find("changes no participant"), std::string::npos) << lan;
 }
 
 TEST_F(BadProfile, TheMachineFilesProfileIsUsedAndShown) {

@@ -38,6 +38,7 @@ void apply_dds_profile() {
   if (const auto problem = input::file_problem(profile->path); !problem.empty()) {
     throw std::invalid_argument(what + ": " + problem);
   }
+  const dds::DomainParticipantQos before = factory->get_default_participant_qos();
   if (factory->load_XML_profiles_file(profile->path) != ReturnCode_t::RETCODE_OK) {
     throw std::invalid_argument(what +
                                 ": not valid Fast DDS XML (Fast DDS's XMLPARSER lines say why)");
@@ -48,6 +49,12 @@ void apply_dds_profile() {
   g_loaded = profile->path;
   g_announced = true;
   log->info("DDS profile: {}", app::describe(profile));
+  if (factory->get_default_participant_qos() == before) {
+    log->warn(
+        "{}: changes no participant (no participant profile in it is marked "
+        "is_default_profile=\"true\")",
+        what);
+  }
 }
 
 }  // namespace duo::services
