@@ -142,14 +142,14 @@ TEST_F(BadProfile, AProfileWithoutADefaultParticipantIsNamedInAWarning) {
                           "<name>x</name></rtps></participant></profiles></dds>\n";
   const std::string err = started_talker(named.string());
   EXPECT_NE(err.find("dds profile " + named.string() +
-                     " (from --dds-profile): changes no participant (no participant profile "
-                     "in it is marked is_default_profile=\"true\")"),
+                     " (from --dds-profile): changes nothing (does it mark a participant "
+                     "profile is_default_profile=\"true\"?)"),
             std::string::npos)
       << err;
   // The shipped one does change it: no such warning.
   const std::string lan = started_talker((kProfiles / "lan.xml").string());
   EXPECT_NE(lan.find("DDS profile: "), std::string::npos) << lan;
-  EXPECT_EQ(lan.find("changes no participant"), std::string::npos) << lan;
+  EXPECT_EQ(lan.find("changes nothing"), std::string::npos) << lan;
 }
 
 TEST_F(BadProfile, TheMachineFilesProfileIsUsedAndShown) {

@@ -50,9 +50,9 @@ void apply_dds_profile() {
   g_announced = true;
   log->info("DDS profile: {}", app::describe(profile));
   if (factory->get_default_participant_qos() == before) {
+    // Or FASTRTPS_DEFAULT_PROFILES_FILE named the same settings already.
     log->warn(
-        "{}: changes no participant (no participant profile in it is marked "
-        "is_default_profile=\"true\")",
+        "{}: changes nothing (does it mark a participant profile is_default_profile=\"true\"?)",
         what);
   }
 }
