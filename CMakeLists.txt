@@ -1,4 +1,8 @@
 cmake_minimum_required(VERSION 3.25)
+# Release at -O2, as Debian builds its packages: GCC 12 at CMake's default -O3 reports false
+# -Wrestrict and -Warray-bounds inside libstdc++ (GCC bug 105329), which -Werror makes errors.
+set(CMAKE_C_FLAGS_RELEASE "-O2 -DNDEBUG" CACHE STRING "Flags of Release builds")
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG" CACHE STRING "Flags of Release builds")
 project(tetherduo VERSION 0.1.0 DESCRIPTION "Planning and control for a tethered robot duo"
         LANGUAGES C CXX)
 

@@ -45,8 +45,8 @@ function(duo_package component package summary description)
   set(CPACK_DEBIAN_${upper}_PACKAGE_NAME ${package} PARENT_SCOPE)
   set(CPACK_DEBIAN_${upper}_FILE_NAME DEB-DEFAULT PARENT_SCOPE)
   set(CPACK_COMPONENT_${upper}_DISPLAY_NAME ${package} PARENT_SCOPE)
-  # CPack writes the first line of the description as the summary.
-  set(CPACK_COMPONENT_${upper}_DESCRIPTION "${summary}\n${description}" PARENT_SCOPE)
+  # Debian's Description: the summary line, then the long text.
+  set(CPACK_DEBIAN_${upper}_DESCRIPTION "${summary}\n${description}" PARENT_SCOPE)
   if(ARG_DEPENDS)
     set(CPACK_DEBIAN_${upper}_PACKAGE_DEPENDS "${ARG_DEPENDS}" PARENT_SCOPE)
   endif()
