@@ -222,4 +222,21 @@ TEST_F(Packages, UnitsVerifyInTheUnpackedRoot) {
   }
 }
 
+// `duo demo scenarios/lab-8.yaml` from the package finds the scenarios the package installs
+// (cli/src/demo/environment.cpp): the refusal of a missing one names where it looked.
+TEST_F(Packages, InstalledDuoLooksForScenariosWhereThePackagePutsThem) {
+  const fs::path root = fs::path(DUO_TEST_BIN_DIR) / "packages-tools";
+  fs::remove_all(root);
+  const auto unpacked =
+      sh("dpkg-deb -x " + deb("tetherduo-tools").string() + " " + root.string(), 60s);
+  ASSERT_EQ(unpacked.exit_code, 0) << printed(unpacked);
+  ASSERT_TRUE(fs::exists(root / "usr/share/tetherduo/scenarios/lab-8.yaml"));
+  const auto refused =
+      sh("cd / && " + (root / "usr/bin/duo").string() + " demo scenarios/none.yaml", 30s);
+  EXPECT_EQ(refused.exit_code, 2) << printed(refused);
+  EXPECT_NE(refused.err.find((root / "usr/share/tetherduo/scenarios/none.yaml").string()),
+            std::string::npos)
+      << printed(refused);
+}
+
 }  // namespace
