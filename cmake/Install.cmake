@@ -23,8 +23,12 @@ endfunction()
 set(duo_changelog ${CMAKE_BINARY_DIR}/debian/changelog.Debian.gz)
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/debian)
 file(COPY_FILE ${duo_deploy}/debian/changelog ${CMAKE_BINARY_DIR}/debian/changelog.Debian)
-file(ARCHIVE_CREATE OUTPUT ${duo_changelog} PATHS ${CMAKE_BINARY_DIR}/debian/changelog.Debian
-     FORMAT raw COMPRESSION GZip COMPRESSION_LEVEL 9 MTIME 0)
+# gzip -n: no name or time stamp in the header, so the package is the same at every build.
+execute_process(COMMAND gzip -9nf ${CMAKE_BINARY_DIR}/debian/changelog.Debian
+                RESULT_VARIABLE duo_gzip_result)
+if(NOT duo_gzip_result EQUAL 0)
+  message(FATAL_ERROR "could not compress the Debian changelog with gzip (${duo_gzip_result})")
+endif()
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${duo_deploy}/debian/changelog)
 
 # duo_install_copyright(component package): the copyright file and the changelog every Debian

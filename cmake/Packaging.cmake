@@ -11,6 +11,9 @@ set(CPACK_DEB_COMPONENT_INSTALL ON)
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_PACKAGE_NAME tetherduo)
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
+# Each package's Description is its own summary line and text (duo_package below); CPack would
+# put the project's summary above it.
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "")
 set(CPACK_PACKAGE_CONTACT "TetherDuo developers <tetherduo@tetherduo.org>")
 set(CPACK_PACKAGE_VENDOR "TetherDuo")
 set(CPACK_DEBIAN_PACKAGE_RELEASE 1)

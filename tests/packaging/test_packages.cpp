@@ -96,6 +96,8 @@ TEST_F(Packages, EachHoldsWhatItsRoleNeeds) {
     ASSERT_TRUE(fs::exists(deb(expected.package))) << deb(expected.package);
     EXPECT_EQ(field(expected.package, "Package"), expected.package);
     EXPECT_EQ(field(expected.package, "Version"), DUO_PACKAGE_VERSION);
+    EXPECT_EQ(field(expected.package, "Description").rfind("tethered robot duo: ", 0), 0u)
+        << "the summary line is the package's own: " << field(expected.package, "Description");
     const auto files = contents(expected.package);
     for (const auto& file : expected.files) {
       EXPECT_NE(std::find(files.begin(), files.end(), file), files.end()) << "missing " << file;
