@@ -8,6 +8,13 @@ add_library(duo_record STATIC ${duo_record_sources})
 target_include_directories(duo_record PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(duo_record PUBLIC duo_mission duo_services)
 
+# The graph commands' DDS-free half (cli/src/graph/: names, QoS compatibility, ros2cli's
+# layout), a library so that its unit test needs no DDS participant.
+file(GLOB duo_graph_view_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/graph/*.cpp)
+add_library(duo_graph_view STATIC ${duo_graph_view_sources})
+target_include_directories(duo_graph_view PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(duo_graph_view PUBLIC duo_services duo_common)
+
 file(GLOB duo_mission_client_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/mission/*.cpp)
 add_library(duo_mission_client STATIC ${duo_mission_client_sources})
 target_include_directories(duo_mission_client PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
@@ -27,4 +34,4 @@ target_link_libraries(duo_demo PUBLIC duo_mission_client duo_common duo_core duo
 file(GLOB duo_cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_executable(duo ${duo_cli_sources})
 target_link_libraries(duo PRIVATE duo_common duo_core duo_core_io duo_planner duo_planner_service duo_demo
-                          duo_mission_client duo_record)
+                          duo_mission_client duo_record duo_graph_view)

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "duo/common/app.hpp"
+#include "duo/services/graph.hpp"
 
 namespace duo::cli {
 
@@ -29,8 +30,18 @@ Command add_mission_command(CLI::App& duo, const app::CommonOptions& common);
 Command add_record_command(CLI::App& duo, const app::CommonOptions& common);
 
 Command add_service_command(CLI::App& duo, const app::CommonOptions& common);
+Command add_topic_command(CLI::App& duo, const app::CommonOptions& common);
+Command add_node_command(CLI::App& duo, const app::CommonOptions& common);
 Command add_stop_command(CLI::App& duo, const app::CommonOptions& common);
 Command add_sim_command(CLI::App& duo, const app::CommonOptions& common);
+
+//! What a node of ours discovers on the domain within `wait_s` seconds (the graph commands'
+//! window, as `duo service list`'s), and the domain it listened on.
+struct Discovered {
+  services::GraphSnapshot graph;
+  int domain{0};
+};
+Discovered discover_graph(double wait_s, const app::CommonOptions& common);
 
 //! This machine's name, for the default reasons of a stop ("an unnamed host" if it has none).
 std::string host_name();

@@ -15,3 +15,11 @@ if(TARGET duo-bridge)
                                                  duo_services duo_test_support)
   set_target_properties(duo-stop-latency PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 endif()
+
+# The graph commands' DDS-free half (cli/src/graph/): no participant.
+duo_add_test(NAME cli_graph_view_test SOURCES test_graph_view.cpp LIBS duo_graph_view LABELS cli)
+
+# duo topic list|info and duo node list|info against nodes of the test process.
+duo_add_test(NAME cli_graph_test SOURCES test_duo_graph.cpp
+             LIBS duo_services duo_test_support LABELS cli TIMEOUT 120)
+add_dependencies(cli_graph_test duo)

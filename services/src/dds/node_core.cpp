@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "convert.hpp"
 #include "dds_profile.hpp"
 #include "duo/common/log.hpp"
 
@@ -142,15 +143,36 @@ void NodeCore::on_participant_discovery(dds::DomainParticipant*,
 }
 
 namespace {
+std::optional<std::chrono::nanoseconds> duration_of(const eprosima::fastrtps::Duration_t& d) {
+  if (d == eprosima::fastrtps::c_TimeInfinite) return std::nullopt;
+  return std::chrono::nanoseconds(d.to_ns());
+}
+
 // A discovered reader's or writer's proxy data, as our graph keeps it.
 template <typename ProxyData>
 GraphEndpoint endpoint_of(const ProxyData& d, bool writer) {
   GraphEndpoint e;
   e.topic = d.topicName().to_string();
   e.type = d.typeName().to_string();
+  e.guid = to_guid(d.guid());
   e.writer = writer;
   e.reliable = d.m_qos.m_reliability.kind == dds::RELIABLE_RELIABILITY_QOS;
   e.transient_local = d.m_qos.m_durability.kind != dds::VOLATILE_DURABILITY_QOS;
+  using L = GraphEndpoint::Liveliness;
+  switch (d.m_qos.m_liveliness.kind) {
+    case dds::MANUAL_BY_PARTICIPANT_LIVELINESS_QOS:
+      e.liveliness = L::kManualByParticipant;
+      break;
+    case dds::MANUAL_BY_TOPIC_LIVELINESS_QOS:
+      e.liveliness = L::kManualByTopic;
+      break;
+    default:
+      e.liveliness = L::kAutomatic;
+      break;
+  }
+  e.liveliness_lease = duration_of(d.m_qos.m_liveliness.lease_duration);
+  e.deadline = duration_of(d.m_qos.m_deadline.period);
+  e.lifespan = duration_of(d.m_qos.m_lifespan.duration);
   return e;
 }
 }  // namespace

@@ -1,8 +1,12 @@
 #pragma once
 // What a node has discovered on its domain: participants (nodes) and endpoints (topics).
 
+#include <chrono>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "duo/services/identity.hpp"
 
 namespace duo::services {
 
@@ -15,9 +19,18 @@ struct GraphEndpoint {
   std::string topic;        // DDS topic name, e.g. "rt/duo/left/odom"
   std::string type;         // DDS type name, e.g. "nav_msgs::msg::dds_::Odometry_"
   std::string participant;  // node name of its owner
+  Guid guid;                // the endpoint's own GUID (participant prefix + entity id)
   bool writer{false};
   bool reliable{false};
   bool transient_local{false};
+  // The QoS discovery carries (DDS's SEDP). History kind and depth are not among them: they are
+  // local to the endpoint, which is why `ros2 topic info -v` prints them as UNKNOWN too.
+  enum class Liveliness { kAutomatic, kManualByParticipant, kManualByTopic };
+  Liveliness liveliness{Liveliness::kAutomatic};
+  // nullopt: infinite, DDS's default for each.
+  std::optional<std::chrono::nanoseconds> deadline;
+  std::optional<std::chrono::nanoseconds> lifespan;
+  std::optional<std::chrono::nanoseconds> liveliness_lease;
 };
 
 struct GraphSnapshot {
