@@ -44,8 +44,9 @@ install(FILES ${duo_deploy}/environment.example DESTINATION ${duo_etc} RENAME en
         COMPONENT shared)
 file(GLOB duo_dds_profiles CONFIGURE_DEPENDS ${duo_deploy}/dds/*.xml)
 install(FILES ${duo_dds_profiles} DESTINATION ${duo_etc}/dds COMPONENT shared)
-install(FILES ${duo_deploy}/sysctl/90-tetherduo.conf DESTINATION ${CMAKE_INSTALL_LIBDIR}/sysctl.d
-        COMPONENT shared)
+# lib/, not CMAKE_INSTALL_LIBDIR: with the /usr prefix that is the multiarch lib/x86_64-linux-gnu,
+# and sysctl reads /usr/lib/sysctl.d only.
+install(FILES ${duo_deploy}/sysctl/90-tetherduo.conf DESTINATION lib/sysctl.d COMPONENT shared)
 file(GLOB duo_docs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/docs/*.md)
 install(FILES ${duo_docs} ${CMAKE_CURRENT_SOURCE_DIR}/README.md ${duo_deploy}/README.md
         DESTINATION ${duo_doc}/tetherduo COMPONENT shared)
