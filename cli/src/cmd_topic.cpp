@@ -1,5 +1,6 @@
-// duo topic list [-t] | info TOPIC [-v]: the ROS topics on the domain, as ros2cli shows them,
-// from what our own participant discovers (any DDS implementation's endpoints count).
+// duo topic list [-t] | info TOPIC [-v] | hz|bw TOPIC (cmd_topic_rate.cpp): the ROS topics on the
+// domain, as ros2cli shows them, from what our own participant discovers (any DDS implementation's
+// endpoints count).
 #include <fmt/format.h>
 
 #include <iostream>
@@ -57,13 +58,33 @@ Command add_topic_command(CLI::App& duo, const app::CommonOptions& common) {
   CLI::App* info = app->add_subcommand("info", "A topic's type, publishers and subscriptions");
   info->add_option("TOPIC", args->topic, "The topic name, e.g. /duo/left/odom")->required();
   info->add_flag("-v,--verbose", args->verbose, "Each endpoint's node, GID and QoS");
+  auto hz_args = std::make_shared<TopicRateArgs>();
+  hz_args->window = 10000;
+  auto bw_args = std::make_shared<TopicRateArgs>();
+  bw_args->bandwidth = true;
+  bw_args->window = 100;
+  CLI::App* hz = app->add_subcommand("hz", "A topic's publishing rate, as ros2 topic hz");
+  CLI::App* bw = app->add_subcommand("bw", "A topic's bandwidth, as ros2 topic bw");
+  for (auto [sub, rate] : {std::pair{hz, hz_args}, std::pair{bw, bw_args}}) {
+    sub->add_option("TOPIC", rate->topic, "The topic name, e.g. /duo/left/odom")->required();
+    sub->add_option("--window", rate->window,
+                    rate->bandwidth ? "Messages to average over (default 100)"
+                                    : "Arrival periods to average over (default 10000)")
+        ->check(app::number_in(config::Rule::in(1, 1000000)));
+    sub->add_option("--count", rate->count, "Print this many reports, then exit 0")
+        ->check(app::number_in(config::Rule::in(1, 1000000)));
+    sub->add_option("--wait", rate->wait, "Seconds to listen for discovery")
+        ->check(app::number_in(config::Rule::above_up_to(0, kMaxTimeout), "s"));
+  }
   for (CLI::App* sub : {list, info}) {
     sub->add_option("--wait", args->wait, "Seconds to listen for discovery")
         ->check(app::number_in(config::Rule::above_up_to(0, kMaxTimeout), "s"));
   }
-  return {app, [args, list, info, &common]() -> int {
+  return {app, [args, hz_args, bw_args, list, info, hz, bw, &common]() -> int {
             if (list->parsed()) return list_topics(*args, common);
             if (info->parsed()) return topic_info(*args, common);
+            if (hz->parsed()) return topic_rate(*hz_args, common);
+            if (bw->parsed()) return topic_rate(*bw_args, common);
             return app::kExitBadInput;
           }};
 }

@@ -3,6 +3,7 @@
 // the top-level CLI::App and hands back what to run when it was the one chosen.
 
 #include <CLI/CLI.hpp>
+#include <cstddef>
 #include <functional>
 #include <optional>
 #include <string>
@@ -42,6 +43,17 @@ struct Discovered {
   int domain{0};
 };
 Discovered discover_graph(double wait_s, const app::CommonOptions& common);
+
+//! `duo topic hz|bw TOPIC` (cmd_topic_rate.cpp): reports once a second until SIGINT, or `count`
+//! reports when count > 0; exit 1 when the topic is not seen within the discovery wait.
+struct TopicRateArgs {
+  std::string topic;
+  bool bandwidth{false};  // bw, else hz
+  std::size_t window{0};  // periods (hz) or messages (bw)
+  int count{0};
+  double wait{2.0};
+};
+int topic_rate(const TopicRateArgs& args, const app::CommonOptions& common);
 
 //! This machine's name, for the default reasons of a stop ("an unnamed host" if it has none).
 std::string host_name();

@@ -23,3 +23,11 @@ duo_add_test(NAME cli_graph_view_test SOURCES test_graph_view.cpp LIBS duo_graph
 duo_add_test(NAME cli_graph_test SOURCES test_duo_graph.cpp
              LIBS duo_services duo_test_support LABELS cli TIMEOUT 120)
 add_dependencies(cli_graph_test duo)
+
+# duo topic hz|bw's statistics (cli/src/graph/topic_stats.*): synthetic arrival times.
+duo_add_test(NAME cli_topic_stats_test SOURCES test_topic_stats.cpp LIBS duo_graph_view LABELS cli)
+
+# duo topic hz|bw against a publisher of the test process at a known rate.
+duo_add_test(NAME cli_topic_rate_test SOURCES test_duo_topic_rate.cpp
+             LIBS duo_services duo_test_support LABELS cli TIMEOUT 120)
+add_dependencies(cli_topic_rate_test duo)
