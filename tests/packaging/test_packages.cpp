@@ -109,8 +109,6 @@ TEST_F(Packages, NoFileIsInTwoPackages) {
   std::map<std::string, std::string> owner;
   for (const auto& expected : kPackages) {
     for (const auto& file : contents(expected.package)) {
-      if (file.rfind("./usr/share/doc/", 0) == 0 && file.find("/copyright") != std::string::npos)
-        continue;  // each package's own copyright, under its own name
       const auto [it, fresh] = owner.emplace(file, expected.package);
       EXPECT_TRUE(fresh) << file << " is in " << it->second << " and " << expected.package;
     }
