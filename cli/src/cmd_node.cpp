@@ -1,13 +1,11 @@
 // duo node list | info NODE: the nodes on the domain (named participants), as ros2cli shows
 // them, and what each publishes, subscribes, serves and calls.
-#include <fmt/format.h>
 
 #include <iostream>
 #include <memory>
 #include <string>
 
 #include "command.hpp"
-#include "duo/common/input.hpp"
 #include "graph/graph_view.hpp"
 
 namespace duo::cli {
@@ -30,15 +28,10 @@ int list_nodes(const NodeArgs& args, const app::CommonOptions& common) {
 }
 
 int node_info(const NodeArgs& args, const app::CommonOptions& common) {
-  const std::string node = args.node.rfind('/', 0) == 0 ? args.node : "/" + args.node;
+  const std::string node = absolute_graph_name(args.node);
   const auto found = discover_graph(args.wait, common);
   const auto out = graph::format_node_info(found.graph, node);
-  if (!out) {
-    std::cerr << app::error_line(fmt::format("node {}: not seen on domain {} within {:g} s",
-                                             input::printable(node, 80), found.domain, args.wait))
-              << "\n";
-    return app::kExitFailed;
-  }
+  if (!out) return not_seen("node", node, found, args.wait);
   std::cout << *out;
   return app::kExitOk;
 }

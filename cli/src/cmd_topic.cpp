@@ -1,14 +1,12 @@
 // duo topic list [-t] | info TOPIC [-v] | hz|bw TOPIC (cmd_topic_rate.cpp): the ROS topics on the
 // domain, as ros2cli shows them, from what our own participant discovers (any DDS implementation's
 // endpoints count).
-#include <fmt/format.h>
 
 #include <iostream>
 #include <memory>
 #include <string>
 
 #include "command.hpp"
-#include "duo/common/input.hpp"
 #include "graph/graph_view.hpp"
 
 namespace duo::cli {
@@ -33,16 +31,10 @@ int list_topics(const TopicArgs& args, const app::CommonOptions& common) {
 }
 
 int topic_info(const TopicArgs& args, const app::CommonOptions& common) {
-  // A relative name is taken from the root, as ros2 topic info does from its own node.
-  const std::string topic = args.topic.rfind('/', 0) == 0 ? args.topic : "/" + args.topic;
+  const std::string topic = absolute_graph_name(args.topic);
   const auto found = discover_graph(args.wait, common);
   const auto out = graph::format_topic_info(found.graph, topic, args.verbose);
-  if (!out) {
-    std::cerr << app::error_line(fmt::format("topic {}: not seen on domain {} within {:g} s",
-                                             input::printable(topic, 80), found.domain, args.wait))
-              << "\n";
-    return app::kExitFailed;
-  }
+  if (!out) return not_seen("topic", topic, found, args.wait);
   std::cout << *out;
   return app::kExitOk;
 }

@@ -1,7 +1,6 @@
 // duo topic hz|bw TOPIC: a raw (type-agnostic) subscription to TOPIC, its type taken from
 // discovery as `duo topic info` does, and once a second the rate or bandwidth ros2 topic hz|bw
 // would print. The statistics are graph/topic_stats.*.
-#include <fmt/format.h>
 
 #include <chrono>
 #include <iostream>
@@ -9,14 +8,13 @@
 #include <string>
 
 #include "command.hpp"
-#include "duo/common/input.hpp"
 #include "duo/services/node.hpp"
 #include "graph/topic_stats.hpp"
 
 namespace duo::cli {
 
 int topic_rate(const TopicRateArgs& args, const app::CommonOptions& common) {
-  const std::string topic = args.topic.rfind('/', 0) == 0 ? args.topic : "/" + args.topic;
+  const std::string topic = absolute_graph_name(args.topic);
   const auto found = discover_graph(args.wait, common);
   const std::string dds_topic = services::topic_to_dds(topic);
   std::string type;
@@ -26,12 +24,7 @@ int topic_rate(const TopicRateArgs& args, const app::CommonOptions& common) {
     if (type.empty() || e.writer) type = e.type;
     if (e.writer) break;
   }
-  if (type.empty()) {
-    std::cerr << app::error_line(fmt::format("topic {}: not seen on domain {} within {:g} s",
-                                             input::printable(topic, 80), found.domain, args.wait))
-              << "\n";
-    return app::kExitFailed;
-  }
+  if (type.empty()) return not_seen("topic", topic, found, args.wait);
 
   using Clock = std::chrono::steady_clock;
   std::mutex mutex;

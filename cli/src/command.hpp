@@ -43,6 +43,13 @@ struct Discovered {
   int domain{0};
 };
 Discovered discover_graph(double wait_s, const app::CommonOptions& common);
+//! A graph name as given on the command line, made absolute: a relative name is taken from the
+//! root, as ros2 topic info and node info do from their own nodes.
+std::string absolute_graph_name(const std::string& name);
+//! What the graph commands say when `kind` `name` ("topic", "/x") was not seen: one error line
+//! on stderr; returns exit code 1 (ran, but failed).
+int not_seen(const std::string& kind, const std::string& name, const Discovered& found,
+             double wait_s);
 
 //! `duo topic hz|bw TOPIC` (cmd_topic_rate.cpp): reports once a second until SIGINT, or `count`
 //! reports when count > 0; exit 1 when the topic is not seen within the discovery wait.

@@ -1,5 +1,10 @@
 // The discovery window of the graph commands (duo topic list|info, duo node list|info).
+#include <fmt/format.h>
+
+#include <iostream>
+
 #include "command.hpp"
+#include "duo/common/input.hpp"
 #include "duo/services/node.hpp"
 
 namespace duo::cli {
@@ -11,6 +16,18 @@ Discovered discover_graph(double wait_s, const app::CommonOptions& common) {
   app::install_signal_handlers();
   app::wait_for_shutdown(std::chrono::milliseconds(static_cast<long>(wait_s * 1000)));
   return {node.graph(), node.domain_id()};
+}
+
+std::string absolute_graph_name(const std::string& name) {
+  return name.rfind('/', 0) == 0 ? name : "/" + name;
+}
+
+int not_seen(const std::string& kind, const std::string& name, const Discovered& found,
+             double wait_s) {
+  std::cerr << app::error_line(fmt::format("{} {}: not seen on domain {} within {:g} s", kind,
+                                           input::printable(name, 80), found.domain, wait_s))
+            << "\n";
+  return app::kExitFailed;
 }
 
 }  // namespace duo::cli
