@@ -1,5 +1,6 @@
 #include "duo/common/input.hpp"
 
+#include <limits.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -99,14 +100,18 @@ std::string output_problem(const std::filesystem::path& path) {
   if (fs::is_directory(path, ec)) return "is a directory, not a file";
   const fs::path dir = fs::absolute(path, ec).parent_path();
   if (!fs::is_directory(dir, ec)) {
-    return "its directory " + printable(dir.string()) + " does not exist";
+    return "its directory " + printable_path(dir) + " does not exist";
   }
   return "";
 }
 
+std::string printable_path(const std::filesystem::path& path) {
+  return printable(path.string(), PATH_MAX);
+}
+
 std::string path_message(const std::filesystem::path& path, const std::string& problem) {
   if (problem.empty()) return "";
-  return printable(path.string()) + ": " + problem;
+  return printable_path(path) + ": " + problem;
 }
 
 }  // namespace duo::input

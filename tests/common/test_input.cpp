@@ -1,6 +1,7 @@
 // What every program does with input it refuses (duo/common/input.hpp, app.hpp): raw bytes
 // escaped, numbers short, one wording per path problem, numeric options range-checked once.
 #include <gtest/gtest.h>
+#include <limits.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -35,6 +36,14 @@ TEST(Printable, EscapesControlCharactersAndBadUtf8AndKeepsGoodUtf8) {
 TEST(Printable, CutsLongTextShort) {
   EXPECT_EQ(printable(std::string(1000, 'x'), 10), "xxxxxxxxxx...");
   EXPECT_EQ(printable(std::string(10, 'x'), 10), "xxxxxxxxxx");
+}
+
+// A path says which file is meant only when whole: a deep one is not cut at 80 characters.
+TEST(Printable, KeepsAWholePath) {
+  const std::string deep = "/srv/ci/" + std::string(200, 'd') + "/usr/share/tetherduo/none.yaml";
+  EXPECT_EQ(printable_path(deep), deep);
+  EXPECT_EQ(path_message(deep, "no such file"), deep + ": no such file");
+  EXPECT_EQ(printable_path(std::string(PATH_MAX + 10, 'x')), std::string(PATH_MAX, 'x') + "...");
 }
 
 TEST(Number, SixSignificantDigitsAndNamedSpecials) {

@@ -34,9 +34,9 @@ fs::path find_scenario(const std::string& given) {
     const fs::path installed = program_dir().parent_path() / "share" / "tetherduo" / p;
     if (fs::exists(installed, ec)) return installed;
     throw std::invalid_argument(input::path_message(
-        p, "no such file, here (" + input::printable((fs::current_path() / p).string()) +
-               "), in the tree (" + input::printable(in_tree.string()) + ") or installed (" +
-               input::printable(installed.string()) +
+        p, "no such file, here (" + input::printable_path(fs::current_path() / p) +
+               "), in the tree (" + input::printable_path(in_tree) + ") or installed (" +
+               input::printable_path(installed) +
                "): run from the repository root or give its path"));
   }
   throw std::invalid_argument(input::path_message(p, "no such file"));

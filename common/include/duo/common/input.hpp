@@ -15,6 +15,10 @@ namespace duo::input {
 //! \n, \t or \xNN, and at most `max_chars` characters of it followed by "..." when longer.
 std::string printable(std::string_view raw, std::size_t max_chars = 80);
 
+//! A path as a message may show it: printable() with room for any path the system accepts
+//! (PATH_MAX), since a path cut at 80 characters no longer says which file is meant.
+std::string printable_path(const std::filesystem::path& path);
+
 //! A number for a message: a whole number below 1e15 in full (1450, 100000000), anything else
 //! to six significant digits (1e+308, 0.3, 1e-09), "nan", "inf".
 std::string number(double v);
