@@ -15,6 +15,14 @@ add_library(duo_graph_view STATIC ${duo_graph_view_sources})
 target_include_directories(duo_graph_view PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(duo_graph_view PUBLIC duo_services duo_common)
 
+# Messages of any of our types by its discovered name (cli/src/message/: the schema table from
+# the ROS 2 definitions of idl/, values, CDR and YAML), DDS-free: `duo topic echo` and `pub`.
+file(GLOB duo_message_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/message/*.cpp)
+add_library(duo_message STATIC ${duo_message_sources})
+target_include_directories(duo_message PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(duo_message PUBLIC duo_mission duo_common)
+duo_dds_free(duo_message)
+
 file(GLOB duo_mission_client_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/mission/*.cpp)
 add_library(duo_mission_client STATIC ${duo_mission_client_sources})
 target_include_directories(duo_mission_client PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
@@ -34,4 +42,4 @@ target_link_libraries(duo_demo PUBLIC duo_mission_client duo_common duo_core duo
 file(GLOB duo_cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_executable(duo ${duo_cli_sources})
 target_link_libraries(duo PRIVATE duo_common duo_core duo_core_io duo_planner duo_planner_service duo_demo
-                          duo_mission_client duo_record duo_graph_view)
+                          duo_mission_client duo_record duo_graph_view duo_message)

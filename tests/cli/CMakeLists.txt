@@ -31,3 +31,6 @@ duo_add_test(NAME cli_topic_stats_test SOURCES test_topic_stats.cpp LIBS duo_gra
 duo_add_test(NAME cli_topic_rate_test SOURCES test_duo_topic_rate.cpp
              LIBS duo_services duo_test_support LABELS cli TIMEOUT 120)
 add_dependencies(cli_topic_rate_test duo)
+
+# The message table of duo topic echo|pub (cli/src/message/), without DDS.
+duo_add_test(NAME cli_message_test SOURCES test_message_schema.cpp LIBS duo_message LABELS cli)
