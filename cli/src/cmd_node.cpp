@@ -47,8 +47,7 @@ Command add_node_command(CLI::App& duo, const app::CommonOptions& common) {
   info->add_option("NODE", args->node, "The node's fully qualified name, e.g. /duo/left/bridge")
       ->required();
   for (CLI::App* sub : {list, info}) {
-    sub->add_option("--wait", args->wait, "Seconds to listen for discovery")
-        ->check(app::number_in(config::Rule::above_up_to(0, kMaxTimeout), "s"));
+    add_discovery_wait_option(*sub, args->wait);
   }
   return {app, [args, list, info, &common]() -> int {
             if (list->parsed()) return list_nodes(*args, common);

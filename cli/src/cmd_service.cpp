@@ -68,8 +68,7 @@ Command add_service_command(CLI::App& duo, const app::CommonOptions& common) {
   CLI::App* app = duo.add_subcommand("service", "Services on the DDS domain");
   app->require_subcommand(1);
   CLI::App* list = app->add_subcommand("list", "List the services that answer on the domain");
-  list->add_option("--wait", args->wait, "Seconds to listen for discovery")
-      ->check(app::number_in(config::Rule::above_up_to(0, kMaxTimeout), "s"));
+  add_discovery_wait_option(*list, args->wait);
   CLI::App* call = app->add_subcommand("call",
                                        "Call a service: call /duo/plan SCENARIO plans "
                                        "remotely (as duo plan --remote)");

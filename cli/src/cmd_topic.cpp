@@ -65,12 +65,10 @@ Command add_topic_command(CLI::App& duo, const app::CommonOptions& common) {
         ->check(app::number_in(config::Rule::in(1, 1000000)));
     sub->add_option("--count", rate->count, "Print this many reports, then exit 0")
         ->check(app::number_in(config::Rule::in(1, 1000000)));
-    sub->add_option("--wait", rate->wait, "Seconds to listen for discovery")
-        ->check(app::number_in(config::Rule::above_up_to(0, kMaxTimeout), "s"));
+    add_discovery_wait_option(*sub, rate->wait);
   }
   for (CLI::App* sub : {list, info}) {
-    sub->add_option("--wait", args->wait, "Seconds to listen for discovery")
-        ->check(app::number_in(config::Rule::above_up_to(0, kMaxTimeout), "s"));
+    add_discovery_wait_option(*sub, args->wait);
   }
   return {app, [args, hz_args, bw_args, list, info, hz, bw, &common]() -> int {
             if (list->parsed()) return list_topics(*args, common);

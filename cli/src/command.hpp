@@ -43,6 +43,8 @@ struct Discovered {
   int domain{0};
 };
 Discovered discover_graph(double wait_s, const app::CommonOptions& common);
+//! The graph commands' `--wait SECONDS` (the discovery window), one wording and one range.
+void add_discovery_wait_option(CLI::App& command, double& wait_s);
 //! A graph name as given on the command line, made absolute: a relative name is taken from the
 //! root, as ros2 topic info and node info do from their own nodes.
 std::string absolute_graph_name(const std::string& name);

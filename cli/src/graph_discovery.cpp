@@ -18,6 +18,11 @@ Discovered discover_graph(double wait_s, const app::CommonOptions& common) {
   return {node.graph(), node.domain_id()};
 }
 
+void add_discovery_wait_option(CLI::App& command, double& wait_s) {
+  command.add_option("--wait", wait_s, "Seconds to listen for discovery (default 2)")
+      ->check(app::number_in(config::Rule::above_up_to(0, kMaxTimeout), "s"));
+}
+
 std::string absolute_graph_name(const std::string& name) {
   return name.rfind('/', 0) == 0 ? name : "/" + name;
 }
