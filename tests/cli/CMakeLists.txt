@@ -34,3 +34,11 @@ add_dependencies(cli_topic_rate_test duo)
 
 # The message table of duo topic echo|pub (cli/src/message/), without DDS.
 duo_add_test(NAME cli_message_test SOURCES test_message_schema.cpp LIBS duo_message LABELS cli)
+
+# duo node list|info against the whole simulated duo (every program its own process).
+if(TARGET duo-sim AND TARGET duo-planner)
+  duo_add_test(NAME cli_node_on_sim_test SOURCES test_duo_node_on_sim.cpp
+               LIBS duo_test_support LABELS cli TIMEOUT 180 SERIAL)
+  add_dependencies(cli_node_on_sim_test duo duo-sim duo-bridge duo-controller duo-localizer
+                   duo-planner)
+endif()
