@@ -15,6 +15,13 @@ add_library(duo_graph_view STATIC ${duo_graph_view_sources})
 target_include_directories(duo_graph_view PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(duo_graph_view PUBLIC duo_services duo_common)
 
+# `duo status`'s screen (cli/src/status/: latest sample per source, stale and missing, the
+# lines), DDS-free so that its unit test drives it with made-up arrival times.
+file(GLOB duo_status_board_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/status/*.cpp)
+add_library(duo_status_board STATIC ${duo_status_board_sources})
+target_include_directories(duo_status_board PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(duo_status_board PUBLIC duo_mission duo_hardware_bridge)
+
 file(GLOB duo_mission_client_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/mission/*.cpp)
 add_library(duo_mission_client STATIC ${duo_mission_client_sources})
 target_include_directories(duo_mission_client PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
@@ -34,4 +41,4 @@ target_link_libraries(duo_demo PUBLIC duo_mission_client duo_common duo_core duo
 file(GLOB duo_cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_executable(duo ${duo_cli_sources})
 target_link_libraries(duo PRIVATE duo_common duo_core duo_core_io duo_planner duo_planner_service duo_demo
-                          duo_mission_client duo_record duo_graph_view)
+                          duo_mission_client duo_record duo_graph_view duo_status_board)

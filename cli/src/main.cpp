@@ -59,7 +59,7 @@ int main(int argc, char** argv) {
       duo::cli::add_service_command(duo, common), duo::cli::add_mission_command(duo, common),
       duo::cli::add_record_command(duo, common),  duo::cli::add_stop_command(duo, common),
       duo::cli::add_sim_command(duo, common),     duo::cli::add_topic_command(duo, common),
-      duo::cli::add_node_command(duo, common),
+      duo::cli::add_node_command(duo, common),    duo::cli::add_status_command(duo, common),
   };
 
   return duo::app::run(duo, argc, argv, common, [&] {

@@ -53,9 +53,9 @@ bool has_accepted(const RobotView& view, unsigned plan_id) {
 
 bool wheels_at_zero(const RobotView& view) {
   return view.bridge_state == BridgeState::kStopped && view.bridge_stop_engaged &&
-         view.servo_current_a.size() == 2 &&
-         std::all_of(view.servo_current_a.begin(), view.servo_current_a.end(),
-                     [](double a) { return a == 0.0; });
+         view.servos.size() == 2 &&
+         std::all_of(view.servos.begin(), view.servos.end(),
+                     [](const ServoView& s) { return s.current_a == 0.0; });
 }
 
 std::string agent_said(const RobotView& r) {

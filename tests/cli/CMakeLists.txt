@@ -31,3 +31,13 @@ duo_add_test(NAME cli_topic_stats_test SOURCES test_topic_stats.cpp LIBS duo_gra
 duo_add_test(NAME cli_topic_rate_test SOURCES test_duo_topic_rate.cpp
              LIBS duo_services duo_test_support LABELS cli TIMEOUT 120)
 add_dependencies(cli_topic_rate_test duo)
+
+# duo status's screen (cli/src/status/): made-up samples on a fake clock.
+duo_add_test(NAME cli_status_board_test SOURCES test_status_board.cpp LIBS duo_status_board
+             LABELS cli)
+
+# duo status against the duo on the simulator (duo-sim, two duo-bridge, two duo-controller);
+# SERIAL, since it runs several real-time processes at once.
+duo_add_test(NAME cli_status_test SOURCES test_duo_status.cpp LIBS duo_test_support LABELS cli
+             TIMEOUT 240 SERIAL)
+add_dependencies(cli_status_test duo duo-sim duo-bridge duo-controller)

@@ -20,7 +20,7 @@
 
 #include "duo/services/node.hpp"
 #include "duo/services/time.hpp"
-#include "duo/test/domain.hpp"
+#include "duo/test/duo_on_sim.hpp"
 #include "duo/test/process.hpp"
 #include "duo/test/wait.hpp"
 
@@ -33,10 +33,6 @@ using nlohmann::json;
 
 const fs::path kOpen3 = fs::path(DUO_SOURCE_DIR) / "scenarios" / "open-3.yaml";
 
-double wall_now() {
-  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-}
-
 json read_json(const fs::path& file) {
   std::ifstream in(file);
   return json::parse(in);
@@ -47,53 +43,12 @@ struct DuoOptions {
   std::map<std::string, std::string> right_controller_env;  // e.g. a shifted clock
 };
 
-//! duo-sim on open-3, a bridge per robot on its pty and a controller per robot, each its own
-//! process on a test domain, as the Pis' units start them.
-class DuoOnSim {
+//! duo-sim on open-3, a bridge per robot on its pty and a controller per robot for the net of
+//! open-3's plan, each its own process on a test domain, as the Pis' units start them.
+class DuoOnSim : public test::DuoOnSim {
  public:
   explicit DuoOnSim(const std::string& name, const DuoOptions& options = DuoOptions())
-      : dir_(fs::temp_directory_path() / (name + "-" + std::to_string(::getpid()))),
-        dom_(std::to_string(domain_.id())) {
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-    sim_ = std::make_unique<test::Process>(std::vector<std::string>{
-        test::bin("duo-sim"), kOpen3.string(), "--pty-dir", (dir_ / "pty").string(), "--trace",
-        trace().string(), "--domain", dom_});
-    if (!test::wait_until([&] { return sim_->out().find("ready") != std::string::npos; }, 30s)) {
-      ADD_FAILURE() << "duo-sim not ready: " << sim_->err();
-      return;
-    }
-    sim_ready_wall_ = wall_now();
-    for (const std::string robot : {"left", "right"}) {
-      if (robot == "left" || options.right_bridge) {
-        stack_.push_back(std::make_unique<test::Process>(
-            std::vector<std::string>{test::bin("duo-bridge"), "--robot", robot, "--port",
-                                     (dir_ / "pty" / robot).string(), "--domain", dom_}));
-      }
-      stack_.push_back(std::make_unique<test::Process>(
-          std::vector<std::string>{test::bin("duo-controller"), "--robot", robot, "--domain", dom_,
-                                   "--net-length", net_length()},
-          robot == "right" ? options.right_controller_env : std::map<std::string, std::string>{}));
-    }
-  }
-
-  ~DuoOnSim() {
-    for (auto& p : stack_) p->signal(SIGTERM);
-    for (auto& p : stack_) p->wait(10s);
-    if (sim_) {
-      sim_->signal(SIGTERM);
-      sim_->wait(10s);
-    }
-    fs::remove_all(dir_);
-  }
-
-  //! `duo ARGS... --domain N` to its end.
-  test::RunResult duo(std::vector<std::string> args, std::chrono::seconds timeout = 120s) const {
-    args.insert(args.begin(), test::bin("duo"));
-    args.push_back("--domain");
-    args.push_back(dom_);
-    return test::run(args, timeout);
-  }
+      : test::DuoOnSim(name, stack_options(options)) {}
 
   //! A plan of open-3, planned once per test binary (the planner is deterministic).
   static fs::path plan() {
@@ -114,18 +69,15 @@ class DuoOnSim {
     return s.str();
   }
 
-  const fs::path& dir() const { return dir_; }
-  fs::path trace() const { return dir_ / "trace.jsonl"; }
-  double sim_ready_wall() const { return sim_ready_wall_; }
-  int domain() const { return domain_.id(); }
-
  private:
-  test::DomainLease domain_;
-  fs::path dir_;
-  std::string dom_;
-  std::unique_ptr<test::Process> sim_;
-  std::vector<std::unique_ptr<test::Process>> stack_;
-  double sim_ready_wall_{0};
+  static test::DuoOnSimOptions stack_options(const DuoOptions& options) {
+    test::DuoOnSimOptions o;
+    o.scenario = kOpen3;
+    o.right_bridge = options.right_bridge;
+    o.controller_args = {"--net-length", net_length()};
+    o.right_controller_env = options.right_controller_env;
+    return o;
+  }
 };
 
 // The preflight line of `check` in a run's stderr ("" when there is none).

@@ -110,7 +110,11 @@ TEST(PlanAcknowledgementTest, AnAgentStillOnItsPreviousPlanIdHasNotAcceptedOursW
 RobotView stopped_bridge(bool engaged, std::vector<double> current) {
   RobotView v = bridge(BridgeState::kStopped, "stopped", "a /duo/stop is engaged");
   v.bridge_stop_engaged = engaged;
-  v.servo_current_a = std::move(current);
+  for (const double a : current) {
+    ServoView servo;
+    servo.current_a = a;
+    v.servos.push_back(servo);
+  }
   return v;
 }
 
@@ -121,7 +125,7 @@ TEST(WheelsAtZeroTest, StoppedWithTheStopEngagedAndBothServosReadingZeroCurrent)
   EXPECT_FALSE(wheels_at_zero(stopped_bridge(false, {0.0, 0.0})));
   EXPECT_FALSE(wheels_at_zero(stopped_bridge(true, {})));  // no servo read back
   RobotView running = kRunning;  // zero current while driving is not a stop
-  running.servo_current_a = {0.0, 0.0};
+  running.servos.resize(2);      // both reading zero current
   EXPECT_FALSE(wheels_at_zero(running));
 }
 

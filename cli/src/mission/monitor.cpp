@@ -17,6 +17,7 @@
 #include "duo/services/planar_orientation.hpp"
 #include "duo/services/stop_message.hpp"
 #include "duo/services/time.hpp"
+#include "status_intake.hpp"
 
 namespace duo::cli::mission {
 namespace {
@@ -81,16 +82,7 @@ struct MissionMonitor::Impl {
         }));
     subscriptions.push_back(node.create_subscription<duo_msgs::msg::MissionState>(
         "/duo/mission", QosProfile::latched(1), [this](const duo_msgs::msg::MissionState& m) {
-          const auto phase = duo::mission::parse_mission_phase(m.state());
-          MissionProgress p;
-          p.scenario = m.scenario();
-          p.state = phase.value_or(duo::mission::MissionPhase::kFailed);
-          p.message = phase ? m.message() : "unknown state '" + m.state() + "': " + m.message();
-          p.plan_id = m.plan_id();
-          p.elapsed = m.elapsed();
-          p.progress = m.progress();
-          p.objects_total = static_cast<int>(m.objects_total());
-          p.objects_in_net = static_cast<int>(m.objects_in_net());
+          MissionProgress p = mission_progress_of(m);
           std::lock_guard lock(mutex);
           view.mission = p;
           view.mission_heard = steady_now();
@@ -112,45 +104,19 @@ struct MissionMonitor::Impl {
     const std::string robot = left ? "left" : "right";
     subscriptions.push_back(node.create_subscription<duo_msgs::msg::BridgeStatus>(
         robot + "/bridge_status", QosProfile::reliable(1),
-        [this, left](const duo_msgs::msg::BridgeStatus& m) {
-          const auto state = hardware_bridge::parse_bridge_state(m.state());
+        [this, left, robot](const duo_msgs::msg::BridgeStatus& m) {
+          const double now = steady_now();
           std::lock_guard lock(mutex);
-          RobotView& r = left ? view.left : view.right;
-          if (!state && m.state() != r.bridge_state_text) {
-            log::get("mission")->warn(
-                "bridge-{} reports an unknown state '{}': taken as not running",
-                left ? "left" : "right", m.state());
-          }
-          r.bridge_state = state;
-          r.bridge_state_text = m.state();
-          r.bridge_reason = m.reason();
-          r.bridge_stop_engaged = m.stop_engaged();
-          r.servo_current_a.clear();
-          for (const auto& servo : m.servos()) r.servo_current_a.push_back(servo.current_a());
-          r.bridge_heard = steady_now();
+          take_bridge_status(m, robot, left ? view.left : view.right, now);
           changed.notify_all();  // a waiter looks once this lock is released
         }));
     subscriptions.push_back(node.create_subscription<duo_msgs::msg::ControllerStatus>(
         robot + "/controller_status", QosProfile::reliable(1),
-        [this, left](const duo_msgs::msg::ControllerStatus& m) {
-          const auto state = controller::parse_agent_state(m.state());
+        [this, left, robot](const duo_msgs::msg::ControllerStatus& m) {
+          const double now = steady_now();
           std::lock_guard lock(mutex);
           RobotView& r = left ? view.left : view.right;
-          if (!state && m.state() != r.controller_state_text) {
-            log::get("mission")->warn(
-                "controller-{} reports an unknown state '{}': taken as not ready",
-                left ? "left" : "right", m.state());
-          }
-          r.controller_state = state;
-          r.controller_state_text = m.state();
-          r.controller_reason = m.reason();
-          r.controller_law = m.controller();
-          r.plan_id = m.plan_id();
-          r.tracking_error = m.tracking_error();
-          r.tracking_error_rms = m.tracking_error_rms();
-          r.tracking_error_max = m.tracking_error_max();
-          r.net_length = m.net_length();
-          r.controller_heard = steady_now();
+          take_controller_status(m, robot, r, now);
           view.highest_plan_id = std::max(view.highest_plan_id, r.plan_id);
           changed.notify_all();
         }));

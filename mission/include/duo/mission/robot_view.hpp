@@ -1,8 +1,10 @@
 #pragma once
-// What the mission client knows of the duo: each robot's bridge, controller and pose as last
-// heard, with when each was heard, and the simulator's objects where a simulator runs. A value
-// type, filled by the DDS adapter (cli/src/mission/monitor.cpp) and read by the rules here.
+// What the mission client knows of the duo: each robot's bridge, controller, localiser and pose
+// as last heard, with when each was heard, and the simulator's objects where a simulator runs.
+// A value type, filled by the DDS adapter (cli/src/mission/status_intake.cpp, for duo mission
+// and duo status) and read by the rules here and by duo status's board.
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -19,6 +21,26 @@ struct PoseSample {
   double x{0}, y{0}, phi{0};
 };
 
+//! One Dynamixel servo's health, as its bridge last read it (duo_msgs/ServoStatus).
+struct ServoView {
+  unsigned id{0};
+  std::string joint;
+  double temperature_c{0};
+  double voltage_v{0};
+  double current_a{0};             // Present Current [A]
+  std::uint8_t hardware_error{0};  // Hardware Error Status bits
+  bool alert{false};
+};
+
+//! A fixed-rate loop's period statistics over its recent window (duo_msgs/LoopStats) [s].
+struct LoopView {
+  double rate_hz{0};
+  double period_p50{0};
+  double period_p99{0};
+  double period_max{0};
+  std::uint64_t overruns{0};
+};
+
 //! What one robot's bridge, controller and localiser last said. A state string is parsed once,
 //! as it arrives; one this build does not know (a newer or broken sender) leaves the state
 //! empty, so it counts as neither ready nor a fault (a deadline then names it).
@@ -27,8 +49,11 @@ struct RobotView {
   std::optional<hardware_bridge::BridgeState> bridge_state;  // none yet, or not one we know
   std::string bridge_state_text;                             // as received, for messages
   std::string bridge_reason;
-  bool bridge_stop_engaged{false};      // a /duo/stop is in force at the bridge
-  std::vector<double> servo_current_a;  // Present Current each servo read back [A]
+  bool bridge_stop_engaged{false};  // a /duo/stop is in force at the bridge
+  std::vector<ServoView> servos;    // as each servo read back
+  LoopView bridge_cycle;
+  std::uint64_t bus_errors{0};  // CRC, timeout and framing errors since the bridge started
+  std::uint64_t bus_retries{0};
   double bridge_heard{0};
 
   std::optional<controller::AgentState> controller_state;  // none yet, or not one we know
@@ -39,8 +64,18 @@ struct RobotView {
   double tracking_error{0};
   double tracking_error_rms{0};
   double tracking_error_max{0};
-  double net_length{0};  // [m] the net its agent is configured for; 0: not configured
+  double net_length{0};             // [m] the net its agent is configured for; 0: not configured
+  double payload_mass_estimate{0};  // [kg] extra mass carried, as its agent estimates it
+  double drag_force_estimate{0};    // [N] extra longitudinal drag, as its agent estimates it
+  bool torque_saturated{false};     // its last command hit the torque limit
   double controller_heard{0};
+
+  std::string localizer_state_text;  // waiting | initializing | tracking | lost
+  std::string localizer_reason;
+  double match_quality{0};  // of its last scan: the fraction of used beams within the band
+  unsigned beams_used{0};
+  double scan_rate_hz{0};
+  double localizer_heard{0};
 
   std::optional<PoseSample> pose;
   double pose_heard{0};
