@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <sstream>
 #include <string>
@@ -64,8 +65,24 @@ std::vector<std::string> blocks_of(const std::string& out) {
   return blocks;
 }
 
+//! What `screen`'s bridge line of `robot` says after the robot's name ("" when there is none).
+std::string bridge_says(const std::string& screen, const std::string& robot) {
+  const std::string line = line_of(screen, "bridge", robot);
+  const auto at = line.find(" " + robot + " ");
+  if (at == std::string::npos) return "";
+  const auto text = line.find_first_not_of(' ', at + robot.size() + 1);
+  return text == std::string::npos ? "" : line.substr(text);
+}
+
+//! Whether `screen` shows `robot`'s bridge fresh and running (not "STALE ..., was running").
 bool running(const std::string& screen, const std::string& robot) {
-  return line_of(screen, "bridge", robot).find(" running ") != std::string::npos;
+  return bridge_says(screen, robot).rfind("running  cycle ", 0) == 0;
+}
+
+//! Whether `screen` marks `robot`'s bridge STALE or MISSING.
+bool marked(const std::string& screen, const std::string& robot) {
+  const std::string says = bridge_says(screen, robot);
+  return says.rfind("STALE ", 0) == 0 || says.rfind("MISSING ", 0) == 0;
 }
 
 TEST(DuoStatusTest, OnceShowsBothBridgesRunningAndExitsZero) {
@@ -119,18 +136,26 @@ TEST(DuoStatusTest, WatchMarksAKilledBridgeWithinTwoSeconds) {
 
   const std::size_t before_kill = watch.out().size();
   duo.bridge("right")->signal(SIGKILL);
-  const auto marked = [&] {
-    for (const auto& b : blocks_of(watch.out().substr(before_kill))) {
-      const std::string line = line_of(b, "bridge", "right");
-      if (line.find("right  STALE ") != std::string::npos ||
-          line.find("right  MISSING ") != std::string::npos) {
-        return running(b, "left");
-      }
-    }
-    return false;
-  };
-  EXPECT_TRUE(duo::test::wait_until(marked, 2s, 20ms)) << watch.out().substr(before_kill);
-  EXPECT_THAT(watch.out().substr(before_kill), HasSubstr("problem: bridge right STALE"));
+  const auto blocks_since_kill = [&] { return blocks_of(watch.out().substr(before_kill)); };
+  EXPECT_TRUE(duo::test::wait_until(
+      [&] {
+        const auto blocks = blocks_since_kill();
+        return std::any_of(blocks.begin(), blocks.end(),
+                           [](const std::string& b) { return marked(b, "right"); });
+      },
+      2s, 20ms))
+      << watch.out().substr(before_kill);
+  // The left one stays running (a block or two may show every source stale just after the kill
+  // on a loaded machine: docs/operations.md).
+  EXPECT_TRUE(duo::test::wait_until(
+      [&] {
+        const auto blocks = blocks_since_kill();
+        return !blocks.empty() && marked(blocks.back(), "right") &&
+               running(blocks.back(), "left") &&
+               blocks.back().find("\n1 problem: bridge right STALE\n") != std::string::npos;
+      },
+      10s, 20ms))
+      << watch.out().substr(before_kill);
 
   watch.signal(SIGINT);
   EXPECT_EQ(watch.wait(10s), 0) << watch.err();
