@@ -1,12 +1,13 @@
 // `duo node list` and `duo node info` against the whole simulated duo, each program its own
-// process (tests/support sim_stack.hpp): every program is listed under its node name, and a
+// process (tests/support duo_on_sim.hpp): every program is listed under its node name, and a
 // bridge's topics are those docs/middleware.md's table gives it.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
-#include "duo/test/sim_stack.hpp"
+#include "duo/test/duo_on_sim.hpp"
 #include "duo/test/wait.hpp"
 
 namespace duo::test {
@@ -22,11 +23,11 @@ bool lists_all(const std::string& out, const std::vector<std::string>& nodes) {
 }
 
 TEST(DuoNodeOnSim, ListsEveryProgramOfTheDuoByName) {
-  SimStackOptions options;
+  DuoOnSimOptions options;
+  options.scenario = std::filesystem::path(DUO_SOURCE_DIR) / "scenarios" / "open-3.yaml";
   options.localizers = true;
   options.planner = true;
-  SimStack stack("duo-node-on-sim", options);
-  ASSERT_TRUE(stack.ready()) << stack.logs();
+  DuoOnSim stack("duo-node-on-sim", options);
   const std::vector<std::string> nodes = {"/duo/sim",
                                           "/duo/planner",
                                           "/duo/left/bridge",
@@ -43,7 +44,7 @@ TEST(DuoNodeOnSim, ListsEveryProgramOfTheDuoByName) {
         return listed.exit_code == 0 && lists_all(listed.out, nodes);
       },
       60s))
-      << listed.out << listed.err << stack.logs();
+      << listed.out << listed.err << stack.err_of_all();
   // Our own tools' nodes are hidden, as ros2cli's are.
   EXPECT_EQ(listed.out.find("_duo"), std::string::npos) << listed.out;
 
