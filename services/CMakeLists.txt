@@ -4,7 +4,8 @@
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/node.cpp)
   file(GLOB duo_services_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/dds/*.cpp)
   add_library(duo_services ${duo_services_sources} src/node.cpp src/clock_sync.cpp
-                           src/stop_message.cpp src/request_worker.cpp src/planar_orientation.cpp)
+                           src/stop_message.cpp src/request_worker.cpp src/planar_orientation.cpp
+                           src/ros_discovery.cpp)
   target_include_directories(duo_services PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                         PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
   # Fast DDS is an implementation detail: no public header includes it (tested by

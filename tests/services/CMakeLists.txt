@@ -2,6 +2,8 @@ duo_add_test(NAME services_qos_test SOURCES test_qos_events.cpp
              LIBS duo_services duo_test_support)
 duo_add_test(NAME services_service_test SOURCES test_service.cpp
              LIBS duo_services duo_test_support)
+# ROS 2's discovery data, DDS-free (ros_discovery.hpp); its DDS side is tests/ros2_interop.
+duo_add_test(NAME services_ros_discovery_test SOURCES test_ros_discovery.cpp LIBS duo_services)
 duo_add_test(NAME services_request_worker_test SOURCES test_request_worker.cpp
              LIBS duo_services duo_test_support)
 duo_add_test(NAME services_processes_test SOURCES test_two_processes.cpp

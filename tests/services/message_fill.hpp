@@ -328,6 +328,23 @@ class Filler {
     m.plan_json(s());
   }
 
+  void fill(rmw_dds_common::msg::Gid& m) {
+    for (auto& b : m.data()) b = u8();
+  }
+  void fill(rmw_dds_common::msg::NodeEntitiesInfo& m) {
+    m.node_namespace(s());
+    m.node_name(s());
+    m.reader_gid_seq().resize(3);
+    for (auto& g : m.reader_gid_seq()) fill(g);
+    m.writer_gid_seq().resize(2);
+    for (auto& g : m.writer_gid_seq()) fill(g);
+  }
+  void fill(rmw_dds_common::msg::ParticipantEntitiesInfo& m) {
+    fill(m.gid());
+    m.node_entities_info_seq().resize(2);
+    for (auto& n : m.node_entities_info_seq()) fill(n);
+  }
+
  private:
   std::mt19937 rng_;
 };

@@ -3,6 +3,7 @@
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 
+#include <algorithm>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <sstream>
@@ -24,6 +25,20 @@ std::string guid_string(const rtps::GUID_t& guid) {
   std::ostringstream os;
   os << guid;
   return os.str();
+}
+
+// Whether a participant's user data is one of our nodes' (NodeCore's constructor): a "name="
+// key among its ';'-separated key=value pairs. ROS 2's participants carry only "enclave=".
+bool names_its_node(const std::vector<rtps::octet>& user_data) {
+  const std::string text(user_data.begin(), user_data.end());
+  std::size_t start = 0;
+  while (start < text.size()) {
+    const auto end = text.find(';', start);
+    if (text.compare(start, 5, "name=") == 0) return true;
+    if (end == std::string::npos) break;
+    start = end + 1;
+  }
+  return false;
 }
 }  // namespace
 
@@ -69,11 +84,22 @@ NodeCore::NodeCore(const NodeOptions& options) : options_(options), log_(log::ge
     throw std::runtime_error("could not create the DDS publisher/subscriber of " +
                              fully_qualified_name());
   }
+  ros_info_ =
+      std::make_unique<RosDiscoveryInfo>(participant_, publisher_, subscriber_, *log_,
+                                         [this](const ros_discovery::ParticipantEntities& info) {
+                                           std::lock_guard lock(graph_mutex_);
+                                           ros_graph_.update(info);
+                                         });
+  {
+    std::lock_guard lock(local_mutex_);
+    publish_entities();
+  }
   log_->debug("node {} joined domain {}", fully_qualified_name(), options_.domain_id);
 }
 
 NodeCore::~NodeCore() {
   if (participant_ == nullptr) return;
+  ros_info_.reset();
   participant_->set_listener(nullptr);
   participant_->delete_contained_entities();
   dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
@@ -116,12 +142,39 @@ void NodeCore::release_topic(dds::Topic* topic) {
   }
 }
 
+void NodeCore::add_local_endpoint(const Guid& guid, bool writer) {
+  std::lock_guard lock(local_mutex_);
+  (writer ? local_writers_ : local_readers_).push_back(guid);
+  publish_entities();
+}
+
+void NodeCore::remove_local_endpoint(const Guid& guid) {
+  std::lock_guard lock(local_mutex_);
+  for (auto* list : {&local_readers_, &local_writers_}) {
+    list->erase(std::remove(list->begin(), list->end(), guid), list->end());
+  }
+  publish_entities();
+}
+
+void NodeCore::publish_entities() {
+  ros_info_->publish(ros_discovery::participant_entities(
+      to_guid(participant_->guid()), options_.ns, options_.name, local_readers_, local_writers_));
+}
+
 std::string NodeCore::participant_name(const rtps::GuidPrefix_t& prefix) const {
   const auto it = participants_.find(prefix);
-  if (it != participants_.end() && !it->second.empty()) return it->second;
+  if (it != participants_.end() && !it->second.name.empty()) return it->second.name;
   std::ostringstream os;
   os << prefix;
   return "participant " + os.str();
+}
+
+std::string NodeCore::owner_name(const rtps::GUID_t& endpoint) const {
+  const auto it = participants_.find(endpoint.guidPrefix);
+  if (it != participants_.end() && !it->second.ours) {
+    if (std::string node = ros_graph_.node_of(to_guid(endpoint)); !node.empty()) return node;
+  }
+  return participant_name(endpoint.guidPrefix);
 }
 
 void NodeCore::on_participant_discovery(dds::DomainParticipant*,
@@ -130,12 +183,14 @@ void NodeCore::on_participant_discovery(dds::DomainParticipant*,
   const auto prefix = info.info.m_guid.guidPrefix;
   using S = rtps::ParticipantDiscoveryInfo;
   if (info.status == S::DISCOVERED_PARTICIPANT || info.status == S::CHANGED_QOS_PARTICIPANT) {
-    participants_[prefix] = info.info.m_participantName.to_string();
+    participants_[prefix] = {info.info.m_participantName.to_string(),
+                             names_its_node(info.info.m_userData.data_vec())};
   } else {
     const std::string name = participant_name(prefix);
     log_->debug("{} left the domain ({})", name,
                 info.status == S::DROPPED_PARTICIPANT ? "lease expired" : "said goodbye");
     participants_.erase(prefix);
+    ros_graph_.remove(to_guid(info.info.m_guid));
     for (auto it = endpoints_.begin(); it != endpoints_.end();) {
       it = it->second.participant == prefix ? endpoints_.erase(it) : std::next(it);
     }
@@ -205,14 +260,22 @@ std::chrono::steady_clock::time_point NodeCore::leave_deadline(std::chrono::mill
 GraphSnapshot NodeCore::graph() const {
   std::lock_guard lock(graph_mutex_);
   GraphSnapshot g;
-  for (const auto& [prefix, name] : participants_) {
+  for (const auto& [prefix, p] : participants_) {
     std::ostringstream os;
     os << prefix;
-    g.participants.push_back({name, os.str()});
+    // A ROS 2 participant is the nodes it announced (none, maybe), as `ros2 node list` has it.
+    rtps::GUID_t guid(prefix, rtps::c_EntityId_RTPSParticipant);
+    if (!p.ours && ros_graph_.knows(to_guid(guid))) {
+      for (const auto& node : ros_graph_.nodes_of(to_guid(guid))) {
+        g.participants.push_back({node, os.str()});
+      }
+    } else {
+      g.participants.push_back({p.name, os.str()});
+    }
   }
   for (const auto& [guid, e] : endpoints_) {
     GraphEndpoint out = e.info;
-    out.participant = participant_name(e.participant);
+    out.participant = owner_name(guid);
     g.endpoints.push_back(std::move(out));
   }
   return g;
@@ -224,9 +287,9 @@ std::string NodeCore::describe_peers(const std::string& dds_topic, bool want_wri
   for (const auto& [guid, e] : endpoints_) {
     if (e.info.topic != dds_topic || e.info.writer != want_writers) continue;
     if (!out.empty()) out += ", ";
-    out += participant_name(e.participant) + " (" + (e.info.reliable ? "reliable" : "best effort") +
-           ", " + (e.info.transient_local ? "transient local" : "volatile") + ", " +
-           guid_string(guid) + ")";
+    out += owner_name(guid) + " (" + (e.info.reliable ? "reliable" : "best effort") + ", " +
+           (e.info.transient_local ? "transient local" : "volatile") + ", " + guid_string(guid) +
+           ")";
   }
   return out.empty() ? "an undiscovered peer" : out;
 }

@@ -17,6 +17,8 @@
 
 #include "duo/services/graph.hpp"
 #include "duo/services/node.hpp"
+#include "duo/services/ros_discovery.hpp"
+#include "ros_discovery_info.hpp"
 
 namespace duo::services {
 
@@ -36,6 +38,11 @@ class NodeCore : public eprosima::fastdds::dds::DomainParticipantListener {
   eprosima::fastdds::dds::Topic* acquire_topic(const std::string& name,
                                                eprosima::fastdds::dds::TypeSupport type);
   void release_topic(eprosima::fastdds::dds::Topic* topic);
+
+  //! This participant's readers and writers, as ros_discovery_info announces them: each change
+  //! republishes it, as rmw_fastrtps does when a node's endpoint is created or destroyed.
+  void add_local_endpoint(const Guid& guid, bool writer);
+  void remove_local_endpoint(const Guid& guid);
 
   //! Until when a reliable writer being deleted now may wait for its readers' acknowledgments:
   //! `window` from now, unless a window opened by a writer deleted just before is still open.
@@ -60,11 +67,21 @@ class NodeCore : public eprosima::fastdds::dds::DomainParticipantListener {
     eprosima::fastdds::dds::Topic* topic{nullptr};
     int users{0};
   };
+  struct RemoteParticipant {
+    std::string name;
+    //! One of ours (its user data names its node): our participant names say who it is. The
+    //! others' nodes, when they are ROS 2's, come from their ros_discovery_info.
+    bool ours{false};
+  };
   struct RemoteEndpoint {
     GraphEndpoint info;
     eprosima::fastrtps::rtps::GuidPrefix_t participant;
   };
   std::string participant_name(const eprosima::fastrtps::rtps::GuidPrefix_t& prefix) const;
+  //! The node an endpoint belongs to: its participant's name, or for another implementation's
+  //! ROS 2 participant the node that announced the endpoint. graph_mutex_ held.
+  std::string owner_name(const eprosima::fastrtps::rtps::GUID_t& endpoint) const;
+  void publish_entities();  // local_mutex_ held
 
   NodeOptions options_;
   std::shared_ptr<spdlog::logger> log_;
@@ -76,8 +93,13 @@ class NodeCore : public eprosima::fastdds::dds::DomainParticipantListener {
   std::mutex leave_mutex_;
   std::chrono::steady_clock::time_point leave_deadline_{};
   mutable std::mutex graph_mutex_;
-  std::map<eprosima::fastrtps::rtps::GuidPrefix_t, std::string> participants_;
+  std::map<eprosima::fastrtps::rtps::GuidPrefix_t, RemoteParticipant> participants_;
   std::map<eprosima::fastrtps::rtps::GUID_t, RemoteEndpoint> endpoints_;
+  ros_discovery::RosGraph ros_graph_;
+  std::mutex local_mutex_;
+  std::vector<Guid> local_readers_;
+  std::vector<Guid> local_writers_;
+  std::unique_ptr<RosDiscoveryInfo> ros_info_;  // made last, deleted first
 };
 
 }  // namespace duo::services

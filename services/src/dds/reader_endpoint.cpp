@@ -46,10 +46,12 @@ class ReaderEndpoint::Impl : public dds::DataReaderListener {
       throw std::runtime_error("could not create a DDS reader on " + dds_topic);
     }
     guid_ = to_guid(reader_->guid());
+    core_->add_local_endpoint(guid_, false);
   }
 
   ~Impl() override {
     close();
+    core_->remove_local_endpoint(guid_);
     if (payload_max_ != 0) OversizeLog::remove(payload_max_, topic_);
     core_->subscriber()->delete_datareader(reader_);
     core_->release_topic(dds_topic_);

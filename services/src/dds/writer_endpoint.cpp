@@ -45,6 +45,7 @@ class WriterEndpoint::Impl : public dds::DataWriterListener {
       throw std::runtime_error("could not create a DDS writer on " + dds_topic);
     }
     guid_ = to_guid(writer_->guid());  // fixed for the writer's life; clients compare it often
+    core_->add_local_endpoint(guid_, true);
   }
 
   ~Impl() override {
@@ -60,6 +61,7 @@ class WriterEndpoint::Impl : public dds::DataWriterListener {
                           core_->describe_peers(topic_, false));
       }
     }
+    core_->remove_local_endpoint(guid_);
     writer_->set_listener(nullptr);
     core_->publisher()->delete_datawriter(writer_);
     core_->release_topic(dds_topic_);
