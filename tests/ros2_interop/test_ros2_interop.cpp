@@ -31,12 +31,15 @@ using namespace std::chrono_literals;
 
 // Cyclone on the loopback interface alone, which has no multicast: it finds our participants by
 // unicast to 127.0.0.1 on the ports of participant indices 0..31 (ours take the lowest free ones
-// of the domain), and they answer it at the 127.0.0.1 locators it announces.
+// of the domain), and they answer it at the 127.0.0.1 locators it announces. Ours do not know
+// its port, so it announces itself every 500 ms (Cyclone's default is 30 s): a `duo` started
+// after it finds it within its discovery window.
 const char* const kLoopbackOnly =
     "<CycloneDDS><Domain Id=\"any\"><General><Interfaces><NetworkInterface name=\"lo\"/>"
     "</Interfaces><AllowMulticast>false</AllowMulticast></General><Discovery>"
     "<ParticipantIndex>auto</ParticipantIndex><MaxAutoParticipantIndex>31"
-    "</MaxAutoParticipantIndex><Peers><Peer address=\"127.0.0.1\"/></Peers></Discovery>"
+    "</MaxAutoParticipantIndex><Peers><Peer address=\"127.0.0.1\"/></Peers>"
+    "<SPDPInterval>500 ms</SPDPInterval></Discovery>"
     "</Domain></CycloneDDS>";
 
 const char* const kLoopbackProfile = DUO_SOURCE_DIR "/tests/ros2_interop/loopback.xml";

@@ -27,14 +27,14 @@ std::string guid_string(const rtps::GUID_t& guid) {
   return os.str();
 }
 
-// Whether a participant's user data is one of our nodes' (NodeCore's constructor): a "name="
-// key among its ';'-separated key=value pairs. ROS 2's participants carry only "enclave=".
-bool names_its_node(const std::vector<rtps::octet>& user_data) {
+// Whether a participant's user data has `key` ("name=") among its ';'-separated key=value
+// pairs: ours have "name=" (NodeCore's constructor), ROS 2's only "enclave=".
+bool has_key(const std::vector<rtps::octet>& user_data, const std::string& key) {
   const std::string text(user_data.begin(), user_data.end());
   std::size_t start = 0;
   while (start < text.size()) {
     const auto end = text.find(';', start);
-    if (text.compare(start, 5, "name=") == 0) return true;
+    if (text.compare(start, key.size(), key) == 0) return true;
     if (end == std::string::npos) break;
     start = end + 1;
   }
@@ -183,8 +183,10 @@ void NodeCore::on_participant_discovery(dds::DomainParticipant*,
   const auto prefix = info.info.m_guid.guidPrefix;
   using S = rtps::ParticipantDiscoveryInfo;
   if (info.status == S::DISCOVERED_PARTICIPANT || info.status == S::CHANGED_QOS_PARTICIPANT) {
-    participants_[prefix] = {info.info.m_participantName.to_string(),
-                             names_its_node(info.info.m_userData.data_vec())};
+    const auto& user_data = info.info.m_userData.data_vec();
+    const bool ours = has_key(user_data, "name=");
+    participants_[prefix] = {info.info.m_participantName.to_string(), ours,
+                             !ours && has_key(user_data, "enclave=")};
   } else {
     const std::string name = participant_name(prefix);
     log_->debug("{} left the domain ({})", name,
@@ -263,9 +265,10 @@ GraphSnapshot NodeCore::graph() const {
   for (const auto& [prefix, p] : participants_) {
     std::ostringstream os;
     os << prefix;
-    // A ROS 2 participant is the nodes it announced (none, maybe), as `ros2 node list` has it.
+    // A ROS 2 participant is the nodes it announced (none, maybe, or not yet), as `ros2 node
+    // list` has it; so is another participant that announced some.
     rtps::GUID_t guid(prefix, rtps::c_EntityId_RTPSParticipant);
-    if (!p.ours && ros_graph_.knows(to_guid(guid))) {
+    if (p.ros || (!p.ours && ros_graph_.knows(to_guid(guid)))) {
       for (const auto& node : ros_graph_.nodes_of(to_guid(guid))) {
         g.participants.push_back({node, os.str()});
       }

@@ -72,6 +72,9 @@ class NodeCore : public eprosima::fastdds::dds::DomainParticipantListener {
     //! One of ours (its user data names its node): our participant names say who it is. The
     //! others' nodes, when they are ROS 2's, come from their ros_discovery_info.
     bool ours{false};
+    //! A ROS 2 participant (its user data has ROS 2's "enclave=" and no node name): it is the
+    //! nodes it announces, none until it has.
+    bool ros{false};
   };
   struct RemoteEndpoint {
     GraphEndpoint info;
