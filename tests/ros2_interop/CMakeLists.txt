@@ -18,6 +18,8 @@ if(CycloneDDS_FOUND AND TARGET CycloneDDS::ddsc AND DUO_IDLC)
     COMMENT "idlc ros2_types.idl"
     VERBATIM)
   add_executable(cyclone_ros2 cyclone_ros2.c ${gen}/ros2_types.c)
+  # Generated code is not ours: no warnings from it (idl/CMakeLists.txt does the same).
+  set_source_files_properties(${gen}/ros2_types.c PROPERTIES COMPILE_OPTIONS -w)
   target_include_directories(cyclone_ros2 SYSTEM PRIVATE ${gen})
   target_link_libraries(cyclone_ros2 PRIVATE CycloneDDS::ddsc)
   set_target_properties(cyclone_ros2 PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)

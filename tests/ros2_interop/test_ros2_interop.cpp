@@ -9,6 +9,7 @@
 #include <memory>
 #include <regex>
 
+#include "cyclone_peer.hpp"
 #include "duo/common/dds_profile.hpp"
 #include "duo/services/node.hpp"
 #include "duo/test/domain.hpp"
@@ -20,49 +21,30 @@ namespace {
 using duo::services::Node;
 using duo::services::QosProfile;
 using ::testing::HasSubstr;
-using ::testing::Not;
 using namespace std::chrono_literals;
 
 #define SKIP_WITHOUT_CYCLONE()                                                         \
-  if (!DUO_HAVE_CYCLONE) {                                                             \
+  if (!duo::test::kHaveCyclone) {                                                      \
     GTEST_SKIP() << "Cyclone DDS is not installed (cyclonedds-dev, cyclonedds-tools: " \
                     "scripts/install-deps)";                                           \
   }
-
-// Cyclone on the loopback interface alone, which has no multicast: it finds our participants by
-// unicast to 127.0.0.1 on the ports of participant indices 0..31 (ours take the lowest free ones
-// of the domain), and they answer it at the 127.0.0.1 locators it announces. Ours do not know
-// its port, so it announces itself every 500 ms (Cyclone's default is 30 s): a `duo` started
-// after it finds it within its discovery window.
-const char* const kLoopbackOnly =
-    "<CycloneDDS><Domain Id=\"any\"><General><Interfaces><NetworkInterface name=\"lo\"/>"
-    "</Interfaces><AllowMulticast>false</AllowMulticast></General><Discovery>"
-    "<ParticipantIndex>auto</ParticipantIndex><MaxAutoParticipantIndex>31"
-    "</MaxAutoParticipantIndex><Peers><Peer address=\"127.0.0.1\"/></Peers>"
-    "<SPDPInterval>500 ms</SPDPInterval></Discovery>"
-    "</Domain></CycloneDDS>";
-
-const char* const kLoopbackProfile = DUO_SOURCE_DIR "/tests/ros2_interop/loopback.xml";
 
 class Ros2InteropTest : public ::testing::Test {
  protected:
   // This process's nodes too: the profile reaches the participant factory before the first one.
   void SetUp() override {
-    duo::app::set_dds_profile(duo::app::DdsProfile{kLoopbackProfile, "the test"});
+    duo::app::set_dds_profile(duo::app::DdsProfile{duo::test::kLoopbackProfile, "the test"});
   }
 
   std::unique_ptr<duo::test::Process> cyclone(const std::string& mode) {
-    return std::make_unique<duo::test::Process>(
-        std::vector<std::string>{DUO_TEST_BIN_DIR "/cyclone_ros2", mode,
-                                 std::to_string(lease.id())},
-        std::map<std::string, std::string>{{"CYCLONEDDS_URI", kLoopbackOnly}});
+    return duo::test::start_cyclone(mode, lease.id());
   }
 
   duo::test::RunResult duo_cmd(std::vector<std::string> args) {
     std::vector<std::string> argv{duo::test::bin("duo")};
     argv.insert(argv.end(), args.begin(), args.end());
     argv.insert(argv.end(), {"--wait", "3", "--domain", std::to_string(lease.id())});
-    return duo::test::run(argv, 30s, {{"DUO_DDS_PROFILE", kLoopbackProfile}});
+    return duo::test::run(argv, 30s, {{"DUO_DDS_PROFILE", duo::test::kLoopbackProfile}});
   }
 
   duo::test::DomainLease lease;
