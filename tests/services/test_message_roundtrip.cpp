@@ -5,6 +5,7 @@
 #include "UnboundedDuoPlanPubSubTypes.h"
 #include "duo/msgs/typesupport.hpp"
 #include "duo/services/node.hpp"
+#include "duo/services/ros_discovery.hpp"
 #include "duo/test/domain.hpp"
 #include "duo/test/wait.hpp"
 #include "message_fill.hpp"
@@ -76,6 +77,11 @@ TEST(RosNaming, TypeNamesAreRos2Names) {
                "builtin_interfaces::msg::dds_::Time_");
   EXPECT_STREQ(PubSubTypeOf<duo_msgs::msg::WheelTorque>::type().getName(),
                "duo_msgs::msg::dds_::WheelTorque_");
+  // ros_discovery_info's, and ros_discovery.hpp's copy of it, which the middleware registers.
+  EXPECT_STREQ(PubSubTypeOf<rmw_dds_common::msg::ParticipantEntitiesInfo>::type().getName(),
+               "rmw_dds_common::msg::dds_::ParticipantEntitiesInfo_");
+  EXPECT_STREQ(PubSubTypeOf<rmw_dds_common::msg::ParticipantEntitiesInfo>::type().getName(),
+               duo::services::ros_discovery::kType);
   EXPECT_STREQ(PubSubTypeOf<duo_msgs::srv::PlanTask_Request>::type().getName(),
                "duo_msgs::srv::dds_::PlanTask_Request_");
   EXPECT_STREQ(PubSubTypeOf<duo_msgs::srv::PlanTask_Response>::type().getName(),
