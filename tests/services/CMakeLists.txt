@@ -4,6 +4,9 @@ duo_add_test(NAME services_service_test SOURCES test_service.cpp
              LIBS duo_services duo_test_support)
 # ROS 2's discovery data, DDS-free (ros_discovery.hpp); its DDS side is tests/ros2_interop.
 duo_add_test(NAME services_ros_discovery_test SOURCES test_ros_discovery.cpp LIBS duo_services)
+# Node::graph() beside a bare Fast DDS participant made as rmw_fastrtps Humble makes one.
+duo_add_test(NAME services_ros_discovery_graph_test SOURCES test_ros_discovery_graph.cpp
+             LIBS duo_services tetherduo::msgs_typesupport duo_test_support)
 duo_add_test(NAME services_request_worker_test SOURCES test_request_worker.cpp
              LIBS duo_services duo_test_support)
 duo_add_test(NAME services_processes_test SOURCES test_two_processes.cpp
