@@ -34,3 +34,13 @@ add_dependencies(cli_topic_rate_test duo)
 
 # The message table of duo topic echo|pub (cli/src/message/), without DDS.
 duo_add_test(NAME cli_message_test SOURCES test_message_schema.cpp LIBS duo_message LABELS cli)
+
+# duo topic echo's decoder: every type of idl/ as Fast DDS serializes it (tests/services'
+# filler and the generated type support), and hostile samples.
+duo_add_test(NAME cli_message_decode_test SOURCES test_message_decode.cpp
+             LIBS duo_message duo_msgs_typesupport LABELS cli)
+target_include_directories(cli_message_decode_test PRIVATE ${DUO_SOURCE_DIR}/tests/services)
+
+# duo topic echo's printer (ros2 topic echo's YAML and CSV), without DDS.
+duo_add_test(NAME cli_message_print_test SOURCES test_message_print.cpp LIBS duo_message
+             LABELS cli)
