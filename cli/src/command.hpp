@@ -10,6 +10,7 @@
 
 #include "duo/common/app.hpp"
 #include "duo/services/graph.hpp"
+#include "duo/services/qos.hpp"
 
 namespace duo::cli {
 
@@ -61,6 +62,24 @@ struct TopicRateArgs {
   double wait{2.0};
 };
 int topic_rate(const TopicRateArgs& args, const app::CommonOptions& common);
+
+//! `duo topic echo` and `duo topic delay` (cmd_topic_echo.cpp, cmd_topic_delay.cpp), subcommands
+//! of `duo topic`.
+Command add_topic_echo_command(CLI::App& topic, const app::CommonOptions& common);
+Command add_topic_delay_command(CLI::App& topic, const app::CommonOptions& common);
+//! The writers discovered on a topic: the type they declare (a reader's while there is no
+//! writer) and how many of them are reliable and transient local.
+struct TopicWriters {
+  std::string type;  // DDS type name
+  std::size_t writers{0};
+  std::size_t reliable{0};
+  std::size_t transient_local{0};
+  //! ros2 topic echo's QoS for them: reliable when all are, transient local when all are.
+  services::QosProfile qos() const;
+};
+//! nullopt when no endpoint of `topic` (a ROS name) was seen.
+std::optional<TopicWriters> topic_writers(const services::GraphSnapshot& graph,
+                                          const std::string& topic);
 
 //! This machine's name, for the default reasons of a stop ("an unnamed host" if it has none).
 std::string host_name();

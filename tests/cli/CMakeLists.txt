@@ -44,3 +44,15 @@ target_include_directories(cli_message_decode_test PRIVATE ${DUO_SOURCE_DIR}/tes
 # duo topic echo's printer (ros2 topic echo's YAML and CSV), without DDS.
 duo_add_test(NAME cli_message_print_test SOURCES test_message_print.cpp LIBS duo_message
              LABELS cli)
+
+# duo topic delay's stamp lookup and statistics, without DDS.
+duo_add_test(NAME cli_message_delay_test SOURCES test_message_delay.cpp LIBS duo_message
+             LABELS cli)
+
+# duo topic echo|delay against publishers of the test process (and a raw Fast DDS writer of
+# types that are not ours); every type of idl/ once.
+duo_add_test(NAME cli_topic_echo_test SOURCES test_duo_topic_echo.cpp
+             LIBS duo_message duo_msgs_typesupport duo_services duo_common duo_test_support
+             LABELS cli TIMEOUT 120)
+target_include_directories(cli_topic_echo_test PRIVATE ${DUO_SOURCE_DIR}/tests/services)
+add_dependencies(cli_topic_echo_test duo)
