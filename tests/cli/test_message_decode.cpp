@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <random>
 #include <vector>
 
 #include "duo/msgs/typesupport.hpp"
@@ -71,6 +72,18 @@ TYPED_TEST(DecodeEveryType, AFilledSampleDecodesUsingEveryByte) {
   for (std::size_t cut = 0; cut + 4 <= bytes.size(); cut += 1 + bytes.size() / 50) {
     const std::span<const std::uint8_t> shorter(bytes.data(), bytes.size() - 4 - cut);
     EXPECT_THROW(decode(schema, shorter), DecodeError) << schema.ros_name << " cut by " << cut;
+  }
+  // Nor do bytes changed at random make it read out of the sample: it decodes or is refused.
+  std::mt19937 rng(11);
+  for (int round = 0; round < 200; ++round) {
+    auto changed = bytes;
+    for (int k = 0; k < 3; ++k) {
+      changed[4 + rng() % (changed.size() - 4)] = static_cast<std::uint8_t>(rng());
+    }
+    try {
+      decode(schema, changed);
+    } catch (const DecodeError&) {
+    }
   }
 }
 
