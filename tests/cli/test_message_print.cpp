@@ -71,6 +71,7 @@ TEST(YamlString, IsPlainOnlyWhenItReadsBackAsTheSameString) {
   EXPECT_EQ(yaml_string("\x1b[1m"), "\"\\e[1m\"");
   EXPECT_EQ(yaml_string("\xff"), "\"\\xFF\"");
   EXPECT_EQ(yaml_string("two\nlines", 2), "'two\n\n  lines'");
+  EXPECT_EQ(yaml_string("two\n\nlines", 4), "'two\n\n\n    lines'");
 }
 
 TEST(PythonRepr, QuotesAsPythonDoes) {

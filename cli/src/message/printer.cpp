@@ -117,7 +117,8 @@ class Yaml {
     if (const auto* b = std::get_if<bool>(&v.data)) return *b ? "true" : "false";
     if (const auto* d = std::get_if<double>(&v.data)) return yaml_float(*d);
     if (const auto* s = std::get_if<std::string>(&v.data)) {
-      return yaml_string(truncated(*s, o_), indent);
+      // PyYAML indents a scalar's continuation lines one step past its key's column.
+      return yaml_string(truncated(*s, o_), indent + 2);
     }
     return python_str(v);
   }

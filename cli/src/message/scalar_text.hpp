@@ -15,7 +15,8 @@ std::string python_float(double x);
 std::string yaml_float(double x);
 //! A string as PyYAML writes it as a block value: plain when it reads back as the same string,
 //! else 'single quoted' ('' for empty, "true", "1.5", "a: b"), else "double quoted" with escapes
-//! (control characters). `indent` is the column a single-quoted line break continues at.
+//! (control characters). `indent` is the column a single-quoted line break continues at (the
+//! key's column + 2 for a mapping value, as PyYAML).
 std::string yaml_string(std::string_view s, int indent = 0);
 //! Python's repr(str), as in a printed list: 'text', or "it's" when it holds ' and no ".
 std::string python_repr(std::string_view s);
