@@ -35,10 +35,12 @@ using duo::services::QosProfile;
 using ::testing::HasSubstr;
 using namespace std::chrono_literals;
 
-duo::test::RunResult duo_cmd(int domain, std::vector<std::string> args) {
+//! `wait`: discovery's window [s]; a loaded machine may take more than 1 s to find a participant
+//! that is not ours (its announcements are Fast DDS's defaults).
+duo::test::RunResult duo_cmd(int domain, std::vector<std::string> args, const char* wait = "1") {
   std::vector<std::string> argv{duo::test::bin("duo")};
   argv.insert(argv.end(), args.begin(), args.end());
-  argv.insert(argv.end(), {"--wait", "1", "--domain", std::to_string(domain)});
+  argv.insert(argv.end(), {"--wait", wait, "--domain", std::to_string(domain)});
   return duo::test::run(argv, 60s);
 }
 
@@ -323,10 +325,10 @@ TEST(DuoTopicEchoRaw, ATypeNotOursPrintsItsNameAndSizePerSample) {
   for (char c : std::string("hello world")) hello.push_back(static_cast<std::uint8_t>(c));
   hello.push_back(0);
   ASSERT_TRUE(writer.write(hello));
-  const auto r = duo_cmd(domain.id(), {"topic", "echo", "/chatter", "--once"});
+  const auto r = duo_cmd(domain.id(), {"topic", "echo", "/chatter", "--once"}, "3");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out, "<std_msgs::msg::dds_::String_: not one of our types, 20 bytes>\n");
-  const auto field = duo_cmd(domain.id(), {"topic", "echo", "/chatter", "--field", "data"});
+  const auto field = duo_cmd(domain.id(), {"topic", "echo", "/chatter", "--field", "data"}, "3");
   EXPECT_EQ(field.exit_code, 2);
   EXPECT_EQ(field.err,
             "error: --field data: std_msgs::msg::dds_::String_ is not one of our types\n");
@@ -338,7 +340,8 @@ TEST(DuoTopicEchoRaw, ASampleThatDoesNotDecodeIsSaidAndEchoGoesOn) {
   ASSERT_TRUE(writer.write({0, 1, 0, 0, 1, 0, 0, 0}));  // cut inside stamp.nanosec
   auto good = wheel_torque();
   ASSERT_TRUE(writer.write(serialize(good)));
-  const auto r = duo_cmd(domain.id(), {"topic", "echo", "/echo_test/torque", "--once", "--csv"});
+  const auto r =
+      duo_cmd(domain.id(), {"topic", "echo", "/echo_test/torque", "--once", "--csv"}, "3");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out, "12,34,0.1,-2.0,7,11,0\n");
   EXPECT_THAT(r.err,
