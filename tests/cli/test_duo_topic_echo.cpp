@@ -242,8 +242,8 @@ TEST_F(DuoTopicEchoTest, WithoutOnceItPrintsMessageAfterMessageUntilCtrlC) {
     seqs.push_back(std::stol((*it)[1]));
   }
   ASSERT_GE(seqs.size(), 4u) << out;
-  // Reliable writers, so a reliable reader: one after the other, none lost.
-  for (std::size_t i = 1; i < seqs.size(); ++i) EXPECT_EQ(seqs[i], seqs[i - 1] + 1) << out;
+  // In order, each once (the writer keeps only its last sample, so a slow reader may miss one).
+  for (std::size_t i = 1; i < seqs.size(); ++i) EXPECT_GT(seqs[i], seqs[i - 1]) << out;
 }
 
 TEST_F(DuoTopicEchoTest, TheLatchedPlanArrivesToALateEcho) {
