@@ -143,8 +143,8 @@ std::string csv_message(const Value& message, const Schema& schema, const PrintO
   return result;
 }
 
-// message_to_csv's to_string: `f` is the field for the value of a field, nullptr for a list's
-// element (whose nested messages still know their schema from `element`).
+// message_to_csv's to_string of one element of `element` (the field, or the list it is in):
+// a nested message flattened, a string cut at the truncate length, else Python's str().
 std::string csv_element(const Value& v, const Field& element, const PrintOptions& o) {
   if (std::holds_alternative<Fields>(v.data)) return csv_message(v, *element.nested, o);
   if (const auto* s = std::get_if<std::string>(&v.data)) return truncated(*s, o);
