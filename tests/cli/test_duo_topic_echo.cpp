@@ -246,6 +246,30 @@ TEST_F(DuoTopicEchoTest, WithoutOnceItPrintsMessageAfterMessageUntilCtrlC) {
   for (std::size_t i = 1; i < seqs.size(); ++i) EXPECT_GT(seqs[i], seqs[i - 1]) << out;
 }
 
+TEST_F(DuoTopicEchoTest, AReliableAndABestEffortWriterAreBothHeardBestEffort) {
+  // seq 1 from a best-effort writer, 2 from a reliable one: a reliable reader would hear only 2.
+  auto best_effort =
+      node.create_publisher<duo_msgs::msg::WheelTorque>("mixed", QosProfile::sensor());
+  auto m = wheel_torque();
+  m.seq(2);
+  publish_every("mixed", m);
+  m.seq(1);
+  duo::test::Process echo({duo::test::bin("duo"), "topic", "echo", "/echo_test/mixed", "--field",
+                           "seq", "--wait", "1", "--domain", std::to_string(lease.id())});
+  ASSERT_TRUE(duo::test::wait_until(
+      [&] {
+        best_effort->publish(m);
+        const std::string out = echo.out();
+        return out.find("1\n---\n") != std::string::npos &&
+               out.find("2\n---\n") != std::string::npos;
+      },
+      30s, 50ms))
+      << echo.out() << echo.err();
+  echo.signal(SIGINT);
+  EXPECT_EQ(echo.wait(10s), 0);
+  EXPECT_THAT(echo.err(), HasSubstr("Some, but not all, publishers are offering reliable"));
+}
+
 TEST_F(DuoTopicEchoTest, TheLatchedPlanArrivesToALateEcho) {
   auto pub = node.create_publisher<duo_msgs::msg::DuoPlan>("/duo/plan", QosProfile::latched());
   duo_msgs::msg::DuoPlan plan;
