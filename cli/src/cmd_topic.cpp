@@ -67,14 +67,18 @@ Command add_topic_command(CLI::App& duo, const app::CommonOptions& common) {
         ->check(app::number_in(config::Rule::in(1, 1000000)));
     add_discovery_wait_option(*sub, rate->wait);
   }
+  const Command echo = add_topic_echo_command(*app, common);
+  const Command delay = add_topic_delay_command(*app, common);
   for (CLI::App* sub : {list, info}) {
     add_discovery_wait_option(*sub, args->wait);
   }
-  return {app, [args, hz_args, bw_args, list, info, hz, bw, &common]() -> int {
+  return {app, [args, hz_args, bw_args, list, info, hz, bw, echo, delay, &common]() -> int {
             if (list->parsed()) return list_topics(*args, common);
             if (info->parsed()) return topic_info(*args, common);
             if (hz->parsed()) return topic_rate(*hz_args, common);
             if (bw->parsed()) return topic_rate(*bw_args, common);
+            if (echo.app->parsed()) return echo.run();
+            if (delay.app->parsed()) return delay.run();
             return app::kExitBadInput;
           }};
 }

@@ -52,3 +52,25 @@ duo_add_test(NAME cli_status_board_test SOURCES test_status_board.cpp LIBS duo_s
 duo_add_test(NAME cli_status_test SOURCES test_duo_status.cpp LIBS duo_test_support LABELS cli
              TIMEOUT 240 SERIAL)
 add_dependencies(cli_status_test duo duo-sim duo-bridge duo-controller)
+
+# duo topic echo's decoder: every type of idl/ as Fast DDS serializes it (tests/services'
+# filler and the generated type support), and hostile samples.
+duo_add_test(NAME cli_message_decode_test SOURCES test_message_decode.cpp
+             LIBS duo_message duo_msgs_typesupport LABELS cli)
+target_include_directories(cli_message_decode_test PRIVATE ${DUO_SOURCE_DIR}/tests/services)
+
+# duo topic echo's printer (ros2 topic echo's YAML and CSV), without DDS.
+duo_add_test(NAME cli_message_print_test SOURCES test_message_print.cpp LIBS duo_message
+             LABELS cli)
+
+# duo topic delay's stamp lookup and statistics, without DDS.
+duo_add_test(NAME cli_message_delay_test SOURCES test_message_delay.cpp LIBS duo_message
+             LABELS cli)
+
+# duo topic echo|delay against publishers of the test process (and a raw Fast DDS writer of
+# types that are not ours); every type of idl/ once.
+duo_add_test(NAME cli_topic_echo_test SOURCES test_duo_topic_echo.cpp
+             LIBS duo_message duo_msgs_typesupport duo_services duo_common duo_test_support
+             LABELS cli TIMEOUT 120)
+target_include_directories(cli_topic_echo_test PRIVATE ${DUO_SOURCE_DIR}/tests/services)
+add_dependencies(cli_topic_echo_test duo)
