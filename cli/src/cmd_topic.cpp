@@ -68,15 +68,18 @@ Command add_topic_command(CLI::App& duo, const app::CommonOptions& common) {
     sub->add_option("--wait", rate->wait, "Seconds to listen for discovery")
         ->check(app::number_in(config::Rule::above_up_to(0, kMaxTimeout), "s"));
   }
+  auto pub_args = std::make_shared<TopicPubArgs>();
+  CLI::App* pub = add_topic_pub(*app, *pub_args);
   for (CLI::App* sub : {list, info}) {
     sub->add_option("--wait", args->wait, "Seconds to listen for discovery")
         ->check(app::number_in(config::Rule::above_up_to(0, kMaxTimeout), "s"));
   }
-  return {app, [args, hz_args, bw_args, list, info, hz, bw, &common]() -> int {
+  return {app, [args, hz_args, bw_args, pub_args, list, info, hz, bw, pub, &common]() -> int {
             if (list->parsed()) return list_topics(*args, common);
             if (info->parsed()) return topic_info(*args, common);
             if (hz->parsed()) return topic_rate(*hz_args, common);
             if (bw->parsed()) return topic_rate(*bw_args, common);
+            if (pub->parsed()) return topic_pub(*pub_args, common);
             return app::kExitBadInput;
           }};
 }

@@ -62,6 +62,23 @@ struct TopicRateArgs {
 };
 int topic_rate(const TopicRateArgs& args, const app::CommonOptions& common);
 
+//! `duo topic pub TOPIC TYPE [YAML]` (cmd_topic_pub.cpp): `times` messages (0: until SIGINT)
+//! at `rate` Hz; exit 2 on an unknown type or YAML the type refuses.
+struct TopicPubArgs {
+  std::string topic;
+  std::string type;
+  std::string yaml{"{}"};
+  double rate{1.0};
+  int times{0};
+  bool once{false};
+  std::string qos{"reliable"};
+  double wait{5.0};  // seconds to wait for a subscriber before a bounded run
+  bool list_types{false};
+};
+//! Adds `pub` and its options to `duo topic`, filling `args` (which must outlive the parse).
+CLI::App* add_topic_pub(CLI::App& topic, TopicPubArgs& args);
+int topic_pub(const TopicPubArgs& args, const app::CommonOptions& common);
+
 //! This machine's name, for the default reasons of a stop ("an unnamed host" if it has none).
 std::string host_name();
 

@@ -105,26 +105,41 @@ std::shared_ptr<ReaderEndpoint> Node::make_reader(const std::string& dds_topic,
   return std::make_shared<ReaderEndpoint>(core_, dds_topic, type, qos, std::move(handler));
 }
 
+std::shared_ptr<NodeCore> Node::raw_core() {
+  std::lock_guard lock(raw_mutex_);
+  if (!raw_core_) {
+    NodeOptions options = core_->options();
+    options.name += "_raw";
+    raw_core_ = std::make_shared<NodeCore>(options);
+  }
+  return raw_core_;
+}
+
 std::shared_ptr<RawSubscription> Node::create_raw_subscription(const std::string& topic,
                                                                const std::string& dds_type,
                                                                const QosProfile& qos,
                                                                RawSubscription::Callback callback) {
   const std::string ros = resolve(topic);
-  std::shared_ptr<NodeCore> core;
-  {
-    std::lock_guard lock(raw_mutex_);
-    if (!raw_core_) {
-      NodeOptions options = core_->options();
-      options.name += "_raw";
-      raw_core_ = std::make_shared<NodeCore>(options);
-    }
-    core = raw_core_;
-  }
   auto sub =
       std::shared_ptr<RawSubscription>(new RawSubscription(ros, dds_type, std::move(callback)));
-  sub->attach(std::make_shared<ReaderEndpoint>(core, topic_to_dds(ros), raw_type_support(dds_type),
-                                               qos, sub->sample_handler()));
+  sub->attach(std::make_shared<ReaderEndpoint>(
+      raw_core(), topic_to_dds(ros), raw_type_support(dds_type), qos, sub->sample_handler()));
   return sub;
+}
+
+std::shared_ptr<RawPublisher> Node::create_raw_publisher(const std::string& topic,
+                                                         const std::string& dds_type,
+                                                         const QosProfile& qos) {
+  const std::string ros = resolve(topic);
+  return std::shared_ptr<RawPublisher>(
+      new RawPublisher(ros, dds_type,
+                       std::make_shared<WriterEndpoint>(raw_core(), topic_to_dds(ros),
+                                                        raw_type_support(dds_type), qos)));
+}
+
+bool RawPublisher::write(std::span<const std::uint8_t> cdr) {
+  const RawSample sample{std::vector<std::uint8_t>(cdr.begin(), cdr.end())};
+  return endpoint_->write(&sample);
 }
 
 const char* to_string(CallError e) {

@@ -34,3 +34,11 @@ add_dependencies(cli_topic_rate_test duo)
 
 # The message table of duo topic echo|pub (cli/src/message/), without DDS.
 duo_add_test(NAME cli_message_test SOURCES test_message_schema.cpp LIBS duo_message LABELS cli)
+
+# duo topic pub's encoder: byte for byte what Fast DDS's generated type support writes.
+duo_add_test(NAME cli_message_encode_test SOURCES test_message_encode.cpp
+             LIBS duo_message tetherduo::msgs_typesupport LABELS cli)
+target_include_directories(cli_message_encode_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../services)
+
+# duo topic pub's YAML (cli/src/message/yaml_reader.*): what it takes and the one line it refuses.
+duo_add_test(NAME cli_message_yaml_test SOURCES test_message_yaml.cpp LIBS duo_message LABELS cli)

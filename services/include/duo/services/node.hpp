@@ -10,6 +10,7 @@
 #include "duo/services/graph.hpp"
 #include "duo/services/publisher.hpp"
 #include "duo/services/qos.hpp"
+#include "duo/services/raw_publisher.hpp"
 #include "duo/services/raw_subscription.hpp"
 #include "duo/services/service.hpp"
 #include "duo/services/subscription.hpp"
@@ -72,6 +73,12 @@ class Node {
                                                            const std::string& dds_type,
                                                            const QosProfile& qos,
                                                            RawSubscription::Callback callback);
+  //! A raw publisher (raw_publisher.hpp) on `topic` of type `dds_type` (a DDS type name), on
+  //! the same second participant as the raw readers. Throws std::runtime_error when DDS refuses
+  //! the writer.
+  std::shared_ptr<RawPublisher> create_raw_publisher(const std::string& topic,
+                                                     const std::string& dds_type,
+                                                     const QosProfile& qos);
 
   template <typename Req, typename Rep>
   std::shared_ptr<ServiceServer<Req, Rep>> create_service(
@@ -107,6 +114,9 @@ class Node {
   std::shared_ptr<ReaderEndpoint> make_reader(const std::string& dds_topic,
                                               const TypeSupportHandle& type, const QosProfile& qos,
                                               ReaderEndpoint::SampleHandler handler);
+
+  //! The raw endpoints' participant, made on first use.
+  std::shared_ptr<NodeCore> raw_core();
 
   std::shared_ptr<NodeCore> core_;
   std::mutex raw_mutex_;
