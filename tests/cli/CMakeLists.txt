@@ -42,3 +42,11 @@ target_include_directories(cli_message_encode_test PRIVATE ${CMAKE_CURRENT_SOURC
 
 # duo topic pub's YAML (cli/src/message/yaml_reader.*): what it takes and the one line it refuses.
 duo_add_test(NAME cli_message_yaml_test SOURCES test_message_yaml.cpp LIBS duo_message LABELS cli)
+
+# duo topic pub against typed readers of the test process and a duo-bridge on an emulated bus.
+if(TARGET duo-bridge)
+  duo_add_test(NAME cli_topic_pub_test SOURCES test_duo_topic_pub.cpp
+               LIBS duo_dynamixel_emulation duo_hardware_bridge duo_services duo_test_support
+               LABELS cli TIMEOUT 180)
+  add_dependencies(cli_topic_pub_test duo duo-bridge)
+endif()

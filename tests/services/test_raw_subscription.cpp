@@ -106,4 +106,26 @@ TEST(RawSubscription, ALargeSampleArrivesWhole) {
   EXPECT_EQ(got.bytes[0], expected);
 }
 
+TEST(RawPublisher, ItsBytesReachATypedReaderBesideATypedWriterOfTheType) {
+  duo::test::DomainLease domain;
+  Node writer_node("raw_test_writer", "/", domain.id());
+  Node reader_node("raw_test_reader", "/", domain.id());
+  // The writing node also has a typed writer of the same type: both must work.
+  auto typed_pub = writer_node.create_publisher<duo_msgs::msg::WheelTorque>(
+      "/raw_test/typed", QosProfile::reliable(10));
+  auto raw = writer_node.create_raw_publisher(
+      "/raw_test/torque", "duo_msgs::msg::dds_::WheelTorque_", QosProfile::reliable(10));
+  EXPECT_EQ(raw->topic(), "/raw_test/torque");
+  auto sub = reader_node.create_subscription<duo_msgs::msg::WheelTorque>("/raw_test/torque",
+                                                                         QosProfile::reliable(10));
+  ASSERT_TRUE(raw->wait_for_subscribers(1, 10s));
+  duo_msgs::msg::WheelTorque torque;
+  torque.left(0.5);
+  torque.seq(12);
+  ASSERT_TRUE(raw->write(serialized(torque)));
+  ASSERT_TRUE(duo::test::wait_until([&] { return sub->received() == 1; }, 10s));
+  EXPECT_EQ(*sub->latest(), torque);
+  EXPECT_TRUE(raw->wait_for_acknowledgments(5s));
+}
+
 }  // namespace
