@@ -137,6 +137,16 @@ TYPED_TEST(EncodeEveryType, AFilledMessageReEncodesToFastDdsBytes) {
   EXPECT_EQ(encode(schema, value), expected);
 }
 
+TEST(Encode, TheTailIsNotPaddedToFourAsFastDds29WritesIt) {
+  // Stop: Time (8 bytes), who (4 + 1: the NUL), why (3 bytes of padding, 4 + 1), engage (1),
+  // robot (2 of padding, 4 + 1): a 29-byte body, and the payload's length says 4 + 29.
+  const Bytes expected = fast_dds(duo_msgs::msg::Stop{});
+  EXPECT_EQ(expected.size(), 33u);
+  EXPECT_EQ(
+      encode(schema_of<duo_msgs::msg::Stop>(), default_value(schema_of<duo_msgs::msg::Stop>())),
+      expected);
+}
+
 Bytes from_yaml(const char* type, const char* yaml) {
   const Schema* s = find_message_type(type);
   EXPECT_NE(s, nullptr) << type;

@@ -6,8 +6,9 @@
 // (CDR_LE, no options), then the body: each primitive aligned to its size (at most 8) from the
 // body's start; bool, byte, char, int8 and uint8 one byte; a string its uint32 length counting
 // the NUL, its bytes and the NUL; a sequence its uint32 count, then its elements; an array its
-// elements only; a nested message inline. Nothing pads the end (Fast DDS 2.9's payload length
-// is where the last field ends).
+// elements only; a nested message inline. Nothing pads the end: Fast DDS 2.9's serialize ends
+// the payload where the last field ends (the RTPS layer then pads what goes on the wire to a
+// multiple of 4 with zeros, this payload as a typed writer's, so readers see up to 3 more).
 
 #include <cstdint>
 #include <stdexcept>
