@@ -69,18 +69,23 @@ Command add_topic_command(CLI::App& duo, const app::CommonOptions& common) {
   }
   const Command echo = add_topic_echo_command(*app, common);
   const Command delay = add_topic_delay_command(*app, common);
+  auto pub_args = std::make_shared<TopicPubArgs>();
+  CLI::App* pub = add_topic_pub(*app, *pub_args);
   for (CLI::App* sub : {list, info}) {
     add_discovery_wait_option(*sub, args->wait);
   }
-  return {app, [args, hz_args, bw_args, list, info, hz, bw, echo, delay, &common]() -> int {
-            if (list->parsed()) return list_topics(*args, common);
-            if (info->parsed()) return topic_info(*args, common);
-            if (hz->parsed()) return topic_rate(*hz_args, common);
-            if (bw->parsed()) return topic_rate(*bw_args, common);
-            if (echo.app->parsed()) return echo.run();
-            if (delay.app->parsed()) return delay.run();
-            return app::kExitBadInput;
-          }};
+  return {
+      app,
+      [args, hz_args, bw_args, pub_args, list, info, hz, bw, echo, delay, pub, &common]() -> int {
+        if (list->parsed()) return list_topics(*args, common);
+        if (info->parsed()) return topic_info(*args, common);
+        if (hz->parsed()) return topic_rate(*hz_args, common);
+        if (bw->parsed()) return topic_rate(*bw_args, common);
+        if (echo.app->parsed()) return echo.run();
+        if (delay.app->parsed()) return delay.run();
+        if (pub->parsed()) return topic_pub(*pub_args, common);
+        return app::kExitBadInput;
+      }};
 }
 
 }  // namespace duo::cli

@@ -74,3 +74,19 @@ duo_add_test(NAME cli_topic_echo_test SOURCES test_duo_topic_echo.cpp
              LABELS cli TIMEOUT 120)
 target_include_directories(cli_topic_echo_test PRIVATE ${DUO_SOURCE_DIR}/tests/services)
 add_dependencies(cli_topic_echo_test duo)
+
+# duo topic pub's encoder: byte for byte what Fast DDS's generated type support writes.
+duo_add_test(NAME cli_message_encode_test SOURCES test_message_encode.cpp
+             LIBS duo_message tetherduo::msgs_typesupport LABELS cli)
+target_include_directories(cli_message_encode_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../services)
+
+# duo topic pub's YAML (cli/src/message/yaml_reader.*): what it takes and the one line it refuses.
+duo_add_test(NAME cli_message_yaml_test SOURCES test_message_yaml.cpp LIBS duo_message LABELS cli)
+
+# duo topic pub against typed readers of the test process and a duo-bridge on an emulated bus.
+if(TARGET duo-bridge)
+  duo_add_test(NAME cli_topic_pub_test SOURCES test_duo_topic_pub.cpp
+               LIBS duo_dynamixel_emulation duo_hardware_bridge duo_services duo_test_support
+               LABELS cli TIMEOUT 180)
+  add_dependencies(cli_topic_pub_test duo duo-bridge)
+endif()
