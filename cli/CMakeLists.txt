@@ -15,11 +15,13 @@ add_library(duo_graph_view STATIC ${duo_graph_view_sources})
 target_include_directories(duo_graph_view PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(duo_graph_view PUBLIC duo_services duo_common)
 
-# Messages of any of our types by its discovered name (cli/src/message/: the schema table from
+# Messages of any of our types by its discovered name (cli/message/: the schema table from
 # the ROS 2 definitions of idl/, values, CDR and YAML), DDS-free: `duo topic echo` and `pub`.
-file(GLOB duo_message_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/message/*.cpp)
+# A folder of its own, outside src/ (whose headers include the middleware), so that the check
+# of its include folder sees only its own headers.
+file(GLOB duo_message_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/message/src/*.cpp)
 add_library(duo_message STATIC ${duo_message_sources})
-target_include_directories(duo_message PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_include_directories(duo_message PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/message/include)
 target_link_libraries(duo_message PUBLIC duo_mission duo_common)
 duo_dds_free(duo_message)
 

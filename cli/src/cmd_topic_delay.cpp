@@ -9,9 +9,9 @@
 #include <mutex>
 
 #include "command.hpp"
+#include "duo/message/cdr_reader.hpp"
+#include "duo/message/delay.hpp"
 #include "duo/services/node.hpp"
-#include "message/cdr_reader.hpp"
-#include "message/delay.hpp"
 
 namespace duo::cli {
 namespace {
@@ -99,8 +99,7 @@ Command add_topic_delay_command(CLI::App& topic, const app::CommonOptions& commo
       ->check(app::number_in(config::Rule::in(1, 1000000)));
   app->add_option("--count", args->count, "Print this many reports, then exit 0")
       ->check(app::number_in(config::Rule::in(1, 1000000)));
-  app->add_option("--wait", args->wait, "Seconds to listen for discovery")
-      ->check(app::number_in(config::Rule::above_up_to(0, kMaxTimeout), "s"));
+  add_discovery_wait_option(*app, args->wait);
   return {app, [args, &common] { return delay(*args, common); }};
 }
 

@@ -12,9 +12,9 @@
 
 #include "command.hpp"
 #include "duo/common/input.hpp"
+#include "duo/message/cdr_reader.hpp"
+#include "duo/message/printer.hpp"
 #include "duo/services/node.hpp"
-#include "message/cdr_reader.hpp"
-#include "message/printer.hpp"
 
 namespace duo::cli {
 namespace {
@@ -159,8 +159,7 @@ Command add_topic_echo_command(CLI::App& topic, const app::CommonOptions& common
   app->add_option("-l,--truncate-length", args->truncate_length,
                   "Cut strings and lists after this many characters or elements (default 128)")
       ->check(app::number_in(config::Rule::in(0, 1000000000)));
-  app->add_option("--wait", args->wait, "Seconds to listen for discovery")
-      ->check(app::number_in(config::Rule::above_up_to(0, kMaxTimeout), "s"));
+  add_discovery_wait_option(*app, args->wait);
   return {app, [args, app, &common] { return echo(*args, *app, common); }};
 }
 

@@ -8,10 +8,10 @@
 #include <string>
 
 #include "command.hpp"
+#include "duo/message/cdr_writer.hpp"
+#include "duo/message/yaml_reader.hpp"
 #include "duo/services/node.hpp"
 #include "duo/services/time.hpp"
-#include "message/cdr_writer.hpp"
-#include "message/yaml_reader.hpp"
 
 namespace duo::cli {
 namespace {

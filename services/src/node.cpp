@@ -110,7 +110,7 @@ std::shared_ptr<NodeCore> Node::raw_core() {
   if (!raw_core_) {
     NodeOptions options = core_->options();
     options.name += "_raw";
-    raw_core_ = std::make_shared<NodeCore>(options);
+    raw_core_ = std::make_shared<NodeCore>(options, /*raw_types=*/true);
   }
   return raw_core_;
 }

@@ -32,7 +32,7 @@ duo_add_test(NAME cli_topic_rate_test SOURCES test_duo_topic_rate.cpp
              LIBS duo_services duo_test_support LABELS cli TIMEOUT 120)
 add_dependencies(cli_topic_rate_test duo)
 
-# The message table of duo topic echo|pub (cli/src/message/), without DDS.
+# The message table of duo topic echo|pub (cli/message/), without DDS.
 duo_add_test(NAME cli_message_test SOURCES test_message_schema.cpp LIBS duo_message LABELS cli)
 
 # duo node list|info against the whole simulated duo (every program its own process).
@@ -80,7 +80,7 @@ duo_add_test(NAME cli_message_encode_test SOURCES test_message_encode.cpp
              LIBS duo_message tetherduo::msgs_typesupport LABELS cli)
 target_include_directories(cli_message_encode_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../services)
 
-# duo topic pub's YAML (cli/src/message/yaml_reader.*): what it takes and the one line it refuses.
+# duo topic pub's YAML (cli/message/yaml_reader.*): what it takes and the one line it refuses.
 duo_add_test(NAME cli_message_yaml_test SOURCES test_message_yaml.cpp LIBS duo_message LABELS cli)
 
 # duo topic pub against typed readers of the test process and a duo-bridge on an emulated bus.

@@ -18,14 +18,14 @@
 #include <thread>
 
 #include "duo/common/rate_loop.hpp"
+#include "duo/message/cdr_reader.hpp"
+#include "duo/message/printer.hpp"
 #include "duo/msgs/typesupport.hpp"
 #include "duo/services/node.hpp"
 #include "duo/services/time.hpp"
 #include "duo/test/domain.hpp"
 #include "duo/test/process.hpp"
 #include "duo/test/wait.hpp"
-#include "message/cdr_reader.hpp"
-#include "message/printer.hpp"
 #include "message_fill.hpp"
 
 namespace {

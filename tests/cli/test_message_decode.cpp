@@ -1,4 +1,4 @@
-// duo topic echo's decoder (cli/src/message/cdr_reader.*): every type of idl/, serialized by its
+// duo topic echo's decoder (cli/message/cdr_reader.*): every type of idl/, serialized by its
 // generated Fast DDS type support, decodes under its discovered name with every byte used; and
 // samples that lie (cut short, counts past their end, strings without their NUL, other
 // encapsulations) are refused with the field they broke at, never read past their end.
@@ -10,8 +10,8 @@
 #include <random>
 #include <vector>
 
+#include "duo/message/cdr_reader.hpp"
 #include "duo/msgs/typesupport.hpp"
-#include "message/cdr_reader.hpp"
 #include "message_fill.hpp"
 
 namespace duo::message {

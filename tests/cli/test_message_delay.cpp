@@ -1,8 +1,8 @@
-// duo topic delay's DDS-free half (cli/src/message/delay.*): where each type keeps its stamp,
+// duo topic delay's DDS-free half (cli/message/delay.*): where each type keeps its stamp,
 // ros2 topic delay's window over synthetic ages, and its line.
 #include <gtest/gtest.h>
 
-#include "message/delay.hpp"
+#include "duo/message/delay.hpp"
 
 namespace duo::message {
 namespace {

@@ -1,4 +1,4 @@
-// duo topic pub's encoder (cli/src/message/cdr_writer.*) writes exactly the bytes Fast DDS's own
+// duo topic pub's encoder (cli/message/cdr_writer.*) writes exactly the bytes Fast DDS's own
 // generated type support writes, for every type of idl/: at its defaults, filled with the test
 // filler (read back through a small decoder of this test), and from hand-written YAML.
 #include <fastdds/rtps/common/SerializedPayload.h>
@@ -7,10 +7,10 @@
 #include <bit>
 #include <cstring>
 
+#include "duo/message/cdr_writer.hpp"
+#include "duo/message/yaml_reader.hpp"
 #include "duo/msgs/all.hpp"
 #include "duo/msgs/typesupport.hpp"
-#include "message/cdr_writer.hpp"
-#include "message/yaml_reader.hpp"
 #include "message_fill.hpp"
 
 namespace duo::message {

@@ -1,4 +1,4 @@
-// duo topic echo's printer (cli/src/message/printer.*, scalar_text.*): what ros2 topic echo
+// duo topic echo's printer (cli/message/printer.*, scalar_text.*): what ros2 topic echo
 // (Humble: rosidl_runtime_py's message_to_yaml / message_to_csv, PyYAML, Python's float repr)
 // prints, on values built by hand.
 #include <gmock/gmock.h>
@@ -7,8 +7,8 @@
 #include <cmath>
 #include <limits>
 
-#include "message/printer.hpp"
-#include "message/scalar_text.hpp"
+#include "duo/message/printer.hpp"
+#include "duo/message/scalar_text.hpp"
 
 namespace duo::message {
 namespace {

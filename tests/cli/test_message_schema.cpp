@@ -1,9 +1,9 @@
-// The message table of `duo topic echo|pub` (cli/src/message/schema.hpp, value.hpp): every type
+// The message table of `duo topic echo|pub` (cli/message/schema.hpp, value.hpp): every type
 // of idl/ is known by both its names, with each field's element and shape as the IDL declares it.
 #include <gtest/gtest.h>
 
-#include "message/schema.hpp"
-#include "message/value.hpp"
+#include "duo/message/schema.hpp"
+#include "duo/message/value.hpp"
 
 namespace duo::message {
 namespace {

@@ -1,11 +1,11 @@
-// duo topic pub's YAML (cli/src/message/yaml_reader.*): fields given and defaults elsewhere, as
+// duo topic pub's YAML (cli/message/yaml_reader.*): fields given and defaults elsewhere, as
 // ros2 topic pub; `now`, `auto` and `seq` vary per message; and each wrong input is refused with
 // one line naming the path and what was expected.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "message/yaml_reader.hpp"
+#include "duo/message/yaml_reader.hpp"
 
 namespace duo::message {
 namespace {

@@ -8,6 +8,7 @@
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <sstream>
 #include <stdexcept>
+#include <typeinfo>
 
 #include "convert.hpp"
 #include "dds_profile.hpp"
@@ -42,7 +43,8 @@ bool has_key(const std::vector<rtps::octet>& user_data, const std::string& key) 
 }
 }  // namespace
 
-NodeCore::NodeCore(const NodeOptions& options) : options_(options), log_(log::get("dds")) {
+NodeCore::NodeCore(const NodeOptions& options, bool raw_types)
+    : options_(options), log_(log::get("dds")) {
   auto* factory = dds::DomainParticipantFactory::get_instance();
   // Start from the default profile so the process's XML (--dds-profile, DUO_DDS_PROFILE, the
   // machine's: deploy/dds/) can set transports and discovery servers.
@@ -84,12 +86,13 @@ NodeCore::NodeCore(const NodeOptions& options) : options_(options), log_(log::ge
     throw std::runtime_error("could not create the DDS publisher/subscriber of " +
                              fully_qualified_name());
   }
-  ros_info_ =
-      std::make_unique<RosDiscoveryInfo>(participant_, publisher_, subscriber_, *log_,
-                                         [this](const ros_discovery::ParticipantEntities& info) {
-                                           std::lock_guard lock(graph_mutex_);
-                                           ros_graph_.update(info);
-                                         });
+  ros_info_ = std::make_unique<RosDiscoveryInfo>(
+      participant_, publisher_, subscriber_, *log_,
+      raw_types ? RosDiscoveryInfo::Registration::kRaw : RosDiscoveryInfo::Registration::kTyped,
+      [this](const ros_discovery::ParticipantEntities& info) {
+        std::lock_guard lock(graph_mutex_);
+        ros_graph_.update(info);
+      });
   {
     std::lock_guard lock(local_mutex_);
     publish_entities();
@@ -115,9 +118,16 @@ dds::Topic* NodeCore::acquire_topic(const std::string& name, dds::TypeSupport ty
   auto& entry = topics_[name];
   if (entry.topic == nullptr) {
     const std::string type_name = type.get_type_name();
-    if (participant_->find_type(type_name).empty() &&
-        type.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
-      throw std::runtime_error("could not register DDS type " + type_name);
+    const dds::TypeSupport registered = participant_->find_type(type_name);
+    if (registered.empty()) {
+      if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
+        throw std::runtime_error("could not register DDS type " + type_name);
+      }
+    } else if (typeid(*registered.get()) != typeid(*type.get())) {
+      // One name, two type supports (raw and typed): the endpoint would be handed the other's
+      // samples. The raw endpoints have a participant of their own so that this cannot happen.
+      throw std::runtime_error("DDS type " + type_name +
+                               " is registered on this participant with another type support");
     }
     entry.topic = participant_->create_topic(name, type_name, dds::TOPIC_QOS_DEFAULT);
     if (entry.topic == nullptr) {

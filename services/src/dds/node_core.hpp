@@ -24,7 +24,9 @@ namespace duo::services {
 
 class NodeCore : public eprosima::fastdds::dds::DomainParticipantListener {
  public:
-  explicit NodeCore(const NodeOptions& options);
+  //! `raw_types`: a participant of raw endpoints (Node::raw_core), which registers every type,
+  //! ros_discovery_info's too, with the raw type support.
+  explicit NodeCore(const NodeOptions& options, bool raw_types = false);
   ~NodeCore() override;
 
   eprosima::fastdds::dds::DomainParticipant* participant() const { return participant_; }

@@ -7,7 +7,10 @@
 #include <stdexcept>
 
 #include "convert.hpp"
+#include "duo/services/raw_subscription.hpp"
+#include "raw_type_support.hpp"
 #include "rmw_dds_common/msg/ParticipantEntitiesInfoPubSubTypes.h"
+#include "type_support_impl.hpp"
 
 namespace duo::services {
 
@@ -61,14 +64,18 @@ ros_discovery::ParticipantEntities from_msg(const msg::ParticipantEntitiesInfo& 
 }  // namespace
 
 RosDiscoveryInfo::RosDiscoveryInfo(dds::DomainParticipant* participant, dds::Publisher* publisher,
-                                   dds::Subscriber* subscriber, spdlog::logger& log, OnInfo on_info)
+                                   dds::Subscriber* subscriber, spdlog::logger& log,
+                                   Registration registration, OnInfo on_info)
     : participant_(participant),
       publisher_(publisher),
       subscriber_(subscriber),
       log_(log),
       on_info_(std::move(on_info)),
+      registration_(registration),
       own_(ros_discovery::gid_of(to_guid(participant->guid()))) {
-  dds::TypeSupport type(new msg::ParticipantEntitiesInfoPubSubType());
+  dds::TypeSupport type = registration == Registration::kRaw
+                              ? raw_type_support(ros_discovery::kType).impl().type
+                              : dds::TypeSupport(new msg::ParticipantEntitiesInfoPubSubType());
   if (participant_->find_type(ros_discovery::kType).empty() &&
       type.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
     throw std::runtime_error(std::string("could not register DDS type ") + ros_discovery::kType);
@@ -111,14 +118,42 @@ RosDiscoveryInfo::~RosDiscoveryInfo() {
 
 void RosDiscoveryInfo::publish(const ros_discovery::ParticipantEntities& info) {
   msg::ParticipantEntitiesInfo m = to_msg(info);
-  if (!writer_->write(&m)) log_.warn("write on {} failed", ros_discovery::kTopic);
+  bool written = false;
+  if (registration_ == Registration::kRaw) {
+    msg::ParticipantEntitiesInfoPubSubType type;
+    eprosima::fastrtps::rtps::SerializedPayload_t payload(type.getSerializedSizeProvider(&m)());
+    RawSample raw;
+    if (type.serialize(&m, &payload)) {
+      raw.bytes.assign(payload.data, payload.data + payload.length);
+      written = writer_->write(&raw);
+    }
+  } else {
+    written = writer_->write(&m);
+  }
+  if (!written) log_.warn("write on {} failed", ros_discovery::kTopic);
 }
 
 void RosDiscoveryInfo::on_data_available(dds::DataReader* reader) {
   msg::ParticipantEntitiesInfo m;
+  RawSample raw;
   dds::SampleInfo info;
-  while (reader->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
+  msg::ParticipantEntitiesInfoPubSubType type;
+  const bool is_raw = registration_ == Registration::kRaw;
+  while (reader->take_next_sample(is_raw ? static_cast<void*>(&raw) : &m, &info) ==
+         ReturnCode_t::RETCODE_OK) {
     if (!info.valid_data) continue;
+    if (is_raw) {
+      eprosima::fastrtps::rtps::SerializedPayload_t payload(
+          static_cast<std::uint32_t>(raw.bytes.size()));
+      std::copy(raw.bytes.begin(), raw.bytes.end(), payload.data);
+      payload.length = static_cast<std::uint32_t>(raw.bytes.size());
+      m = msg::ParticipantEntitiesInfo();
+      if (!type.deserialize(&payload, &m)) {
+        log_.warn("a {} sample that does not decode, {} bytes: left out", ros_discovery::kTopic,
+                  raw.bytes.size());
+        continue;
+      }
+    }
     // Our own participant's messages say what we know already (rmw's listener skips them too).
     if (m.gid().data() == own_) continue;
     on_info_(from_msg(m));

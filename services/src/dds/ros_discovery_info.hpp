@@ -22,11 +22,17 @@ class RosDiscoveryInfo : public eprosima::fastdds::dds::DataReaderListener {
   //! Called on a DDS thread with each message another participant published.
   using OnInfo = std::function<void(const ros_discovery::ParticipantEntities&)>;
 
+  //! How the message is registered on the participant: `kTyped` with its generated type
+  //! support; `kRaw` with the raw one (raw_type_support.hpp), serialized here, on a participant
+  //! of raw endpoints, where the typed one would be handed the raw readers' buffers of
+  //! ros_discovery_info (`duo topic echo ros_discovery_info`).
+  enum class Registration { kTyped, kRaw };
+
   //! Throws std::runtime_error when DDS refuses the topic, the writer or the reader.
   RosDiscoveryInfo(eprosima::fastdds::dds::DomainParticipant* participant,
                    eprosima::fastdds::dds::Publisher* publisher,
                    eprosima::fastdds::dds::Subscriber* subscriber, spdlog::logger& log,
-                   OnInfo on_info);
+                   Registration registration, OnInfo on_info);
   //! Deletes the writer, the reader and the topic (before their participant goes).
   ~RosDiscoveryInfo() override;
   RosDiscoveryInfo(const RosDiscoveryInfo&) = delete;
@@ -42,6 +48,7 @@ class RosDiscoveryInfo : public eprosima::fastdds::dds::DataReaderListener {
   eprosima::fastdds::dds::Subscriber* subscriber_;
   spdlog::logger& log_;
   OnInfo on_info_;
+  Registration registration_;
   ros_discovery::Gid own_{};
   eprosima::fastdds::dds::Topic* topic_{nullptr};
   eprosima::fastdds::dds::DataWriter* writer_{nullptr};

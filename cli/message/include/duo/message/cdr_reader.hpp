@@ -10,8 +10,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "message/schema.hpp"
-#include "message/value.hpp"
+#include "duo/message/schema.hpp"
+#include "duo/message/value.hpp"
 
 namespace duo::message {
 

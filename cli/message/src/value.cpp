@@ -1,4 +1,4 @@
-#include "message/value.hpp"
+#include "duo/message/value.hpp"
 
 namespace duo::message {
 

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "message/schema.hpp"
-#include "message/value.hpp"
+#include "duo/message/schema.hpp"
+#include "duo/message/value.hpp"
 
 namespace duo::message {
 

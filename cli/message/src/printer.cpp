@@ -1,8 +1,8 @@
-#include "message/printer.hpp"
+#include "duo/message/printer.hpp"
 
 #include <fmt/format.h>
 
-#include "message/scalar_text.hpp"
+#include "duo/message/scalar_text.hpp"
 
 namespace duo::message {
 namespace {

@@ -14,8 +14,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include "message/schema.hpp"
-#include "message/value.hpp"
+#include "duo/message/schema.hpp"
+#include "duo/message/value.hpp"
 
 namespace duo::message {
 

@@ -1,4 +1,4 @@
-#include "message/delay.hpp"
+#include "duo/message/delay.hpp"
 
 #include <fmt/format.h>
 

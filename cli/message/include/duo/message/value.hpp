@@ -8,7 +8,7 @@
 #include <variant>
 #include <vector>
 
-#include "message/schema.hpp"
+#include "duo/message/schema.hpp"
 
 namespace duo::message {
 

@@ -1,4 +1,4 @@
-#include "message/yaml_reader.hpp"
+#include "duo/message/yaml_reader.hpp"
 
 #include <yaml-cpp/yaml.h>
 

@@ -1,4 +1,4 @@
-#include "message/scalar_text.hpp"
+#include "duo/message/scalar_text.hpp"
 
 #include <fmt/format.h>
 

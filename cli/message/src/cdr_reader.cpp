@@ -1,4 +1,4 @@
-#include "message/cdr_reader.hpp"
+#include "duo/message/cdr_reader.hpp"
 
 #include <fmt/format.h>
 
@@ -81,14 +81,15 @@ class Reader {
   Value elements(const Field& f, std::size_t count) {
     List list;
     list.reserve(count);
-    std::string& name = path_.back();
-    const std::size_t base = name.size();
+    // By index, not by reference: a nested element pushes onto path_, which may reallocate.
+    const std::size_t at = path_.size() - 1;
+    const std::size_t base = path_[at].size();
     for (std::size_t i = 0; i < count; ++i) {
-      name.resize(base);
-      name += fmt::format("[{}]", i);
+      path_[at].resize(base);
+      path_[at] += fmt::format("[{}]", i);
       list.push_back(element(f));
     }
-    name.resize(base);
+    path_[at].resize(base);
     return {std::move(list)};
   }
 

@@ -1,4 +1,4 @@
-#include "message/cdr_writer.hpp"
+#include "duo/message/cdr_writer.hpp"
 
 #include <bit>
 #include <cstring>

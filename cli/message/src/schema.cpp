@@ -1,4 +1,4 @@
-#include "message/schema.hpp"
+#include "duo/message/schema.hpp"
 
 #include <map>
 #include <memory>

@@ -10,8 +10,8 @@
 #include <variant>
 #include <vector>
 
-#include "message/schema.hpp"
-#include "message/value.hpp"
+#include "duo/message/schema.hpp"
+#include "duo/message/value.hpp"
 
 namespace duo::message {
 
