@@ -131,4 +131,30 @@ TEST_F(Ros2InteropTest, CyclonePoseTopicIsListedWithItsRos2Type) {
   EXPECT_THAT(list.out, HasSubstr("/cyclone/pose [geometry_msgs/msg/PoseStamped]\n"));
 }
 
+// A topic another DDS implementation publishes with ROS 2's names decodes by its type name, as
+// ros2 topic echo prints it.
+TEST_F(Ros2InteropTest, DuoTopicEchoPrintsTheCyclonePoseAsRos2Would) {
+  SKIP_WITHOUT_CYCLONE();
+  auto pose = cyclone("pose");
+  const auto echo = duo_cmd({"topic", "echo", "/cyclone/pose", "--once"});
+  ASSERT_EQ(echo.exit_code, 0) << echo.err;
+  EXPECT_EQ(echo.out,
+            "header:\n"
+            "  stamp:\n"
+            "    sec: 12\n"
+            "    nanosec: 34\n"
+            "  frame_id: cyclone\n"
+            "pose:\n"
+            "  position:\n"
+            "    x: 1.0\n"
+            "    y: 2.0\n"
+            "    z: 3.0\n"
+            "  orientation:\n"
+            "    x: 0.0\n"
+            "    y: 0.0\n"
+            "    z: 0.0\n"
+            "    w: 1.0\n"
+            "---\n");
+}
+
 }  // namespace
