@@ -116,16 +116,7 @@ class Listener {
     }
     std::vector<duo::mission::ClockReading> readings;
     for (auto& [agent, estimate] : asked_) {
-      const services::ClockEstimate e = estimate.get();
-      duo::mission::ClockReading r;
-      r.agent = agent;
-      if (e.ok()) {
-        r.offset = std::chrono::duration<double>(e.offset).count();
-        r.round_trip = std::chrono::duration<double>(e.round_trip).count();
-      } else {
-        r.error = e.error;
-      }
-      readings.push_back(std::move(r));
+      readings.push_back(mission::clock_reading_of(agent, estimate.get()));
     }
     asked_.clear();
     std::lock_guard lock(mutex_);

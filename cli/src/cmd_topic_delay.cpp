@@ -63,29 +63,15 @@ int delay(const DelayArgs& args, const app::CommonOptions& common) {
         }
       });
 
-  using Clock = std::chrono::steady_clock;
-  app::install_signal_handlers();
-  int reports = 0;
   std::uint64_t reported = 0;
-  auto next = Clock::now() + std::chrono::seconds(1);
-  while (!app::wait_for_shutdown(
-      std::chrono::duration_cast<std::chrono::milliseconds>(next - Clock::now()))) {
-    next += std::chrono::seconds(1);
-    std::string out;
-    {
-      std::lock_guard lock(mutex);
-      const auto stats = window.stats();
-      if (!stats) continue;  // as ros2: nothing before the first age
-      if (window.counted() == reported) {
-        out = "no new messages\n";
-      } else {
-        out = message::format_delay(*stats);
-        reported = window.counted();
-      }
-    }
-    std::cout << out << std::flush;
-    if (args.count > 0 && out != "no new messages\n" && ++reports >= args.count) break;
-  }
+  report_each_second(args.count, [&]() -> SecondReport {
+    std::lock_guard lock(mutex);
+    const auto stats = window.stats();
+    if (!stats) return {};  // as ros2: nothing before the first age
+    if (window.counted() == reported) return {"no new messages\n", false};
+    reported = window.counted();
+    return {message::format_delay(*stats)};
+  });
   return app::kExitOk;
 }
 

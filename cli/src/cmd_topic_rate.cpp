@@ -43,32 +43,23 @@ int topic_rate(const TopicRateArgs& args, const app::CommonOptions& common) {
                                             }
                                           });
 
-  app::install_signal_handlers();
-  int reports = 0;
   std::uint64_t reported_arrivals = 0;
-  auto next = Clock::now() + std::chrono::seconds(1);
-  while (!app::wait_for_shutdown(
-      std::chrono::duration_cast<std::chrono::milliseconds>(next - Clock::now()))) {
-    next += std::chrono::seconds(1);
+  report_each_second(args.count, [&]() -> SecondReport {
+    std::lock_guard lock(mutex);
+    // As ros2: nothing until there is data, and nothing again while none new arrives.
+    const std::uint64_t arrivals = args.bandwidth ? bandwidth.arrivals() : rate.arrivals();
+    if (arrivals == reported_arrivals) return {};
     std::string out;
-    {
-      std::lock_guard lock(mutex);
-      // As ros2: nothing until there is data, and nothing again while none new arrives.
-      const std::uint64_t arrivals = args.bandwidth ? bandwidth.arrivals() : rate.arrivals();
-      if (arrivals == reported_arrivals) continue;
-      if (args.bandwidth) {
-        if (auto s = bandwidth.stats(Clock::now().time_since_epoch())) {
-          out = graph::format_bandwidth(*s);
-        }
-      } else if (auto s = rate.stats()) {
-        out = graph::format_rate(*s);
+    if (args.bandwidth) {
+      if (auto s = bandwidth.stats(Clock::now().time_since_epoch())) {
+        out = graph::format_bandwidth(*s);
       }
-      if (out.empty()) continue;
-      reported_arrivals = arrivals;
+    } else if (auto s = rate.stats()) {
+      out = graph::format_rate(*s);
     }
-    std::cout << out << std::flush;
-    if (args.count > 0 && ++reports >= args.count) break;
-  }
+    if (!out.empty()) reported_arrivals = arrivals;
+    return {out};
+  });
   return app::kExitOk;
 }
 

@@ -66,6 +66,16 @@ struct TopicRateArgs {
 };
 int topic_rate(const TopicRateArgs& args, const app::CommonOptions& common);
 
+//! What hz, bw and delay print each second: `text` (nothing when empty); `counts` whether it
+//! is one of the `--count K` reports (delay's "no new messages" is not).
+struct SecondReport {
+  std::string text;
+  bool counts{true};
+};
+//! Once a second until SIGINT or SIGTERM, or until `count` > 0 counted reports: prints what
+//! `report` returns. Installs the signal handlers.
+void report_each_second(int count, const std::function<SecondReport()>& report);
+
 //! `duo topic echo` and `duo topic delay` (cmd_topic_echo.cpp, cmd_topic_delay.cpp), subcommands
 //! of `duo topic`.
 Command add_topic_echo_command(CLI::App& topic, const app::CommonOptions& common);

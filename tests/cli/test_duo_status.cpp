@@ -160,8 +160,16 @@ TEST(DuoStatusTest, WatchMarksAKilledBridgeWithinTwoSeconds) {
   watch.signal(SIGINT);
   EXPECT_EQ(watch.wait(10s), 0) << watch.err();
 
-  // A fresh look has never heard the killed bridge: MISSING, and exit 1.
-  const auto once = duo.duo({"status", "--wait", "1"}, 30s);
+  // A fresh look has never heard the killed bridge: MISSING, and exit 1. (Asked again until it
+  // hears the left one: a loaded machine can take longer than the window to discover the rest.)
+  duo::test::RunResult once;
+  EXPECT_TRUE(duo::test::wait_until(
+      [&] {
+        once = duo.duo({"status", "--wait", "1"}, 30s);
+        return running(once.out, "left");
+      },
+      60s, 0ms))
+      << once.out << once.err;
   EXPECT_EQ(once.exit_code, 1) << once.out << once.err;
   EXPECT_EQ(line_of(once.out, "bridge", "right"),
             "bridge     right  MISSING (no /duo/right/bridge_status)");

@@ -261,16 +261,7 @@ std::vector<duo::mission::ClockReading> MissionMonitor::read_clocks(
   }
   std::vector<duo::mission::ClockReading> out;
   for (auto& [agent, estimate] : asked) {
-    const services::ClockEstimate e = estimate.get();
-    duo::mission::ClockReading r;
-    r.agent = agent;
-    if (e.ok()) {
-      r.offset = std::chrono::duration<double>(e.offset).count();
-      r.round_trip = std::chrono::duration<double>(e.round_trip).count();
-    } else {
-      r.error = e.error;
-    }
-    out.push_back(std::move(r));
+    out.push_back(clock_reading_of(agent, estimate.get()));
   }
   return out;
 }

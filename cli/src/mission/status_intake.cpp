@@ -92,4 +92,17 @@ duo::mission::MissionProgress mission_progress_of(const duo_msgs::msg::MissionSt
   return p;
 }
 
+duo::mission::ClockReading clock_reading_of(const std::string& agent,
+                                            const services::ClockEstimate& e) {
+  duo::mission::ClockReading r;
+  r.agent = agent;
+  if (e.ok()) {
+    r.offset = std::chrono::duration<double>(e.offset).count();
+    r.round_trip = std::chrono::duration<double>(e.round_trip).count();
+  } else {
+    r.error = e.error;
+  }
+  return r;
+}
+
 }  // namespace duo::cli::mission

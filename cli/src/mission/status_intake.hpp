@@ -1,13 +1,16 @@
 #pragma once
 // The statuses the robots publish, taken into a RobotView as they arrive: one reading of
-// bridge_status, controller_status and localizer_status for `duo mission` (monitor.cpp) and
-// `duo status` (cmd_status.cpp). Each is called on a DDS thread under its caller's lock.
+// bridge_status, controller_status and localizer_status (and of a clock exchange) for `duo mission`
+// (monitor.cpp) and `duo status` (cmd_status.cpp). Each is called on a DDS thread under its
+// caller's lock.
 
 #include <string>
 
 #include "duo/mission/phase.hpp"
+#include "duo/mission/preflight.hpp"
 #include "duo/mission/robot_view.hpp"
 #include "duo/msgs/all.hpp"
+#include "duo/services/clock_sync.hpp"
 
 namespace duo::cli::mission {
 
@@ -19,6 +22,9 @@ void take_controller_status(const duo_msgs::msg::ControllerStatus& m, const std:
                             duo::mission::RobotView& r, double heard);
 void take_localizer_status(const duo_msgs::msg::LocalizerStatus& m, duo::mission::RobotView& r,
                            double heard);
+//! One agent's clock exchange ("bridge-left"), as the preflight and `duo status` read it.
+duo::mission::ClockReading clock_reading_of(const std::string& agent,
+                                            const services::ClockEstimate& e);
 //! A /duo/mission sample; a state this build does not know reads as failed, naming it.
 duo::mission::MissionProgress mission_progress_of(const duo_msgs::msg::MissionState& m);
 
