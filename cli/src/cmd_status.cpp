@@ -1,8 +1,9 @@
 // duo status [--watch] [--wait SECONDS]: one screen for the whole duo (docs/operations.md,
 // "duo status"). Read-only: a hidden node subscribes to each robot's bridge, controller and
-// localiser status, /duo/mission and /duo/plan/progress (taken in by the mission client's
-// status_intake), asks each bridge's and controller's clock service for its offset, and looks
-// in discovery for the planning service. The screen itself is status/status_board.*.
+// localiser status, /duo/mission, /duo/planner/status and /duo/plan/progress (taken in by the
+// mission client's status_intake), asks each bridge's and controller's clock service for its
+// offset, and looks in discovery for the planning service. The screen itself is
+// status/status_board.*.
 
 #include <fmt/chrono.h>
 #include <fmt/format.h>
@@ -85,6 +86,17 @@ class Listener {
           std::lock_guard lock(mutex_);
           input_.planner.progress = std::move(p);
           input_.planner.progress_heard = now;
+        }));
+    subs_.push_back(node_.create_subscription<duo_msgs::msg::PlannerStatus>(
+        "/duo/planner/status", QosProfile::reliable(1),
+        [this](const duo_msgs::msg::PlannerStatus& m) {
+          status::PlannerLoadView l{
+              m.workers(), m.running(),  m.queued(),          m.queue_limit(),  m.accepted(),
+              m.refused(), m.finished(), m.last_request_id(), m.last_outcome(), m.last_seconds()};
+          const double now = mission::steady_now();
+          std::lock_guard lock(mutex_);
+          input_.planner.load = std::move(l);
+          input_.planner.load_heard = now;
         }));
     input_.clock_tolerance = duo::mission::MissionRules{}.clock_tolerance;
   }

@@ -13,6 +13,7 @@
 #include "duo/planner_service/request_codec.hpp"
 #include "duo/planner_service/service_config.hpp"
 #include "duo/services/node.hpp"
+#include "duo/services/time.hpp"
 
 namespace {
 
@@ -53,6 +54,8 @@ class PlanningEndpoint {
       : config_(config),
         progress_(node.create_publisher<duo_msgs::msg::PlanProgress>(
             "/duo/plan/progress", duo::services::QosProfile::reliable(10))),
+        status_(node.create_publisher<duo_msgs::msg::PlannerStatus>(
+            "/duo/planner/status", duo::services::QosProfile::reliable(1))),
         min_gap_(1.0 / config.progress_rate_hz),
         pool_(config.pool, plan_limits(config)) {
     // Held while the server is created: a request that arrives meanwhile waits for `server_`.
@@ -73,6 +76,27 @@ class PlanningEndpoint {
   PlanningEndpoint& operator=(const PlanningEndpoint&) = delete;
 
   const PlanningPool& pool() const { return pool_; }
+
+  //! /duo/planner/status: the pool's load now and what ended last. From the main loop once a
+  //! second and from whichever thread accepted, refused or ended a request.
+  void publish_status() {
+    duo_msgs::msg::PlannerStatus m;
+    m.stamp(duo::services::now_stamp());
+    m.workers(static_cast<uint32_t>(pool_.workers()));
+    m.running(static_cast<uint32_t>(pool_.running()));
+    m.queued(static_cast<uint32_t>(pool_.queued()));
+    m.queue_limit(static_cast<uint32_t>(config_.pool.queue_limit));
+    {
+      std::lock_guard lock(load_mutex_);
+      m.accepted(load_.accepted);
+      m.refused(load_.refused);
+      m.finished(load_.finished);
+      m.last_request_id(load_.last_request_id);
+      m.last_outcome(load_.last_outcome);
+      m.last_seconds(load_.last_seconds);
+    }
+    status_->publish(m);
+  }
 
   //! Ends every pending request with "shutting down" and makes sure those replies leave.
   //! Idempotent; the destructor calls it too.
@@ -109,6 +133,7 @@ class PlanningEndpoint {
   void on_request(const duo::services::RequestHandle& h, const Request& req) {
     const std::string id = req.request_id();
     if (id.empty()) {
+      count_refused();
       send(h, error_reply(id, ErrorCode::kBadRequest, "request_id: must not be empty"));
       return;
     }
@@ -117,6 +142,7 @@ class PlanningEndpoint {
       scenario = duo::planner_service::decode_request(req, config_.limits);
     } catch (const duo::planner_service::BadRequest& e) {
       log_->warn("request {} refused: {}", id, e.what());
+      count_refused();
       send(h, error_reply(id, ErrorCode::kBadRequest, e.what()));
       return;
     }
@@ -141,10 +167,20 @@ class PlanningEndpoint {
       m.elapsed(std::chrono::duration<double>(now - accepted).count());
       progress_->publish(m);
     };
-    callbacks.on_done = [this, h, id](const duo::core::Plan& plan, JobEnd end) {
-      Response r = reply_of(id, plan, end_code(plan, end));
+    callbacks.on_done = [this, h, id, accepted](const duo::core::Plan& plan, JobEnd end) {
+      const auto code = end_code(plan, end);
+      Response r = reply_of(id, plan, code);
       if (end == JobEnd::kShuttingDown) r.message("shutting down");
       send(h, r);
+      {
+        std::lock_guard lock(load_mutex_);
+        ++load_.finished;
+        load_.last_request_id = id;
+        load_.last_outcome =
+            code ? std::string(to_string(*code)) : duo::core::to_string(plan.status);
+        load_.last_seconds = std::chrono::duration<double>(Clock::now() - accepted).count();
+      }
+      if (end != JobEnd::kShuttingDown) publish_status();
     };
     return callbacks;
   }
@@ -170,6 +206,7 @@ class PlanningEndpoint {
   void answer_submit(const duo::services::RequestHandle& h, const Request& req,
                      PlanningPool::Submit submitted) {
     const std::string id = req.request_id();
+    if (submitted != PlanningPool::Submit::kAccepted) count_refused();
     switch (submitted) {
       case PlanningPool::Submit::kAccepted: {
         log_->info("request {} ({}) accepted", id, req.name());
@@ -177,6 +214,11 @@ class PlanningEndpoint {
         m.request_id(id);
         m.stage("queued");
         progress_->publish(m);
+        {
+          std::lock_guard lock(load_mutex_);
+          ++load_.accepted;
+        }
+        publish_status();
         break;
       }
       case PlanningPool::Submit::kBusy:
@@ -194,10 +236,31 @@ class PlanningEndpoint {
     }
   }
 
+  void count_refused() {
+    {
+      std::lock_guard lock(load_mutex_);
+      ++load_.refused;
+    }
+    publish_status();
+  }
+
+  // What /duo/planner/status counts since start.
+  struct Load {
+    std::uint64_t accepted{0};
+    std::uint64_t refused{0};
+    std::uint64_t finished{0};
+    std::string last_request_id;
+    std::string last_outcome;
+    double last_seconds{0};
+  };
+
   std::shared_ptr<spdlog::logger> log_ = duo::log::get("planner_service");
   const duo::planner_service::ServiceConfig config_;
   // Declared before the pool: its workers publish progress until the pool is shut down.
   std::shared_ptr<duo::services::Publisher<duo_msgs::msg::PlanProgress>> progress_;
+  std::shared_ptr<duo::services::Publisher<duo_msgs::msg::PlannerStatus>> status_;
+  std::mutex load_mutex_;
+  Load load_;
   const std::chrono::duration<double> min_gap_;
   PlanningPool pool_;
   bool done_{false};
@@ -217,8 +280,10 @@ int serve(const CLI::App& app, const duo::app::CommonOptions& common) {
       ->info("serving /duo/plan on domain {} with {} worker(s), queue {}", node.domain_id(),
              endpoint.pool().workers(), config.pool.queue_limit);
   duo::app::notify_ready();
-  while (!duo::app::wait_for_shutdown(std::chrono::milliseconds(200))) {
+  endpoint.publish_status();
+  for (int tick = 1; !duo::app::wait_for_shutdown(std::chrono::milliseconds(200)); ++tick) {
     duo::app::notify_watchdog();
+    if (tick % 5 == 0) endpoint.publish_status();  // 1 Hz
   }
   duo::app::notify_stopping();
   endpoint.shutdown();

@@ -161,12 +161,13 @@ TEST(DuoStatusTest, WatchMarksAKilledBridgeWithinTwoSeconds) {
   EXPECT_EQ(watch.wait(10s), 0) << watch.err();
 
   // A fresh look has never heard the killed bridge: MISSING, and exit 1. (Asked again until it
-  // hears the left one: a loaded machine can take longer than the window to discover the rest.)
+  // hears every other program: a loaded machine can take longer than the 1 s window to
+  // discover them all.)
   duo::test::RunResult once;
   EXPECT_TRUE(duo::test::wait_until(
       [&] {
         once = duo.duo({"status", "--wait", "1"}, 30s);
-        return running(once.out, "left");
+        return once.out.find("\n1 problem: ") != std::string::npos;
       },
       60s, 0ms))
       << once.out << once.err;

@@ -87,9 +87,7 @@ TEST(StatusBoardTest, ARunningDuoShowsEachSectionAndNoProblem) {
             "payload 0.25 kg  drag 1.50 N");
   EXPECT_EQ(line_of(s, "localizer", "left"),
             "localizer  left   tracking  match 0.93 (350 beams)  scan 5.0 Hz");
-  EXPECT_EQ(line_of(s, "planner", ""),
-            "planner           not seen (nothing serves /duo/plan); no progress heard (it "
-            "publishes some only while it plans)");
+  EXPECT_EQ(line_of(s, "planner", ""), "planner           not seen (nothing serves /duo/plan)");
   EXPECT_EQ(line_of(s, "mission", ""), "mission           none (nothing on /duo/mission)");
   EXPECT_EQ(line_of(s, "clock", "left"), "");  // not measured: no clock lines
 }
@@ -157,14 +155,30 @@ TEST(StatusBoardTest, ABridgeInFaultIsAProblemWithItsReason) {
   EXPECT_THAT(s.problems, ::testing::ElementsAre("bridge left fault"));
 }
 
-TEST(StatusBoardTest, ThePlannerFromDiscoveryAndItsLastProgress) {
+TEST(StatusBoardTest, ThePlannerFromDiscoveryItsLoadAndItsLastProgress) {
   StatusInput in = duo_running();
   in.planner.servers = {"/duo/planner"};
-  in.planner.progress = PlanProgressView{"r1", "optimize", 41, 1234.4, 0.8};
-  in.planner.progress_heard = kNow - 2.0;
   EXPECT_EQ(line_of(render(in), "planner", ""),
-            "planner           /duo/planner serves /duo/plan; last progress 2.0 s ago: request "
-            "r1 optimize, iteration 41, cost 1234, 0.8 s in");
+            "planner           /duo/planner serves /duo/plan  (no /duo/planner/status heard)");
+
+  in.planner.load = PlannerLoadView{3, 1, 2, 8, 7, 1, 4, "r6", "ok", 0.84};
+  in.planner.load_heard = kNow - 0.5;
+  in.planner.progress = PlanProgressView{"r7", "optimize", 41, 1234.4, 0.8};
+  in.planner.progress_heard = kNow - 2.0;
+  const Screen s = render(in);
+  EXPECT_EQ(line_of(s, "planner", ""),
+            "planner           /duo/planner serves /duo/plan  busy 1/3 workers, queue 2/8  "
+            "accepted 7 refused 1 finished 4 (last: r6 ok in 0.8 s)");
+  const auto at = std::find(s.lines.begin(), s.lines.end(), line_of(s, "planner", ""));
+  ASSERT_NE(at + 1, s.lines.end());
+  EXPECT_EQ(*(at + 1),
+            "                  last progress 2.0 s ago: request r7 optimize, iteration 41, cost "
+            "1234, 0.8 s in");
+  EXPECT_TRUE(s.problems.empty());  // planning may be local: never a problem
+
+  in.planner.load_heard = kNow - 3.5;  // 1 Hz: stale after 3 s
+  EXPECT_THAT(line_of(render(in), "planner", ""),
+              HasSubstr("/duo/plan  STALE 3.5 s (limit 3 s), was busy 1/3 workers"));
 }
 
 TEST(StatusBoardTest, ClockOffsetsPerRobotOffBeyondTheTolerance) {

@@ -4,6 +4,8 @@
 #include <csignal>
 #include <fstream>
 #include <functional>
+#include <mutex>
+#include <optional>
 #include <thread>
 
 #include "duo/core/plan_json.hpp"
@@ -212,6 +214,39 @@ TEST_F(PlanningService, BeyondTheQueueRequestsAreRefusedBusy) {
   first.join();
   EXPECT_EQ(refused.status, PlanStatus::kError);
   EXPECT_NE(refused.message.find("busy"), std::string::npos) << refused.message;
+}
+
+// /duo/planner/status (what `duo status` shows): the pool's size at start, then what it did.
+TEST_F(PlanningService, StatusSaysItsLoadAndWhatEndedLast) {
+  start(2, 4);
+  duo::services::Node node("watcher", "/", domain_.id());
+  std::mutex mutex;
+  std::optional<duo_msgs::msg::PlannerStatus> last;
+  auto status = node.create_subscription<duo_msgs::msg::PlannerStatus>(
+      "/duo/planner/status", duo::services::QosProfile::reliable(1),
+      [&](const duo_msgs::msg::PlannerStatus& m) {
+        std::lock_guard lock(mutex);
+        last = m;
+      });
+  const auto seen = [&](const std::function<bool(const duo_msgs::msg::PlannerStatus&)>& is) {
+    return duo::test::wait_until(
+        [&] {
+          std::lock_guard lock(mutex);
+          return last && is(*last);
+        },
+        60s);
+  };
+  EXPECT_TRUE(seen([](const auto& m) {
+    return m.workers() == 2 && m.queue_limit() == 4 && m.accepted() == 0 && m.running() == 0;
+  }));
+  const Plan planned = plan_remote(quick(), options());
+  ASSERT_NE(planned.status, PlanStatus::kError) << planned.message;
+  EXPECT_TRUE(seen([](const auto& m) {
+    return m.accepted() == 1 && m.finished() == 1 && m.refused() == 0 && m.running() == 0 &&
+           !m.last_request_id().empty() && m.last_seconds() > 0;
+  }));
+  std::lock_guard lock(mutex);
+  EXPECT_EQ(last->last_outcome(), duo::core::to_string(planned.status));
 }
 
 TEST_F(PlanningService, KillingTheServiceMidRequestGivesTheClientAnError) {

@@ -259,6 +259,19 @@ class Filler {
     m.message(s());
   }
   void fill(duo_msgs::msg::PlanCancel& m) { m.request_id(s()); }
+  void fill(duo_msgs::msg::PlannerStatus& m) {
+    fill(m.stamp());
+    m.workers(u());
+    m.running(u());
+    m.queued(u());
+    m.queue_limit(u());
+    m.accepted(u64());
+    m.refused(u64());
+    m.finished(u64());
+    m.last_request_id(s());
+    m.last_outcome(s());
+    m.last_seconds(d());
+  }
   void fill(duo_msgs::msg::Box& m) {
     m.center_x(d());
     m.center_y(d());

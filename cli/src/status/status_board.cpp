@@ -117,20 +117,31 @@ void localizer_line(Lines& out, const std::string& robot, const RobotView& r, co
                       r.beams_used, r.scan_rate_hz));
 }
 
-void planner_line(Lines& out, const PlannerView& p, double now) {
+// The planner is not among the problems: planning may be local (duo plan without --remote).
+void planner_line(Lines& out, const PlannerView& p, double now, const StaleLimits& limits) {
   std::string text = p.servers.empty()
                          ? std::string("not seen (nothing serves /duo/plan)")
                          : fmt::format("{} serves /duo/plan", fmt::join(p.servers, ", "));
-  if (p.progress) {
-    const auto& g = *p.progress;
-    text += fmt::format(
-        "; last progress {:.1f} s ago: request {} {}, iteration {}, cost {:.4g}, "
-        "{:.1f} s in",
-        now - p.progress_heard, g.request_id, g.stage, g.iteration, g.cost, g.elapsed);
-  } else {
-    text += "; no progress heard (it publishes some only while it plans)";
+  if (p.load) {
+    const auto& l = *p.load;
+    std::string load = fmt::format(
+        "busy {}/{} workers, queue {}/{}  accepted {} refused {} finished {}", l.running, l.workers,
+        l.queued, l.queue_limit, l.accepted, l.refused, l.finished);
+    if (!l.last_request_id.empty()) {
+      load += fmt::format(" (last: {} {} in {:.1f} s)", l.last_request_id, l.last_outcome,
+                          l.last_seconds);
+    }
+    text += "  " + *state_part(p.load_heard, now, limits.planner, load);
+  } else if (!p.servers.empty()) {
+    text += "  (no /duo/planner/status heard)";
   }
   out.add("planner", "", text);
+  if (p.progress) {
+    const auto& g = *p.progress;
+    out.under(fmt::format(
+        "last progress {:.1f} s ago: request {} {}, iteration {}, cost {:.4g}, {:.1f} s in",
+        now - p.progress_heard, g.request_id, g.stage, g.iteration, g.cost, g.elapsed));
+  }
 }
 
 void mission_line(Lines& out, const StatusInput& in, const StaleLimits& limits) {
@@ -185,7 +196,7 @@ Screen render(const StatusInput& in, const StaleLimits& limits) {
     controller_line(out, screen.problems, robot, r, in, limits);
   }
   for (const auto& [robot, r] : in.robots) localizer_line(out, robot, r, in, limits);
-  planner_line(out, in.planner, in.now);
+  planner_line(out, in.planner, in.now, limits);
   mission_line(out, in, limits);
   if (in.clocks) {
     for (const auto& [robot, r] : in.robots) clock_line(out, robot, in);

@@ -5,6 +5,7 @@
 // limit and MISSING when nothing ever came. Times are one steady clock [s] (0: never heard), so
 // a test drives it with made-up times. The DDS side is cli/src/cmd_status.cpp.
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <utility>
@@ -17,12 +18,14 @@
 namespace duo::cli::status {
 
 //! How long a source may be silent before it is STALE [s]: 3 periods of its rate in topics.md
-//! (bridge_status and controller_status 10 Hz; localizer_status and /duo/mission 2 Hz).
+//! (bridge_status and controller_status 10 Hz; localizer_status and /duo/mission 2 Hz;
+//! /duo/planner/status 1 Hz).
 struct StaleLimits {
   double bridge{0.3};
   double controller{0.3};
   double localizer{1.5};
   double mission{1.5};
+  double planner{3.0};
 };
 
 //! The last /duo/plan/progress the planning service published.
@@ -34,8 +37,24 @@ struct PlanProgressView {
   double elapsed{0};  // [s] since the service took the request
 };
 
+//! The last /duo/planner/status: the service's load and what ended last.
+struct PlannerLoadView {
+  unsigned workers{0};
+  unsigned running{0};
+  unsigned queued{0};
+  unsigned queue_limit{0};
+  std::uint64_t accepted{0};
+  std::uint64_t refused{0};
+  std::uint64_t finished{0};
+  std::string last_request_id;  // "" before any request ended
+  std::string last_outcome;
+  double last_seconds{0};
+};
+
 struct PlannerView {
   std::vector<std::string> servers;  // the nodes discovery shows serving /duo/plan
+  std::optional<PlannerLoadView> load;
+  double load_heard{0};
   std::optional<PlanProgressView> progress;
   double progress_heard{0};
 };
