@@ -26,6 +26,7 @@
 #include "duo/test/domain.hpp"
 #include "duo/test/process.hpp"
 #include "duo/test/wait.hpp"
+#include "every_type.hpp"
 #include "message_fill.hpp"
 
 namespace {
@@ -44,29 +45,16 @@ duo::test::RunResult duo_cmd(int domain, std::vector<std::string> args, const ch
   return duo::test::run(argv, 60s);
 }
 
+using duo::test::dds_type_name;
+
 template <typename T>
 std::vector<std::uint8_t> serialize(T& m) {
-  typename duo::msgs::PubSubTypeOf<T>::type type;
-  eprosima::fastrtps::rtps::SerializedPayload_t payload(type.getSerializedSizeProvider(&m)());
-  EXPECT_TRUE(type.serialize(&m, &payload));
-  return {payload.data, payload.data + payload.length};
+  return duo::test::fast_dds_bytes(m);
 }
-
-template <typename T>
-std::string dds_name() {
-  return typename duo::msgs::PubSubTypeOf<T>::type().getName();
-}
-
-template <typename L>
-struct ToGTest;
-template <typename... T>
-struct ToGTest<duo::msgs::TypeList<T...>> {
-  using type = ::testing::Types<T...>;
-};
 
 template <typename T>
 class EchoEveryType : public ::testing::Test {};
-TYPED_TEST_SUITE(EchoEveryType, ToGTest<duo::msgs::AllTypes>::type);
+TYPED_TEST_SUITE(EchoEveryType, duo::test::EveryMessageType);
 
 // Latched, so the one message is there when echo's reader matches.
 TYPED_TEST(EchoEveryType, OnceIsThePrintersTextOfThePublishedMessage) {
@@ -78,7 +66,7 @@ TYPED_TEST(EchoEveryType, OnceIsThePrintersTextOfThePublishedMessage) {
   duo::test::Filler(23).fill(m);
   ASSERT_TRUE(pub->publish(m));
 
-  const auto* schema = duo::message::find_schema(dds_name<T>());
+  const auto* schema = duo::message::find_schema(dds_type_name<T>());
   ASSERT_NE(schema, nullptr);
   duo::message::FieldPath whole;
   whole.schema = schema;
@@ -360,7 +348,7 @@ TEST(DuoTopicEchoRaw, ATypeNotOursPrintsItsNameAndSizePerSample) {
 
 TEST(DuoTopicEchoRaw, ASampleThatDoesNotDecodeIsSaidAndEchoGoesOn) {
   duo::test::DomainLease domain;
-  RawWriter writer(domain.id(), "rt/echo_test/torque", dds_name<duo_msgs::msg::WheelTorque>());
+  RawWriter writer(domain.id(), "rt/echo_test/torque", dds_type_name<duo_msgs::msg::WheelTorque>());
   ASSERT_TRUE(writer.write({0, 1, 0, 0, 1, 0, 0, 0}));  // cut inside stamp.nanosec
   auto good = wheel_torque();
   ASSERT_TRUE(writer.write(serialize(good)));

@@ -12,6 +12,7 @@
 
 #include "duo/message/cdr_reader.hpp"
 #include "duo/msgs/typesupport.hpp"
+#include "every_type.hpp"
 #include "message_fill.hpp"
 
 namespace duo::message {
@@ -22,10 +23,7 @@ using ::testing::StartsWith;
 
 template <typename T>
 std::vector<std::uint8_t> serialize(T& m) {
-  typename duo::msgs::PubSubTypeOf<T>::type type;
-  eprosima::fastrtps::rtps::SerializedPayload_t payload(type.getSerializedSizeProvider(&m)());
-  EXPECT_TRUE(type.serialize(&m, &payload));
-  return {payload.data, payload.data + payload.length};
+  return duo::test::fast_dds_bytes(m);
 }
 
 template <typename T>
@@ -46,16 +44,9 @@ Value filled(T& m, unsigned seed = 7) {
   return v;
 }
 
-template <typename L>
-struct ToGTest;
-template <typename... T>
-struct ToGTest<duo::msgs::TypeList<T...>> {
-  using type = ::testing::Types<T...>;
-};
-
 template <typename T>
 class DecodeEveryType : public ::testing::Test {};
-TYPED_TEST_SUITE(DecodeEveryType, ToGTest<duo::msgs::AllTypes>::type);
+TYPED_TEST_SUITE(DecodeEveryType, duo::test::EveryMessageType);
 
 TYPED_TEST(DecodeEveryType, AFilledSampleDecodesUsingEveryByte) {
   TypeParam m;

@@ -11,6 +11,7 @@
 #include "duo/message/yaml_reader.hpp"
 #include "duo/msgs/all.hpp"
 #include "duo/msgs/typesupport.hpp"
+#include "every_type.hpp"
 #include "message_fill.hpp"
 
 namespace duo::message {
@@ -20,10 +21,7 @@ using Bytes = std::vector<std::uint8_t>;
 
 template <typename T>
 Bytes fast_dds(T message) {
-  typename msgs::PubSubTypeOf<T>::type type;
-  eprosima::fastrtps::rtps::SerializedPayload_t payload(type.getSerializedSizeProvider(&message)());
-  EXPECT_TRUE(type.serialize(&message, &payload));
-  return {payload.data, payload.data + payload.length};
+  return duo::test::fast_dds_bytes(std::move(message));
 }
 
 template <typename T>
@@ -106,16 +104,9 @@ class Decoder {
   std::size_t pos_{4};
 };
 
-template <typename L>
-struct ToGTest;
-template <typename... T>
-struct ToGTest<msgs::TypeList<T...>> {
-  using type = ::testing::Types<T...>;
-};
-
 template <typename T>
 class EncodeEveryType : public ::testing::Test {};
-TYPED_TEST_SUITE(EncodeEveryType, ToGTest<msgs::AllTypes>::type);
+TYPED_TEST_SUITE(EncodeEveryType, duo::test::EveryMessageType);
 
 TYPED_TEST(EncodeEveryType, DefaultsAreFastDdsBytesOfADefaultMessage) {
   const Schema& schema = schema_of<TypeParam>();

@@ -8,6 +8,7 @@
 #include "duo/services/ros_discovery.hpp"
 #include "duo/test/domain.hpp"
 #include "duo/test/wait.hpp"
+#include "every_type.hpp"
 #include "message_fill.hpp"
 
 namespace {
@@ -16,16 +17,9 @@ using namespace std::chrono_literals;
 using duo::services::Node;
 using duo::services::QosProfile;
 
-template <typename L>
-struct ToGTest;
-template <typename... T>
-struct ToGTest<duo::msgs::TypeList<T...>> {
-  using type = ::testing::Types<T...>;
-};
-
 template <typename T>
 class MessageRoundTrip : public ::testing::Test {};
-TYPED_TEST_SUITE(MessageRoundTrip, ToGTest<duo::msgs::AllTypes>::type);
+TYPED_TEST_SUITE(MessageRoundTrip, duo::test::EveryMessageType);
 
 TYPED_TEST(MessageRoundTrip, SerialisesEveryField) {
   using T = TypeParam;
