@@ -62,7 +62,7 @@ if(DUO_BUILD_TESTS)
 endif()
 
 # Components, bottom up. Each is a library with no DDS in it plus a thin program.
-set(duo_components idl common services core hardware_bridge localizer controller_agent)
+set(duo_components idl common security services core hardware_bridge localizer controller_agent)
 if(NOT DUO_ROBOT_ONLY)
   list(APPEND duo_components planner_service sim mission cli)
 endif()

@@ -2,7 +2,7 @@
 add_subdirectory(support)
 # packaging first: its tests are the slowest, and ctest starts tests in this order.
 foreach(component IN ITEMS packaging idl common services core hardware_bridge localizer
-                           controller_agent planner_service planning_service sim mission mcap cli
+                           controller_agent planner_service planning_service sim mission security mcap cli
                            ros2_interop demo deploy network)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
     add_subdirectory(${component})

@@ -1,0 +1,6 @@
+# The keystore and the identity pre-flight (security/, DDS-free), checked against OpenSSL's own
+# command line.
+duo_add_test(NAME security_unit_test
+             SOURCES test_roles.cpp test_keystore.cpp test_identity_check.cpp
+                     test_permission_problem.cpp scratch.cpp
+             LIBS duo_security duo_test_support LABELS security)
