@@ -52,4 +52,4 @@ file(GLOB duo_cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cp
 add_executable(duo ${duo_cli_sources})
 target_link_libraries(duo PRIVATE duo_common duo_core duo_core_io duo_planner duo_planner_service duo_demo
                           duo_mission_client duo_record duo_graph_view duo_message
-                          duo_status_board)
+                          duo_status_board duo_security)

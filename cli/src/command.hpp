@@ -37,6 +37,7 @@ Command add_node_command(CLI::App& duo, const app::CommonOptions& common);
 Command add_stop_command(CLI::App& duo, const app::CommonOptions& common);
 Command add_sim_command(CLI::App& duo, const app::CommonOptions& common);
 Command add_status_command(CLI::App& duo, const app::CommonOptions& common);
+Command add_security_command(CLI::App& duo, const app::CommonOptions& common);
 
 //! What a node of ours discovers on the domain within `wait_s` seconds (the graph commands'
 //! window, as `duo service list`'s), and the domain it listened on.

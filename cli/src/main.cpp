@@ -54,12 +54,13 @@ int main(int argc, char** argv) {
 
   const std::vector<duo::cli::Command> commands = {
       // one line per subcommand (see command.hpp)
-      duo::cli::add_check_command(duo, common),   duo::cli::add_demo_command(duo, common),
-      duo::cli::add_plan_command(duo, common),    duo::cli::add_plot_command(duo, common),
-      duo::cli::add_service_command(duo, common), duo::cli::add_mission_command(duo, common),
-      duo::cli::add_record_command(duo, common),  duo::cli::add_stop_command(duo, common),
-      duo::cli::add_sim_command(duo, common),     duo::cli::add_topic_command(duo, common),
-      duo::cli::add_node_command(duo, common),    duo::cli::add_status_command(duo, common),
+      duo::cli::add_check_command(duo, common),    duo::cli::add_demo_command(duo, common),
+      duo::cli::add_plan_command(duo, common),     duo::cli::add_plot_command(duo, common),
+      duo::cli::add_service_command(duo, common),  duo::cli::add_mission_command(duo, common),
+      duo::cli::add_record_command(duo, common),   duo::cli::add_stop_command(duo, common),
+      duo::cli::add_sim_command(duo, common),      duo::cli::add_topic_command(duo, common),
+      duo::cli::add_node_command(duo, common),     duo::cli::add_status_command(duo, common),
+      duo::cli::add_security_command(duo, common),
   };
 
   return duo::app::run(duo, argc, argv, common, [&] {
