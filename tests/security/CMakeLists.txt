@@ -7,3 +7,6 @@ duo_add_test(NAME security_unit_test
 duo_add_test(NAME security_command_test SOURCES test_security_command.cpp scratch.cpp
              LIBS duo_security duo_test_support LABELS security)
 add_dependencies(security_command_test duo)
+# Fast DDS 2.9.1 itself on the keystore's files (participants with the programs' properties).
+duo_add_test(NAME security_fast_dds_test SOURCES test_fast_dds_accepts.cpp scratch.cpp
+             LIBS duo_security duo_test_support fastrtps fastcdr LABELS security TIMEOUT 180)
