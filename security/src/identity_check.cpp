@@ -2,6 +2,7 @@
 
 #include <openssl/err.h>
 #include <openssl/x509_vfy.h>
+#include <openssl/x509v3.h>
 
 #include <ctime>
 #include <stdexcept>
@@ -158,6 +159,21 @@ IdentitySummary check_identity_summary(const EnclaveFiles& f, std::string_view i
     if (X509_check_private_key(cert.get(), key.get()) != 1) {
       ERR_clear_error();
       fail(file_name(f.private_key) + " is not the key of " + file_name(f.certificate));
+    }
+
+    // Fast DDS 2.9.1 verifies a peer's permissions without PKCS7_NOINTERN: any certificate
+    // its permissions CA vouches for may sign them. Only a CA that vouches for none is safe.
+    const auto identity_ca = load_certificate(f.identity_ca);
+    const auto permissions_ca = load_certificate(f.permissions_ca);
+    if (X509_cmp(identity_ca.get(), permissions_ca.get()) == 0 ||
+        EVP_PKEY_eq(X509_get0_pubkey(identity_ca.get()), X509_get0_pubkey(permissions_ca.get())) ==
+            1) {
+      fail(file_name(f.permissions_ca) + " is the identity CA: with one CA every identity may " +
+           "sign itself permissions (make the keystore with duo security create-keystore)");
+    }
+    if ((X509_get_key_usage(permissions_ca.get()) & KU_KEY_CERT_SIGN) != 0) {
+      fail(file_name(f.permissions_ca) + " may issue certificates (no keyUsage, or keyCertSign): " +
+           "every identity it issued could sign itself permissions");
     }
 
     const auto docs = load_documents(f);

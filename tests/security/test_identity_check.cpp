@@ -121,7 +121,7 @@ TEST_F(IdentityCheck, PermissionsAnIdentitySignedItself) {
   // The chain-of-trust hole of Fast DDS 2.9.1 (no PKCS7_NOINTERN): with ONE CA, as SROS2
   // makes, the monitor's own key signs itself a grant to drive the wheels, and the
   // verification Fast DDS does accepts it. Rebuild that enclave: the identity CA is also its
-  // permissions CA (the permissions are checked before the governance, left as it was).
+  // permissions CA.
   const auto f = files("monitor");
   const auto ca = ks_ / "public/identity_ca.cert.pem";
   fs::copy_file(ca, f.permissions_ca, fs::copy_options::overwrite_existing);
@@ -135,10 +135,27 @@ TEST_F(IdentityCheck, PermissionsAnIdentitySignedItself) {
                                  "-in", f.permissions.string()});
   EXPECT_EQ(fast_dds.exit_code, 0) << fast_dds.output;
   EXPECT_THAT(fast_dds.output, HasSubstr("Verification successful"));
-  // ... the pre-flight does not.
-  EXPECT_THAT(refusal("monitor"),
-              HasSubstr("permissions.p7s is signed by another key than the permissions CA's "
-                        "(permissions_ca.cert.pem)"));
+  // ... the document check does not (NOINTERN: only the CA itself may sign) ...
+  try {
+    sec::verified_document(f.permissions, f.permissions_ca);
+    ADD_FAILURE() << "a document signed by an identity's key verified";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), HasSubstr("permissions.p7s is signed by another key than the "
+                                    "permissions CA's (permissions_ca.cert.pem)"));
+  }
+  // ... and the pre-flight refuses the single CA before it reads any document.
+  EXPECT_THAT(refusal("monitor"), HasSubstr("permissions_ca.cert.pem is the identity CA"));
+}
+
+TEST_F(IdentityCheck, APermissionsCaThatMayIssueCertificates) {
+  // A CA of its own, but one that may sign certificates (SROS2's has no keyUsage at all).
+  const auto other_ks = other();
+  const auto f = files("planner");
+  fs::copy_file(other_ks / "public/identity_ca.cert.pem", f.permissions_ca,
+                fs::copy_options::overwrite_existing);
+  EXPECT_THAT(refusal("planner"),
+              HasSubstr("permissions_ca.cert.pem may issue certificates (no keyUsage, or "
+                        "keyCertSign)"));
 }
 
 TEST_F(IdentityCheck, PermissionsSignedWithAnIdentityKeyInOurTwoCaKeystore) {
