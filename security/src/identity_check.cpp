@@ -136,6 +136,9 @@ IdentitySummary check_identity_summary(const EnclaveFiles& f, std::string_view i
   };
   try {
     std::error_code ec;
+    if (!fs::is_directory(f.dir, ec)) {
+      fail(input::printable_path(f.dir) + " is missing (no such identity there)");
+    }
     for (const auto* file : {&f.identity_ca, &f.certificate, &f.private_key, &f.permissions_ca,
                              &f.governance, &f.permissions}) {
       if (!fs::is_regular_file(*file, ec)) fail(input::printable_path(*file) + " is missing");

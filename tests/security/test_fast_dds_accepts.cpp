@@ -1,7 +1,7 @@
-// Fast DDS 2.9.1 itself on the files duo_security writes: what the pre-flight accepts starts,
-// what it refuses Fast DDS refuses too (it only says less), and granted identities talk. The
-// properties are the ones every program sets (docs/security.md); the CRL is Fast DDS's
-// dds.sec.auth.builtin.PKI-DH.identity_crl, which 2.9.1's PKIDH honours (PKIDH.cpp:1032-1074).
+// Fast DDS 2.9.1 itself on the files duo_security writes, with participant_properties: what the
+// pre-flight accepts starts, what it refuses Fast DDS refuses too (it only says less), and
+// granted identities talk. The CRL goes in as dds.sec.auth.builtin.PKI-DH.identity_crl, which
+// 2.9.1's PKIDH honours (PKIDH.cpp:1032-1074, verify_certificate's X509_V_FLAG_CRL_CHECK).
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -19,6 +19,7 @@
 
 #include "duo/security/identity_check.hpp"
 #include "duo/security/keystore.hpp"
+#include "duo/security/properties.hpp"
 #include "duo/security/roles.hpp"
 #include "duo/test/domain.hpp"
 #include "duo/test/wait.hpp"
@@ -68,21 +69,9 @@ class Participant {
   Participant(const sec::EnclaveFiles& f, int domain) {
     auto* factory = dds::DomainParticipantFactory::get_instance();
     auto qos = factory->get_default_participant_qos();
-    auto& props = qos.properties().properties();
-    const auto uri = [](const fs::path& p) { return "file://" + fs::absolute(p).string(); };
-    props.emplace_back("dds.sec.auth.plugin", "builtin.PKI-DH");
-    props.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_ca", uri(f.identity_ca));
-    props.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_certificate", uri(f.certificate));
-    props.emplace_back("dds.sec.auth.builtin.PKI-DH.private_key", uri(f.private_key));
-    if (fs::exists(f.crl)) {
-      props.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_crl", uri(f.crl));
+    for (const auto& [name, value] : sec::participant_properties(f)) {
+      qos.properties().properties().emplace_back(name, value);
     }
-    props.emplace_back("dds.sec.access.plugin", "builtin.Access-Permissions");
-    props.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions_ca",
-                       uri(f.permissions_ca));
-    props.emplace_back("dds.sec.access.builtin.Access-Permissions.governance", uri(f.governance));
-    props.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions", uri(f.permissions));
-    props.emplace_back("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
     p_ = factory->create_participant(domain, qos);
     if (p_ != nullptr) type_.register_type(p_);
   }

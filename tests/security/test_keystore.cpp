@@ -10,6 +10,7 @@
 
 #include "duo/security/identity_check.hpp"
 #include "duo/security/keystore.hpp"
+#include "duo/security/properties.hpp"
 #include "duo/security/roles.hpp"
 #include "scratch.hpp"
 
@@ -263,6 +264,33 @@ TEST(KeystoreTimes, ParseUtcTime) {
   EXPECT_FALSE(sec::parse_utc_time("tomorrow"));
   EXPECT_FALSE(sec::parse_utc_time(""));
   EXPECT_EQ(sec::format_utc_time(system_clock::from_time_t(1801396801)), "2027-01-31 12:00:01 UTC");
+}
+
+TEST(KeystoreProperties, EveryPluginAndTheCrlOnlyWhenThereIsOne) {
+  Scratch s;
+  sec::create_keystore(s / "ks");
+  const auto f = sec::enclave_files(s / "ks", "planner");
+  const auto props = sec::participant_properties(f);
+  const auto value = [&](const std::string& name) {
+    for (const auto& [n, v] : props) {
+      if (n == name) return v;
+    }
+    return std::string("(absent)");
+  };
+  EXPECT_EQ(value("dds.sec.auth.plugin"), "builtin.PKI-DH");
+  EXPECT_EQ(value("dds.sec.access.plugin"), "builtin.Access-Permissions");
+  EXPECT_EQ(value("dds.sec.crypto.plugin"), "builtin.AES-GCM-GMAC");
+  EXPECT_EQ(value("dds.sec.auth.builtin.PKI-DH.private_key"), "file://" + f.private_key.string());
+  EXPECT_EQ(value("dds.sec.auth.builtin.PKI-DH.identity_crl"), "file://" + f.crl.string());
+  EXPECT_EQ(value("dds.sec.access.builtin.Access-Permissions.governance"),
+            "file://" + f.governance.string());
+  for (const auto& [n, v] : props) {
+    if (v.rfind("file://", 0) == 0) {
+      EXPECT_EQ(v.rfind("file:///", 0), 0u) << n << ": absolute";
+    }
+  }
+  fs::remove(f.crl);
+  EXPECT_EQ(sec::participant_properties(f).size(), props.size() - 1);
 }
 
 }  // namespace

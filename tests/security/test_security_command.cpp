@@ -99,7 +99,7 @@ TEST(SecurityCommand, BadInputIsOneLineAndExitTwo) {
            {{"create-identity", ks, "Monitor"}, "a-z"},
            {{"create-identity", ks, "spare", "--role", "pilot"}, "unknown role 'pilot'"},
            {{"create-identity", (s / "nothing").string(), "monitor"}, "not a keystore"},
-           {{"check", ks, "nobody"}, "nobody/identity_ca.cert.pem is missing"},
+           {{"check", ks, "nobody"}, "enclaves/nobody is missing (no such identity there)"},
            {{"check", ks, "No/Body"}, "a-z"},
        }) {
     const auto r = duo_security(args);
