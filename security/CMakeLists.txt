@@ -1,7 +1,7 @@
 # tetherduo::security, DDS-free: the keystore of DDS Security (docs/security.md) and the
 # pre-flight every program runs on its identity before Fast DDS reads the files. OpenSSL's
 # library does the cryptography; Fast DDS never sees this library, only the files it writes.
-find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)
+duo_require_package(OpenSSL libssl-dev 3 COMPONENTS Crypto)
 
 file(GLOB duo_security_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(duo_security STATIC ${duo_security_sources})
