@@ -10,6 +10,7 @@ add_library(duo_common
   src/robot_description.cpp
   src/app.cpp
   src/dds_profile.cpp
+  src/dds_security.cpp
   src/machine_environment.cpp
   src/input.cpp
   src/rate_loop.cpp

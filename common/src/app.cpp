@@ -63,6 +63,12 @@ void add_common_options(CLI::App& app, CommonOptions& options) {
   app.add_option("--dds-profile", options.dds_profile,
                  "Fast DDS XML profile (else DUO_DDS_PROFILE, /etc/duo/environment's, none)")
       ->check(readable_file());
+  app.add_option("--security", options.security,
+                 "DDS Security keystore, or 'off' (else DUO_SECURITY, /etc/duo/environment's, "
+                 "off; docs/security.md)");
+  app.add_option("--identity", options.identity,
+                 "the keystore's identity to use (default: the program's role, e.g. bridge-left)")
+      ->check(not_empty());
   app.add_option("--log-level", options.log_level, "trace|debug|info|warn|error")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
   app.add_option("--config", options.config, "YAML config file")->check(readable_file());
@@ -121,8 +127,9 @@ bool print_config(const CLI::App& app, const CommonOptions& options, const std::
   if (!options.print_config) return false;
   std::cout << "# " << app.get_name() << ": effective configuration (domain "
             << resolve_domain(options.domain) << ", dds profile " << describe(dds_profile())
-            << ", log level " << options.log_level
-            << (options.config.empty() ? "" : ", from " + options.config) << ")\n"
+            << ", security " << describe_security(dds_security()) << ", log level "
+            << options.log_level << (options.config.empty() ? "" : ", from " + options.config)
+            << ")\n"
             << yaml << std::flush;
   return true;
 }
@@ -165,6 +172,7 @@ int run(CLI::App& app, int argc, char** argv, CommonOptions& options,
   try {
     log::set_level(options.log_level);
     set_dds_profile(resolve_dds_profile(options.dds_profile));
+    set_dds_security(resolve_dds_security(options.security, options.identity));
     return body();
   } catch (const config::ConfigError& e) {
     std::cerr << error_line(e.what()) << "\n";

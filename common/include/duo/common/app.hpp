@@ -11,6 +11,7 @@
 
 #include "duo/common/config/rule.hpp"
 #include "duo/common/dds_profile.hpp"
+#include "duo/common/dds_security.hpp"
 
 namespace duo::app {
 
@@ -23,12 +24,15 @@ inline constexpr int kExitBadInput = 2;  // bad input or usage
 struct CommonOptions {
   std::optional<int> domain;  // --domain; else DUO_DOMAIN_ID, ROS_DOMAIN_ID, the machine's, 0
   std::optional<std::string> dds_profile;  // --dds-profile FILE (dds_profile.hpp)
+  std::optional<std::string> security;     // --security KEYSTORE|off (dds_security.hpp)
+  std::string identity;                    // --identity NAME; "" = the program's role
   std::string log_level{"info"};
   std::string config;        // --config FILE
   bool print_config{false};  // --print-config: print the effective configuration, exit 0
 };
 
-//! Adds --version, --domain, --dds-profile, --log-level, --config and --print-config to `app`
+//! Adds --version, --domain, --dds-profile, --security, --identity, --log-level, --config and
+//! --print-config to `app`
 //! (its --help is CLI11's).
 void add_common_options(CLI::App& app, CommonOptions& options);
 
@@ -52,9 +56,10 @@ CLI::Validator not_empty();
 //! naming the variable (and file) on a bad value.
 int resolve_domain(const std::optional<int>& flag);
 
-//! Parses argv, applies --log-level and the DDS profile (resolve_dds_profile, then
-//! set_dds_profile), then runs `body`, mapping failures onto exit codes: usage errors and
-//! std::invalid_argument -> 2 with one line on stderr; other exceptions -> 1.
+//! Parses argv, applies --log-level, the DDS profile (resolve_dds_profile, then
+//! set_dds_profile) and the security setting (resolve_dds_security, set_dds_security), then runs
+//! `body`, mapping failures onto exit codes: usage errors and std::invalid_argument -> 2 with one
+//! line on stderr; other exceptions -> 1.
 int run(CLI::App& app, int argc, char** argv, CommonOptions& options,
         const std::function<int()>& body);
 
