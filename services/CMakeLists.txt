@@ -12,7 +12,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/node.cpp)
   # services.PublicHeadersIncludeNoFastDds), so it and the type supports link privately. The
   # message structs are part of the API.
   target_link_libraries(duo_services PUBLIC duo_common tetherduo::msgs
-                                     PRIVATE tetherduo::msgs_typesupport fastrtps fastcdr)
+                                     PRIVATE tetherduo::msgs_typesupport duo_security fastrtps fastcdr)
   add_library(tetherduo::services ALIAS duo_services)
 endif()
 

@@ -7,6 +7,9 @@ duo_add_test(NAME services_ros_discovery_test SOURCES test_ros_discovery.cpp LIB
 # Node::graph() beside a bare Fast DDS participant made as rmw_fastrtps Humble makes one.
 duo_add_test(NAME services_ros_discovery_graph_test SOURCES test_ros_discovery_graph.cpp
              LIBS duo_services tetherduo::msgs_typesupport duo_test_support)
+# The middleware's reading of Fast DDS's security refusals (a private header of services/src).
+duo_add_test(NAME services_security_log_test SOURCES test_security_log.cpp LIBS duo_services)
+target_include_directories(services_security_log_test PRIVATE ${PROJECT_SOURCE_DIR}/services/src)
 duo_add_test(NAME services_request_worker_test SOURCES test_request_worker.cpp
              LIBS duo_services duo_test_support)
 duo_add_test(NAME services_processes_test SOURCES test_two_processes.cpp

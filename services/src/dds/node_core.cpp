@@ -13,6 +13,8 @@
 #include "convert.hpp"
 #include "dds_profile.hpp"
 #include "duo/common/log.hpp"
+#include "participant_security.hpp"
+#include "security_log.hpp"
 
 namespace duo::services {
 
@@ -21,6 +23,12 @@ namespace rtps = eprosima::fastrtps::rtps;
 
 namespace {
 constexpr std::uint32_t kShmHealthCheckMs = 200;
+
+std::string prefix_string(const rtps::GuidPrefix_t& prefix) {
+  std::ostringstream os;
+  os << prefix;
+  return os.str();
+}
 
 std::string guid_string(const rtps::GUID_t& guid) {
   std::ostringstream os;
@@ -74,11 +82,18 @@ NodeCore::NodeCore(const NodeOptions& options, bool raw_types)
         std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>());
   }
 
+  // Last: it looks at the discovery protocol the profile chose.
+  apply_dds_security(qos, fully_qualified_name(), options_.domain_id);
+  if (dds_security_on()) authentication_ = std::make_unique<AuthenticationWatch>(log_);
+
   participant_ =
       factory->create_participant(options_.domain_id, qos, this, dds::StatusMask::none());
   if (participant_ == nullptr) {
-    throw std::runtime_error("could not create the DDS participant of " + fully_qualified_name() +
-                             " on domain " + std::to_string(options_.domain_id));
+    const std::string what = "could not create the DDS participant of " + fully_qualified_name() +
+                             " on domain " + std::to_string(options_.domain_id);
+    // The identity was checked first; what Fast DDS still refuses is in its SECURITY lines.
+    if (dds_security_on()) throw std::invalid_argument(what + ": Fast DDS refused its identity");
+    throw std::runtime_error(what);
   }
   publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
@@ -106,6 +121,7 @@ NodeCore::~NodeCore() {
   participant_->set_listener(nullptr);
   participant_->delete_contained_entities();
   dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+  authentication_.reset();  // after the participant: no callback can reach it now
 }
 
 std::string NodeCore::fully_qualified_name() const {
@@ -197,16 +213,48 @@ void NodeCore::on_participant_discovery(dds::DomainParticipant*,
     const bool ours = has_key(user_data, "name=");
     participants_[prefix] = {info.info.m_participantName.to_string(), ours,
                              !ours && has_key(user_data, "enclave=")};
+    if (authentication_ && info.status == S::DISCOVERED_PARTICIPANT) {
+      SecurityLog::remember(prefix_string(prefix), participants_[prefix].name);
+      authentication_->discovered(prefix_string(prefix), participants_[prefix].name);
+    }
   } else {
     const std::string name = participant_name(prefix);
     log_->debug("{} left the domain ({})", name,
                 info.status == S::DROPPED_PARTICIPANT ? "lease expired" : "said goodbye");
     participants_.erase(prefix);
+    if (authentication_) authentication_->left(prefix_string(prefix));
     ros_graph_.remove(to_guid(info.info.m_guid));
     for (auto it = endpoints_.begin(); it != endpoints_.end();) {
       it = it->second.participant == prefix ? endpoints_.erase(it) : std::next(it);
     }
   }
+}
+
+void NodeCore::onParticipantAuthentication(dds::DomainParticipant*,
+                                           rtps::ParticipantAuthenticationInfo&& info) {
+  if (info.status == rtps::ParticipantAuthenticationInfo::AUTHORIZED_PARTICIPANT) {
+    std::lock_guard lock(graph_mutex_);
+    if (authentication_) authentication_->authenticated(prefix_string(info.guid.guidPrefix));
+    return;
+  }
+  std::string name;
+  bool first = false;
+  {
+    std::lock_guard lock(graph_mutex_);
+    const auto prefix = info.guid.guidPrefix;
+    const auto known = refused_.find(prefix);
+    first = known == refused_.end();
+    name = first ? participant_name(prefix) : known->second;
+    refused_[prefix] = name;
+    if (authentication_) authentication_->authenticated(prefix_string(prefix));  // told below
+    // Discovery announced it before the handshake; it is no part of the graph.
+    participants_.erase(prefix);
+  }
+  // A peer whose certificate fails retries its handshake every second: say it once.
+  log_->log(first ? spdlog::level::warn : spdlog::level::debug,
+            "refused participant {} (\"{}\"): it did not authenticate (no certificate, or one not "
+            "issued by this keystore's identity CA)",
+            prefix_string(info.guid.guidPrefix), name);
 }
 
 namespace {

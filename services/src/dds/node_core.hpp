@@ -15,6 +15,7 @@
 #include <mutex>
 #include <string>
 
+#include "authentication_watch.hpp"
 #include "duo/services/graph.hpp"
 #include "duo/services/node.hpp"
 #include "duo/services/ros_discovery.hpp"
@@ -63,6 +64,11 @@ class NodeCore : public eprosima::fastdds::dds::DomainParticipantListener {
                                eprosima::fastrtps::rtps::ReaderDiscoveryInfo&& info) override;
   void on_publisher_discovery(eprosima::fastdds::dds::DomainParticipant*,
                               eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override;
+  //! A remote participant that failed authentication (DDS Security): logged, and dropped from
+  //! the graph. Fast DDS's name, camelCase, under HAVE_SECURITY.
+  void onParticipantAuthentication(
+      eprosima::fastdds::dds::DomainParticipant*,
+      eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) override;
 
  private:
   struct TopicEntry {
@@ -100,10 +106,14 @@ class NodeCore : public eprosima::fastdds::dds::DomainParticipantListener {
   mutable std::mutex graph_mutex_;
   std::map<eprosima::fastrtps::rtps::GuidPrefix_t, RemoteParticipant> participants_;
   std::map<eprosima::fastrtps::rtps::GUID_t, RemoteEndpoint> endpoints_;
+  //! The participants refused by authentication, with the name they claimed.
+  std::map<eprosima::fastrtps::rtps::GuidPrefix_t, std::string> refused_;
   ros_discovery::RosGraph ros_graph_;
   std::mutex local_mutex_;
   std::vector<Guid> local_readers_;
   std::vector<Guid> local_writers_;
+  //! With DDS Security: the discovered participants not yet authenticated (graph_mutex_).
+  std::unique_ptr<AuthenticationWatch> authentication_;
   std::unique_ptr<RosDiscoveryInfo> ros_info_;  // made last, deleted first
 };
 

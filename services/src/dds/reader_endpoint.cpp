@@ -13,6 +13,7 @@
 #include "duo/services/endpoint.hpp"
 #include "node_core.hpp"
 #include "oversize_log.hpp"
+#include "participant_security.hpp"
 #include "qos_policies.hpp"
 #include "type_support_impl.hpp"
 
@@ -43,6 +44,9 @@ class ReaderEndpoint::Impl : public dds::DataReaderListener {
     if (reader_ == nullptr) {
       if (payload_max_ != 0) OversizeLog::remove(payload_max_, topic_);
       core_->release_topic(dds_topic_);
+      if (const auto refusal = endpoint_refusal(dds_topic, false); !refusal.empty()) {
+        throw std::invalid_argument(refusal);
+      }
       throw std::runtime_error("could not create a DDS reader on " + dds_topic);
     }
     guid_ = to_guid(reader_->guid());

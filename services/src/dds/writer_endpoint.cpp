@@ -14,6 +14,7 @@
 #include "convert.hpp"
 #include "duo/services/endpoint.hpp"
 #include "node_core.hpp"
+#include "participant_security.hpp"
 #include "qos_policies.hpp"
 #include "type_support_impl.hpp"
 
@@ -42,6 +43,9 @@ class WriterEndpoint::Impl : public dds::DataWriterListener {
     writer_ = core_->publisher()->create_datawriter(dds_topic_, wq, this, dds::StatusMask::all());
     if (writer_ == nullptr) {
       core_->release_topic(dds_topic_);
+      if (const auto refusal = endpoint_refusal(dds_topic, true); !refusal.empty()) {
+        throw std::invalid_argument(refusal);
+      }
       throw std::runtime_error("could not create a DDS writer on " + dds_topic);
     }
     guid_ = to_guid(writer_->guid());  // fixed for the writer's life; clients compare it often
