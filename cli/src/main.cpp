@@ -65,6 +65,7 @@ int main(int argc, char** argv) {
 
   return duo::app::run(duo, argc, argv, common, [&] {
     apply_config_file(duo, common);
+    duo::app::set_default_identity("operator");
     if (duo::app::print_config(duo, common, effective_yaml(common))) return duo::app::kExitOk;
     for (const auto& c : commands) {
       if (c.app->parsed()) return c.run();

@@ -251,6 +251,7 @@ void set_realtime_priority(std::thread& thread, int priority) {
 int run_agent(const Options& options, const duo::app::CommonOptions& common, const CLI::App& app) {
   const ctl::AgentConfig config = load_config(options, common);
   const duo::RobotDescription robot = duo::load_robot_description(options.robot_description);
+  duo::app::set_default_identity("controller-" + config.robot);
   if (duo::app::print_config(app, common,
                              duo::config::to_yaml(config) + duo::config::to_yaml(robot, "robot"))) {
     return duo::app::kExitOk;

@@ -232,6 +232,7 @@ int main(int argc, char** argv) {
   add_options(cli, options);
   return duo::app::run(cli, argc, argv, options.common, [&] {
     const Setup setup = load_setup(options);
+    duo::app::set_default_identity("bridge-" + setup.config.robot);
     if (duo::app::print_config(cli, options.common, effective_yaml(setup))) {
       return duo::app::kExitOk;
     }

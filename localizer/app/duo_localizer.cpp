@@ -333,6 +333,7 @@ int main(int argc, char** argv) {
   add_options(cli, o);
   return duo::app::run(cli, argc, argv, o.common, [&]() -> int {
     const Setup setup = load_setup(o);
+    duo::app::set_default_identity("localiser-" + setup.config.robot);
     if (duo::app::print_config(cli, o.common, effective_yaml(setup))) return duo::app::kExitOk;
     if (o.robot.empty()) throw std::invalid_argument("duo-localizer: --robot is required");
     return run(o, setup);

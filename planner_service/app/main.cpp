@@ -271,6 +271,7 @@ class PlanningEndpoint {
 
 int serve(const CLI::App& app, const duo::app::CommonOptions& common) {
   const auto config = duo::planner_service::load_service_config(common.config);
+  duo::app::set_default_identity("planner");
   if (duo::app::print_config(app, common, duo::config::to_yaml(config))) return duo::app::kExitOk;
   duo::app::install_signal_handlers();
 

@@ -283,6 +283,7 @@ int main(int argc, char** argv) {
   add_options(app, args);
   return duo::app::run(app, argc, argv, common, [&]() -> int {
     const Inputs in = load_inputs(common, args);
+    duo::app::set_default_identity("sim");
     if (duo::app::print_config(app, common, effective_config(in))) return duo::app::kExitOk;
     if (args.scenario_file.empty()) {
       throw std::invalid_argument("duo-sim: SCENARIO is required (the scenario file to run)");

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "duo/common/dds_profile.hpp"
+#include "duo/common/dds_security.hpp"
 #include "duo/common/log.hpp"
 #include "duo/services/time.hpp"
 
@@ -25,6 +26,11 @@ ChildProcess& Stack::start(const std::string& name, std::vector<std::string> arg
     args.push_back("--dds-profile");
     args.push_back(profile->path);
   }
+  // So is its keystore (each program under its role's identity), or security off: explicitly,
+  // so that a machine file turning it on cannot give the stack half of it.
+  const auto security = app::dds_security();
+  args.push_back("--security");
+  args.push_back(security ? security->keystore : app::kSecurityOff);
   const fs::path log_file = out_dir_ / "logs" / (name + ".log");
   children_.push_back(std::make_unique<ChildProcess>(name, std::move(args), log_file,
                                                      std::move(on_stdout), realtime_priority));
