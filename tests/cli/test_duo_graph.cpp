@@ -126,12 +126,14 @@ TEST_F(DuoGraphTest, WhatNobodyHasIsOneErrorLineAndExit1) {
   const auto topic = duo_cmd({"topic", "info", "/graph_test/nothing"});
   EXPECT_EQ(topic.exit_code, 1);
   EXPECT_EQ(topic.out, "");
-  EXPECT_EQ(topic.err, "error: topic /graph_test/nothing: not seen on domain " +
-                           std::to_string(lease.id()) + " within 3 s\n");
+  EXPECT_EQ(duo::test::without_security_off(topic.err),
+            "error: topic /graph_test/nothing: not seen on domain " + std::to_string(lease.id()) +
+                " within 3 s\n");
   const auto node = duo_cmd({"node", "info", "/graph_test/nobody"});
   EXPECT_EQ(node.exit_code, 1);
-  EXPECT_EQ(node.err, "error: node /graph_test/nobody: not seen on domain " +
-                          std::to_string(lease.id()) + " within 3 s\n");
+  EXPECT_EQ(duo::test::without_security_off(node.err),
+            "error: node /graph_test/nobody: not seen on domain " + std::to_string(lease.id()) +
+                " within 3 s\n");
 }
 
 }  // namespace

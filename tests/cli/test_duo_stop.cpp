@@ -152,7 +152,8 @@ TEST_F(DuoStopTest, WithoutBridgesItFailsNamingThem) {
   EXPECT_EQ(stop.exit_code, 1) << stop.out;
   EXPECT_THAT(stop.err, HasSubstr("not confirmed within 1000 ms by: bridge-left (no status "
                                   "heard), bridge-right (no status heard)"));
-  EXPECT_EQ(std::count(stop.err.begin(), stop.err.end(), '\n'), 1) << stop.err;
+  const std::string err = duo::test::without_security_off(stop.err);
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << stop.err;
 }
 
 TEST_F(DuoStopTest, ABridgeThatDoesNotConfirmIsNamedWithWhatItSaid) {

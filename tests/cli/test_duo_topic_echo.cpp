@@ -76,7 +76,7 @@ TYPED_TEST(EchoEveryType, OnceIsThePrintersTextOfThePublishedMessage) {
   const auto r = duo_cmd(domain.id(), {"topic", "echo", "/echo_test/every", "--once"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out, expected);
-  EXPECT_EQ(r.err, "");
+  EXPECT_EQ(duo::test::without_security_off(r.err), "");
 }
 
 class DuoTopicEchoTest : public ::testing::Test {
@@ -194,7 +194,7 @@ TEST_F(DuoTopicEchoTest, AFieldNotInTheTypeIsRefusedUpFrontWithExit2) {
   const auto r = duo({"topic", "echo", "/echo_test/pose", "--field", "pose.nothing"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.out, "");
-  EXPECT_EQ(r.err,
+  EXPECT_EQ(duo::test::without_security_off(r.err),
             "error: --field pose.nothing: geometry_msgs/msg/Pose (pose) has no field 'nothing'; "
             "its fields: position, orientation\n");
 }
@@ -342,7 +342,7 @@ TEST(DuoTopicEchoRaw, ATypeNotOursPrintsItsNameAndSizePerSample) {
   EXPECT_EQ(r.out, "<std_msgs::msg::dds_::String_: not one of our types, 20 bytes>\n");
   const auto field = duo_cmd(domain.id(), {"topic", "echo", "/chatter", "--field", "data"}, "3");
   EXPECT_EQ(field.exit_code, 2);
-  EXPECT_EQ(field.err,
+  EXPECT_EQ(duo::test::without_security_off(field.err),
             "error: --field data: std_msgs::msg::dds_::String_ is not one of our types\n");
 }
 
@@ -399,7 +399,7 @@ TEST_F(DuoTopicEchoTest, DelayRefusesATypeWithoutAStamp) {
   publish_every("cancel", duo_msgs::msg::PlanCancel{});
   const auto r = duo({"topic", "delay", "/echo_test/cancel"});
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_EQ(r.err,
+  EXPECT_EQ(duo::test::without_security_off(r.err),
             "error: topic /echo_test/cancel: duo_msgs/msg/PlanCancel has no header.stamp and no "
             "stamp\n");
 }

@@ -200,8 +200,9 @@ TEST_F(DuoTopicPubTest, BadInputIsRefusedWithOneLineAndExit2) {
     SCOPED_TRACE(::testing::PrintToString(args));
     const auto r = duo::test::run(duo_pub(args), 30s);
     EXPECT_EQ(r.exit_code, 2) << r.err;
-    EXPECT_THAT(r.err, StartsWith(line));
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    const std::string err = duo::test::without_security_off(r.err);
+    EXPECT_THAT(err, StartsWith(line));
+    EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << r.err;
     EXPECT_EQ(r.out, "");
   }
 }

@@ -85,8 +85,9 @@ TEST_F(DuoTopicRateTest, ATopicNotSeenIsTheTopicInfoErrorLine) {
   const auto r = duo_cmd({"topic", "hz", "/rate_test/nothing", "--count", "1"});
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(r.out, "");
-  EXPECT_EQ(r.err, "error: topic /rate_test/nothing: not seen on domain " +
-                       std::to_string(lease.id()) + " within 1 s\n");
+  EXPECT_EQ(duo::test::without_security_off(r.err),
+            "error: topic /rate_test/nothing: not seen on domain " + std::to_string(lease.id()) +
+                " within 1 s\n");
 }
 
 TEST_F(DuoTopicRateTest, AZeroWindowIsRefusedWithExit2) {

@@ -127,6 +127,18 @@ RunResult run(std::vector<std::string> argv, std::chrono::milliseconds timeout,
   return r;
 }
 
+std::string without_security_off(const std::string& err) {
+  std::string out;
+  std::size_t start = 0;
+  while (start < err.size()) {
+    const std::size_t end = std::min(err.find('\n', start), err.size());
+    const std::string line = err.substr(start, end + 1 - start);
+    if (line.find("DDS Security is OFF: ") == std::string::npos) out += line;
+    start = end + 1;
+  }
+  return out;
+}
+
 std::string bin(const std::string& name) { return std::string(DUO_BIN_DIR) + "/" + name; }
 
 }  // namespace duo::test

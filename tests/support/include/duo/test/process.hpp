@@ -48,6 +48,10 @@ struct RunResult {
 RunResult run(std::vector<std::string> argv, std::chrono::milliseconds timeout,
               std::map<std::string, std::string> env = {});
 
+//! `err` without the line a program logs at start when DDS Security is off ("DDS Security is
+//! OFF: ..."), for the tests of what else it says on stderr (a refusal's one line).
+std::string without_security_off(const std::string& err);
+
 //! Path of a program built into build/bin.
 std::string bin(const std::string& name);
 

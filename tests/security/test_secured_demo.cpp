@@ -1,0 +1,103 @@
+// The whole duo under DDS Security (docs/security.md): `duo demo --security KEYSTORE` on open-3
+// runs every program under its role's identity (mission client -> controllers -> bridges,
+// localisers -> controllers) to a successful mission, while intruders publish forged poses and
+// wheel torques on its domain all along: without a certificate (a pose, a torque), with
+// another lab's (a pose), with our monitor's certificate and permissions it signed itself (a
+// torque). The mission is unharmed, and the robots' programs log each refusal naming the
+// intruder.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "duo/test/domain.hpp"
+#include "duo/test/process.hpp"
+#include "test_keystores.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using duo::test::Process;
+using duo::test::test_keystores;
+using json = nlohmann::json;
+using namespace std::chrono_literals;
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(SecuredDemoTest, OpenThreeSucceedsUnderSecurityWhileIntrudersPublishForgedPosesAndTorques) {
+  duo::test::DomainLease domain;
+  const std::string dom = std::to_string(domain.id());
+  const fs::path out =
+      fs::temp_directory_path() / ("duo-secured-demo-" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  const auto& keys = test_keystores();
+
+  // 1 m off the robots' true poses: a controller that took one would stop on its tracking error.
+  const auto intruder = [&](const std::string& topic, const std::string& type,
+                            const std::string& yaml, const std::string& rate,
+                            const std::string& security, const std::string& identity) {
+    std::vector<std::string> argv = {
+        duo::test::bin("duo"), "topic", "pub", topic, type, yaml, "--rate", rate, "--domain", dom,
+        "--security",          security};
+    if (!identity.empty()) argv.insert(argv.end(), {"--identity", identity});
+    return std::make_unique<Process>(argv);
+  };
+  const std::string forged_pose = "{header: auto, pose: {position: {x: 1.0, y: 1.0}}}";
+  std::vector<std::unique_ptr<Process>> intruders;
+  intruders.push_back(
+      intruder("/duo/left/pose", "geometry_msgs/msg/PoseStamped", forged_pose, "50", "off", ""));
+  intruders.push_back(intruder("/duo/left/pose", "geometry_msgs/msg/PoseStamped", forged_pose, "50",
+                               keys.theirs.string(), "localiser-left"));
+  // The forger's grant is controller-left's: it may create its wheel_torque writer.
+  intruders.push_back(intruder("/duo/left/wheel_torque", "duo_msgs/msg/WheelTorque",
+                               "{stamp: now, left: -1.0, right: 1.0}", "100", keys.forged.string(),
+                               "monitor"));
+  intruders.push_back(intruder("/duo/right/wheel_torque", "duo_msgs/msg/WheelTorque",
+                               "{stamp: now, left: 1.0, right: -1.0}", "100", "off", ""));
+
+  const auto r = duo::test::run(
+      {duo::test::bin("duo"), "demo", std::string(DUO_SOURCE_DIR) + "/scenarios/open-3.yaml",
+       "--out", out.string(), "--domain", dom, "--security", keys.ours.string()},
+      170s);
+  for (auto& p : intruders) {
+    EXPECT_TRUE(p->running()) << p->err();  // it was there all along
+    p->signal(SIGINT);
+    p->wait(10s);
+  }
+  ASSERT_TRUE(fs::exists(out / "report.json")) << r.err;
+  const json j = json::parse(slurp(out / "report.json"));
+  EXPECT_EQ(r.exit_code, 0) << j.dump(2) << "\n" << r.err;
+  EXPECT_EQ(j["success"], true) << j.dump(2);
+  EXPECT_EQ(j["objects"]["delivered"], 3) << j.dump(2);
+  for (const char* robot : {"left", "right"}) {
+    EXPECT_LT(j["tracking"][robot]["max_m"].get<double>(), 0.20) << robot;
+  }
+  for (const auto& p : j["processes"]) {
+    const std::string name = p["name"].get<std::string>();
+    const std::string log = slurp(out / "logs" / (name + ".log"));
+    EXPECT_THAT(log, ::testing::HasSubstr("DDS Security on: identity")) << name;
+  }
+  const std::string left = slurp(out / "logs" / "controller-left.log");
+  EXPECT_THAT(left, ::testing::HasSubstr("authenticate")) << left;
+  EXPECT_THAT(left, ::testing::HasSubstr("(\"/duo/_duo_topic_pub_raw\")")) << left;
+  const std::string bridge_left = slurp(out / "logs" / "bridge-left.log");
+  EXPECT_THAT(bridge_left, ::testing::HasSubstr(
+                               "its permissions are not signed by this keystore's permissions CA"))
+      << bridge_left;
+  const std::string bridge_right = slurp(out / "logs" / "bridge-right.log");
+  EXPECT_THAT(bridge_right, ::testing::HasSubstr("it did not authenticate")) << bridge_right;
+  EXPECT_THAT(bridge_right, ::testing::HasSubstr("(\"/duo/_duo_topic_pub_raw\")")) << bridge_right;
+  fs::remove_all(out);
+}
+
+}  // namespace
