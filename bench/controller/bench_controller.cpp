@@ -1,18 +1,22 @@
-// duo-bench-controller [--domain N] [--seconds S]
+// duo-bench-controller [--domain N] [--seconds S] [--secure]
 //  1. step time of the model-based and MRAC controllers and of a whole agent cycle;
 //  2. duo-controller as a child process, tracking a plan for S seconds on pose and odometry
 //     this program publishes at 100 Hz: its CPU share and RSS, and the latency from a pose
 //     sample to the torque computed from it (matched by WheelTorque.pose_stamp);
 //  3. in the same run, a ping-pong through a child that echoes each pose straight back
 //     (the same two loopback DDS hops without the controller), for the ratio.
+// --secure runs all three processes under DDS Security (docs/security.md), with a keystore made
+// for the run: the agent as controller-left, this program and the echo as "bench".
 #include <signal.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <numeric>
 #include <sstream>
@@ -23,6 +27,7 @@
 #include "duo/controller/agent.hpp"
 #include "duo/controller/model_based_controller.hpp"
 #include "duo/controller/mrac_controller.hpp"
+#include "duo/security/keystore.hpp"
 #include "duo/services/node.hpp"
 #include "duo/services/time.hpp"
 #include "duo/test/process.hpp"
@@ -118,6 +123,30 @@ int echo_main(int domain) {
   return 0;
 }
 
+//! A keystore for one run, removed after it: every standard identity, and "bench" with this
+//! program's and its echo's topics.
+class BenchKeystore {
+ public:
+  BenchKeystore()
+      : dir_(std::filesystem::temp_directory_path() /
+             ("duo-bench-keystore-" + std::to_string(getpid()))) {
+    std::filesystem::remove_all(dir_);
+    duo::security::create_keystore(dir_);
+    duo::security::IdentityOptions bench;
+    bench.grant = duo::security::Grant{{"rt/duo/left/pose", "rt/duo/left/odom", "rt/duo/plan",
+                                        "rt/bench/ping", "rt/bench/pong", "ros_discovery_info"},
+                                       {"rt/duo/*", "rt/bench/*", "ros_discovery_info"}};
+    duo::security::create_identity(dir_, "bench", bench);
+  }
+  ~BenchKeystore() { std::filesystem::remove_all(dir_); }
+  BenchKeystore(const BenchKeystore&) = delete;
+  BenchKeystore& operator=(const BenchKeystore&) = delete;
+  std::string path() const { return dir_.string(); }
+
+ private:
+  std::filesystem::path dir_;
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -133,6 +162,9 @@ int main(int argc, char** argv) {
   app.add_option("--realtime-priority", realtime_priority,
                  "the agent's controller.realtime_priority (0: normal scheduling)");
   app.add_flag("--echo", echo, "internal: be the ping-pong echo");
+  bool secure = false;
+  app.add_flag("--secure", secure,
+               "run under DDS Security, with a keystore made for the run (docs/security.md)");
   return duo::app::run(app, argc, argv, common, [&]() -> int {
     const int domain = duo::app::resolve_domain(common.domain);
     if (echo) return echo_main(domain);
@@ -150,13 +182,36 @@ int main(int argc, char** argv) {
                 pa.max);
 
     // 2. + 3. Processes.
+    std::unique_ptr<BenchKeystore> keystore;
+    std::vector<std::string> agent_security = {"--security", "off"};
+    std::vector<std::string> echo_security = {"--security", "off"};
+    if (secure) {
+      keystore = std::make_unique<BenchKeystore>();
+      duo::app::set_dds_security(duo::app::DdsSecurity{keystore->path(), "bench", "--secure"});
+      agent_security = {"--security", keystore->path()};
+      echo_security = {"--security", keystore->path(), "--identity", "bench"};
+    }
+    std::printf("\n(DDS Security %s)\n", secure ? "on" : "off");
     const std::string cfg = "/tmp/duo-bench-controller-" + std::to_string(getpid()) + ".yaml";
     std::ofstream(cfg) << "controller: {require_partner: false, realtime_priority: "
                        << realtime_priority << "}\n";
-    duo::test::Process agent({std::string(DUO_BIN_DIR) + "/duo-controller", "--robot", "left",
-                              "--controller", controller, "--domain", std::to_string(domain),
-                              "--config", cfg, "--log-level", "warn"});
-    duo::test::Process echo_proc({self_path(), "--echo", "--domain", std::to_string(domain)});
+    std::vector<std::string> agent_argv = {std::string(DUO_BIN_DIR) + "/duo-controller",
+                                           "--robot",
+                                           "left",
+                                           "--controller",
+                                           controller,
+                                           "--domain",
+                                           std::to_string(domain),
+                                           "--config",
+                                           cfg,
+                                           "--log-level",
+                                           "warn"};
+    agent_argv.insert(agent_argv.end(), agent_security.begin(), agent_security.end());
+    duo::test::Process agent(agent_argv);
+    std::vector<std::string> echo_argv = {self_path(), "--echo", "--domain",
+                                          std::to_string(domain)};
+    echo_argv.insert(echo_argv.end(), echo_security.begin(), echo_security.end());
+    duo::test::Process echo_proc(echo_argv);
     duo::services::Node node("bench", "/duo/left", domain);
     auto pose_pub =
         node.create_publisher<geometry_msgs::msg::PoseStamped>("pose", QosProfile::sensor());

@@ -221,7 +221,7 @@ void create_identity(const fs::path& keystore, std::string_view name,
   }
   const std::string id(name);
   const std::string role = options.role.empty() ? id : options.role;
-  const auto grant = standard_grant(role);
+  const auto grant = options.grant ? options.grant : standard_grant(role);
   if (!grant) {
     std::string known;
     for (const auto& r : standard_identities()) known += (known.empty() ? "" : ", ") + r;

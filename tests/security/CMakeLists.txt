@@ -23,6 +23,6 @@ duo_add_test(NAME security_secured_bridge_test SOURCES test_secured_bridge.cpp
 add_dependencies(security_secured_bridge_test duo duo-bridge)
 duo_add_test(NAME security_secured_demo_test SOURCES test_secured_demo.cpp
              LIBS duo_services duo_security_test_keystores duo_test_support nlohmann_json::nlohmann_json
-             LABELS security TIMEOUT 200 SERIAL)
+             LABELS security TIMEOUT 420 SERIAL)
 add_dependencies(security_secured_demo_test duo duo-sim duo-bridge duo-controller duo-planner
                  duo-localizer)

@@ -2,8 +2,8 @@
 // identity drives the wheels; a participant without a certificate, one with another lab's, one
 // with permissions it signed itself and one whose permissions lack wheel torque on this domain
 // each publish wheel torque at 100 Hz for 4 s and move nothing, and the bridge logs each refusal
-// naming the participant; the monitor's identity can echo the bridge's status but not publish
-// torque.
+// naming the participant (those that did not authenticate are kept out of the graph); the
+// monitor's identity can echo the bridge's status but not publish torque.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -28,6 +28,7 @@ using duo::test::Process;
 using duo::test::test_keystores;
 using duo::test::wait_until;
 using ::testing::HasSubstr;
+using ::testing::Not;
 using namespace std::chrono_literals;
 
 // The wheels' command of a steady 0.3 N m, at 100 Hz (inside the bridge's 50 ms timeout), 400
@@ -82,30 +83,41 @@ class SecuredBridgeTest : public ::testing::Test {
     return args;
   }
 
-  //! Runs an intruder's two seconds of torque commands: the wheels never move while it sends,
-  //! and the bridge says why it refused it (`refusal`), naming its participant.
+  //! Runs an intruder's four seconds of torque commands: the wheels never move while it
+  //! sends, and the bridge says why it refused it (`refusal`), naming its participant. One whose
+  //! identity is valid (`authenticates`) is refused only after its handshake, which Fast DDS
+  //! 2.9.1 sometimes never completes (docs/security.md, "Known limitation": the bridge then says
+  //! it has not authenticated): it is tried again, at most three times in all.
   void expect_moves_nothing(const std::string& security, const std::string& identity,
-                            const std::string& refusal) {
-    Process intruder(duo(kTorque, security, identity));
-    bool moved = false;
-    // Watches the wheels' command until the intruder has sent its last.
-    EXPECT_TRUE(wait_until(
-        [&] {
-          moved = moved || goal_current(1) != 0 || goal_current(2) != 0;
-          return !intruder.running();
-        },
-        30s));
-    EXPECT_FALSE(moved) << intruder.err() << bridge->err();
-    EXPECT_EQ(intruder.wait(10s), 0) << intruder.err();
-    EXPECT_TRUE(wait_until(
-        [&] {
-          const std::string err = bridge->err();
-          return err.find(refusal) != std::string::npos &&
-                 err.find("(\"/duo/_duo_topic_pub_raw\")") != std::string::npos;
-        },
-        10s))
-        << "no \"" << refusal << "\" naming the intruder in:\n"
-        << bridge->err();
+                            const std::string& refusal, bool authenticates = false) {
+    const auto refused = [&] {
+      const std::string err = bridge->err();
+      return err.find(refusal) != std::string::npos &&
+             err.find("(\"/duo/_duo_topic_pub_raw\")") != std::string::npos;
+    };
+    for (int attempt = 1; attempt <= (authenticates ? 3 : 1); ++attempt) {
+      Process intruder(duo(kTorque, security, identity));
+      // One that did not authenticate is no part of the graph our monitor sees meanwhile.
+      const auto nodes = duo::test::run(
+          duo({"node", "list", "--wait", "3"}, test_keystores().ours.string(), "monitor"), 30s);
+      EXPECT_EQ(nodes.exit_code, 0) << nodes.err;
+      EXPECT_THAT(nodes.out, HasSubstr("/duo/left/bridge"));
+      if (!authenticates) {
+        EXPECT_THAT(nodes.out, Not(HasSubstr("_duo_topic_pub")));
+      }
+      bool moved = false;
+      // Watches the wheels' command until the intruder has sent its last.
+      EXPECT_TRUE(wait_until(
+          [&] {
+            moved = moved || goal_current(1) != 0 || goal_current(2) != 0;
+            return !intruder.running();
+          },
+          30s));
+      EXPECT_FALSE(moved) << intruder.err() << bridge->err();
+      EXPECT_EQ(intruder.wait(10s), 0) << intruder.err();
+      if (wait_until(refused, 10s)) return;
+    }
+    ADD_FAILURE() << "no \"" << refusal << "\" naming the intruder in:\n" << bridge->err();
   }
 
   duo::test::DomainLease lease;
@@ -139,7 +151,8 @@ TEST_F(SecuredBridgeTest, OurMonitorWithPermissionsItSignedItselfMovesNothing) {
 
 TEST_F(SecuredBridgeTest, OurMonitorWhosePermissionsLackWheelTorqueHereMovesNothing) {
   expect_moves_nothing(test_keystores().other_domain_grant.string(), "monitor",
-                       "rt/duo/left/wheel_torque topic not found in allow rule");
+                       "rt/duo/left/wheel_torque topic not found in allow rule",
+                       /*authenticates=*/true);
 }
 
 TEST_F(SecuredBridgeTest, TheMonitorEchoesTheBridgeButMayNotPublishWheelTorque) {

@@ -4,7 +4,8 @@
 // wheel torques on its domain all along: without a certificate (a pose, a torque), with
 // another lab's (a pose), with our monitor's certificate and permissions it signed itself (a
 // torque). The mission is unharmed, and the robots' programs log each refusal naming the
-// intruder.
+// intruder. A run that stops safely on Fast DDS 2.9.1's stalled handshake between two of our
+// own programs is tried again (at most three runs).
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -22,6 +23,7 @@
 namespace {
 
 namespace fs = std::filesystem;
+namespace test = duo::test;
 using duo::test::Process;
 using duo::test::test_keystores;
 using json = nlohmann::json;
@@ -65,17 +67,46 @@ TEST(SecuredDemoTest, OpenThreeSucceedsUnderSecurityWhileIntrudersPublishForgedP
   intruders.push_back(intruder("/duo/right/wheel_torque", "duo_msgs/msg/WheelTorque",
                                "{stamp: now, left: 1.0, right: -1.0}", "100", "off", ""));
 
-  const auto r = duo::test::run(
-      {duo::test::bin("duo"), "demo", std::string(DUO_SOURCE_DIR) + "/scenarios/open-3.yaml",
-       "--out", out.string(), "--domain", dom, "--security", keys.ours.string()},
-      170s);
+  // Fast DDS 2.9.1 sometimes never completes the handshake of two of our own participants
+  // (docs/security.md, "Known limitation"): the mission then stops safely before it moves, and
+  // both sides say which peer has not authenticated. Such a run is tried again, at most
+  // twice; any other failure fails the test.
+  const auto stalled = [](const fs::path& logs) {
+    for (const auto& entry : fs::directory_iterator(logs)) {
+      std::istringstream lines(slurp(entry.path()));
+      for (std::string line; std::getline(lines, line);) {
+        if (line.find("has not authenticated") == std::string::npos) continue;
+        for (const char* ours : {"(\"/duo/left/", "(\"/duo/right/", "(\"/duo/sim\")",
+                                 "(\"/duo/planner\")", "(\"/duo/demo"}) {
+          if (line.find(ours) != std::string::npos) return true;
+        }
+      }
+    }
+    return false;
+  };
+  fs::path run;
+  json j;
+  test::RunResult r;
+  for (int attempt = 1; attempt <= 3; ++attempt) {
+    run = out / ("attempt-" + std::to_string(attempt));
+    r = duo::test::run(
+        {duo::test::bin("duo"), "demo", std::string(DUO_SOURCE_DIR) + "/scenarios/open-3.yaml",
+         "--out", run.string(), "--domain", dom, "--security", keys.ours.string()},
+        130s);
+    ASSERT_TRUE(fs::exists(run / "report.json")) << r.err;
+    j = json::parse(slurp(run / "report.json"));
+    if (j["success"] == true) break;
+    ASSERT_TRUE(stalled(run / "logs")) << "failed, and not on a stalled handshake:\n"
+                                       << j.dump(2) << "\n"
+                                       << r.err;
+    EXPECT_TRUE(j["collisions"].is_null() || j["collisions"]["robot_obstacle"] == 0) << j.dump(2);
+    ::testing::Test::RecordProperty("stalled_attempt_" + std::to_string(attempt), "yes");
+  }
   for (auto& p : intruders) {
     EXPECT_TRUE(p->running()) << p->err();  // it was there all along
     p->signal(SIGINT);
     p->wait(10s);
   }
-  ASSERT_TRUE(fs::exists(out / "report.json")) << r.err;
-  const json j = json::parse(slurp(out / "report.json"));
   EXPECT_EQ(r.exit_code, 0) << j.dump(2) << "\n" << r.err;
   EXPECT_EQ(j["success"], true) << j.dump(2);
   EXPECT_EQ(j["objects"]["delivered"], 3) << j.dump(2);
@@ -84,20 +115,20 @@ TEST(SecuredDemoTest, OpenThreeSucceedsUnderSecurityWhileIntrudersPublishForgedP
   }
   for (const auto& p : j["processes"]) {
     const std::string name = p["name"].get<std::string>();
-    const std::string log = slurp(out / "logs" / (name + ".log"));
+    const std::string log = slurp(run / "logs" / (name + ".log"));
     EXPECT_THAT(log, ::testing::HasSubstr("DDS Security on: identity")) << name;
   }
-  const std::string left = slurp(out / "logs" / "controller-left.log");
+  const std::string left = slurp(run / "logs" / "controller-left.log");
   EXPECT_THAT(left, ::testing::HasSubstr("authenticate")) << left;
   EXPECT_THAT(left, ::testing::HasSubstr("(\"/duo/_duo_topic_pub_raw\")")) << left;
-  const std::string bridge_left = slurp(out / "logs" / "bridge-left.log");
+  const std::string bridge_left = slurp(run / "logs" / "bridge-left.log");
   EXPECT_THAT(bridge_left, ::testing::HasSubstr(
                                "its permissions are not signed by this keystore's permissions CA"))
       << bridge_left;
-  const std::string bridge_right = slurp(out / "logs" / "bridge-right.log");
+  const std::string bridge_right = slurp(run / "logs" / "bridge-right.log");
   EXPECT_THAT(bridge_right, ::testing::HasSubstr("it did not authenticate")) << bridge_right;
   EXPECT_THAT(bridge_right, ::testing::HasSubstr("(\"/duo/_duo_topic_pub_raw\")")) << bridge_right;
-  fs::remove_all(out);
+  if (!::testing::Test::HasFailure()) fs::remove_all(out);  // else its logs say why
 }
 
 }  // namespace

@@ -48,7 +48,9 @@ TEST(PendingAuthentications, AParticipantThatDoesNotAuthenticateIsToldOnceAfterT
   const auto t0 = PendingAuthentications::Time{} + 100s;
   p.discovered("aa.bb", "/duo/_duo_topic_pub_raw", t0);
   p.discovered("cc.dd", "/duo/left/bridge", t0);
-  p.authenticated("cc.dd");
+  EXPECT_EQ(p.authenticated("cc.dd", t0 + 1s), "");  // in time: nothing to say
+  EXPECT_TRUE(p.pending("aa.bb"));
+  EXPECT_FALSE(p.pending("cc.dd"));
   EXPECT_TRUE(p.overdue(t0 + PendingAuthentications::kPatience - 1ms).empty());
   const auto lines = p.overdue(t0 + PendingAuthentications::kPatience);
   ASSERT_EQ(lines.size(), 1u);
@@ -56,6 +58,11 @@ TEST(PendingAuthentications, AParticipantThatDoesNotAuthenticateIsToldOnceAfterT
                                               "has not authenticated 3 s after"));
   EXPECT_TRUE(p.overdue(t0 + 10s).empty());  // once
   EXPECT_EQ(p.left("aa.bb", t0 + 11s), "");  // told already
+  p.discovered("ee.ff", "/late", t0);
+  EXPECT_EQ(p.overdue(t0 + 5s).size(), 1u);
+  EXPECT_EQ(p.authenticated("ee.ff", t0 + 7500ms),
+            "participant ee.ff (\"/late\") authenticated after all, 7.50 s after it was "
+            "discovered");
 }
 
 TEST(PendingAuthentications, OneThatLeavesBeforeItsPatienceIsToldUnlessItLeftAtOnce) {

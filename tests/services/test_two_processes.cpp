@@ -43,8 +43,8 @@ TEST(TwoProcesses, TheDeploymentDdsProfileLoadsAndTalks) {
   EXPECT_NE(listener.err().find("DDS profile: " + lan + " (from DUO_DDS_PROFILE)"),
             std::string::npos)
       << listener.err();
-  // Fast DDS reports a bad profile as XMLPARSER errors on stdout.
-  EXPECT_EQ(listener.out().find("XMLPARSER"), std::string::npos) << listener.out();
+  // Fast DDS reports a bad profile as XMLPARSER errors (on stderr: docs/middleware.md).
+  EXPECT_EQ(listener.err().find("XMLPARSER"), std::string::npos) << listener.err();
   EXPECT_EQ(talker.wait(10s), std::optional<int>(0)) << talker.out();
 }
 

@@ -17,7 +17,16 @@ void PendingAuthentications::discovered(const std::string& prefix, const std::st
   pending_.try_emplace(prefix, Pending{name, now});
 }
 
-void PendingAuthentications::authenticated(const std::string& prefix) { pending_.erase(prefix); }
+std::string PendingAuthentications::authenticated(const std::string& prefix, Time now) {
+  const auto it = pending_.find(prefix);
+  if (it == pending_.end()) return "";
+  const Pending p = it->second;
+  pending_.erase(it);
+  if (!p.told) return "";
+  const double s = std::chrono::duration<double>(now - p.since).count();
+  return who(prefix, p.name) + " authenticated after all, " + std::to_string(s).substr(0, 4) +
+         " s after it was discovered";
+}
 
 std::string PendingAuthentications::left(const std::string& prefix, Time now) {
   const auto it = pending_.find(prefix);
@@ -60,8 +69,12 @@ void AuthenticationWatch::discovered(const std::string& prefix, const std::strin
 }
 
 void AuthenticationWatch::authenticated(const std::string& prefix) {
-  std::lock_guard lock(mutex_);
-  pending_.authenticated(prefix);
+  std::string line;
+  {
+    std::lock_guard lock(mutex_);
+    line = pending_.authenticated(prefix, std::chrono::steady_clock::now());
+  }
+  if (!line.empty()) log_->info("{}", line);
 }
 
 void AuthenticationWatch::left(const std::string& prefix) {
@@ -71,6 +84,11 @@ void AuthenticationWatch::left(const std::string& prefix) {
     line = pending_.left(prefix, std::chrono::steady_clock::now());
   }
   if (!line.empty()) log_->warn("{}", line);
+}
+
+bool AuthenticationWatch::pending(const std::string& prefix) {
+  std::lock_guard lock(mutex_);
+  return pending_.pending(prefix);
 }
 
 void AuthenticationWatch::run() {

@@ -26,10 +26,13 @@ class PendingAuthentications {
 
   //! A participant discovered at `now` (its GUID prefix as Fast DDS prints it, its name).
   void discovered(const std::string& prefix, const std::string& name, Time now);
-  //! Authenticated, refused (Fast DDS said so itself), or gone: no longer pending. For one that
-  //! leaves, `now`: the line to log when it was pending for a while, else "".
-  void authenticated(const std::string& prefix);
+  //! Authenticated, refused (Fast DDS said so itself), or gone: no longer pending. The line to
+  //! log when it was told overdue (it authenticated after all, at `now`), or for one that leaves
+  //! when it was pending for a while; else "".
+  std::string authenticated(const std::string& prefix, Time now);
   std::string left(const std::string& prefix, Time now);
+  //! Discovered and neither authenticated nor gone.
+  bool pending(const std::string& prefix) const { return pending_.count(prefix) != 0; }
   //! The lines for the participants pending for kPatience at `now`, each once.
   std::vector<std::string> overdue(Time now);
 
@@ -53,6 +56,7 @@ class AuthenticationWatch {
   void discovered(const std::string& prefix, const std::string& name);
   void authenticated(const std::string& prefix);
   void left(const std::string& prefix);
+  bool pending(const std::string& prefix);
 
  private:
   void run();

@@ -2,6 +2,8 @@
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+#include <fastdds/dds/log/Log.hpp>
+#include <fastdds/dds/log/StdoutErrConsumer.hpp>
 #include <mutex>
 #include <stdexcept>
 #include <string>
@@ -19,9 +21,17 @@ namespace {
 std::mutex g_mutex;
 bool g_announced = false;
 std::string g_loaded;  // the profile loaded so far ("" none)
+std::once_flag g_log_to_stderr;
 }  // namespace
 
 void apply_dds_profile() {
+  // Fast DDS prints its own errors (a refused security handshake, an oversize sample) on
+  // stdout, in the middle of what `duo topic echo` or `duo node list` print there: stderr is
+  // where a program's complaints go. Before any consumer of ours is registered.
+  std::call_once(g_log_to_stderr, [] {
+    dds::Log::ClearConsumers();
+    dds::Log::RegisterConsumer(std::make_unique<dds::StdoutErrConsumer>());
+  });
   std::lock_guard lock(g_mutex);
   auto* factory = dds::DomainParticipantFactory::get_instance();
   // Fast DDS 2.9 reads FASTRTPS_DEFAULT_PROFILES_FILE only inside create_participant, after

@@ -203,7 +203,7 @@ std::string NodeCore::owner_name(const rtps::GUID_t& endpoint) const {
   return participant_name(endpoint.guidPrefix);
 }
 
-void NodeCore::on_participant_discovery(dds::DomainParticipant*,
+void NodeCore::on_participant_discovery(dds::DomainParticipant* participant,
                                         rtps::ParticipantDiscoveryInfo&& info) {
   std::lock_guard lock(graph_mutex_);
   const auto prefix = info.info.m_guid.guidPrefix;
@@ -213,7 +213,9 @@ void NodeCore::on_participant_discovery(dds::DomainParticipant*,
     const bool ours = has_key(user_data, "name=");
     participants_[prefix] = {info.info.m_participantName.to_string(), ours,
                              !ours && has_key(user_data, "enclave=")};
-    if (authentication_ && info.status == S::DISCOVERED_PARTICIPANT) {
+    // Fast DDS may announce this participant to itself: it never authenticates with itself.
+    const bool self = participant != nullptr && participant->guid().guidPrefix == prefix;
+    if (authentication_ && info.status == S::DISCOVERED_PARTICIPANT && !self) {
       SecurityLog::remember(prefix_string(prefix), participants_[prefix].name);
       authentication_->discovered(prefix_string(prefix), participants_[prefix].name);
     }
@@ -222,7 +224,11 @@ void NodeCore::on_participant_discovery(dds::DomainParticipant*,
     log_->debug("{} left the domain ({})", name,
                 info.status == S::DROPPED_PARTICIPANT ? "lease expired" : "said goodbye");
     participants_.erase(prefix);
-    if (authentication_) authentication_->left(prefix_string(prefix));
+    if (authentication_) {
+      authentication_->left(prefix_string(prefix));
+      SecurityLog::remember(prefix_string(prefix), "");
+      refused_.erase(prefix);
+    }
     ros_graph_.remove(to_guid(info.info.m_guid));
     for (auto it = endpoints_.begin(); it != endpoints_.end();) {
       it = it->second.participant == prefix ? endpoints_.erase(it) : std::next(it);
@@ -323,6 +329,8 @@ GraphSnapshot NodeCore::graph() const {
   for (const auto& [prefix, p] : participants_) {
     std::ostringstream os;
     os << prefix;
+    // Not yet authenticated (DDS Security): maybe never; it is no part of the graph until then.
+    if (authentication_ && authentication_->pending(os.str())) continue;
     // A ROS 2 participant is the nodes it announced (none, maybe, or not yet), as `ros2 node
     // list` has it; so is another participant that announced some.
     rtps::GUID_t guid(prefix, rtps::c_EntityId_RTPSParticipant);

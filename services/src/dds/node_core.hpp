@@ -112,7 +112,8 @@ class NodeCore : public eprosima::fastdds::dds::DomainParticipantListener {
   std::mutex local_mutex_;
   std::vector<Guid> local_readers_;
   std::vector<Guid> local_writers_;
-  //! With DDS Security: the discovered participants not yet authenticated (graph_mutex_).
+  //! With DDS Security: the discovered participants not yet authenticated (locked after
+  //! graph_mutex_, never before).
   std::unique_ptr<AuthenticationWatch> authentication_;
   std::unique_ptr<RosDiscoveryInfo> ros_info_;  // made last, deleted first
 };

@@ -47,6 +47,7 @@ void apply_dds_security(dds::DomainParticipantQos& qos, const std::string& node,
         "whether security is on (docs/security.md)");
   }
   const auto security = app::dds_security();
+  g_on = false;  // until this participant's identity has checked
   if (!security) {
     std::call_once(g_off_said, [&] {
       log::get("dds")->warn(
@@ -71,7 +72,7 @@ void apply_dds_security(dds::DomainParticipantQos& qos, const std::string& node,
     throw std::invalid_argument(
         what +
         ": the DDS profile uses a Discovery Server, which Fast DDS 2.9 cannot secure; "
-        "use simple discovery (/etc/duo/dds/lan.xml, or a profile with initial peers)");
+        "use simple discovery (/etc/duo/dds/lan.xml)");
   }
   const security::EnclaveFiles files = enclave_of(*security);
   security::check_identity(files, security->identity);  // one line naming the file, or throws

@@ -18,7 +18,7 @@ namespace duo::services {
 void apply_dds_security(eprosima::fastdds::dds::DomainParticipantQos& qos, const std::string& node,
                         int domain);
 
-//! Whether this process runs secured (after the first apply_dds_security).
+//! Whether the participant of the last apply_dds_security runs secured.
 bool dds_security_on();
 
 //! When a writer (`publish`) or reader on `dds_topic` could not be created and security is

@@ -16,6 +16,8 @@
 #include <string>
 #include <string_view>
 
+#include "duo/security/roles.hpp"
+
 namespace duo::security {
 
 //! The files of one identity, as Fast DDS's properties name them.
@@ -33,6 +35,8 @@ struct IdentityOptions {
   std::string role;  // "" = the name itself must be a standard identity
   std::optional<std::chrono::system_clock::time_point> not_after;  // default now + 10 years
   bool replace{false};  // an existing identity: revoke its certificate and issue a new one
+  //! Instead of a role's, this grant as it is (a benchmark's or a test rig's own topics).
+  std::optional<Grant> grant{};
 };
 
 //! Makes the two CAs, the CRL, the governance and every standard identity in `dir`. Refuses
