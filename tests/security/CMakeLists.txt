@@ -12,7 +12,7 @@ duo_add_test(NAME security_fast_dds_test SOURCES test_fast_dds_accepts.cpp scrat
              LIBS duo_security duo_test_support fastrtps fastcdr LABELS security TIMEOUT 180)
 # DDS Security on our programs (docs/security.md), with keystores `duo security` makes once per
 # test binary (test_keystores.cpp).
-add_library(duo_security_test_keystores STATIC test_keystores.cpp)
+add_library(duo_security_test_keystores STATIC test_keystores.cpp scratch.cpp)
 target_link_libraries(duo_security_test_keystores PUBLIC duo_test_support)
 duo_add_test(NAME security_identity_at_start_test SOURCES test_identity_at_start.cpp
              LIBS duo_services duo_security_test_keystores duo_test_support LABELS security)

@@ -2,11 +2,10 @@
 
 #include <unistd.h>
 
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 #include "duo/test/process.hpp"
+#include "scratch.hpp"
 
 namespace duo::test {
 namespace {
@@ -21,13 +20,6 @@ void must(const std::vector<std::string>& argv) {
     for (const auto& a : argv) cmd += a + " ";
     throw std::runtime_error(cmd + "failed (" + std::to_string(r.exit_code) + "): " + r.err);
   }
-}
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 // A copy of `from`'s enclave `name` as the only identity of a new keystore folder `to`.
@@ -65,7 +57,7 @@ TestKeystores make() {
   k.other_domain = 5;  // below every test domain (domain.hpp)
   k.other_domain_grant = root / "other-domain";
   const fs::path grant = copy_enclave(k.ours, k.other_domain_grant, "monitor");
-  std::string xml = read(grant / "permissions.xml");
+  std::string xml = read_file(grant / "permissions.xml");
   const std::string extra = "<allow_rule><domains><id>" + std::to_string(k.other_domain) +
                             "</id></domains><publish><topics>"
                             "<topic>rt/duo/left/wheel_torque</topic><topic>rt/duo/left/pose</topic>"
@@ -73,7 +65,7 @@ TestKeystores make() {
   const auto end_of_rule = xml.find("</allow_rule>");
   if (end_of_rule == std::string::npos) throw std::runtime_error("no allow_rule in permissions");
   xml.insert(end_of_rule + std::string("</allow_rule>").size(), extra);
-  std::ofstream(grant / "permissions.xml") << xml;
+  write_file(grant / "permissions.xml", xml);
   must({"/usr/bin/openssl", "smime", "-sign", "-text", "-in", (grant / "permissions.xml").string(),
         "-out", (grant / "permissions.p7s").string(), "-signer",
         (k.ours / "public" / "permissions_ca.cert.pem").string(), "-inkey",

@@ -12,12 +12,12 @@
 #include <unistd.h>
 
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "duo/test/domain.hpp"
 #include "duo/test/process.hpp"
+#include "scratch.hpp"
 #include "test_keystores.hpp"
 
 namespace {
@@ -28,13 +28,6 @@ using duo::test::Process;
 using duo::test::test_keystores;
 using json = nlohmann::json;
 using namespace std::chrono_literals;
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 TEST(SecuredDemoTest, OpenThreeSucceedsUnderSecurityWhileIntrudersPublishForgedPosesAndTorques) {
   duo::test::DomainLease domain;
@@ -73,7 +66,7 @@ TEST(SecuredDemoTest, OpenThreeSucceedsUnderSecurityWhileIntrudersPublishForgedP
   // twice; any other failure fails the test.
   const auto stalled = [](const fs::path& logs) {
     for (const auto& entry : fs::directory_iterator(logs)) {
-      std::istringstream lines(slurp(entry.path()));
+      std::istringstream lines(duo::test::read_file(entry.path()));
       for (std::string line; std::getline(lines, line);) {
         if (line.find("has not authenticated") == std::string::npos) continue;
         for (const char* ours : {"(\"/duo/left/", "(\"/duo/right/", "(\"/duo/sim\")",
@@ -94,7 +87,7 @@ TEST(SecuredDemoTest, OpenThreeSucceedsUnderSecurityWhileIntrudersPublishForgedP
          "--out", run.string(), "--domain", dom, "--security", keys.ours.string()},
         130s);
     ASSERT_TRUE(fs::exists(run / "report.json")) << r.err;
-    j = json::parse(slurp(run / "report.json"));
+    j = json::parse(duo::test::read_file(run / "report.json"));
     if (j["success"] == true) break;
     ASSERT_TRUE(stalled(run / "logs")) << "failed, and not on a stalled handshake:\n"
                                        << j.dump(2) << "\n"
@@ -115,17 +108,17 @@ TEST(SecuredDemoTest, OpenThreeSucceedsUnderSecurityWhileIntrudersPublishForgedP
   }
   for (const auto& p : j["processes"]) {
     const std::string name = p["name"].get<std::string>();
-    const std::string log = slurp(run / "logs" / (name + ".log"));
+    const std::string log = duo::test::read_file(run / "logs" / (name + ".log"));
     EXPECT_THAT(log, ::testing::HasSubstr("DDS Security on: identity")) << name;
   }
-  const std::string left = slurp(run / "logs" / "controller-left.log");
+  const std::string left = duo::test::read_file(run / "logs" / "controller-left.log");
   EXPECT_THAT(left, ::testing::HasSubstr("authenticate")) << left;
   EXPECT_THAT(left, ::testing::HasSubstr("(\"/duo/_duo_topic_pub_raw\")")) << left;
-  const std::string bridge_left = slurp(run / "logs" / "bridge-left.log");
+  const std::string bridge_left = duo::test::read_file(run / "logs" / "bridge-left.log");
   EXPECT_THAT(bridge_left, ::testing::HasSubstr(
                                "its permissions are not signed by this keystore's permissions CA"))
       << bridge_left;
-  const std::string bridge_right = slurp(run / "logs" / "bridge-right.log");
+  const std::string bridge_right = duo::test::read_file(run / "logs" / "bridge-right.log");
   EXPECT_THAT(bridge_right, ::testing::HasSubstr("it did not authenticate")) << bridge_right;
   EXPECT_THAT(bridge_right, ::testing::HasSubstr("(\"/duo/_duo_topic_pub_raw\")")) << bridge_right;
   if (!::testing::Test::HasFailure()) fs::remove_all(out);  // else its logs say why
