@@ -50,6 +50,7 @@ void apply_dds_profile() {
   }
   const dds::DomainParticipantQos before = factory->get_default_participant_qos();
   if (factory->load_XML_profiles_file(profile->path) != ReturnCode_t::RETCODE_OK) {
+    dds::Log::Flush();  // Fast DDS's lines (its own thread's) first, our one line last
     throw std::invalid_argument(what +
                                 ": not valid Fast DDS XML (Fast DDS's XMLPARSER lines say why)");
   }

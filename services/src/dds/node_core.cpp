@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+#include <fastdds/dds/log/Log.hpp>
 #include <sstream>
 #include <stdexcept>
 #include <typeinfo>
@@ -91,6 +92,7 @@ NodeCore::NodeCore(const NodeOptions& options, bool raw_types)
   if (participant_ == nullptr) {
     const std::string what = "could not create the DDS participant of " + fully_qualified_name() +
                              " on domain " + std::to_string(options_.domain_id);
+    dds::Log::Flush();  // Fast DDS's lines (its own thread's) before our one line
     // The identity was checked first; what Fast DDS still refuses is in its SECURITY lines.
     if (dds_security_on()) throw std::invalid_argument(what + ": Fast DDS refused its identity");
     throw std::runtime_error(what);

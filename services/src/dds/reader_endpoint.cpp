@@ -1,6 +1,7 @@
 // ReaderEndpoint: one DataReader, and the listener that takes its samples, counts its matches
 // and logs its QoS events (private to the middleware, so no public header needs Fast DDS).
 #include <fastdds/dds/core/status/StatusMask.hpp>
+#include <fastdds/dds/log/Log.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
@@ -44,6 +45,7 @@ class ReaderEndpoint::Impl : public dds::DataReaderListener {
     if (reader_ == nullptr) {
       if (payload_max_ != 0) OversizeLog::remove(payload_max_, topic_);
       core_->release_topic(dds_topic_);
+      dds::Log::Flush();  // Fast DDS's lines (its own thread's) before our one line
       if (const auto refusal = endpoint_refusal(dds_topic, false); !refusal.empty()) {
         throw std::invalid_argument(refusal);
       }

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <atomic>
 #include <fastdds/dds/core/status/StatusMask.hpp>
+#include <fastdds/dds/log/Log.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/DataWriterListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
@@ -43,6 +44,7 @@ class WriterEndpoint::Impl : public dds::DataWriterListener {
     writer_ = core_->publisher()->create_datawriter(dds_topic_, wq, this, dds::StatusMask::all());
     if (writer_ == nullptr) {
       core_->release_topic(dds_topic_);
+      dds::Log::Flush();  // Fast DDS's lines (its own thread's) before our one line
       if (const auto refusal = endpoint_refusal(dds_topic, true); !refusal.empty()) {
         throw std::invalid_argument(refusal);
       }
