@@ -65,8 +65,12 @@ ClockEstimate estimate_clock_offset(Node& node, const std::string& service, int 
   }
   std::vector<ClockSample> exchanges;
   std::string last_error;
+  // One exchange may wait for at most a quarter of the timeout (or what is left): a request or
+  // reply lost on a bad link, or sent before the server's reply writer matched us, is asked
+  // again instead of taking the whole budget with it.
+  const auto slice = std::max(std::chrono::milliseconds(100), timeout / 4);
   for (int i = 0; i < std::max(1, samples); ++i) {
-    const auto budget = left();
+    const auto budget = std::min(left(), slice);
     if (budget.count() == 0) break;
     ClockServer::Request request;
     request.client(node.fully_qualified_name());

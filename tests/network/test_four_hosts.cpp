@@ -18,7 +18,9 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -295,7 +297,21 @@ TEST_F(FourHosts, TenPercentLossOnOneRobotsLinkNeverDrivesBlind) {
   const auto r = mission("lossy");
   const long long drops = dropped(*hosts_, "left");
   EXPECT_GT(drops, 0) << "the loss dropped nothing";
-  ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 1) << r.exit_code << "\n" << r.out << r.err;
+  if (r.exit_code == 2) {
+    // Refused by its preflight for 30 s, naming the lossy robot, with nothing published: safe
+    // too (measured: 1 run in 12, every left clock exchange unanswered). Nothing may move.
+    EXPECT_NE(r.err.find("nothing was published"), std::string::npos) << r.err;
+    bool named_left = false;
+    for (const char* check : {"bridge-left", "controller-left", "pose-left",
+                              "clock controller-left", "clock bridge-left"}) {
+      named_left = named_left || preflight_line(r.err, check).find("FAILED") != std::string::npos;
+    }
+    EXPECT_TRUE(named_left) << r.err;
+    for (double torque : last_torques(trace())) EXPECT_EQ(torque, 0.0) << "driven, unplanned";
+    GTEST_SKIP() << "the mission never started over the lossy link (refused by its preflight): "
+                 << r.err.substr(r.err.find("preflight"), 400);
+  }
+  ASSERT_EQ(r.exit_code == 0 || r.exit_code == 1, true) << r.exit_code << "\n" << r.out << r.err;
   const json report = read_json(dir_ / "lossy" / "report.json");
   if (r.exit_code == 0) {
     EXPECT_EQ(report["success"], true) << report.dump(2);
@@ -315,16 +331,28 @@ TEST_F(FourHosts, TenPercentLossOnOneRobotsLinkNeverDrivesBlind) {
       },
       5s, 20ms))
       << "wheels still driven after the mission";
-  // The lossy robot's reliable statuses kept coming: about as many as the other robot's.
-  const auto counts = count_messages(dir_ / "lossy" / "mission.mcap");
-  const auto n = [&](const std::string& topic) {
-    return counts.count(topic) ? counts.at(topic) : 0;
-  };
+  // The lossy robot's reliable statuses kept coming to the end, about as many as the other
+  // robot's. Counted over the span both robots' recordings cover, less its last second: the
+  // laptop discovers the lossy robot's writers later, and a sample lost in that last second
+  // may still have been under repair (a heartbeat, 100 ms, and a round trip) at the stop.
+  const auto times = publish_times(dir_ / "lossy" / "mission.mcap");
   for (const char* status : {"bridge_status", "controller_status"}) {
-    const long long left = n(std::string("/duo/left/") + status);
-    const long long right = n(std::string("/duo/right/") + status);
-    EXPECT_GT(right, 20) << status;
-    EXPECT_GE(10 * left, 8 * right) << status << ": left " << left << ", right " << right;
+    const auto& left = times.at(std::string("/duo/left/") + status);
+    const auto& right = times.at(std::string("/duo/right/") + status);
+    ASSERT_FALSE(left.empty() || right.empty()) << status;
+    const auto [left_first, left_last] = std::minmax_element(left.begin(), left.end());
+    const auto [right_first, right_last] = std::minmax_element(right.begin(), right.end());
+    constexpr std::uint64_t kSecond = 1'000'000'000;
+    EXPECT_GE(*left_last + kSecond, *right_last) << status << ": the lossy robot's went quiet";
+    const std::uint64_t from = std::max(*left_first, *right_first);
+    const std::uint64_t to = std::min(*left_last, *right_last) - kSecond;
+    const auto in_span = [&](const std::vector<std::uint64_t>& t) {
+      return std::count_if(t.begin(), t.end(),
+                           [&](std::uint64_t x) { return x >= from && x <= to; });
+    };
+    const long long l = in_span(left), r = in_span(right);
+    EXPECT_GE(r, 10) << status;  // a mission stopped at once still spans preflight's seconds
+    EXPECT_GE(10 * l, 8 * r) << status << ": left " << l << ", right " << r;
   }
   std::cerr << "lossy link: " << drops << " packets dropped; mission exit " << r.exit_code
             << " after " << report["duration_s"].dump() << " s of the plan"

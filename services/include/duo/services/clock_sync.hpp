@@ -60,7 +60,8 @@ ClockEstimate estimate_from_samples(const std::string& service,
                                     const std::vector<ClockSample>& samples);
 
 //! Asks `service` (a ClockSync server, e.g. "/duo/left/controller/clock") `samples` times, one
-//! after the other, all within `timeout` (discovery included), stamping with wall_clock_now().
+//! after the other, all within `timeout` (discovery included), stamping with wall_clock_now();
+//! an exchange unanswered within a quarter of `timeout` is given up and the next one asked.
 //! Returns the estimate of the exchanges answered by then (at least one), or an error naming
 //! the service: no server within the timeout, no reply, none that made sense. `samples` below
 //! 1 counts as 1. Blocks the calling thread; thread-safe (each call has its own client).
