@@ -8,6 +8,7 @@ add_library(duo_core
   src/map_image.cpp
   src/object_circles.cpp
   src/obstacle_distance.cpp
+  src/optimizer_summary.cpp
   src/plan_names.cpp
   src/raycast.cpp
   src/scenario_reader.cpp

@@ -79,6 +79,21 @@ void apply_overrides(const PlanArgs& args, core::Scenario& s) {
   }
 }
 
+// "optimizer: half-steps 8, converged 6, iterations 310; not converged: 1 left (maximum
+// iterations exceeded), ...": the plan's quality, as the solver judged each half-step.
+std::string optimizer_line(const core::OptimizerSummary& o) {
+  std::string line = fmt::format("optimizer: half-steps {}, converged {}, iterations {}",
+                                 o.half_steps.size(), o.converged(), o.iterations());
+  std::string unconverged;
+  for (std::size_t i = 0; i < o.half_steps.size(); ++i) {
+    const core::HalfStepSummary& h = o.half_steps[i];
+    if (h.converged) continue;
+    unconverged += fmt::format("{}{} {} ({})", unconverged.empty() ? "" : ", ", i + 1,
+                               input::printable(h.robot, 8), input::printable(h.status, 60));
+  }
+  return unconverged.empty() ? line : line + "; not converged: " + unconverged;
+}
+
 void print_summary(const core::Plan& p) {
   // The message may come from the planning service over DDS: shown escaped, as any input.
   std::cout << fmt::format("{}: {}", input::printable(p.scenario), core::to_string(p.status));
@@ -94,6 +109,7 @@ void print_summary(const core::Plan& p) {
   std::cout << fmt::format("  time {:.3f} s: centerline {:.3f}, baseline {:.3f}, optimize {:.3f}\n",
                            p.timing.total, p.timing.centerline, p.timing.baseline,
                            p.timing.optimize);
+  if (!p.optimizer.half_steps.empty()) std::cout << "  " << optimizer_line(p.optimizer) << "\n";
   if (!p.net_search.empty()) {
     std::cout << "  net search:";
     for (const auto& e : p.net_search) {
@@ -126,8 +142,8 @@ core::Plan plan_remotely(const core::Scenario& scenario, double timeout_s, int d
   o.domain_id = domain;
   o.timeout = std::chrono::milliseconds(static_cast<long>(timeout_s * 1000));
   o.on_progress = [log](const planner_service::RemoteProgress& p) {
-    log->info("remote {}: iteration {}, cost {:.1f}, {:.1f} s", p.stage, p.iteration, p.cost,
-              p.elapsed_s);
+    log->info("remote {}: iteration {}, cost {:.1f}, {:.1f} s{}", p.stage, p.iteration, p.cost,
+              p.elapsed_s, p.message.empty() ? "" : ", " + input::printable(p.message, 200));
   };
   o.should_cancel = [] { return app::shutdown_requested(); };
   log->info("waiting for the planning service on /duo/plan (domain {})", domain);
@@ -176,8 +192,9 @@ int run_plan(const PlanArgs& args) {
     const bool milestone = p.stage != planner::Stage::kOptimize;
     if (!milestone && now - *last < std::chrono::milliseconds(500)) return;
     *last = now;
-    log->info("{}: net {:.3f} m, iteration {}, cost {:.1f}, {:.1f} s", planner::to_string(p.stage),
-              p.net_length, p.iteration, p.cost, p.elapsed_s);
+    log->info("{}: net {:.3f} m, iteration {}, cost {:.1f}, {:.1f} s{}",
+              planner::to_string(p.stage), p.net_length, p.iteration, p.cost, p.elapsed_s,
+              p.half_steps > 0 ? ", " + planner::half_step_progress(p) : "");
   };
   options.is_cancelled = [] { return app::shutdown_requested(); };
   return finish(args, scenario, planner::plan(scenario, options));

@@ -4,6 +4,7 @@
 #include "duo/core/plan_json.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <numbers>
@@ -166,6 +167,17 @@ std::string plan_to_json(const Plan& plan) {
                  {"centerline", check_finite(plan.timing.centerline, "timing_s.centerline")},
                  {"baseline", check_finite(plan.timing.baseline, "timing_s.baseline")},
                  {"optimize", check_finite(plan.timing.optimize, "timing_s.optimize")}};
+  json steps = json::array();
+  for (const auto& h : plan.optimizer.half_steps) {
+    steps.push_back(
+        {{"robot", h.robot},
+         {"status", h.status},
+         {"converged", h.converged},
+         {"iterations", h.iterations},
+         {"primal_infeasibility", check_finite(h.primal_infeasibility, "primal_infeasibility")},
+         {"dual_infeasibility", check_finite(h.dual_infeasibility, "dual_infeasibility")},
+         {"accepted", h.accepted}});
+  }
   json violations = json::array();
   for (const auto& v : plan.violations) {
     json o = {{"check", check_number(v.check)},
@@ -199,6 +211,15 @@ std::string plan_to_json(const Plan& plan) {
   line("cost", cost);
   line("net_search", search);
   line("timing_s", timing);
+  if (!plan.optimizer.half_steps.empty()) {
+    // One half-step per line, as the trajectories' points.
+    out << "  \"optimizer\": {\"half_steps\": " << plan.optimizer.half_steps.size()
+        << ", \"converged\": " << plan.optimizer.converged()
+        << ", \"iterations\": " << plan.optimizer.iterations() << ", \"steps\": [";
+    for (std::size_t i = 0; i < steps.size(); ++i)
+      out << "\n    " << steps[i].dump() << (i + 1 < steps.size() ? "," : "");
+    out << "\n  ]},\n";
+  }
   line("checks", json{{"feasible", plan.feasible}, {"violations", violations}}, true);
   out << "}\n";
   return out.str();
@@ -257,6 +278,48 @@ void read_checks(const Object& top, const std::string& file, Plan& plan) {
 }
 
 // cost, net_search and timing_s: what the planner reports about its work.
+int integer(const Object& o, const char* key, int min) {
+  const json& v = o[key];
+  if (!v.is_number_integer() || v.get<long long>() < min || v.get<long long>() > INT32_MAX) {
+    fail(o.file(), o.at(key),
+         "expected a whole number of at least " + std::to_string(min) + ", got " + render(v));
+  }
+  return static_cast<int>(v.get<long long>());
+}
+
+// The optimiser's report (an extension of plan.md): its counts must agree with its steps.
+void read_optimizer(const json& j, const std::string& file, OptimizerSummary& out) {
+  const Object o(j, file, "optimizer", {"half_steps", "converged", "iterations", "steps"});
+  const json& steps = o["steps"];
+  if (!steps.is_array()) fail(file, "optimizer.steps", "expected a list, got " + render(steps));
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    const Object h(steps[i], file, "optimizer.steps[" + std::to_string(i) + "]",
+                   {"robot", "status", "converged", "iterations", "primal_infeasibility",
+                    "dual_infeasibility", "accepted"});
+    HalfStepSummary s;
+    s.robot = h.text("robot");
+    if (s.robot != "left" && s.robot != "right") {
+      fail(file, h.at("robot"), "expected left or right, got " + render(h["robot"]));
+    }
+    s.status = h.text("status");
+    s.converged = h.boolean("converged");
+    s.iterations = integer(h, "iterations", 0);
+    s.primal_infeasibility = h.number("primal_infeasibility");
+    s.dual_infeasibility = h.number("dual_infeasibility");
+    s.accepted = h.boolean("accepted");
+    out.half_steps.push_back(std::move(s));
+  }
+  const auto agree = [&](const char* key, int counted) {
+    if (integer(o, key, 0) != counted) {
+      fail(file, o.at(key),
+           "is " + render(o[key]) + " but its steps add up to " + std::to_string(counted));
+    }
+  };
+  agree("half_steps", static_cast<int>(out.half_steps.size()));
+  agree("converged", out.converged());
+  agree("iterations", out.iterations());
+}
+
 void read_report(const Object& top, const std::string& file, Plan& plan) {
   const Object cost(top["cost"], file, "cost", {"total", "smooth", "dist", "obs", "expansion"});
   plan.cost = {cost.number("total"), cost.number("smooth"), cost.number("dist"), cost.number("obs"),
@@ -271,6 +334,8 @@ void read_report(const Object& top, const std::string& file, Plan& plan) {
     if (e.has("feasible")) entry.feasible = e.boolean("feasible");
     plan.net_search.push_back(entry);
   }
+
+  if (top.has("optimizer")) read_optimizer(top["optimizer"], file, plan.optimizer);
 
   const Object timing(top["timing_s"], file, "timing_s",
                       {"total", "centerline", "baseline", "optimize"});
@@ -290,7 +355,8 @@ Plan plan_from_json(const std::string& text, const std::string& display_name) {
   }
   const Object top(j, file, "",
                    {"scenario", "status", "message", "net_length", "d_min", "d_rest", "step_time",
-                    "left", "right", "cost", "net_search", "timing_s", "checks"});
+                    "left", "right", "cost", "net_search", "timing_s", "checks"},
+                   {"optimizer"});
   Plan plan;
   plan.scenario = top.text("scenario");
   const auto status = parse_plan_status(top.text("status"));

@@ -165,6 +165,7 @@ class PlanningEndpoint {
       m.iteration(static_cast<uint32_t>(std::max(0, p.iteration)));
       m.cost(p.cost);
       m.elapsed(std::chrono::duration<double>(now - accepted).count());
+      if (p.half_steps > 0) m.message(duo::planner::half_step_progress(p));
       progress_->publish(m);
     };
     callbacks.on_done = [this, h, id, accepted](const duo::core::Plan& plan, JobEnd end) {

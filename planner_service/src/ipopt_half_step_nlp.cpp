@@ -100,12 +100,13 @@ void IpoptHalfStepNlp::finalize_solution(Ipopt::SolverReturn, Ipopt::Index n,
 }
 
 bool IpoptHalfStepNlp::intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index iter,
-                                             Ipopt::Number obj_value, Ipopt::Number, Ipopt::Number,
+                                             Ipopt::Number obj_value, Ipopt::Number,
+                                             Ipopt::Number inf_du, Ipopt::Number, Ipopt::Number,
                                              Ipopt::Number, Ipopt::Number, Ipopt::Number,
-                                             Ipopt::Number, Ipopt::Number, Ipopt::Index,
-                                             const Ipopt::IpoptData*,
+                                             Ipopt::Index, const Ipopt::IpoptData*,
                                              Ipopt::IpoptCalculatedQuantities*) {
   iterations_ = iter;
+  inf_du_ = inf_du;
   if (on_iteration_) on_iteration_(iter, obj_value);
   if (should_stop_ && should_stop_()) {
     stopped_ = true;

@@ -53,6 +53,8 @@ class IpoptHalfStepNlp : public Ipopt::TNLP {
   bool has_solution() const { return has_solution_; }
   bool stopped_by_caller() const { return stopped_; }
   int iterations() const { return iterations_; }
+  //! Of the last iteration Ipopt reported: inf_du (scaled).
+  double dual_infeasibility() const { return inf_du_; }
 
  private:
   void load(const Ipopt::Number* x, bool new_x);
@@ -64,6 +66,7 @@ class IpoptHalfStepNlp : public Ipopt::TNLP {
   bool has_solution_{false};
   bool stopped_{false};
   int iterations_{0};
+  double inf_du_{0.0};
 };
 
 }  // namespace duo::planner::internal

@@ -122,6 +122,7 @@ HalfStepOutcome solve_half_step(HalfStepProblem& problem, const IpoptSettings& s
     if (status == Ipopt::Solve_Succeeded) status = app->OptimizeTNLP(Ipopt::GetRawPtr(nlp));
   }
   out.iterations = nlp->iterations();
+  out.dual_infeasibility = nlp->dual_infeasibility();
   out.message = describe(status);
   if (nlp->has_solution())
     problem.set_variables(nlp->solution().data());

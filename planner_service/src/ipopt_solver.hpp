@@ -24,6 +24,9 @@ struct HalfStepOutcome {
   Status status{Status::kFailed};
   int iterations{0};
   std::string message;  // Ipopt's status, for logs and error messages
+  // Ipopt's scaled dual infeasibility at its last iterate (its intermediate callback); zero
+  // when it ran no iteration. The primal side is measured on the problem itself.
+  double dual_infeasibility{0.0};
 };
 
 //! Solves from the problem's current point and leaves the problem at Ipopt's final point

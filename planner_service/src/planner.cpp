@@ -48,6 +48,11 @@ double seconds_since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
+// Algorithm 1's half-steps at one net length so far (Progress::half_steps, converged).
+struct HalfStepCount {
+  int done{0}, converged{0};
+};
+
 // One plan() call: the shared, read-only inputs plus the stop and progress plumbing.
 class PlanRun {
  public:
@@ -77,10 +82,12 @@ class PlanRun {
   void check_stop(Stage stage) const {
     if (should_stop()) throw StopRequested(to_string(stage));
   }
-  void report(Stage stage, int iteration, double cost, double net_length) const {
+  void report(Stage stage, int iteration, double cost, double net_length,
+              HalfStepCount half_steps = HalfStepCount()) const {
     if (!options_.on_progress) return;
     std::lock_guard lock(progress_mutex_);
-    options_.on_progress({stage, iteration, cost, seconds_since(started_), net_length});
+    options_.on_progress({stage, iteration, cost, seconds_since(started_), net_length,
+                          half_steps.done, half_steps.converged});
   }
 
   struct StageTimes {
@@ -326,8 +333,13 @@ core::Plan PlanRun::plan_for_length(double net_length, StageTimes* times) const 
   const TrajectoryOptimizer optimizer(scenario_, field_, os);
   RunControl control;
   control.should_stop = [this] { return should_stop(); };
-  control.on_iteration = [this, net_length](int iter, double cost) {
-    report(Stage::kOptimize, iter, cost, net_length);
+  HalfStepCount half_steps;
+  control.on_iteration = [this, net_length, &half_steps](int iter, double cost) {
+    report(Stage::kOptimize, iter, cost, net_length, half_steps);
+  };
+  control.on_half_step = [&half_steps](const core::HalfStepSummary& h) {
+    ++half_steps.done;
+    half_steps.converged += h.converged ? 1 : 0;
   };
   control.infeasibility = [this, net_length](const DuoPath& path) {
     return infeasibility(check_path(path, net_length).violations);
@@ -345,6 +357,7 @@ core::Plan PlanRun::plan_for_length(double net_length, StageTimes* times) const 
   plan.left = to_trajectory(r.path.left, plan.step_time);
   plan.right = to_trajectory(r.path.right, plan.step_time);
   plan.cost = evaluate_costs(r.path, scenario_, field_, optimizer.expansion());
+  plan.optimizer = r.summary;
   const core::FeasibilityReport check = core::check_plan(scenario_, plan);
   plan.feasible = check.feasible;
   plan.violations = check.violations;
@@ -372,7 +385,8 @@ core::Plan PlanRun::run() {
     best.timing.baseline = total.baseline;
     best.timing.optimize = total.optimize;
     best.timing.total = seconds_since(started_);
-    report(Stage::kCheck, 0, best.cost.total, best.net_length);
+    report(Stage::kCheck, best.optimizer.iterations(), best.cost.total, best.net_length,
+           {static_cast<int>(best.optimizer.half_steps.size()), best.optimizer.converged()});
     return best;
   } catch (const StopRequested& e) {
     return error_plan(cancelled_ ? std::string("cancelled")

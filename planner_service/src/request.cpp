@@ -24,6 +24,11 @@ const char* to_string(Stage s) {
   return "unknown";
 }
 
+std::string half_step_progress(const Progress& p) {
+  return "half-steps " + std::to_string(p.half_steps) + ", converged " +
+         std::to_string(p.converged) + ", iterations " + std::to_string(p.iteration);
+}
+
 void PlanLimits::validate() const {
   if (!(max_planning_time_s > 0 && max_planning_time_s <= kMaxPlanningTime)) {
     throw std::invalid_argument("limits: max_planning_time_s must be in (0, " +

@@ -111,10 +111,16 @@ internal::HalfStepOutcome solve_with_activation(internal::HalfStepProblem& probl
 
 // A solved half-step, judged.
 struct HalfStepVerdict {
-  internal::HalfStepOutcome outcome;
+  internal::HalfStepOutcome outcome;  // of the last activation round
+  int iterations{0};                  // of every round
   double cost_after{0.0};
+  double violation_after{0.0};  // the largest row violation at the end [row units]
+  bool converged{false};
   bool accept{false};
 };
+
+// A plan file holds finite numbers only; Ipopt's dual infeasibility overflows on a failed solve.
+double finite_or_max(double v) { return std::isfinite(v) ? v : std::numeric_limits<double>::max(); }
 
 // Solves one half-step from the problem's start and judges it: keep the new path when it is
 // no less feasible and Ipopt converged or lowered the cost, or when it is strictly less
@@ -126,15 +132,18 @@ HalfStepVerdict solve_and_judge(int step, bool left, internal::HalfStepProblem& 
   log_worst_row(problem, "worst before");
   const double cost_before = problem.objective();
   HalfStepVerdict v;
+  const int iterations_before = result->ipopt_iterations;
   v.outcome = solve_with_activation(problem, ipopt, control, result);
+  v.iterations = result->ipopt_iterations - iterations_before;
   ++result->half_steps;
   result->last_status = v.outcome.message;
   const double violation_after = problem.max_violation();
+  v.violation_after = violation_after;
   v.cost_after = problem.objective();
-  const bool converged = v.outcome.status == internal::HalfStepOutcome::Status::kSolved ||
-                         v.outcome.status == internal::HalfStepOutcome::Status::kAcceptable;
+  v.converged = v.outcome.status == internal::HalfStepOutcome::Status::kSolved ||
+                v.outcome.status == internal::HalfStepOutcome::Status::kAcceptable;
   const bool feasible_enough = violation_after <= std::max(violation_before, 1e-5);
-  v.accept = (feasible_enough && (converged || v.cost_after < cost_before)) ||
+  v.accept = (feasible_enough && (v.converged || v.cost_after < cost_before)) ||
              violation_after < violation_before - 1e-9;
   duo::log::get("planner")->debug(
       "half-step {} ({}): {} after {} iterations, cost {:.1f} -> {:.1f}, violation {:.2e} -> "
@@ -228,6 +237,16 @@ OptimizerResult TrajectoryOptimizer::run(const DuoPath& baseline, const RunContr
     hs.coverage_hard = step > settings_.iterations - 2;
     internal::HalfStepProblem problem(mine, other, left, hs, assignment);
     const HalfStepVerdict v = solve_and_judge(step, left, problem, ipopt, control, &result);
+    core::HalfStepSummary report;
+    report.robot = left ? "left" : "right";
+    report.status = v.outcome.message;
+    report.converged = v.converged;
+    report.iterations = v.iterations;
+    report.primal_infeasibility = v.violation_after;
+    report.dual_infeasibility = finite_or_max(v.outcome.dual_infeasibility);
+    report.accepted = v.accept;
+    result.summary.half_steps.push_back(report);
+    if (control.on_half_step) control.on_half_step(report);
     if (v.accept) {
       mine = problem.path();
       best.consider(result, step, v.cost_after);

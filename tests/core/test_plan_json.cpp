@@ -32,6 +32,8 @@ Plan sample_plan() {
   p.cost = {10.5, 1.25, 3.0, 0.125, 6.125};
   p.net_search = {{1.2, 20.0, 4.0, true}, {1.45, 10.5, 3.0, false}};
   p.timing = {1.5, 0.25, 0.5, 0.75};
+  p.optimizer.half_steps = {{"left", "solved", true, 37, 1e-9, 4e-4, true},
+                            {"right", "maximum iterations exceeded", false, 60, 0.0, 3.5, false}};
   p.feasible = false;
   p.violations = {{FeasibilityCheck::kSeparation, std::nullopt, 2, "too far"},
                   {FeasibilityCheck::kHeading, std::string("left"), 1, "off"}};
@@ -73,6 +75,39 @@ TEST(PlanJson, WritesTheKeysOfPlanMd) {
   EXPECT_FALSE(j["checks"]["violations"][0].contains("robot"));
   EXPECT_EQ(j["checks"]["violations"][1]["robot"], "left");
   EXPECT_EQ(j["cost"]["expansion"], 6.125);
+}
+
+TEST(PlanJson, WritesTheOptimizersReportWithItsCounts) {
+  const json j = sample_json();
+  EXPECT_EQ(j["optimizer"]["half_steps"], 2);
+  EXPECT_EQ(j["optimizer"]["converged"], 1);
+  EXPECT_EQ(j["optimizer"]["iterations"], 97);
+  EXPECT_EQ(j["optimizer"]["steps"][1]["status"], "maximum iterations exceeded");
+  EXPECT_EQ(j["optimizer"]["steps"][1]["accepted"], false);
+  EXPECT_EQ(j["optimizer"]["steps"][0]["primal_infeasibility"], 1e-9);
+  // A plan without a report (an error plan, or a file of plan.md's keys only) has no key.
+  Plan bare = sample_plan();
+  bare.optimizer = {};
+  EXPECT_FALSE(json::parse(plan_to_json(bare)).contains("optimizer"));
+  EXPECT_EQ(plan_from_json(plan_to_json(bare), "p.json"), bare);
+}
+
+TEST(PlanJson, RefusesAnOptimizerReportThatDoesNotAddUp) {
+  json j = sample_json();
+  j["optimizer"]["converged"] = 2;
+  EXPECT_THAT(refusal(j), HasSubstr("optimizer.converged: is 2 but its steps add up to 1"));
+  j = sample_json();
+  j["optimizer"]["iterations"] = 96;
+  EXPECT_THAT(refusal(j), HasSubstr("optimizer.iterations: is 96 but its steps add up to 97"));
+  j = sample_json();
+  j["optimizer"]["steps"][0]["robot"] = "middle";
+  EXPECT_THAT(refusal(j), HasSubstr("optimizer.steps[0].robot: expected left or right"));
+  j = sample_json();
+  j["optimizer"]["steps"][0]["iterations"] = -1;
+  EXPECT_THAT(refusal(j), HasSubstr("optimizer.steps[0].iterations: expected a whole number"));
+  j = sample_json();
+  j["optimizer"]["steps"][0].erase("accepted");
+  EXPECT_THAT(refusal(j), HasSubstr("optimizer.steps[0].accepted: is required"));
 }
 
 TEST(PlanJson, StatusMapsOntoExitCodes) {

@@ -92,6 +92,36 @@ TEST(Planner, ReportsProgressThroughTheStages) {
   EXPECT_EQ(seen.back(), Stage::kCheck);
 }
 
+TEST(Planner, ReportsEveryHalfStepsOutcomeInThePlanAndItsProgress) {
+  const core::Scenario s = scenario("open-3");
+  int last_half_steps = 0, last_converged = 0;
+  PlanRequestOptions o;
+  o.on_progress = [&](const Progress& p) {
+    EXPECT_GE(p.half_steps, last_half_steps);  // counts only grow within one net length
+    EXPECT_LE(p.converged, p.half_steps);
+    last_half_steps = p.half_steps;
+    last_converged = p.converged;
+  };
+  const core::Plan p = plan(s, o);
+  ASSERT_EQ(p.status, core::PlanStatus::kOk) << p.message;
+  const auto& steps = p.optimizer.half_steps;
+  ASSERT_EQ(static_cast<int>(steps.size()), s.planner.iterations);
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    EXPECT_EQ(steps[i].robot, i % 2 == 0 ? "left" : "right") << i;  // Algorithm 1: left first
+    EXPECT_GT(steps[i].iterations, 0) << i;
+    EXPECT_FALSE(steps[i].status.empty()) << i;
+    EXPECT_GE(steps[i].primal_infeasibility, 0.0) << i;
+    EXPECT_EQ(steps[i].converged,
+              steps[i].status == "solved" || steps[i].status == "solved to acceptable level")
+        << i << ": " << steps[i].status;
+  }
+  // The last report (stage check) sums up the returned plan's half-steps.
+  EXPECT_EQ(last_half_steps, s.planner.iterations);
+  EXPECT_EQ(last_converged, p.optimizer.converged());
+  EXPECT_EQ(half_step_progress({Stage::kCheck, 271, 0.0, 0.0, 1.45, 8, 6}),
+            "half-steps 8, converged 6, iterations 271");
+}
+
 TEST(Planner, CancellationReturnsErrorCancelled) {
   std::atomic<int> iterations{0};
   PlanRequestOptions o;

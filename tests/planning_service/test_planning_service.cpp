@@ -1,4 +1,5 @@
 // The planning service as real processes on loopback DDS, each test on its own domain.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <csignal>
@@ -54,6 +55,7 @@ void expect_same_plan(const Plan& a, const Plan& b) {
   EXPECT_EQ(a.right, b.right);
   EXPECT_EQ(a.cost, b.cost);
   EXPECT_EQ(a.net_search, b.net_search);
+  EXPECT_EQ(a.optimizer, b.optimizer);
   EXPECT_EQ(a.violations, b.violations);
   EXPECT_EQ(a.feasible, b.feasible);
 }
@@ -110,11 +112,23 @@ TEST_F(PlanningService, RemotePlanIsTheLocalPlan) {
   duo::core::validate_and_finish(scenario, "lab-8");
   const Plan local = duo::planner::plan(scenario);
   std::atomic<int> reports{0};
+  std::mutex mutex;
+  std::string last_message;
   auto o = options();
-  o.on_progress = [&](const auto&) { ++reports; };
+  o.on_progress = [&](const auto& p) {
+    ++reports;
+    std::lock_guard lock(mutex);
+    if (!p.message.empty()) last_message = p.message;
+  };
   const Plan remote = plan_remote(scenario, o);
   expect_same_plan(remote, local);
   EXPECT_GT(reports.load(), 0) << "no progress reached the client";
+  ASSERT_EQ(remote.optimizer.half_steps.size(), 8u);
+  // Progress is sent at most at the service's rate, so the client may not see the last
+  // half-step's; what it saw has the form of the report.
+  std::lock_guard lock(mutex);
+  EXPECT_THAT(last_message, ::testing::MatchesRegex("half-steps [1-8], converged [0-8], "
+                                                    "iterations [0-9]+"));
 }
 
 TEST_F(PlanningService, ThreeClientsAtOnceEachGetTheirOwnPlan) {

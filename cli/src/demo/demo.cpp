@@ -164,8 +164,8 @@ core::Plan plan_on_service(Stack& stack, const core::Scenario& scenario, int dom
     const auto now = std::chrono::steady_clock::now();
     if (p.stage == last->first && now - last->second < 1s) return;
     *last = {p.stage, now};
-    log->info("planning {}: iteration {}, cost {:.1f}, {:.1f} s", p.stage, p.iteration, p.cost,
-              p.elapsed_s);
+    log->info("planning {}: iteration {}, cost {:.1f}, {:.1f} s{}", p.stage, p.iteration, p.cost,
+              p.elapsed_s, p.message.empty() ? "" : ", " + input::printable(p.message, 200));
   };
   o.should_cancel = [] { return app::shutdown_requested(); };
   try {

@@ -58,7 +58,8 @@ core::Plan plan_remote(const core::Scenario& scenario, const RemoteOptions& opti
       "/duo/plan/progress", services::QosProfile::reliable(10),
       [&](const duo_msgs::msg::PlanProgress& p) {
         if (p.request_id() != id || !options.on_progress) return;
-        options.on_progress({p.stage(), static_cast<int>(p.iteration()), p.cost(), p.elapsed()});
+        options.on_progress(
+            {p.stage(), static_cast<int>(p.iteration()), p.cost(), p.elapsed(), p.message()});
       });
   auto cancel = node.create_publisher<duo_msgs::msg::PlanCancel>(
       "/duo/plan/cancel", services::QosProfile::reliable(10));

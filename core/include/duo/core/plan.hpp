@@ -40,6 +40,28 @@ struct CostTerms {
   bool operator==(const CostTerms&) const = default;
 };
 
+//! What the optimiser's solver made of one half-step of Algorithm 1 (an extension of plan.md,
+//! docs/planner.md "What the optimiser reports"): the robot it moved, Ipopt's status, and its
+//! last iterate's infeasibilities.
+struct HalfStepSummary {
+  std::string robot;               // "left" | "right"
+  std::string status;              // Ipopt's return status, in words ("solved", ...)
+  bool converged{false};           // Solve_Succeeded or Solved_To_Acceptable_Level
+  int iterations{0};               // Ipopt iterations, every activation round together
+  double primal_infeasibility{0};  // largest constraint violation, unscaled
+  double dual_infeasibility{0};    // Ipopt's scaled dual infeasibility
+  bool accepted{false};            // its path was kept for the next half-step
+  bool operator==(const HalfStepSummary&) const = default;
+};
+
+//! Every half-step of the returned plan's optimisation, in order.
+struct OptimizerSummary {
+  std::vector<HalfStepSummary> half_steps;
+  int converged() const;
+  int iterations() const;
+  bool operator==(const OptimizerSummary&) const = default;
+};
+
 struct NetSearchEntry {
   double net_length{0};
   double total{0};
@@ -108,6 +130,7 @@ struct Plan {
   CostTerms cost;
   std::vector<NetSearchEntry> net_search;
   Timing timing;
+  OptimizerSummary optimizer;
   bool feasible{false};
   std::vector<Violation> violations;
   bool operator==(const Plan&) const = default;

@@ -19,12 +19,18 @@ struct Progress {
   double cost{0.0};
   double elapsed_s{0.0};   // since plan() started
   double net_length{0.0};  // the length being planned for [m]
+  // Algorithm 1 at this length so far: half-steps done, how many of them converged.
+  int half_steps{0};
+  int converged{0};
 };
 
 //! The largest limits a planner takes (docs/planner.md): an hour of planning, and threads
 //! for a big machine; N is bounded by core::kMaxPoints.
 inline constexpr double kMaxPlanningTime = 3600;  // [s]
 inline constexpr int kMaxThreads = 256;
+
+//! "half-steps 8, converged 6, iterations 310": a progress report's Algorithm 1 so far.
+std::string half_step_progress(const Progress& p);
 
 struct PlanLimits {
   double max_planning_time_s{300.0};  // the whole plan(), net search included (the paper: 180 s)

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "duo/core/distance_field.hpp"
+#include "duo/core/plan.hpp"
 #include "duo/core/scenario.hpp"
 #include "duo/planner/costs/expansion.hpp"
 #include "duo/planner/local_term.hpp"
@@ -50,6 +51,7 @@ struct OptimizerResult {
   int ipopt_iterations{0};
   int half_steps{0};
   std::string last_status;         // Ipopt's status of the last half-step
+  core::OptimizerSummary summary;  // every half-step's outcome, in order
   bool stopped{false};             // the caller's stop request ended it early
   std::vector<std::string> notes;  // half-steps whose result was refused, and why
   int best_half_step{0};           // which half-step's path was returned (0 = the baseline)
@@ -59,6 +61,8 @@ struct OptimizerResult {
 struct RunControl {
   std::function<bool()> should_stop;
   std::function<void(int ipopt_iteration, double cost)> on_iteration;
+  //! After each half-step, with its outcome (the last entry of the result's summary).
+  std::function<void(const core::HalfStepSummary&)> on_half_step;
   //! How far a path is from feasible (e.g. plan.md's failed checks; 0 = feasible). When set,
   //! run() returns the best path it saw, the baseline included, by this score and then by
   //! cost: a half-step that trades one violation for several never makes the plan worse.

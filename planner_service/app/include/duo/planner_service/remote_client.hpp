@@ -24,6 +24,7 @@ struct RemoteProgress {
   int iteration{0};
   double cost{0};
   double elapsed_s{0};
+  std::string message;  // e.g. "half-steps 8, converged 6, iterations 310" (not yet escaped)
 };
 
 struct RemoteOptions {
