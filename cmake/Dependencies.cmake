@@ -58,11 +58,16 @@ if(NOT DUO_ROBOT_ONLY)
 endif()
 
 if(NOT DUO_ROBOT_ONLY)
-  # OMPL 1.5 exports variables, not a target: wrap them in one, as system headers.
+  # OMPL 1.5 exports variables, not a target: wrap them in one, as system headers. Its list
+  # also names Boost's development links (libboost_serialization.so, ...), which Debian's
+  # libompl-dev does not install: libompl.so itself is enough (it needs Boost's runtime
+  # libraries, which its package brings).
   if(NOT TARGET duo::ompl)
+    set(duo_ompl_libraries ${OMPL_LIBRARIES})
+    list(FILTER duo_ompl_libraries INCLUDE REGEX "ompl")
     add_library(duo_ompl INTERFACE)
     target_include_directories(duo_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
-    target_link_libraries(duo_ompl INTERFACE ${OMPL_LIBRARIES})
+    target_link_libraries(duo_ompl INTERFACE ${duo_ompl_libraries})
     add_library(duo::ompl ALIAS duo_ompl)
   endif()
 endif()

@@ -6,7 +6,7 @@ add_library(duo_planner ${duo_planner_sources})
 target_include_directories(duo_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                        PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(duo_planner PUBLIC duo_core duo_common Eigen3::Eigen
-                                  PRIVATE PkgConfig::IPOPT Threads::Threads)
+                                  PRIVATE PkgConfig::IPOPT duo::ompl Threads::Threads)
 add_library(tetherduo::planner ALIAS duo_planner)
 duo_dds_free(duo_planner)
 
