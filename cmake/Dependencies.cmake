@@ -21,7 +21,6 @@ duo_require_package(Threads build-essential)
 
 # ... and what the planner, the simulator, the operator's tool and the tests add.
 if(NOT DUO_ROBOT_ONLY)
-  duo_require_package(ompl libompl-dev)
   duo_require_package(nlohmann_json nlohmann-json3-dev)
   duo_require_package(GTest "googletest libgtest-dev libgmock-dev")
   duo_require_package(benchmark libbenchmark-dev)
@@ -55,19 +54,4 @@ duo_require_pkgconfig(SYSTEMD libsystemd libsystemd-dev)
 if(NOT DUO_ROBOT_ONLY)
   duo_require_pkgconfig(IPOPT ipopt coinor-libipopt-dev)
   duo_require_pkgconfig(CAIRO cairo libcairo2-dev)
-endif()
-
-if(NOT DUO_ROBOT_ONLY)
-  # OMPL 1.5 exports variables, not a target: wrap them in one, as system headers. Its list
-  # also names Boost's development links (libboost_serialization.so, ...), which Debian's
-  # libompl-dev does not install: libompl.so itself is enough (it needs Boost's runtime
-  # libraries, which its package brings).
-  if(NOT TARGET duo::ompl)
-    set(duo_ompl_libraries ${OMPL_LIBRARIES})
-    list(FILTER duo_ompl_libraries INCLUDE REGEX "ompl")
-    add_library(duo_ompl INTERFACE)
-    target_include_directories(duo_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
-    target_link_libraries(duo_ompl INTERFACE ${duo_ompl_libraries})
-    add_library(duo::ompl ALIAS duo_ompl)
-  endif()
 endif()

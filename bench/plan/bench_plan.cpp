@@ -1,7 +1,7 @@
-// bench_plan [--centerline grid|ompl] [SCENARIO...]: plans each case and prints one table row per
-// case: status, N, net length, time per stage, Ipopt iterations and the process's peak RSS. Without
-// arguments it runs the cases: lab-8 with N = 200 and a fixed net (1.45 m, the paper's),
-// lab-8 with `auto`, and paper-sim (auto). A program, not a test: speed is measured, not asserted.
+// bench_plan [SCENARIO...]: plans each case and prints one table row per case: status, N, net
+// length, time per stage, Ipopt iterations and the process's peak RSS. Without arguments it
+// runs the cases: lab-8 with N = 200 and a fixed net (1.45 m, the paper's), lab-8
+// with `auto`, and paper-sim (auto). A program, not a test: speed is measured, not asserted.
 // Environment, for investigating a case: DUO_BENCH_LOG=debug (the planner's log, with each
 // half-step's Ipopt status and worst constraint), DUO_BENCH_OUT=DIR (write each plan's JSON
 // there), DUO_BENCH_ITERATIONS=K (override N_total; 0 returns the baseline itself).
@@ -12,7 +12,6 @@
 #include <string>
 #include <vector>
 
-#include "duo/common/enum_table.hpp"
 #include "duo/common/log.hpp"
 #include "duo/core/plan_json.hpp"
 #include "duo/core/scenario.hpp"
@@ -40,21 +39,10 @@ int main(int argc, char** argv) {
   duo::log::set_level(std::getenv("DUO_BENCH_LOG") ? std::getenv("DUO_BENCH_LOG") : "warn");
   const std::string shared = DUO_SHARED_DIR;
   std::vector<Case> cases;
-  duo::planner::LegPlanner legs = duo::planner::LegPlanner::kGrid;
-  for (int k = 1; k < argc; ++k) {
-    const std::string arg = argv[k];
-    if (arg == "--centerline" && k + 1 < argc) {
-      const auto named = duo::enum_from_name<duo::planner::LegPlanner>(argv[++k]);
-      if (!named) {
-        std::fprintf(stderr, "error: --centerline: expected grid or ompl, got '%s'\n", argv[k]);
-        return 2;
-      }
-      legs = *named;
-    } else {
-      cases.push_back({arg, arg, std::nullopt, false, std::nullopt});
-    }
-  }
-  if (cases.empty()) {
+  if (argc > 1) {
+    for (int k = 1; k < argc; ++k)
+      cases.push_back({argv[k], argv[k], std::nullopt, false, std::nullopt});
+  } else {
     cases = {
         {"lab-8 N=200 net=1.45", shared + "/scenarios/lab-8.yaml", 1.45, false, 200},
         {"lab-8 N=200 auto", shared + "/scenarios/lab-8.yaml", std::nullopt, true, 200},
@@ -72,7 +60,6 @@ int main(int argc, char** argv) {
     if (const char* it = std::getenv("DUO_BENCH_ITERATIONS"))
       s.planner.iterations = std::atoi(it);  // 0: the baseline
     duo::planner::PlanRequestOptions options;
-    options.centerline = legs;
     options.on_progress = [&iterations](const duo::planner::Progress& p) {
       if (p.stage == duo::planner::Stage::kOptimize) ++iterations;
     };

@@ -31,7 +31,6 @@ struct PlanArgs {
   std::string net_length;  // METRES or "auto"; empty = the scenario's
   std::optional<int> N;
   std::string expansion;
-  std::string centerline;  // grid | ompl; empty = the planner's default
   bool remote{false};
   double timeout{60.0};
   std::optional<int> domain;      // the common --domain, copied when the command runs
@@ -171,17 +170,6 @@ int run_plan(const PlanArgs& args) {
     return finish(args, scenario, plan);
   }
   planner::PlanRequestOptions options;
-  if (!args.centerline.empty()) {
-    const auto legs = config::enum_from_name<planner::LegPlanner>(args.centerline);
-    if (!legs) {
-      std::cerr << app::error_line("--centerline: expected one of " +
-                                   config::enum_names<planner::LegPlanner>() + ", got '" +
-                                   input::printable(args.centerline, 40) + "'")
-                << "\n";
-      return app::kExitBadInput;
-    }
-    options.centerline = *legs;
-  }
   auto last = std::make_shared<std::chrono::steady_clock::time_point>();
   options.on_progress = [log, last](const planner::Progress& p) {
     const auto now = std::chrono::steady_clock::now();
@@ -225,12 +213,7 @@ Command add_plan_command(CLI::App& duo, const app::CommonOptions& common) {
   app->add_option("--N", args->N, "Points per robot trajectory")
       ->check(app::number_in(config::Rule::in(5, core::kMaxPoints)));
   app->add_option("--expansion", args->expansion, "Expansion cost: u_shape | none | fixed");
-  auto* centerline = app->add_option(
-      "--centerline", args->centerline,
-      "How the centerline's legs are planned: grid (Dijkstra, the default) | ompl (RRT* in a "
-      "Dubins space); in this process only");
-  app->add_flag("--remote", args->remote, "Ask the planning service over DDS")
-      ->excludes(centerline);
+  app->add_flag("--remote", args->remote, "Ask the planning service over DDS");
   app->add_option("--timeout", args->timeout, "With --remote: seconds to wait for the reply")
       ->check(app::number_in(config::Rule::above_up_to(0, kMaxTimeout), "s"));
   return {app, [args, &common] {

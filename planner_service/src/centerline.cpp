@@ -9,7 +9,6 @@
 #include <stdexcept>
 #include <string>
 
-#include "duo/planner/ompl_legs.hpp"
 #include "require.hpp"
 
 namespace duo::planner {
@@ -347,53 +346,7 @@ std::vector<core::Vec2> add_leads(const std::vector<core::Vec2>& joined,
   return with_leads;
 }
 
-// The legs planned by OMPL in a Dubins space and chained: each leg starts where the last one
-// arrived (within the goal tolerance, with its heading), the first with the start heading; each
-// crosses a circle's waypoint along the chord of its neighbours, and the last arrives along the
-// goal heading, so the whole path keeps the turning radius (no leads or corner cuts needed).
-std::vector<core::Vec2> join_ompl_legs(const core::Scenario& scenario,
-                                       const core::DistanceField& field, const Waypoints& w,
-                                       const std::vector<int>& sequence,
-                                       const std::vector<core::Vec2>& via,
-                                       const CenterlineOptions& options) {
-  OmplLegOptions o;
-  o.turning_radius =
-      options.turning_radius > 0
-          ? options.turning_radius
-          : turning_radius_for(
-                0.5 * std::max(
-                          (scenario.start_left.position() - scenario.start_right.position()).norm(),
-                          (scenario.goal_left.position() - scenario.goal_right.position()).norm()),
-                scenario.planner.step_length_max, scenario.planner.step_turn_max);
-  o.clearance_min = options.clearance_min;
-  o.clearance_preferred = options.clearance_preferred;
-  o.clearance_penalty = options.clearance_penalty;
-  o.iterations = options.ompl_iterations;
-  o.seed = options.ompl_seed;
-  core::Pose2 from{via[0].x(), via[0].y(), scenario.start_left.phi};
-  std::vector<core::Vec2> joined = {via[0]};
-  for (std::size_t s = 0; s + 1 < via.size(); ++s) {
-    const bool last = s + 2 == via.size();
-    const std::string leg =
-        describe_waypoint(sequence[s], w.m) + " to " + describe_waypoint(sequence[s + 1], w.m);
-    // A circle's waypoint is crossed along the chord of its neighbours.
-    const core::Vec2 along = last ? core::Vec2::Zero() : core::Vec2(via[s + 2] - via[s]);
-    const double heading = last ? scenario.goal_left.phi : std::atan2(along.y(), along.x());
-    const OmplLeg planned =
-        plan_ompl_leg(field, from, {via[s + 1].x(), via[s + 1].y(), heading}, leg, o);
-    for (std::size_t k = 1; k < planned.poses.size(); ++k)
-      joined.push_back(planned.poses[k].position());
-    from = planned.poses.back();
-  }
-  joined.back() = via.back();  // within the goal tolerance: exactly on the goal midpoint
-  return joined;
-}
-
 }  // namespace
-
-double turning_radius_for(double half_width, double step_length_max, double step_turn_max) {
-  return std::max(4.0 / 3.0 * half_width, step_length_max / step_turn_max - half_width);
-}
 
 void CenterlineOptions::validate() const {
   internal::require_positive("centerline", "clearance_min", clearance_min);
@@ -408,10 +361,6 @@ void CenterlineOptions::validate() const {
     throw std::invalid_argument("centerline: exact_order_max must be in [0, 16]");
   }
   if (corner_rounds < 0) throw std::invalid_argument("centerline: corner_rounds must be >= 0");
-  if (!(turning_radius >= 0) || !std::isfinite(turning_radius))
-    throw std::invalid_argument("centerline: turning_radius must be >= 0");
-  if (ompl_iterations < 1) throw std::invalid_argument("centerline: ompl_iterations must be >= 1");
-  if (ompl_seed < 1) throw std::invalid_argument("centerline: ompl_seed must be >= 1");
 }
 
 double polyline_length(const std::vector<core::Vec2>& polyline) {
@@ -434,14 +383,10 @@ Centerline build_centerline(const core::Scenario& scenario, const core::Distance
   sequence.push_back(w.m + 1);
   for (int k : order) out.visit_order.push_back(k - 1);
   const std::vector<core::Vec2> via = slacken_waypoints(w.points, sequence, field, options);
-  if (options.legs == LegPlanner::kOmpl) {
-    out.polyline = join_ompl_legs(scenario, field, w, sequence, via, options);
-  } else {
-    const std::vector<core::Vec2> joined =
-        LegJoiner{g, legs, w, sequence, via, field, options}.join();
-    out.polyline = round_corners(add_leads(joined, w.points, scenario, field, options), field,
-                                 options, scenario.grid.resolution());
-  }
+  const std::vector<core::Vec2> joined =
+      LegJoiner{g, legs, w, sequence, via, field, options}.join();
+  out.polyline = round_corners(add_leads(joined, w.points, scenario, field, options), field,
+                               options, scenario.grid.resolution());
   out.length = polyline_length(out.polyline);
   return out;
 }

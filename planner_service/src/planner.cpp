@@ -157,7 +157,6 @@ CenterlineOptions PlanRun::centerline_options(double net_length) const {
   for (const core::Circle& c : scenario_.circles) widest = std::max(widest, c.radius);
   co.waypoint_slack =
       std::clamp(std::min(0.3 * net_length, 0.45 * net_length - widest - 0.02), 0.0, 0.5);
-  co.legs = options_.centerline;
   return co;
 }
 

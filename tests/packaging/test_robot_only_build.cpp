@@ -19,9 +19,8 @@ namespace {
 
 // What a robot Pi has no need for. CMake's packages are disabled by name; pkg-config sees only
 // libsystemd (a PKG_CONFIG_LIBDIR of its own), so Ipopt and cairo cannot be found either.
-constexpr const char* kHiddenPackages[] = {"ompl",      "box2d",         "GTest",
-                                           "benchmark", "nlohmann_json", "PNG"};
-const std::regex kDesktopLibrary("ipopt|ompl|box2d|cairo|png|gtest|gmock|benchmark|mumps|boost");
+constexpr const char* kHiddenPackages[] = {"box2d", "GTest", "benchmark", "nlohmann_json", "PNG"};
+const std::regex kDesktopLibrary("ipopt|box2d|cairo|png|gtest|gmock|benchmark|mumps|boost");
 
 TEST(RobotOnlyBuild, BuildsAndPackagesTheRobotsProgramsWithoutTheDesktopLibraries) {
   const fs::path root = fs::path(DUO_TEST_BIN_DIR) / "robot-only";

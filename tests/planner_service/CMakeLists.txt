@@ -5,7 +5,6 @@ target_include_directories(planner_half_step_problem_test PRIVATE ${planner_src}
 duo_add_test(NAME planner_costs_test SOURCES test_costs.cpp LIBS duo_planner)
 duo_add_test(NAME planner_constraints_test SOURCES test_constraints.cpp LIBS duo_planner)
 duo_add_test(NAME planner_centerline_test SOURCES test_centerline.cpp LIBS duo_planner)
-duo_add_test(NAME planner_ompl_legs_test SOURCES test_ompl_legs.cpp LIBS duo_planner)
 duo_add_test(NAME planner_baseline_test SOURCES test_baseline.cpp LIBS duo_planner)
 duo_add_test(NAME planner_offset_profile_test SOURCES test_offset_profile.cpp LIBS duo_planner)
 duo_add_test(NAME planner_cover_detour_test SOURCES test_cover_detour.cpp LIBS duo_planner)

@@ -12,13 +12,6 @@
 // start along the start heading and reaches the goal along the goal heading (straight leads),
 // so the duo drives off and arrives the way it faces (forwards). With waypoint_slack > 0 the
 // path passes within that distance of each centre rather than through it (the net spans it).
-//
-// With legs = ompl, the legs are OMPL's RRT* in a Dubins space instead (ompl_legs.hpp), chained
-// so the heading is continuous at every waypoint: the path never turns tighter than the
-// turning radius, leaves along the start heading and arrives along the goal heading, so it
-// needs neither shortcuts, corner cuts nor leads. The visit order comes from the grid's leg
-// costs either way (M+1 Dijkstra searches cost ~10 ms; OMPL for all (M+2)^2 / 2 legs would
-// cost seconds).
 
 #include <optional>
 #include <string>
@@ -27,26 +20,19 @@
 #include "duo/core/distance_field.hpp"
 #include "duo/core/geometry.hpp"
 #include "duo/core/scenario.hpp"
-#include "duo/planner/request.hpp"
 
 namespace duo::planner {
 
 struct CenterlineOptions {
-  double clearance_min{0.21};          // a cell is valid with at least this clearance [m]
-  double clearance_preferred{0.42};    // below this, steps cost more (the duo fits side by side)
-  double clearance_penalty{4.0};       // cost multiplier slope per unit of missing clearance
-  int exact_order_max{12};             // circles up to which the visit order is exact (DP)
-  double corner_cut_max{0.6};          // longest cut of one corner rounding [m]
-  int corner_rounds{4};                // Chaikin iterations
-  double lead_length{0.4};             // straight lead along the start and goal headings [m]
-  double waypoint_slack{0.0};          // a circle's waypoint may sit this far from its centre [m]
-  LegPlanner legs{LegPlanner::kGrid};  // how the legs are planned (the order is the grid's)
-  // With legs = ompl: the smallest turning radius [m]; 0 takes it from the duo's geometry
-  // (turning_radius_for), and OMPL's iterations per leg and seed (ompl_legs.hpp).
-  double turning_radius{0.0};
-  int ompl_iterations{1000};
-  unsigned ompl_seed{1};
-  void validate() const;  // throws std::invalid_argument naming the field
+  double clearance_min{0.21};        // a cell is valid with at least this clearance [m]
+  double clearance_preferred{0.42};  // below this, steps cost more (the duo fits side by side)
+  double clearance_penalty{4.0};     // cost multiplier slope per unit of missing clearance
+  int exact_order_max{12};           // circles up to which the visit order is exact (DP)
+  double corner_cut_max{0.6};        // longest cut of one corner rounding [m]
+  int corner_rounds{4};              // Chaikin iterations
+  double lead_length{0.4};           // straight lead along the start and goal headings [m]
+  double waypoint_slack{0.0};        // a circle's waypoint may sit this far from its centre [m]
+  void validate() const;             // throws std::invalid_argument naming the field
 };
 
 //! A leg with no path: which leg and why (the planner reports it as `infeasible`).
@@ -60,12 +46,6 @@ struct Centerline {
   std::vector<int> visit_order;      // circle indices in the order visited
   double length{0.0};                // of the polyline [m]
 };
-
-//! The centerline's turning radius for a duo whose robots are `half_width` either side of it:
-//! the inner robot of a turn still moves forward at a quarter of the centre's speed
-//! (R >= 4/3 half_width), and the outer robot at full step length turns within the step limit
-//! (R + half_width >= step_length_max / step_turn_max).
-double turning_radius_for(double half_width, double step_length_max, double step_turn_max);
 
 //! Order of visiting M waypoints between a fixed start (row/col 0) and goal (row/col M+1) of
 //! the (M+2)x(M+2) leg-cost matrix, minimising the summed cost. Exact (Held-Karp) for

@@ -2,12 +2,8 @@
 // What a caller (the `duo plan` command, later the planning service) hands the planner
 // besides the scenario: progress reporting, cancellation and limits. Value types.
 
-#include <array>
 #include <functional>
 #include <string>
-#include <utility>
-
-#include "duo/common/enum_table.hpp"
 
 namespace duo::planner {
 
@@ -37,15 +33,6 @@ struct PlanLimits {
   void validate() const;              // throws std::invalid_argument naming the field
 };
 
-//! How stage 1 plans the centerline's legs (docs/planner.md, "Centerline: grid Dijkstra vs
-//! OMPL"): Dijkstra on the map's cells, or OMPL's RRT* in a Dubins (curvature-bounded) space.
-enum class LegPlanner { kGrid, kOmpl };
-constexpr auto enum_table(LegPlanner) {
-  return std::array{std::pair{LegPlanner::kGrid, "grid"}, std::pair{LegPlanner::kOmpl, "ompl"}};
-}
-static_assert(enum_table_complete(enum_table(LegPlanner{}), LegPlanner::kOmpl));
-inline const char* to_string(LegPlanner p) { return enum_name(p); }
-
 struct PlanRequestOptions {
   //! Called from the planning threads, never two calls at once; must not block for long.
   std::function<void(const Progress&)> on_progress;
@@ -53,7 +40,6 @@ struct PlanRequestOptions {
   //! with message "cancelled". Must be thread-safe.
   std::function<bool()> is_cancelled;
   PlanLimits limits;
-  LegPlanner centerline{LegPlanner::kGrid};  // how the centerline's legs are planned
 };
 
 }  // namespace duo::planner
