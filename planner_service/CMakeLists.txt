@@ -1,6 +1,6 @@
 # tetherduo::planner: the gathering planner of the paper's Sec. II (centerline, baseline,
 # Algorithm 1 on Ipopt, net-length estimate). No DDS: the planning service program in app/
-# (a later issue) and `duo plan` both build on it. Ipopt and OMPL stay private.
+# (a later issue) and `duo plan` both build on it. Ipopt stays private.
 file(GLOB duo_planner_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(duo_planner ${duo_planner_sources})
 target_include_directories(duo_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
