@@ -14,35 +14,23 @@
 #include "duo/common/input.hpp"
 #include "duo/common/log.hpp"
 #include "duo/core/distance_field.hpp"
-#include "duo/core/feasibility.hpp"
-#include "duo/planner/baseline.hpp"
-#include "duo/planner/centerline.hpp"
-#include "duo/planner/cost_report.hpp"
-#include "duo/planner/cover_detour.hpp"
 #include "duo/planner/net_length.hpp"
-#include "duo/planner/offset_profile.hpp"
 #include "duo/planner/trajectory_optimizer.hpp"
-#include "retime.hpp"
+#include "length_context.hpp"
+#include "stages.hpp"
 
 namespace duo::planner {
 namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// The centerline's normals are averaged over this much arc before the robots are placed on
-// them [m] (centerline.hpp, smooth_headings).
-constexpr double kNormalSmoothing = 0.3;
-
 // Thrown inside a plan when the caller's stop request ended it; caught in plan().
 struct StopRequested : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// A stage failed in a way that leaves no plan to show: status error, message names it.
-struct StageError : std::runtime_error {
-  StageError(Stage s, const std::string& what)
-      : std::runtime_error(std::string(to_string(s)) + ": " + what) {}
-};
+using internal::LengthContext;
+using internal::StageError;
 
 double seconds_since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
@@ -93,34 +81,17 @@ class PlanRun {
   struct StageTimes {
     double centerline{0}, baseline{0}, optimize{0};
   };
-  struct Route {
-    Centerline centerline;
-    DuoPath fine;                   // both robots on the 1 cm resampling
-    std::vector<double> picks;      // the N points, as fractional indices into `fine`
-    std::vector<std::size_t> keep;  // fine points that must be points of the plan (detour tips)
-  };
   // The plans of every net length tried by the net search, in the order tried.
   struct NetSearchLog {
     std::vector<core::Plan> plans;
     std::vector<StageTimes> times;
     std::mutex mutex;
   };
-  Route route_for(double net_length) const;
-  CenterlineOptions centerline_options(double net_length) const;
-  DuoPath place_duo(const std::vector<core::Pose2>& fine, double net_length,
-                    std::vector<std::size_t>* keep) const;
-  std::vector<std::size_t> detour_unspanned(DuoPath& fine, const OffsetProfile& profile,
-                                            const OffsetProfileOptions& offsets,
-                                            double net_length) const;
-  int point_count(double centerline_length, const internal::DuoProgress& progress) const;
-  DuoPath baseline_for(const Route& route, double net_length) const;
+  internal::StageInputs inputs() const { return {scenario_, field_}; }
   core::Plan plan_for_length(double net_length, StageTimes* times) const;
   core::Plan search_net(StageTimes* total) const;
   std::vector<NetTrial> evaluate_batch(const std::vector<double>& lengths, NetSearchLog* log) const;
   double shortest_net() const;
-  BaselineOptions baseline_options(double net_length) const;
-  OffsetProfileOptions offset_options(double net_length) const;
-  core::FeasibilityReport check_path(const DuoPath& path, double net_length) const;
   core::Plan error_plan(const std::string& message) const;
 
   const core::Scenario& scenario_;
@@ -131,206 +102,27 @@ class PlanRun {
   core::DistanceField field_;
 };
 
-// Stages 1 and 2 for one net length: the centerline, both robots placed along it on a fine
-// (1 cm) resampling, and where the plan's N points sit on that.
-PlanRun::Route PlanRun::route_for(double net_length) const {
-  Route r;
-  // NoPathError names the leg.
-  r.centerline = build_centerline(scenario_, field_, centerline_options(net_length));
-  const int fine_n = std::max(50, static_cast<int>(std::ceil(r.centerline.length / 0.01)) + 1);
-  std::vector<core::Pose2> fine =
-      resample(r.centerline.polyline, fine_n, scenario_.start_left.phi, scenario_.goal_left.phi);
-  smooth_headings(fine, kNormalSmoothing);
-  r.fine = place_duo(fine, net_length, &r.keep);
-  const double turn_scale = scenario_.planner.step_length_max / scenario_.planner.step_turn_max;
-  const internal::DuoProgress progress = internal::duo_progress(r.fine, turn_scale);
-  const int n = point_count(r.centerline.length, progress);
-  r.picks = internal::retime(progress.progress, n, r.keep);
-  duo::log::get("planner")->debug(
-      "centerline for net {:.3f} m: {:.2f} m through {} circles, N = {}", net_length,
-      r.centerline.length, scenario_.circles.size(), n);
-  return r;
-}
-
-CenterlineOptions PlanRun::centerline_options(double net_length) const {
-  CenterlineOptions co;
-  co.clearance_min = std::max(scenario_.planner.safety_margin, scenario_.robot_radius);
-  co.clearance_preferred =
-      co.clearance_min + core::separation_min(net_length, scenario_.robot_radius) / 2.0;
-  // How far the path may pass from a circle's centre: the baseline then spans the circle
-  // from that side, which needs 2 (slack + circle radius) within 90 % of the net; at most
-  // 0.5 m, or a wide net's outer robot swings too far at the turns (paper-sim at 2.32 m).
-  double widest = 0.0;
-  for (const core::Circle& c : scenario_.circles) widest = std::max(widest, c.radius);
-  co.waypoint_slack =
-      std::clamp(std::min(0.3 * net_length, 0.45 * net_length - widest - 0.02), 0.0, 0.5);
-  return co;
-}
-
-// Stage 2 on the fine resampling: the offsets of the robots along each normal (Eqs. 1-3 as
-// the preference and requirement of one search, offset_profile.hpp) and the robots' own
-// headings, with detours for the circles no offset spans (their tips go to `keep`); where
-// the search finds no profile at all, Eqs. 1-3 point by point.
-DuoPath PlanRun::place_duo(const std::vector<core::Pose2>& fine, double net_length,
-                           std::vector<std::size_t>* keep) const {
-  const OffsetProfileOptions offsets = offset_options(net_length);
-  const std::optional<OffsetProfile> profile =
-      plan_offsets(fine, field_, scenario_.circles, offsets);
-  if (!profile) {
-    // The duo does not fit side by side somewhere: Eqs. 1-3 point by point, for the
-    // optimiser to repair.
-    DuoPath fallback = build_baseline(fine, scenario_.circles, baseline_options(net_length));
-    duo::log::get("planner")->debug(
-        "baseline for net {:.3f} m: no offset profile, Eqs. 1-3 point by point", net_length);
-    return fallback;
-  }
-  DuoPath placed =
-      place_robots(fine, scenario_.circles, *profile, scenario_.start_left.phi,
-                   scenario_.start_right.phi, scenario_.goal_left.phi, scenario_.goal_right.phi);
-  if (profile->relaxed_spots > 0) {
-    duo::log::get("planner")->debug(
-        "baseline for net {:.3f} m: the duo fits side by side nowhere at {} spot(s); "
-        "relaxed there for the optimiser to repair",
-        net_length, profile->relaxed_spots);
-  }
-  if (!profile->unspanned.empty()) *keep = detour_unspanned(placed, *profile, offsets, net_length);
-  return placed;
-}
-
-// Circles no offset could span: both robots detour so the chord passes over them. The
-// detours drive both ways, so the headings are set again from the motion. Returns the tips.
-std::vector<std::size_t> PlanRun::detour_unspanned(DuoPath& fine, const OffsetProfile& profile,
-                                                   const OffsetProfileOptions& offsets,
-                                                   double net_length) const {
-  CoverDetourOptions co_detour;
-  co_detour.robot_clearance = offsets.robot_clearance;
-  co_detour.separation_min = offsets.separation_min;
-  co_detour.separation_max = offsets.separation_max;
-  const CoverDetours detours =
-      insert_cover_detours(fine, profile.unspanned, scenario_.circles, field_, co_detour);
-  duo::log::get("planner")->debug(
-      "baseline for net {:.3f} m: {} circle(s) no offset spans, {} detour(s), {} missed",
-      net_length, profile.unspanned.size(), detours.tips.size(), detours.missed.size());
-  set_headings_from_motion(fine.left, scenario_.start_left.phi, scenario_.goal_left.phi,
-                           kHeadingLookahead);
-  set_headings_from_motion(fine.right, scenario_.start_right.phi, scenario_.goal_right.phi,
-                           kHeadingLookahead);
-  return detours.tips;
-}
-
-// N: the scenario's, or enough for the path's length and turning (auto_point_count); a
-// path needing more than the caller's limit is refused.
-int PlanRun::point_count(double centerline_length, const internal::DuoProgress& progress) const {
-  const int n = scenario_.planner.N ? *scenario_.planner.N
-                                    : auto_point_count(scenario_, centerline_length,
-                                                       progress.progress.back(), progress.turn);
-  if (n > options_.limits.max_N) {
-    throw StageError(Stage::kCenterline, "the path needs N = " + std::to_string(n) +
-                                             " points, more than the limit of " +
-                                             std::to_string(options_.limits.max_N));
-  }
-  if (n < 5) throw StageError(Stage::kCenterline, "N must be at least 5, got " + std::to_string(n));
-  return n;
-}
-
-BaselineOptions PlanRun::baseline_options(double net_length) const {
-  BaselineOptions bo;
-  bo.half_separation_start =
-      0.5 * (scenario_.start_left.position() - scenario_.start_right.position()).norm();
-  bo.half_separation_goal =
-      0.5 * (scenario_.goal_left.position() - scenario_.goal_right.position()).norm();
-  // Start well inside the net's band so Algorithm 1 begins near feasibility.
-  bo.separation_max =
-      std::max(0.9 * net_length, core::separation_min(net_length, scenario_.robot_radius) + 0.05);
-  return bo;
-}
-
-OffsetProfileOptions PlanRun::offset_options(double net_length) const {
-  const BaselineOptions bo = baseline_options(net_length);
-  OffsetProfileOptions o;
-  o.half_separation_start = bo.half_separation_start;
-  o.half_separation_goal = bo.half_separation_goal;
-  // A little inside the optimiser's own rows (trajectory_optimizer.hpp), so the baseline
-  // starts feasible for them after smoothing and retiming.
-  o.separation_min = core::separation_min(net_length, scenario_.robot_radius) + 0.03;
-  // Up to nearly the whole net: spanning two circles the centerline passes between can
-  // take all of it (lab-8's objects 1 and 2 need 1.31 m of a 1.45 m net).
-  o.separation_max = std::max(net_length - 0.03, o.separation_min);
-  o.robot_clearance = std::max(scenario_.planner.safety_margin, scenario_.robot_radius) + 0.005;
-  o.circle_pad = 0.0;  // the circle already holds the safety margin
-  o.chord_clearance = 0.06;
-  o.reach = std::min(o.separation_max, 1.6);
-  return o;
-}
-
-DuoPath PlanRun::baseline_for(const Route& route, double /*net_length*/) const {
-  DuoPath b;
-  for (double pick : route.picks) {
-    const std::size_t k = std::min(static_cast<std::size_t>(pick), route.fine.left.size() - 2);
-    const double f = pick - static_cast<double>(k);
-    b.left.push_back((1 - f) * route.fine.left[k] + f * route.fine.left[k + 1]);
-    b.right.push_back((1 - f) * route.fine.right[k] + f * route.fine.right[k + 1]);
-  }
-  // The ends are the scenario's poses exactly; headings stay unwrapped along each path.
-  auto pin = [](RobotPath& p, const core::Pose2& start, const core::Pose2& goal) {
-    p.front() = State(start.x, start.y, start.phi);
-    for (std::size_t i = 1; i < p.size(); ++i)
-      p[i][2] = p[i - 1][2] + core::wrap_angle(p[i][2] - p[i - 1][2]);
-    const double before = p[p.size() - 2][2];
-    p.back() = State(goal.x, goal.y, before + core::wrap_angle(goal.phi - before));
-  };
-  pin(b.left, scenario_.start_left, scenario_.goal_left);
-  pin(b.right, scenario_.start_right, scenario_.goal_right);
-  return b;
-}
-
-// How far a plan is from feasible: its failed checks, an object left behind (check 6)
-// weighing as much as a hundred others. Ipopt repairs a step or a clearance locally but
-// never brings back a chord it moved off an object, so a path that covers everything is the
-// better one to keep (Algorithm 1) and to search round (the net length).
-double infeasibility(const std::vector<core::Violation>& violations) {
-  double score = 0.0;
-  for (const core::Violation& v : violations) {
-    score += v.check == core::FeasibilityCheck::kGathering ? 100.0 : 1.0;
-  }
-  return score;
-}
-
-core::Trajectory to_trajectory(const RobotPath& p, double step_time) {
-  core::Trajectory t;
-  t.reserve(p.size());
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    t.push_back({static_cast<double>(i) * step_time, p[i][0], p[i][1], core::wrap_angle(p[i][2])});
-  }
-  return t;
-}
-
-core::FeasibilityReport PlanRun::check_path(const DuoPath& path, double net_length) const {
-  core::Plan plan;
-  plan.net_length = net_length;
-  plan.step_time = scenario_.planner.step_time;
-  plan.left = to_trajectory(path.left, plan.step_time);
-  plan.right = to_trajectory(path.right, plan.step_time);
-  return core::check_plan(scenario_, plan);
-}
-
+// The stages for one net length (stages.hpp), each timed under its own name and reported
+// when done; a stop request is honoured between stages and inside the optimiser.
 core::Plan PlanRun::plan_for_length(double net_length, StageTimes* times) const {
-  const auto tc = Clock::now();
+  const LengthContext context = internal::make_length_context(scenario_, net_length);
+  const internal::StageInputs in = inputs();
+
+  auto t = Clock::now();
   check_stop(Stage::kCenterline);
-  const Route route = route_for(net_length);
-  times->centerline = seconds_since(tc);
+  const Centerline centerline = internal::centerline_stage(in, context);  // NoPathError
+  times->centerline = seconds_since(t);
   report(Stage::kCenterline, 0, 0.0, net_length);
-  const auto t0 = Clock::now();
+
+  t = Clock::now();
   check_stop(Stage::kBaseline);
-  const DuoPath baseline = baseline_for(route, net_length);
-  times->baseline = seconds_since(t0);
+  const internal::Route route =
+      internal::place_stage(in, context, centerline, options_.limits.max_N);
+  const DuoPath baseline = internal::baseline_stage(in, route);
+  times->baseline = seconds_since(t);
   report(Stage::kBaseline, 0, 0.0, net_length);
 
-  const auto t1 = Clock::now();
-  OptimizerSettings os;
-  os.net_length = net_length;
-  os.iterations = scenario_.planner.iterations;
-  const TrajectoryOptimizer optimizer(scenario_, field_, os);
+  t = Clock::now();
   RunControl control;
   control.should_stop = [this] { return should_stop(); };
   HalfStepCount half_steps;
@@ -341,37 +133,15 @@ core::Plan PlanRun::plan_for_length(double net_length, StageTimes* times) const 
     ++half_steps.done;
     half_steps.converged += h.converged ? 1 : 0;
   };
-  control.infeasibility = [this, net_length](const DuoPath& path) {
-    return infeasibility(check_path(path, net_length).violations);
+  control.infeasibility = [&in, &context](const DuoPath& path) {
+    return internal::path_infeasibility(in, context, path);
   };
-  const OptimizerResult r = optimizer.run(baseline, control);
-  times->optimize = seconds_since(t1);
+  const OptimizerResult r = internal::optimize_stage(in, context, baseline, control);
+  times->optimize = seconds_since(t);
   if (r.stopped) throw StopRequested(to_string(Stage::kOptimize));
 
-  core::Plan plan;
-  plan.scenario = scenario_.name;
-  plan.net_length = net_length;
-  plan.d_min = core::separation_min(net_length, scenario_.robot_radius);
-  plan.d_rest = 2.0 * net_length / std::numbers::pi;
-  plan.step_time = scenario_.planner.step_time;
-  plan.left = to_trajectory(r.path.left, plan.step_time);
-  plan.right = to_trajectory(r.path.right, plan.step_time);
-  plan.cost = evaluate_costs(r.path, scenario_, field_, optimizer.expansion());
-  plan.optimizer = r.summary;
-  const core::FeasibilityReport check = core::check_plan(scenario_, plan);
-  plan.feasible = check.feasible;
-  plan.violations = check.violations;
-  plan.status = check.feasible ? core::PlanStatus::kOk : core::PlanStatus::kInfeasible;
-  if (!check.feasible) {
-    std::ostringstream msg;
-    msg << "optimize: the best plan for net length " << net_length << " m fails "
-        << check.violations.size()
-        << " check(s), first: " << core::to_string(check.violations.front().check) << " ("
-        << check.violations.front().detail << ")";
-    if (!r.notes.empty()) msg << "; " << r.notes.front();
-    plan.message = msg.str();
-  }
-  return plan;
+  return internal::check_stage(in, context, r.path, r.summary,
+                               r.notes.empty() ? std::string() : r.notes.front());
 }
 
 core::Plan PlanRun::run() {
@@ -492,10 +262,11 @@ std::vector<NetTrial> PlanRun::evaluate_batch(const std::vector<double>& lengths
   std::lock_guard lock(log->mutex);
   for (std::size_t k = 0; k < lengths.size(); ++k) {
     const bool planned = got[k].status == core::PlanStatus::kOk || !got[k].left.empty();
-    trials.push_back(
-        {lengths[k], planned ? got[k].cost.total : std::numeric_limits<double>::infinity(),
-         got[k].status == core::PlanStatus::kOk,
-         planned ? infeasibility(got[k].violations) : std::numeric_limits<double>::infinity()});
+    trials.push_back({lengths[k],
+                      planned ? got[k].cost.total : std::numeric_limits<double>::infinity(),
+                      got[k].status == core::PlanStatus::kOk,
+                      planned ? internal::infeasibility(got[k].violations)
+                              : std::numeric_limits<double>::infinity()});
     report(Stage::kNetSearch, static_cast<int>(log->plans.size()), trials.back().total, lengths[k]);
     duo::log::get("planner")->info("net length {:.3f} m: {} (total cost {:.1f})", lengths[k],
                                    core::to_string(got[k].status), got[k].cost.total);

@@ -12,3 +12,5 @@ duo_add_test(NAME planner_net_length_test SOURCES test_net_length.cpp LIBS duo_p
 duo_add_test(NAME planner_test SOURCES test_planner.cpp LIBS duo_planner TIMEOUT 300)
 duo_add_test(NAME planner_cmd_plan_test SOURCES test_cmd_plan.cpp LIBS duo_core_io duo_test_support)
 add_dependencies(planner_cmd_plan_test duo duo-sim)
+duo_add_test(NAME planner_stages_test SOURCES test_stages.cpp LIBS duo_planner)
+target_include_directories(planner_stages_test PRIVATE ${planner_src})
