@@ -1,5 +1,6 @@
 // bench_plan [SCENARIO...]: plans each case and prints one table row per case: status, N, net
-// length, time per stage, Ipopt iterations and the process's peak RSS. Without arguments it
+// length, total cost, time per stage, Ipopt iterations, how many half-steps converged and the
+// process's peak RSS. Without arguments it
 // runs the cases: lab-8 with N = 200 and a fixed net (1.45 m, the paper's), lab-8
 // with `auto`, and paper-sim (auto). A program, not a test: speed is measured, not asserted.
 // Environment, for investigating a case: DUO_BENCH_LOG=debug (the planner's log, with each
@@ -48,8 +49,11 @@ int main(int argc, char** argv) {
         {"lab-8 N=200 auto", shared + "/scenarios/lab-8.yaml", std::nullopt, true, 200},
         {"paper-sim auto", shared + "/scenarios/paper-sim.yaml", std::nullopt, true, std::nullopt}};
   }
-  std::printf("%-22s %-10s %5s %7s %9s %9s %9s %9s %7s %8s\n", "case", "status", "N", "net_m",
-              "total_s", "center_s", "base_s", "optim_s", "ipopt", "rss_mb");
+  // ipopt: Ipopt iterations over every length tried; conv: the returned plan's half-steps
+  // that converged, of all its half-steps (the plan's optimizer report).
+  std::printf("%-22s %-10s %5s %7s %10s %9s %9s %9s %9s %7s %6s %8s\n", "case", "status", "N",
+              "net_m", "cost", "total_s", "center_s", "base_s", "optim_s", "ipopt", "conv",
+              "rss_mb");
   int iterations = 0;
   for (const Case& c : cases) {
     duo::core::Scenario s = duo::core::load_scenario(c.file);
@@ -65,10 +69,12 @@ int main(int argc, char** argv) {
     };
     iterations = 0;
     const duo::core::Plan p = duo::planner::plan(s, options);
-    std::printf("%-22s %-10s %5zu %7.3f %9.3f %9.3f %9.3f %9.3f %7d %8.1f\n", c.label.c_str(),
-                duo::core::to_string(p.status), p.left.size(), p.net_length, p.timing.total,
-                p.timing.centerline, p.timing.baseline, p.timing.optimize, iterations,
-                peak_rss_mb());
+    const std::string conv = std::to_string(p.optimizer.converged()) + "/" +
+                             std::to_string(p.optimizer.half_steps.size());
+    std::printf("%-22s %-10s %5zu %7.3f %10.1f %9.3f %9.3f %9.3f %9.3f %7d %6s %8.1f\n",
+                c.label.c_str(), duo::core::to_string(p.status), p.left.size(), p.net_length,
+                p.cost.total, p.timing.total, p.timing.centerline, p.timing.baseline,
+                p.timing.optimize, iterations, conv.c_str(), peak_rss_mb());
     if (!p.message.empty()) std::printf("    %s\n", p.message.c_str());
     if (const char* dir = std::getenv("DUO_BENCH_OUT")) {  // keep the plans for inspection
       duo::core::save_plan(
