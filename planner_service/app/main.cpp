@@ -168,8 +168,9 @@ class PlanningEndpoint {
       if (p.half_steps > 0) m.message(duo::planner::half_step_progress(p));
       progress_->publish(m);
     };
-    callbacks.on_done = [this, h, id, accepted](const duo::core::Plan& plan, JobEnd end) {
-      const auto code = end_code(plan, end);
+    callbacks.on_done = [this, h, id, accepted](const duo::core::Plan& plan, JobEnd end,
+                                                duo::planner::PlanFailure failure) {
+      const auto code = duo::planner_service::error_code_of(plan, end, failure);
       Response r = reply_of(id, plan, code);
       if (end == JobEnd::kShuttingDown) r.message("shutting down");
       send(h, r);
@@ -184,24 +185,6 @@ class PlanningEndpoint {
       if (end != JobEnd::kShuttingDown) publish_status();
     };
     return callbacks;
-  }
-
-  // An error plan the planner returned (a leg with no path, its time limit) is about the task:
-  // planning_failed, not worth retrying as is. A planner that threw is a fault of the service:
-  // internal, worth reporting. A client tells them apart.
-  static std::optional<ErrorCode> end_code(const duo::core::Plan& plan, JobEnd end) {
-    switch (end) {
-      case JobEnd::kCancelled:
-        return ErrorCode::kCancelled;
-      case JobEnd::kShuttingDown:
-        return ErrorCode::kShuttingDown;
-      case JobEnd::kFailed:
-        return ErrorCode::kInternal;
-      case JobEnd::kPlanned:
-        break;
-    }
-    if (plan.status == duo::core::PlanStatus::kError) return ErrorCode::kPlanningFailed;
-    return std::nullopt;
   }
 
   void answer_submit(const duo::services::RequestHandle& h, const Request& req,

@@ -52,7 +52,7 @@ class PlanRun {
                   std::chrono::duration_cast<Clock::duration>(
                       std::chrono::duration<double>(options.limits.max_planning_time_s))) {}
 
-  core::Plan run();
+  PlanOutcome run();
 
  private:
   bool should_stop() const {
@@ -144,9 +144,14 @@ core::Plan PlanRun::plan_for_length(double net_length, StageTimes* times) const 
                                r.notes.empty() ? std::string() : r.notes.front());
 }
 
-core::Plan PlanRun::run() {
+// Every way a plan can end in status error, typed once here (PlanFailure).
+PlanOutcome PlanRun::run() {
   try {
     options_.limits.validate();
+  } catch (const std::invalid_argument& e) {
+    return {error_plan(e.what()), PlanFailure::kBadLimits};
+  }
+  try {
     field_ = core::DistanceField(scenario_.grid);
     StageTimes total;
     core::Plan best =
@@ -157,14 +162,19 @@ core::Plan PlanRun::run() {
     best.timing.total = seconds_since(started_);
     report(Stage::kCheck, best.optimizer.iterations(), best.cost.total, best.net_length,
            {static_cast<int>(best.optimizer.half_steps.size()), best.optimizer.converged()});
-    return best;
+    return {best, PlanFailure::kNone};
   } catch (const StopRequested& e) {
-    return error_plan(cancelled_ ? std::string("cancelled")
-                                 : "planning time limit of " +
-                                       input::number(options_.limits.max_planning_time_s) +
-                                       " s exceeded in stage " + e.what());
+    if (cancelled_) return {error_plan("cancelled"), PlanFailure::kCancelled};
+    return {
+        error_plan("planning time limit of " + input::number(options_.limits.max_planning_time_s) +
+                   " s exceeded in stage " + e.what()),
+        PlanFailure::kTimeLimit};
+  } catch (const NoPathError& e) {
+    return {error_plan(e.what()), PlanFailure::kNoPath};
+  } catch (const StageError& e) {
+    return {error_plan(e.what()), e.failure()};
   } catch (const std::exception& e) {
-    return error_plan(e.what());
+    return {error_plan(e.what()), PlanFailure::kInternal};
   }
 }
 
@@ -208,7 +218,8 @@ core::Plan PlanRun::search_net(StageTimes* total) const {
               return a.net_length < c.net_length;
             });
   if (best.left.empty()) {
-    throw StageError(Stage::kNetSearch, "no net length in the range could be planned");
+    throw StageError(Stage::kNetSearch, PlanFailure::kNoPath,
+                     "no net length in the range could be planned");
   }
   return best;
 }
@@ -289,7 +300,9 @@ int auto_point_count(const core::Scenario& scenario, double centerline_length_m,
 
 Planner::Planner(PlanRequestOptions options) : options_(std::move(options)) {}
 
-core::Plan Planner::plan(const core::Scenario& scenario) const {
+core::Plan Planner::plan(const core::Scenario& scenario) const { return run(scenario).plan; }
+
+PlanOutcome Planner::run(const core::Scenario& scenario) const {
   PlanRun run(scenario, options_);
   return run.run();
 }

@@ -24,6 +24,26 @@ const char* to_string(Stage s) {
   return "unknown";
 }
 
+const char* to_string(PlanFailure f) {
+  switch (f) {
+    case PlanFailure::kNone:
+      return "none";
+    case PlanFailure::kBadLimits:
+      return "bad_limits";
+    case PlanFailure::kNoPath:
+      return "no_path";
+    case PlanFailure::kTooManyPoints:
+      return "too_many_points";
+    case PlanFailure::kTimeLimit:
+      return "time_limit";
+    case PlanFailure::kCancelled:
+      return "cancelled";
+    case PlanFailure::kInternal:
+      return "internal";
+  }
+  return "internal";
+}
+
 std::string half_step_progress(const Progress& p) {
   return "half-steps " + std::to_string(p.half_steps) + ", converged " +
          std::to_string(p.converged) + ", iterations " + std::to_string(p.iteration);

@@ -75,11 +75,14 @@ int point_count(const core::Scenario& s, double centerline_length, const DuoProg
       s.planner.N ? *s.planner.N
                   : auto_point_count(s, centerline_length, progress.progress.back(), progress.turn);
   if (n > max_N) {
-    throw StageError(Stage::kBaseline, "the path needs N = " + std::to_string(n) +
-                                           " points, more than the limit of " +
-                                           std::to_string(max_N));
+    throw StageError(Stage::kBaseline, PlanFailure::kTooManyPoints,
+                     "the path needs N = " + std::to_string(n) +
+                         " points, more than the limit of " + std::to_string(max_N));
   }
-  if (n < 5) throw StageError(Stage::kBaseline, "N must be at least 5, got " + std::to_string(n));
+  if (n < 5) {  // core refuses such a scenario and auto_point_count gives 10 or more
+    throw StageError(Stage::kBaseline, PlanFailure::kInternal,
+                     "N must be at least 5, got " + std::to_string(n));
+  }
   return n;
 }
 

@@ -27,16 +27,19 @@
 
 namespace duo::planner::internal {
 
-//! A stage failed in a way that leaves no plan to show: the plan's status is error and its
-//! message names the stage ("baseline: the path needs N = 2400 points, ...").
+//! A stage failed in a way that leaves no plan to show: the plan's status is error, its
+//! message names the stage ("baseline: the path needs N = 2400 points, ...") and `failure`
+//! says why for the caller.
 class StageError : public std::runtime_error {
  public:
-  StageError(Stage s, const std::string& what)
-      : std::runtime_error(std::string(to_string(s)) + ": " + what), stage_(s) {}
+  StageError(Stage s, PlanFailure failure, const std::string& what)
+      : std::runtime_error(std::string(to_string(s)) + ": " + what), stage_(s), failure_(failure) {}
   Stage stage() const { return stage_; }
+  PlanFailure failure() const { return failure_; }
 
  private:
   Stage stage_;
+  PlanFailure failure_;
 };
 
 //! What every stage reads: the scenario and its distance field, both outliving the call.

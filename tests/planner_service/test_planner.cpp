@@ -163,6 +163,39 @@ TEST(Planner, UnreachableGoalIsAnErrorFromTheCenterline) {
   EXPECT_EQ(p.message.rfind("centerline:", 0), 0u) << p.message;
 }
 
+TEST(Planner, EveryErrorPlanSaysWhyTyped) {
+  const core::Scenario open3 = scenario("open-3");
+  EXPECT_EQ(Planner().run(open3).failure, PlanFailure::kNone);
+
+  core::Scenario walled = open3;
+  walled.grid.paint_box(core::Vec2(4.0, 1.5), core::Vec2(0.2, 3.0));
+  EXPECT_EQ(Planner().run(walled).failure, PlanFailure::kNoPath);
+
+  PlanRequestOptions few;
+  few.limits.max_N = 50;
+  core::Scenario automatic = open3;
+  automatic.planner.N.reset();
+  const PlanOutcome too_many = Planner(few).run(automatic);
+  EXPECT_EQ(too_many.failure, PlanFailure::kTooManyPoints);
+  EXPECT_EQ(too_many.plan.message.rfind("baseline: the path needs N = ", 0), 0u)
+      << too_many.plan.message;
+
+  PlanRequestOptions bad;
+  bad.limits.max_N = 1;
+  EXPECT_EQ(Planner(bad).run(open3).failure, PlanFailure::kBadLimits);
+
+  PlanRequestOptions quick;
+  quick.limits.max_planning_time_s = 1e-4;
+  EXPECT_EQ(Planner(quick).run(open3).failure, PlanFailure::kTimeLimit);
+
+  PlanRequestOptions cancelled;
+  cancelled.is_cancelled = [] { return true; };
+  const PlanOutcome c = Planner(cancelled).run(open3);
+  EXPECT_EQ(c.failure, PlanFailure::kCancelled);
+  EXPECT_EQ(c.plan.status, core::PlanStatus::kError);
+  EXPECT_STREQ(to_string(PlanFailure::kTooManyPoints), "too_many_points");
+}
+
 TEST(AutoPointCount, LeavesRoomInEveryStep) {
   const core::Scenario s = scenario("open-3");
   const int n = auto_point_count(s, 4.0, 4.2, 1.0);

@@ -60,7 +60,8 @@ bool PlanningPool::cancel(const std::string& id) {
     queue_.erase(it);
   }
   if (queued->callbacks.on_done) {
-    queued->callbacks.on_done(error_plan(queued->scenario, "cancelled"), JobEnd::kCancelled);
+    queued->callbacks.on_done(error_plan(queued->scenario, "cancelled"), JobEnd::kCancelled,
+                              planner::PlanFailure::kCancelled);
   }
   return true;
 }
@@ -77,7 +78,8 @@ void PlanningPool::shutdown() {
   cv_.notify_all();
   for (auto& j : dropped) {
     if (j->callbacks.on_done) {
-      j->callbacks.on_done(error_plan(j->scenario, "shutting down"), JobEnd::kShuttingDown);
+      j->callbacks.on_done(error_plan(j->scenario, "shutting down"), JobEnd::kShuttingDown,
+                           planner::PlanFailure::kCancelled);
     }
   }
   for (auto& t : threads_) {
@@ -122,12 +124,16 @@ void PlanningPool::work() {
     options.is_cancelled = [job] { return job->cancelled.load(); };
 
     core::Plan plan;
+    planner::PlanFailure failure = planner::PlanFailure::kNone;
     bool threw = false;
     try {
-      plan = planner::plan(job->scenario, options);
-    } catch (const std::exception& e) {  // plan() promises not to throw; be safe regardless
+      planner::PlanOutcome outcome = planner::Planner(options).run(job->scenario);
+      plan = std::move(outcome.plan);
+      failure = outcome.failure;
+    } catch (const std::exception& e) {  // run() promises not to throw; be safe regardless
       log->error("request {}: the planner threw: {}", job->id, e.what());
       plan = error_plan(job->scenario, std::string("planner failed: ") + e.what());
+      failure = planner::PlanFailure::kInternal;
       threw = true;
     }
     bool stopping = false;
@@ -143,8 +149,38 @@ void PlanningPool::work() {
     }
     log->info("request {}: {}{}", job->id, core::to_string(plan.status),
               plan.message.empty() ? "" : " (" + plan.message + ")");
-    if (job->callbacks.on_done) job->callbacks.on_done(plan, end);
+    if (job->callbacks.on_done) job->callbacks.on_done(plan, end, failure);
   }
+}
+
+std::optional<ErrorCode> error_code_of(const core::Plan& plan, JobEnd end,
+                                       planner::PlanFailure failure) {
+  switch (end) {
+    case JobEnd::kCancelled:
+      return ErrorCode::kCancelled;
+    case JobEnd::kShuttingDown:
+      return ErrorCode::kShuttingDown;
+    case JobEnd::kFailed:
+      return ErrorCode::kInternal;
+    case JobEnd::kPlanned:
+      break;
+  }
+  if (plan.status != core::PlanStatus::kError) return std::nullopt;
+  switch (failure) {
+    case planner::PlanFailure::kBadLimits:
+      return ErrorCode::kBadRequest;
+    case planner::PlanFailure::kCancelled:
+      return ErrorCode::kCancelled;
+    case planner::PlanFailure::kInternal:
+      return ErrorCode::kInternal;
+    case planner::PlanFailure::kNone:  // an error plan without a reason: the planner's fault
+      return ErrorCode::kInternal;
+    case planner::PlanFailure::kNoPath:
+    case planner::PlanFailure::kTooManyPoints:
+    case planner::PlanFailure::kTimeLimit:
+      return ErrorCode::kPlanningFailed;
+  }
+  return ErrorCode::kInternal;
 }
 
 }  // namespace duo::planner_service

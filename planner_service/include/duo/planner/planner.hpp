@@ -15,11 +15,19 @@
 
 namespace duo::planner {
 
+//! A plan and, for an error plan, why (PlanFailure::kNone otherwise).
+struct PlanOutcome {
+  core::Plan plan;
+  PlanFailure failure{PlanFailure::kNone};
+};
+
 class Planner {
  public:
   explicit Planner(PlanRequestOptions options = {});
   //! Plans one scenario (already validated by core). Never throws.
   core::Plan plan(const core::Scenario& scenario) const;
+  //! The same, with the failure typed. Never throws.
+  PlanOutcome run(const core::Scenario& scenario) const;
 
  private:
   PlanRequestOptions options_;

@@ -29,6 +29,19 @@ struct Progress {
 inline constexpr double kMaxPlanningTime = 3600;  // [s]
 inline constexpr int kMaxThreads = 256;
 
+//! Why plan() returned status error, typed, so that a caller maps it onto its own codes in
+//! one place (the planning service's error_code). kNone for ok and infeasible plans.
+enum class PlanFailure {
+  kNone,
+  kBadLimits,      // PlanLimits out of range: the caller's request, not the scenario
+  kNoPath,         // a leg of the centerline, or no net length in the range, could be planned
+  kTooManyPoints,  // the path needs more points than limits.max_N
+  kTimeLimit,      // limits.max_planning_time_s ran out
+  kCancelled,      // is_cancelled() turned true
+  kInternal,       // anything else that stopped a stage: a bug to report
+};
+const char* to_string(PlanFailure f);  // "none" | "bad_limits" | "no_path" | ...
+
 //! "half-steps 8, converged 6, iterations 310": a progress report's Algorithm 1 so far.
 std::string half_step_progress(const Progress& p);
 

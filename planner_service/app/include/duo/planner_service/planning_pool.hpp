@@ -9,6 +9,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -17,6 +18,7 @@
 #include "duo/core/plan.hpp"
 #include "duo/core/scenario.hpp"
 #include "duo/planner/request.hpp"
+#include "duo/planner_service/error_code.hpp"
 
 namespace duo::planner_service {
 
@@ -44,12 +46,20 @@ struct PoolConfig {
 //! (it promises not to), as opposed to an error plan it returned, which is kPlanned.
 enum class JobEnd { kPlanned, kCancelled, kShuttingDown, kFailed };
 
+//! The error_code of a finished job's reply, decided here alone: none for a plan (ok or
+//! infeasible); for an error plan the planner returned, bad_request when its limits were the
+//! request's fault, internal when a stage failed unexpectedly, planning_failed otherwise (no
+//! path, too many points, its time limit: retrying it as is will not help).
+std::optional<ErrorCode> error_code_of(const core::Plan& plan, JobEnd end,
+                                       planner::PlanFailure failure);
+
 struct JobCallbacks {
   //! From a worker thread, never two at once for one job.
   std::function<void(const planner::Progress&)> on_progress;
   //! Exactly once per accepted job, from a worker thread (or from cancel()/shutdown() for a
-  //! job still queued). The plan is an error plan when the job did not plan.
-  std::function<void(const core::Plan&, JobEnd)> on_done;
+  //! job still queued). The plan is an error plan when the job did not plan; `failure` is
+  //! the planner's own reason for an error plan it returned (kNone otherwise).
+  std::function<void(const core::Plan&, JobEnd, planner::PlanFailure failure)> on_done;
 };
 
 class PlanningPool {
