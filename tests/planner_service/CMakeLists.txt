@@ -14,3 +14,4 @@ duo_add_test(NAME planner_cmd_plan_test SOURCES test_cmd_plan.cpp LIBS duo_core_
 add_dependencies(planner_cmd_plan_test duo duo-sim)
 duo_add_test(NAME planner_stages_test SOURCES test_stages.cpp LIBS duo_planner)
 target_include_directories(planner_stages_test PRIVATE ${planner_src})
+duo_add_test(NAME planner_end_to_end_test SOURCES test_planner_end_to_end.cpp LIBS duo_planner TIMEOUT 300)
