@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <iostream>
 
 #include "duo/common/dds_security.hpp"
 #include "duo/dynamixel_emulation/emulated_bus.hpp"
@@ -128,10 +129,23 @@ class SecuredBridgeTest : public ::testing::Test {
 };
 
 TEST_F(SecuredBridgeTest, TheControllersIdentityDrivesTheWheels) {
-  Process controller(duo(kTorque, test_keystores().ours.string(), "controller-left"));
-  EXPECT_TRUE(wait_until([&] { return goal_current(1) != 0 && goal_current(2) != 0; }, 20s))
-      << controller.err() << bridge->err();
-  EXPECT_EQ(controller.wait(10s), 0) << controller.err();
+  // A handshake Fast DDS 2.9.1 never completes (docs/security.md, "Known limitation": one side
+  // then says the other has not authenticated) is tried again, at most three times in all;
+  // anything else that keeps the wheels still fails at once.
+  for (int attempt = 1; attempt <= 3; ++attempt) {
+    Process controller(duo(kTorque, test_keystores().ours.string(), "controller-left"));
+    const bool moved =
+        wait_until([&] { return goal_current(1) != 0 && goal_current(2) != 0; }, 20s);
+    const bool stalled = controller.err().find("has not authenticated") != std::string::npos ||
+                         bridge->err().find("has not authenticated") != std::string::npos;
+    if (moved) {
+      EXPECT_EQ(controller.wait(10s), 0) << controller.err();
+      return;
+    }
+    ASSERT_TRUE(stalled) << "the wheels never moved:\n" << controller.err() << bridge->err();
+    std::cerr << "attempt " << attempt << ": the handshake stalled; trying again\n";
+  }
+  ADD_FAILURE() << "the handshake stalled three times:\n" << bridge->err();
 }
 
 TEST_F(SecuredBridgeTest, AParticipantWithoutACertificateMovesNothing) {
