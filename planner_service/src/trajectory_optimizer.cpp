@@ -135,8 +135,6 @@ HalfStepVerdict solve_and_judge(int step, bool left, internal::HalfStepProblem& 
   const int iterations_before = result->ipopt_iterations;
   v.outcome = solve_with_activation(problem, ipopt, control, result);
   v.iterations = result->ipopt_iterations - iterations_before;
-  ++result->half_steps;
-  result->last_status = v.outcome.message;
   const double violation_after = problem.max_violation();
   v.violation_after = violation_after;
   v.cost_after = problem.objective();

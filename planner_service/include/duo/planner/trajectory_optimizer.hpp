@@ -49,8 +49,6 @@ std::vector<int> assign_coverage(const RobotPath& path, const RobotPath& other,
 struct OptimizerResult {
   DuoPath path;
   int ipopt_iterations{0};
-  int half_steps{0};
-  std::string last_status;         // Ipopt's status of the last half-step
   core::OptimizerSummary summary;  // every half-step's outcome, in order
   bool stopped{false};             // the caller's stop request ended it early
   std::vector<std::string> notes;  // half-steps whose result was refused, and why
