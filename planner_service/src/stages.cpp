@@ -86,6 +86,19 @@ int point_count(const core::Scenario& s, double centerline_length, const DuoProg
   return n;
 }
 
+// What plan.md's checks read of a path at this length: its trajectories, the net, the step.
+core::Plan plan_of(const StageInputs& in, const LengthContext& c, const DuoPath& path) {
+  core::Plan plan;
+  plan.scenario = in.scenario.name;
+  plan.net_length = c.net_length;
+  plan.d_min = c.d_min;
+  plan.d_rest = c.d_rest;
+  plan.step_time = in.scenario.planner.step_time;
+  plan.left = to_trajectory(path.left, plan.step_time);
+  plan.right = to_trajectory(path.right, plan.step_time);
+  return plan;
+}
+
 }  // namespace
 
 Centerline centerline_stage(const StageInputs& in, const LengthContext& c) {
@@ -141,14 +154,7 @@ OptimizerResult optimize_stage(const StageInputs& in, const LengthContext& c,
 core::Plan check_stage(const StageInputs& in, const LengthContext& c, const DuoPath& path,
                        const core::OptimizerSummary& optimizer, const std::string& first_note) {
   const core::Scenario& s = in.scenario;
-  core::Plan plan;
-  plan.scenario = s.name;
-  plan.net_length = c.net_length;
-  plan.d_min = c.d_min;
-  plan.d_rest = c.d_rest;
-  plan.step_time = s.planner.step_time;
-  plan.left = to_trajectory(path.left, plan.step_time);
-  plan.right = to_trajectory(path.right, plan.step_time);
+  core::Plan plan = plan_of(in, c, path);
   const ExpansionCostFunction expansion(expansion_params(s, c.net_length));
   plan.cost = evaluate_costs(path, s, in.field, expansion);
   plan.optimizer = optimizer;
@@ -169,12 +175,7 @@ core::Plan check_stage(const StageInputs& in, const LengthContext& c, const DuoP
 }
 
 double path_infeasibility(const StageInputs& in, const LengthContext& c, const DuoPath& path) {
-  core::Plan plan;
-  plan.net_length = c.net_length;
-  plan.step_time = in.scenario.planner.step_time;
-  plan.left = to_trajectory(path.left, plan.step_time);
-  plan.right = to_trajectory(path.right, plan.step_time);
-  return infeasibility(core::check_plan(in.scenario, plan).violations);
+  return infeasibility(core::check_plan(in.scenario, plan_of(in, c, path)).violations);
 }
 
 // Ipopt repairs a step or a clearance locally but never brings back a chord it moved off an
