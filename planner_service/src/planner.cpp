@@ -6,8 +6,6 @@
 #include <cmath>
 #include <mutex>
 #include <numbers>
-#include <optional>
-#include <sstream>
 #include <stdexcept>
 #include <thread>
 
