@@ -5,7 +5,8 @@
 // with `auto`, and paper-sim (auto). A program, not a test: speed is measured, not asserted.
 // Environment, for investigating a case: DUO_BENCH_LOG=debug (the planner's log, with each
 // half-step's Ipopt status and worst constraint), DUO_BENCH_OUT=DIR (write each plan's JSON
-// there), DUO_BENCH_ITERATIONS=K (override N_total; 0 returns the baseline itself).
+// there), DUO_BENCH_ITERATIONS=K (override N_total; 0 returns the baseline itself),
+// DUO_BENCH_LINEAR_SOLVER=mumps (Debian's MUMPS under Ipopt instead of our ldlt).
 #include <sys/resource.h>
 
 #include <cstdio>
@@ -64,6 +65,14 @@ int main(int argc, char** argv) {
     if (const char* it = std::getenv("DUO_BENCH_ITERATIONS"))
       s.planner.iterations = std::atoi(it);  // 0: the baseline
     duo::planner::PlanRequestOptions options;
+    if (const char* ls = std::getenv("DUO_BENCH_LINEAR_SOLVER")) {
+      if (std::string(ls) == "mumps") {
+        options.linear_solver = duo::planner::LinearSolver::kMumps;
+      } else if (std::string(ls) != "ldlt") {
+        duo::log::get("bench")->error("DUO_BENCH_LINEAR_SOLVER must be ldlt or mumps, got {}", ls);
+        return 2;
+      }
+    }
     options.on_progress = [&iterations](const duo::planner::Progress& p) {
       if (p.stage == duo::planner::Stage::kOptimize) ++iterations;
     };

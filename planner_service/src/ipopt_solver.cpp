@@ -1,21 +1,45 @@
 #include "ipopt_solver.hpp"
 
+#include <coin/PardisoLoader.h>
+
 #include <coin/IpIpoptApplication.hpp>
 #include <coin/IpJournalist.hpp>
 #include <cstdarg>
 #include <cstdio>
 #include <mutex>
+#include <stdexcept>
 #include <string>
 
 #include "duo/common/log.hpp"
 #include "ipopt_half_step_nlp.hpp"
+#include "pardiso_abi.hpp"
 
 namespace duo::planner::internal {
 namespace {
 
-std::mutex& ipopt_mutex() {
+// MUMPS 5 (sequential) keeps its state in Fortran module variables: one solve at a time.
+std::mutex& mumps_mutex() {
   static std::mutex m;
   return m;
+}
+
+// Points Ipopt's linear solver "pardiso" at our KKT LDL^T (planner_service/kkt), once per
+// process; throws with the loader's reason when that fails (a broken installation).
+void load_kkt_ldlt() {
+  static std::once_flag once;
+  static int rc = 0;
+  static char reason[256] = {};
+  std::call_once(once, [] {
+    // Calling into the library first keeps it linked, so that Ipopt's dlopen of its
+    // SONAME finds this copy.
+    if (duo_kkt_ldlt_abi_version() != kKktLdltAbiVersion) {
+      rc = 1;
+      std::snprintf(reason, sizeof reason, "libpardiso.so is not TetherDuo's KKT solver");
+      return;
+    }
+    rc = LSL_loadPardisoLib(nullptr, reason, sizeof reason);
+  });
+  if (rc != 0) throw std::runtime_error(std::string("linear solver ldlt: ") + reason);
 }
 
 // Ipopt's own messages go to the planner's spdlog logger (errors and warnings only: the
@@ -96,7 +120,10 @@ HalfStepOutcome solve_half_step(HalfStepProblem& problem, const IpoptSettings& s
   HalfStepOutcome out;
   Ipopt::ApplicationReturnStatus status;
   {
-    std::lock_guard lock(ipopt_mutex());
+    const bool ldlt = settings.linear_solver == LinearSolver::kLdlt;
+    if (ldlt) load_kkt_ldlt();
+    std::unique_lock lock(mumps_mutex(), std::defer_lock);
+    if (!ldlt) lock.lock();
     Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(false);
     app->Jnlst()->AddJournal(new SpdlogJournal());
     auto opts = app->Options();
@@ -118,6 +145,7 @@ HalfStepOutcome solve_half_step(HalfStepProblem& problem, const IpoptSettings& s
     opts->SetNumericValue("bound_push", 1e-6);
     opts->SetNumericValue("bound_frac", 1e-6);
     opts->SetStringValue("hessian_approximation", "exact");
+    opts->SetStringValue("linear_solver", ldlt ? "pardiso" : "mumps");
     status = app->Initialize("");  // no options file: a stray ipopt.opt must not change a plan
     if (status == Ipopt::Solve_Succeeded) status = app->OptimizeTNLP(Ipopt::GetRawPtr(nlp));
   }

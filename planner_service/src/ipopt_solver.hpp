@@ -1,11 +1,13 @@
 #pragma once
-// Runs Ipopt on one half-step (internal). Ipopt 3.11's only linear solver here is sequential
-// MUMPS, which keeps global state and is not thread-safe, so solves are serialised by one
-// process-wide mutex; everything else of a plan runs concurrently.
+// Runs Ipopt on one half-step (internal). The linear solver is ours by default (the KKT
+// LDL^T of planner_service/kkt), which keeps no global state, so half-steps of different
+// plans solve at once; Debian's MUMPS, selectable for comparison, keeps global state and
+// so solves one at a time behind a process-wide mutex.
 
 #include <functional>
 #include <string>
 
+#include "duo/planner/request.hpp"
 #include "half_step_problem.hpp"
 
 namespace duo::planner::internal {
@@ -17,6 +19,7 @@ struct IpoptSettings {
   double tolerance{1e-2};
   double acceptable_tolerance{1e-1};
   double constraint_tolerance{1e-6};  // absolute, in constraint units
+  LinearSolver linear_solver{LinearSolver::kLdlt};
 };
 
 struct HalfStepOutcome {

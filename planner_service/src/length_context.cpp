@@ -52,7 +52,8 @@ OffsetProfileOptions offset_options(const core::Scenario& s, const BaselineOptio
 
 }  // namespace
 
-LengthContext make_length_context(const core::Scenario& scenario, double net_length) {
+LengthContext make_length_context(const core::Scenario& scenario, double net_length,
+                                  LinearSolver linear_solver) {
   LengthContext c;
   c.net_length = net_length;
   c.d_min = core::separation_min(net_length, scenario.robot_radius);
@@ -62,6 +63,7 @@ LengthContext make_length_context(const core::Scenario& scenario, double net_len
   c.offsets = offset_options(scenario, c.baseline, net_length);
   c.optimizer.net_length = net_length;
   c.optimizer.iterations = scenario.planner.iterations;
+  c.optimizer.linear_solver = linear_solver;
   return c;
 }
 

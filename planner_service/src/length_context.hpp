@@ -22,6 +22,7 @@ struct LengthContext {
 };
 
 //! The context of `net_length` for `scenario` (validated by core).
-LengthContext make_length_context(const core::Scenario& scenario, double net_length);
+LengthContext make_length_context(const core::Scenario& scenario, double net_length,
+                                  LinearSolver linear_solver = LinearSolver::kLdlt);
 
 }  // namespace duo::planner::internal

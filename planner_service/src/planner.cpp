@@ -103,7 +103,8 @@ class PlanRun {
 // The stages for one net length (stages.hpp), each timed under its own name and reported
 // when done; a stop request is honoured between stages and inside the optimiser.
 core::Plan PlanRun::plan_for_length(double net_length, StageTimes* times) const {
-  const LengthContext context = internal::make_length_context(scenario_, net_length);
+  const LengthContext context =
+      internal::make_length_context(scenario_, net_length, options_.linear_solver);
   const internal::StageInputs in = inputs();
 
   auto t = Clock::now();

@@ -44,6 +44,8 @@ const char* to_string(PlanFailure f) {
   return "internal";
 }
 
+const char* to_string(LinearSolver s) { return s == LinearSolver::kMumps ? "mumps" : "ldlt"; }
+
 std::string half_step_progress(const Progress& p) {
   return "half-steps " + std::to_string(p.half_steps) + ", converged " +
          std::to_string(p.converged) + ", iterations " + std::to_string(p.iteration);

@@ -220,6 +220,7 @@ OptimizerResult TrajectoryOptimizer::run(const DuoPath& baseline, const RunContr
   internal::HalfStepSettings hs = half_step_settings(scenario_, field_, expansion_.params(), m);
   internal::IpoptSettings ipopt;
   ipopt.max_iterations = settings_.ipopt_max_iterations;
+  ipopt.linear_solver = settings_.linear_solver;
 
   OptimizerResult result;
   result.path = baseline;

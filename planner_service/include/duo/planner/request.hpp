@@ -45,6 +45,11 @@ const char* to_string(PlanFailure f);  // "none" | "bad_limits" | "no_path" | ..
 //! "half-steps 8, converged 6, iterations 310": a progress report's Algorithm 1 so far.
 std::string half_step_progress(const Progress& p);
 
+//! The linear solver under Ipopt (docs/planner.md, "The linear solver"): ours, an LDL^T
+//! for the KKT systems of a half-step, or Debian's MUMPS, kept for comparison.
+enum class LinearSolver { kLdlt, kMumps };
+const char* to_string(LinearSolver s);  // "ldlt" | "mumps"
+
 struct PlanLimits {
   double max_planning_time_s{300.0};  // the whole plan(), net search included (the paper: 180 s)
   int max_N{2000};                    // refuse (status error) a scenario needing more points
@@ -59,6 +64,7 @@ struct PlanRequestOptions {
   //! with message "cancelled". Must be thread-safe.
   std::function<bool()> is_cancelled;
   PlanLimits limits;
+  LinearSolver linear_solver{LinearSolver::kLdlt};
 };
 
 }  // namespace duo::planner

@@ -12,6 +12,7 @@
 #include "duo/core/scenario.hpp"
 #include "duo/planner/costs/expansion.hpp"
 #include "duo/planner/local_term.hpp"
+#include "duo/planner/request.hpp"
 
 namespace duo::planner {
 
@@ -35,6 +36,7 @@ struct OptimizerSettings {
   double net_length{1.45};  // d_max [m]
   int iterations{8};        // N_total
   int ipopt_max_iterations{60};
+  LinearSolver linear_solver{LinearSolver::kLdlt};
   OptimizerMargins margins;
   void validate() const;  // throws std::invalid_argument naming the field
 };
