@@ -71,8 +71,19 @@ if(DUO_ROBOT_ONLY)
   return()
 endif()
 
+# duo_install_kkt_solver(program component package): the planner's linear solver
+# (planner_service/kkt: libpardiso.so, the name Ipopt loads) in the package's private folder,
+# /usr/lib/<package>/, where the program's RUNPATH points. Each package that plans carries
+# its own copy, so that each installs alone.
+function(duo_install_kkt_solver program component package)
+  install(TARGETS duo_kkt_pardiso LIBRARY DESTINATION ${CMAKE_INSTALL_PREFIX}/lib/${package}
+          COMPONENT ${component} NAMELINK_SKIP)
+  set_target_properties(${program} PROPERTIES INSTALL_RPATH "\$ORIGIN/../lib/${package}")
+endfunction()
+
 # --- tetherduo-planner: the planning host -----------------------------------------------------
 duo_install_program(duo-planner planner)
+duo_install_kkt_solver(duo-planner planner tetherduo-planner)
 install(FILES ${duo_deploy}/config/duo-planner.yaml DESTINATION ${duo_etc} COMPONENT planner)
 file(GLOB duo_planner_units CONFIGURE_DEPENDS ${duo_deploy}/systemd/duo-planner*
      ${duo_deploy}/systemd/duo-discovery*)
@@ -83,6 +94,7 @@ duo_install_copyright(planner tetherduo-planner)
 # duo, and duo-sim with the shipped scenarios for `duo demo` (which also runs the planner and
 # the robots' programs: it needs tetherduo-planner and tetherduo-robot beside it).
 duo_install_program(duo tools)
+duo_install_kkt_solver(duo tools tetherduo-tools)
 duo_install_program(duo-sim tools)
 install(FILES ${duo_deploy}/config/duo-sim.yaml DESTINATION ${duo_etc} COMPONENT tools)
 install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/scenarios

@@ -47,11 +47,12 @@ const std::vector<Expected> kPackages = {
     {"tetherduo-planner",
      {"./usr/bin/duo-planner", "./lib/systemd/system/duo-planner.service",
       "./lib/systemd/system/duo-discovery.service", "./etc/duo/duo-planner.yaml",
-      "./usr/share/doc/tetherduo-planner/copyright"},
+      "./usr/lib/tetherduo-planner/libpardiso.so", "./usr/share/doc/tetherduo-planner/copyright"},
      true},
     {"tetherduo-tools",
      {"./usr/bin/duo", "./usr/bin/duo-sim", "./etc/duo/duo-sim.yaml",
-      "./usr/share/tetherduo/scenarios/lab-8.yaml", "./usr/share/doc/tetherduo-tools/copyright"},
+      "./usr/share/tetherduo/scenarios/lab-8.yaml", "./usr/lib/tetherduo-tools/libpardiso.so",
+      "./usr/share/doc/tetherduo-tools/copyright"},
      false},
 };
 
@@ -237,6 +238,33 @@ TEST_F(Packages, InstalledDuoLooksForScenariosWhereThePackagePutsThem) {
   EXPECT_NE(refused.err.find((root / "usr/share/tetherduo/scenarios/none.yaml").string()),
             std::string::npos)
       << printed(refused);
+}
+
+// The planner's linear solver (docs/planner.md, "The linear solver") comes with the package
+// and is the one the installed duo loads: its RUNPATH is relative to the program, so the
+// unpacked copy finds the unpacked library, not the build tree's, and plans with it.
+TEST_F(Packages, InstalledDuoPlansWithThePackagesOwnLinearSolver) {
+  const fs::path root = fs::path(DUO_TEST_BIN_DIR) / "packages-tools-plan";
+  fs::remove_all(root);
+  const auto unpacked =
+      sh("dpkg-deb -x " + deb("tetherduo-tools").string() + " " + root.string(), 60s);
+  ASSERT_EQ(unpacked.exit_code, 0) << printed(unpacked);
+  const fs::path duo = root / "usr/bin/duo";
+  const auto linked = sh("ldd " + duo.string(), 30s);
+  ASSERT_EQ(linked.exit_code, 0) << printed(linked);
+  // ldd prints the path as the RUNPATH builds it: <root>/usr/bin/../lib/tetherduo-tools/.
+  const std::string line = linked.out.substr(linked.out.find("libpardiso.so =>"));
+  const std::string resolved = line.substr(0, line.find('\n'));
+  EXPECT_NE(resolved.find(root.string()), std::string::npos) << printed(linked);
+  EXPECT_NE(resolved.find("lib/tetherduo-tools/libpardiso.so"), std::string::npos)
+      << printed(linked);
+  const fs::path plan = root / "open-3.json";
+  const auto planned =
+      sh(duo.string() + " plan " + (root / "usr/share/tetherduo/scenarios/open-3.yaml").string() +
+             " --out " + plan.string(),
+         60s);
+  EXPECT_EQ(planned.exit_code, 0) << printed(planned);
+  EXPECT_TRUE(fs::exists(plan));
 }
 
 }  // namespace
