@@ -1,5 +1,6 @@
 #include "half_step_problem.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -284,6 +285,43 @@ void HalfStepProblem::scatter_hessian(const LocalTerm& t, double weight, double*
   }
 }
 
+// Why: a row's curvature times its multiplier is much of what makes the Lagrangian Hessian
+// indefinite here (object and clearance rows bound a convex function from below, the
+// heading cone is indefinite itself), with multipliers up to 1e10. Ipopt then corrects the
+// inertia by adding delta_w I, up to 1e5 on lab-8, and crawls with steps of 1e-3. The
+// nearest PSD matrix of each row's term (its negative eigenvalues set to zero) keeps the
+// curvature that points inwards and drops the rest. Measured on lab-8's first half-step:
+// feasible at iteration 44 instead of 162 (the objective's own curvature still needs
+// corrections, in 75 of the first 100 iterations against 99).
+void HalfStepProblem::scatter_convexified(const LocalTerm& t, double weight, double* values) const {
+  if (weight == 0.0) return;
+  LocalTerm convex = t;
+  const auto project = [&](auto block) {
+    using Block = decltype(block);
+    Eigen::SelfAdjointEigenSolver<Block> eig;
+    if constexpr (Block::RowsAtCompileTime == 3)
+      eig.computeDirect(weight * block);
+    else
+      eig.compute(weight * block);
+    return Block(eig.eigenvectors() * eig.eigenvalues().cwiseMax(0.0).asDiagonal() *
+                 eig.eigenvectors().transpose());
+  };
+  switch (t.points) {
+    case 1:
+      convex.hessian.topLeftCorner<3, 3>() =
+          project(Eigen::Matrix3d(t.hessian.topLeftCorner<3, 3>()));
+      break;
+    case 2:
+      convex.hessian.topLeftCorner<6, 6>() =
+          project(Eigen::Matrix<double, 6, 6>(t.hessian.topLeftCorner<6, 6>()));
+      break;
+    default:
+      convex.hessian = project(Eigen::Matrix<double, 9, 9>(t.hessian));
+      break;
+  }
+  scatter_hessian(convex, 1.0, values);
+}
+
 void HalfStepProblem::hessian_values(double obj_factor, const double* lambda,
                                      double* values) const {
   std::fill(values, values + hess_nnz_, 0.0);
@@ -291,7 +329,10 @@ void HalfStepProblem::hessian_values(double obj_factor, const double* lambda,
       [&](const LocalTerm& t, double weight) { scatter_hessian(t, obj_factor * weight, values); });
   for (std::size_t r = 0; r < rows_.size(); ++r) {
     if (rows_[r].kind == Kind::kTurn) continue;  // linear
-    scatter_hessian(evaluate(rows_[r]), lambda[r], values);
+    if (s_.convexify_constraint_hessians)
+      scatter_convexified(evaluate(rows_[r]), lambda[r], values);
+    else
+      scatter_hessian(evaluate(rows_[r]), lambda[r], values);
   }
 }
 

@@ -45,6 +45,10 @@ struct HalfStepSettings {
   // the hard row, so a chord the fixed robot cannot yet serve does not force a jump.
   bool coverage_hard{true};
   double coverage_weight{1e5};
+  // Each constraint row's share of the Lagrangian Hessian, lambda_r * Hess g_r, replaced by
+  // its nearest positive semidefinite matrix (docs/planner.md, "Convexified constraint
+  // curvature"); the objective's Hessian stays exact. Off only to test the exact one.
+  bool convexify_constraint_hessians{true};
 };
 
 class HalfStepProblem {
@@ -82,7 +86,8 @@ class HalfStepProblem {
   void jacobian_structure(int* rows, int* cols) const;
   void jacobian_values(double* values) const;
 
-  //! Lower triangle of obj_factor * Hess f + sum lambda_k Hess g_k, in a fixed band pattern.
+  //! Lower triangle of obj_factor * Hess f + sum lambda_k Hess g_k, in a fixed band pattern,
+  //! each row's term convexified when the settings say so.
   int hessian_nonzeros() const { return hess_nnz_; }
   void hessian_structure(int* rows, int* cols) const;
   void hessian_values(double obj_factor, const double* lambda, double* values) const;
@@ -106,6 +111,7 @@ class HalfStepProblem {
   int var_of(int point, int component) const;  // -1 for a fixed point
   int hess_pos(int r, int c) const;
   void scatter_hessian(const LocalTerm& t, double weight, double* values) const;
+  void scatter_convexified(const LocalTerm& t, double weight, double* values) const;
 
   RobotPath path_, other_;
   bool path_is_left_;

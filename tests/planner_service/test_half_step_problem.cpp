@@ -2,6 +2,7 @@
 // the Lagrangian Hessian against finite differences, on a real scenario's baseline.
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
 #include <random>
 
 #include "duo/core/distance_field.hpp"
@@ -74,7 +75,8 @@ TEST_F(Fixture, ObjectiveGradientMatchesFiniteDifferences) {
 
 TEST_F(Fixture, JacobianAndHessianMatchFiniteDifferences) {
   const DuoPath p = through_doorway(30);
-  const HalfStepSettings s = settings();
+  HalfStepSettings s = settings();
+  s.convexify_constraint_hessians = false;  // the exact Lagrangian Hessian
   for (bool left : {true, false}) {
     HalfStepProblem problem(left ? p.left : p.right, left ? p.right : p.left, left, s,
                             assign_coverage(p.left, p.right, scenario.circles, 1.5));
@@ -145,6 +147,56 @@ TEST_F(Fixture, JacobianAndHessianMatchFiniteDifferences) {
     const double scale = std::max(1.0, Hfd.cwiseAbs().maxCoeff());
     EXPECT_LT((H - Hfd).cwiseAbs().maxCoeff() / scale, 1e-4) << (left ? "left" : "right");
   }
+}
+
+// The Hessian Ipopt gets by default: the objective's exact, every constraint row's share
+// lambda_r Hess g_r made positive semidefinite, so their sum is too.
+Eigen::MatrixXd dense_hessian(const HalfStepProblem& problem, double obj_factor,
+                              const std::vector<double>& lambda) {
+  const int n = problem.num_variables(), hn = problem.hessian_nonzeros();
+  std::vector<int> hr(hn), hc(hn);
+  std::vector<double> hv(hn);
+  problem.hessian_structure(hr.data(), hc.data());
+  problem.hessian_values(obj_factor, lambda.data(), hv.data());
+  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(n, n);
+  for (int k = 0; k < hn; ++k) {
+    H(hr[k], hc[k]) += hv[k];
+    if (hr[k] != hc[k]) H(hc[k], hr[k]) += hv[k];
+  }
+  return H;
+}
+
+TEST_F(Fixture, ConvexifiedConstraintCurvatureIsPositiveSemidefiniteAndLeavesTheObjectiveExact) {
+  const DuoPath p = through_doorway(30);
+  HalfStepSettings exact = settings();
+  exact.convexify_constraint_hessians = false;
+  const HalfStepSettings convex = settings();
+  const auto assignment = assign_coverage(p.left, p.right, scenario.circles, 1.5);
+  const HalfStepProblem a(p.left, p.right, true, exact, assignment);
+  const HalfStepProblem b(p.left, p.right, true, convex, assignment);
+  const int m = b.num_constraints();
+  std::mt19937 rng{5};
+  std::uniform_real_distribution<double> u(-1e3, 1e3);  // multipliers of either sign
+  std::vector<double> lambda(m), none(m, 0.0);
+  for (double& l : lambda) l = u(rng);
+  // The objective part is untouched.
+  const Eigen::MatrixXd Ha = dense_hessian(a, 1.0, none), Hb = dense_hessian(b, 1.0, none);
+  EXPECT_LT((Ha - Hb).cwiseAbs().maxCoeff(), 1e-9 * std::max(1.0, Ha.cwiseAbs().maxCoeff()));
+  // The rows' part has no negative curvature left, where the exact one has plenty.
+  const Eigen::MatrixXd Ca = dense_hessian(a, 0.0, lambda), Cb = dense_hessian(b, 0.0, lambda);
+  const double scale = std::max(1.0, Ca.cwiseAbs().maxCoeff());
+  const Eigen::VectorXd ea = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(Ca).eigenvalues();
+  const Eigen::VectorXd eb = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(Cb).eigenvalues();
+  EXPECT_LT(ea.minCoeff(), -1e-3 * scale);
+  EXPECT_GT(eb.minCoeff(), -1e-9 * scale);
+  // Rows whose share is convex already keep it: the squared step rows with lambda >= 0.
+  std::vector<double> steps(m, 0.0);
+  for (int r = 0; r < m; ++r) {
+    if (b.rows()[static_cast<std::size_t>(r)].kind == HalfStepProblem::Kind::kStep)
+      steps[static_cast<std::size_t>(r)] = std::abs(lambda[static_cast<std::size_t>(r)]);
+  }
+  const Eigen::MatrixXd Sa = dense_hessian(a, 0.0, steps), Sb = dense_hessian(b, 0.0, steps);
+  EXPECT_LT((Sa - Sb).cwiseAbs().maxCoeff(), 1e-9 * std::max(1.0, Sa.cwiseAbs().maxCoeff()));
 }
 
 }  // namespace
