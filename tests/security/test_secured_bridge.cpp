@@ -99,12 +99,18 @@ class SecuredBridgeTest : public ::testing::Test {
     for (int attempt = 1; attempt <= (authenticates ? 3 : 1); ++attempt) {
       Process intruder(duo(kTorque, security, identity));
       // One that did not authenticate is no part of the graph our monitor sees meanwhile.
-      const auto nodes = duo::test::run(
-          duo({"node", "list", "--wait", "3"}, test_keystores().ours.string(), "monitor"), 30s);
-      EXPECT_EQ(nodes.exit_code, 0) << nodes.err;
-      EXPECT_THAT(nodes.out, HasSubstr("/duo/left/bridge"));
+      // Our monitor's own handshake with the bridge can stall too (the same limitation):
+      // a new monitor process is a new handshake, at most three.
+      std::string listed;
+      for (int look = 0; look < 3 && listed.find("/duo/left/bridge") == std::string::npos; ++look) {
+        const auto nodes = duo::test::run(
+            duo({"node", "list", "--wait", "3"}, test_keystores().ours.string(), "monitor"), 30s);
+        EXPECT_EQ(nodes.exit_code, 0) << nodes.err;
+        listed = nodes.out;
+      }
+      EXPECT_THAT(listed, HasSubstr("/duo/left/bridge"));
       if (!authenticates) {
-        EXPECT_THAT(nodes.out, Not(HasSubstr("_duo_topic_pub")));
+        EXPECT_THAT(listed, Not(HasSubstr("_duo_topic_pub")));
       }
       bool moved = false;
       // Watches the wheels' command until the intruder has sent its last.
