@@ -2,8 +2,6 @@
 # Algorithm 1 on Ipopt, net-length estimate). No DDS: the planning service program in app/
 # (a later issue) and `duo plan` both build on it. Ipopt stays private.
 file(GLOB duo_planner_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-list(REMOVE_ITEM duo_planner_sources ${CMAKE_CURRENT_SOURCE_DIR}/src/pardiso_abi.cpp
-                                     ${CMAKE_CURRENT_SOURCE_DIR}/src/kkt_ldlt.cpp)
 add_subdirectory(kkt)
 add_library(duo_planner ${duo_planner_sources})
 target_include_directories(duo_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
