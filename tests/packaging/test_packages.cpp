@@ -74,6 +74,12 @@ class Packages : public ::testing::Test {
     return fs::path(DUO_PACKAGES_DIR) / (package + "_" DUO_PACKAGE_VERSION "_" + arch + ".deb");
   }
 
+  // Unpacks the package into `root` (over what is there), as dpkg would install its files.
+  static void unpack(const std::string& package, const fs::path& root) {
+    const auto unpacked = sh("dpkg-deb -x " + deb(package).string() + " " + root.string(), 60s);
+    ASSERT_EQ(unpacked.exit_code, 0) << printed(unpacked);
+  }
+
   // The paths of a package's files and symlinks (not its folders), as ./path.
   static std::vector<std::string> contents(const std::string& package) {
     const auto listed =
@@ -186,9 +192,7 @@ TEST_F(Packages, UnitsVerifyInTheUnpackedRoot) {
   const fs::path root = fs::path(DUO_TEST_BIN_DIR) / "packages-root";
   fs::remove_all(root);
   for (const auto& expected : kPackages) {
-    const auto unpacked =
-        sh("dpkg-deb -x " + deb(expected.package).string() + " " + root.string(), 60s);
-    ASSERT_EQ(unpacked.exit_code, 0) << printed(unpacked);
+    ASSERT_NO_FATAL_FAILURE(unpack(expected.package, root));
   }
   // What the machine itself has: the units ours are ordered against (sysinit.target, ...),
   // and the discovery server from fastdds-tools, a dependency dpkg would install.
@@ -228,9 +232,7 @@ TEST_F(Packages, UnitsVerifyInTheUnpackedRoot) {
 TEST_F(Packages, InstalledDuoLooksForScenariosWhereThePackagePutsThem) {
   const fs::path root = fs::path(DUO_TEST_BIN_DIR) / "packages-tools";
   fs::remove_all(root);
-  const auto unpacked =
-      sh("dpkg-deb -x " + deb("tetherduo-tools").string() + " " + root.string(), 60s);
-  ASSERT_EQ(unpacked.exit_code, 0) << printed(unpacked);
+  ASSERT_NO_FATAL_FAILURE(unpack("tetherduo-tools", root));
   ASSERT_TRUE(fs::exists(root / "usr/share/tetherduo/scenarios/lab-8.yaml"));
   const auto refused =
       sh("cd / && " + (root / "usr/bin/duo").string() + " demo scenarios/none.yaml", 30s);
@@ -246,9 +248,7 @@ TEST_F(Packages, InstalledDuoLooksForScenariosWhereThePackagePutsThem) {
 TEST_F(Packages, InstalledDuoPlansWithThePackagesOwnLinearSolver) {
   const fs::path root = fs::path(DUO_TEST_BIN_DIR) / "packages-tools-plan";
   fs::remove_all(root);
-  const auto unpacked =
-      sh("dpkg-deb -x " + deb("tetherduo-tools").string() + " " + root.string(), 60s);
-  ASSERT_EQ(unpacked.exit_code, 0) << printed(unpacked);
+  ASSERT_NO_FATAL_FAILURE(unpack("tetherduo-tools", root));
   const fs::path duo = root / "usr/bin/duo";
   const auto linked = sh("ldd " + duo.string(), 30s);
   ASSERT_EQ(linked.exit_code, 0) << printed(linked);
