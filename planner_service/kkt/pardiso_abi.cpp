@@ -28,7 +28,6 @@ constexpr int kSymmetricIndefinite = -2;
 
 struct Handle {
   KktLdlt ldlt;
-  std::vector<int> row_begin, columns;  // 0-based copies of the last analysed pattern
 };
 
 Handle*& handle_of(void** pt) { return *reinterpret_cast<Handle**>(pt); }
@@ -40,13 +39,14 @@ void release(void** pt) {
 
 int analyse(Handle& h, int n, const int* ia, const int* ja) {
   if (n < 0 || ia == nullptr || ja == nullptr || ia[0] != 1) return kInconsistentInput;
-  h.row_begin.resize(static_cast<std::size_t>(n) + 1);
-  for (int r = 0; r <= n; ++r) h.row_begin[r] = ia[r] - 1;
-  const int nnz = h.row_begin[n];
+  // 0-based copies for the analysis only: KktLdlt keeps what it needs of the pattern.
+  std::vector<int> row_begin(static_cast<std::size_t>(n) + 1);
+  for (int r = 0; r <= n; ++r) row_begin[r] = ia[r] - 1;
+  const int nnz = row_begin[n];
   if (nnz < 0) return kInconsistentInput;
-  h.columns.resize(static_cast<std::size_t>(nnz));
-  for (int k = 0; k < nnz; ++k) h.columns[k] = ja[k] - 1;
-  h.ldlt.analyze(n, h.row_begin.data(), h.columns.data());
+  std::vector<int> columns(static_cast<std::size_t>(nnz));
+  for (int k = 0; k < nnz; ++k) columns[k] = ja[k] - 1;
+  h.ldlt.analyze(n, row_begin.data(), columns.data());
   return kOk;
 }
 
