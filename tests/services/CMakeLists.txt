@@ -37,6 +37,13 @@ endforeach()
 duo_add_test(NAME services_latched_plan_test SOURCES test_latched_plan.cpp
              LIBS duo_test_support TIMEOUT 300)
 add_dependencies(services_latched_plan_test services_plan_writer services_plan_reader)
+# A process in the place of one killed mid-message still hears (services/src/dds/participant_id).
+duo_add_test(NAME services_participant_id_test SOURCES test_participant_id.cpp LIBS duo_services)
+target_include_directories(services_participant_id_test PRIVATE ${PROJECT_SOURCE_DIR}/services/src)
+duo_add_test(NAME services_restart_after_kill_test SOURCES test_restart_after_kill.cpp
+             LIBS duo_test_support duo_services)
+target_include_directories(services_restart_after_kill_test PRIVATE ${PROJECT_SOURCE_DIR}/services/src)
+add_dependencies(services_restart_after_kill_test services_plan_writer services_plan_reader)
 add_dependencies(services_processes_test duo-example-talker duo-example-listener)
 
 # No public header of the middleware reaches Fast DDS, directly or through another header

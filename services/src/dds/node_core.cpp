@@ -7,6 +7,7 @@
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <fastdds/dds/log/Log.hpp>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <typeinfo>
@@ -14,6 +15,7 @@
 #include "convert.hpp"
 #include "dds_profile.hpp"
 #include "duo/common/log.hpp"
+#include "participant_id.hpp"
 #include "participant_security.hpp"
 #include "security_log.hpp"
 
@@ -24,6 +26,8 @@ namespace rtps = eprosima::fastrtps::rtps;
 
 namespace {
 constexpr std::uint32_t kShmHealthCheckMs = 200;
+// The highest domain id the RTPS port mapping allows (and app.cpp's --domain accepts).
+constexpr dds::DomainId_t kMaxDomainId = 232;
 
 std::string prefix_string(const rtps::GuidPrefix_t& prefix) {
   std::ostringstream os;
@@ -49,6 +53,20 @@ bool has_key(const std::vector<rtps::octet>& user_data, const std::string& key) 
     start = end + 1;
   }
   return false;
+}
+// The participant ids of this process's participants, of every domain: the last four bytes of
+// their GUID prefix (Fast DDS's guid_prefix_create), whoever created them.
+std::set<std::uint32_t> ids_in_this_process() {
+  auto* factory = dds::DomainParticipantFactory::get_instance();
+  std::set<std::uint32_t> ids;
+  for (dds::DomainId_t domain = 0; domain <= kMaxDomainId; ++domain) {
+    for (const auto* participant : factory->lookup_participants(domain)) {
+      const auto& prefix = participant->guid().guidPrefix.value;
+      ids.insert(std::uint32_t(prefix[8]) | std::uint32_t(prefix[9]) << 8 |
+                 std::uint32_t(prefix[10]) << 16 | std::uint32_t(prefix[11]) << 24);
+    }
+  }
+  return ids;
 }
 }  // namespace
 
@@ -87,8 +105,14 @@ NodeCore::NodeCore(const NodeOptions& options, bool raw_types)
   apply_dds_security(qos, fully_qualified_name(), options_.domain_id);
   if (dds_security_on()) authentication_ = std::make_unique<AuthenticationWatch>(log_);
 
-  participant_ =
-      factory->create_participant(options_.domain_id, qos, this, dds::StatusMask::none());
+  {
+    // One node at a time per process, so two of ours never choose the same free id.
+    static std::mutex creating;
+    std::lock_guard lock(creating);
+    choose_participant_id(qos);
+    participant_ =
+        factory->create_participant(options_.domain_id, qos, this, dds::StatusMask::none());
+  }
   if (participant_ == nullptr) {
     const std::string what = "could not create the DDS participant of " + fully_qualified_name() +
                              " on domain " + std::to_string(options_.domain_id);
@@ -115,6 +139,24 @@ NodeCore::NodeCore(const NodeOptions& options, bool raw_types)
     publish_entities();
   }
   log_->debug("node {} joined domain {}", fully_qualified_name(), options_.domain_id);
+}
+
+void NodeCore::choose_participant_id(dds::DomainParticipantQos& qos) const {
+  auto& wire = qos.wire_protocol();
+  if (wire.participant_id >= 0) return;  // a profile's own choice stands
+  const auto& port = wire.port;
+  const participant_id::PortMapping mapping{port.portBase, port.domainIDGain,
+                                            port.participantIDGain, port.offsetd1, port.offsetd3};
+  if (const auto id =
+          participant_id::first_clear_id(mapping, options_.domain_id, ids_in_this_process())) {
+    wire.participant_id = static_cast<std::int32_t>(*id);
+    return;
+  }
+  log_->warn(
+      "every participant id of domain {} has shared-memory ports in use or left by a killed "
+      "process; Fast DDS chooses one, which may hear nothing from this machine's programs "
+      "(docs/middleware.md)",
+      options_.domain_id);
 }
 
 NodeCore::~NodeCore() {

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
+#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
@@ -71,6 +72,10 @@ class NodeCore : public eprosima::fastdds::dds::DomainParticipantListener {
       eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) override;
 
  private:
+  //! Sets `qos`'s participant id to the lowest one whose shared-memory ports no killed process
+  //! left behind, unless the profile chose one (participant_id.hpp says why).
+  void choose_participant_id(eprosima::fastdds::dds::DomainParticipantQos& qos) const;
+
   struct TopicEntry {
     eprosima::fastdds::dds::Topic* topic{nullptr};
     int users{0};
