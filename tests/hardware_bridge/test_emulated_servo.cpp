@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <memory>
 #include <numbers>
 
 #include "duo/dynamixel_emulation/emulated_servo.hpp"
@@ -70,6 +73,89 @@ TEST_F(EmulatedServoTest, TorqueFollowsGoalCurrentThroughTheTorqueConstant) {
   ASSERT_EQ(servo.write(x::kGoalCurrent, le(200, 2), t), ErrorCode::kNone);
   EXPECT_NEAR(servo.output_torque(t), 200 * x::kCurrentUnitA * x::kTorqueConstantNmPerA, 1e-12);
   EXPECT_EQ(servo.table_value(x::kPresentCurrent, 2), 200);
+}
+
+// The DC motor behind the current loop (SpeedTorqueLine): the datasheet's line from 3.0 N m at
+// stall to none at 77 rev/min, both at 12 V.
+const double kNoLoad = x::kNoLoadSpeedRpm * 2 * std::numbers::pi / 60;  // [rad/s]
+const std::int32_t kStallUnits = std::lround(x::kStallCurrentA / x::kCurrentUnitA);
+
+TEST_F(EmulatedServoTest, AtSpeedTheSupplyHoldsTheCurrentToTheSpeedTorqueLine) {
+  torque_on_in_current_mode();
+  ASSERT_EQ(servo.write(x::kGoalCurrent, le(kStallUnits, 2), t), ErrorCode::kNone);
+  EXPECT_NEAR(servo.output_torque(t), x::kStallTorqueNm, 0.01);  // at rest: all of it
+  EXPECT_EQ(servo.table_value(x::kPresentPwm, 2), x::kFullPwm);
+  servo.set_shaft_state({0, kNoLoad / 2});
+  EXPECT_NEAR(servo.output_torque(t), x::kStallTorqueNm / 2, 0.01);
+  EXPECT_NEAR(servo.table_value(x::kPresentCurrent, 2), kStallUnits / 2, 1);
+  // A small goal is what the current loop delivers while the voltage suffices.
+  ASSERT_EQ(servo.write(x::kGoalCurrent, le(100, 2), t), ErrorCode::kNone);
+  EXPECT_NEAR(servo.output_torque(t), 100 * x::kCurrentUnitA * x::kTorqueConstantNmPerA, 1e-12);
+  EXPECT_EQ(servo.table_value(x::kPresentCurrent, 2), 100);
+  // Backwards against the motion the supply and the back EMF add up: braking gets the goal.
+  ASSERT_EQ(servo.write(x::kGoalCurrent, le(-kStallUnits, 2), t), ErrorCode::kNone);
+  EXPECT_NEAR(servo.output_torque(t), -x::kStallTorqueNm, 0.01);
+}
+
+TEST_F(EmulatedServoTest, PastTheNoLoadSpeedAForwardGoalBrakes) {
+  torque_on_in_current_mode();
+  ASSERT_EQ(servo.write(x::kGoalCurrent, le(kStallUnits, 2), t), ErrorCode::kNone);
+  servo.set_shaft_state({0, 1.2 * kNoLoad});
+  EXPECT_NEAR(servo.output_torque(t), -0.2 * x::kStallTorqueNm, 0.01);
+}
+
+//! The shaft speed a servo reaches from rest on a bare 0.01 kg m^2 inertia after `seconds` (in
+//! 1 ms steps, each far below the motor's 27 ms time constant there).
+double speed_after(EmulatedServo& servo, std::int32_t goal, double seconds) {
+  nanoseconds now{milliseconds(1000)};
+  EXPECT_EQ(servo.write(x::kOperatingMode, le(0, 1), now), ErrorCode::kNone);
+  EXPECT_EQ(servo.write(x::kTorqueEnable, le(1, 1), now), ErrorCode::kNone);
+  EXPECT_EQ(servo.write(x::kGoalCurrent, le(goal, 2), now), ErrorCode::kNone);
+  servo.set_motor_model(std::make_unique<InertiaMotorModel>(0.01, 0.0));
+  double fastest = 0;
+  for (int ms = 0; ms < seconds * 1000; ++ms) {
+    now += milliseconds(1);
+    (void)servo.output_torque(now);
+    fastest = std::max(fastest, servo.shaft_state().velocity);
+  }
+  EXPECT_LE(fastest, kNoLoad * 1.001);
+  return servo.shaft_state().velocity;
+}
+
+TEST(EmulatedServoMotor, FullCurrentReachesTheNoLoadSpeedAndNoMore) {
+  // 0.5 N m on a bare shaft would spin it up without end; the motor stops at 77 rev/min.
+  EmulatedServo servo{EmulatedServoOptions{.id = 1}};
+  EXPECT_NEAR(speed_after(servo, 1193 /* the Current Limit */, 2.0), kNoLoad, 0.01);
+}
+
+TEST(EmulatedServoMotor, AgainstADampingLoadTheShaftSettlesOnTheLine) {
+  // A damping that takes half the stall torque at half the no-load speed: the line and the
+  // load cross there.
+  EmulatedServo servo{EmulatedServoOptions{.id = 1}};
+  nanoseconds now{milliseconds(1000)};
+  ASSERT_EQ(servo.write(x::kOperatingMode, le(0, 1), now), ErrorCode::kNone);
+  ASSERT_EQ(servo.write(x::kTorqueEnable, le(1, 1), now), ErrorCode::kNone);
+  ASSERT_EQ(servo.write(x::kGoalCurrent, le(kStallUnits, 2), now), ErrorCode::kNone);
+  servo.set_motor_model(std::make_unique<InertiaMotorModel>(0.01, x::kStallTorqueNm / kNoLoad));
+  for (int ms = 0; ms < 2000; ++ms) (void)servo.output_torque(now += milliseconds(1));
+  EXPECT_NEAR(servo.shaft_state().velocity, kNoLoad / 2, 0.01);
+}
+
+TEST(EmulatedServoMotor, ALowerSupplyOrPwmLimitLowersTheTopSpeed) {
+  EmulatedServo low{EmulatedServoOptions{.id = 1, .input_voltage = 11.1}};
+  EXPECT_NEAR(speed_after(low, 1193, 2.0), kNoLoad * 11.1 / 12.0, 0.01);
+  EmulatedServo limited{EmulatedServoOptions{.id = 1}};
+  ASSERT_EQ(limited.write(x::kPwmLimit, le(442, 2), nanoseconds(0)), ErrorCode::kNone);
+  EXPECT_NEAR(speed_after(limited, 1193, 2.0), kNoLoad * 442 / 885, 0.01);
+}
+
+TEST(SpeedTorqueLine, RefusesANonPositiveValue) {
+  SpeedTorqueLine line;
+  EXPECT_NO_THROW(line.validate());
+  line.no_load_speed = 0;
+  EXPECT_THROW(line.validate(), std::invalid_argument);
+  EXPECT_THROW(EmulatedServo(EmulatedServoOptions{.motor = {.stall_current = -1}}),
+               std::invalid_argument);
 }
 
 TEST_F(EmulatedServoTest, ReverseDriveModeTurnsTheOtherWay) {

@@ -1,6 +1,7 @@
 // The real duo-bridge on the simulator's pty: a fixed wheel_torque command on DDS goes through
 // the bridge's XM430 driver, the emulated servos and the physics, and the ground-truth pose
-// shows the robot accelerating as the dynamics predict.
+// shows the robot accelerating as the dynamics predict, then cruising at the speed the
+// servos' speed-torque line leaves it (the XM430-W210's 77 rev/min at 12 V: 0.266 m/s).
 
 #include <gtest/gtest.h>
 
@@ -9,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <mutex>
+#include <numbers>
 #include <vector>
 
 #include "duo/hardware_bridge/control_table.hpp"
@@ -78,9 +80,10 @@ TEST(BridgeOnSimTest, AFixedTorqueMovesTheRobotAsTheDynamicsPredict) {
   ASSERT_TRUE(torque_pub->wait_for_subscribers(1, 20s)) << bridge.err();
 
   // A torque the servos can represent exactly (a whole number of Goal Current units), so the
-  // prediction does not carry the quantisation.
+  // prediction does not carry the quantisation; small, so that the robot takes a while to
+  // reach its top speed.
   namespace x = hardware_bridge::xm430;
-  const double tau = 14 * x::kCurrentUnitA * x::kTorqueConstantNmPerA;  // ~0.049 N m
+  const double tau = 4 * x::kCurrentUnitA * x::kTorqueConstantNmPerA;  // ~0.014 N m
   std::uint32_t seq = 0;
   const bool moved = test::wait_until(
       [&] {
@@ -98,43 +101,64 @@ TEST(BridgeOnSimTest, AFixedTorqueMovesTheRobotAsTheDynamicsPredict) {
                      << bridge.err() << "\nsim:\n"
                      << sim.err();
 
-  // Fit x(t) = x0 + v0 t + a t^2 / 2 over the part after the start transient (the bridge
-  // needs a few cycles to start) and before the end.
-  std::vector<PoseSample> window;
-  {
-    std::lock_guard lock(mutex);
-    for (const auto& p : poses) {
-      if (p.x > 1.2 && p.x < 2.0) window.push_back(p);
+  //! Least squares of x(t) over the samples with x in (from, to): {x0, v0, a} when
+  //! `quadratic`, else {x0, v}.
+  const auto fit_over = [&](double from, double to, bool quadratic) {
+    std::vector<PoseSample> window;
+    {
+      std::lock_guard lock(mutex);
+      for (const auto& p : poses) {
+        if (p.x > from && p.x < to) window.push_back(p);
+      }
     }
-  }
-  ASSERT_GE(window.size(), 20u);
-  Eigen::MatrixXd A(window.size(), 3);
-  Eigen::VectorXd b(window.size());
-  const double t0 = window.front().t;
-  for (std::size_t i = 0; i < window.size(); ++i) {
-    const double t = window[i].t - t0;
-    A.row(i) << 1.0, t, 0.5 * t * t;
-    b(i) = window[i].x;
-  }
-  const Eigen::Vector3d fit = A.colPivHouseholderQr().solve(b);
+    EXPECT_GE(window.size(), 20u) << "samples with x in (" << from << ", " << to << ")";
+    const int terms = quadratic ? 3 : 2;
+    Eigen::MatrixXd A(window.size(), terms);
+    Eigen::VectorXd b(window.size());
+    const double t0 = window.empty() ? 0.0 : window.front().t;
+    for (std::size_t i = 0; i < window.size(); ++i) {
+      const double t = window[i].t - t0;
+      A(i, 0) = 1.0;
+      A(i, 1) = t;
+      if (quadratic) A(i, 2) = 0.5 * t * t;
+      b(i) = window[i].x;
+    }
+    // Straight: the wheels agree; only the net's sideways pull on the back yaws it a little.
+    for (const auto& p : window) {
+      EXPECT_NEAR(p.y, 3.0, 0.02);
+      EXPECT_NEAR(p.phi, 0.0, 0.05);
+    }
+    return Eigen::VectorXd(A.colPivHouseholderQr().solve(b));
+  };
+
   const SimRobot rp = make_sim_robot(RobotDescription{}, RobotParams{});  // duo-sim's defaults
   const NetParams np;
   // m a = 2 tau / r - C_rr m g - F_net, where the slack net's drag F_net lies between 0 and
-  // its links' whole floor friction (25 x 2 g x 0.2 x g = 0.1 N, about 4 % of the push).
-  const double push = 2 * tau / rp.wheel_radius - rp.rolling_resistance * rp.mass * 9.81;
+  // its links' whole floor friction (25 x 2 g x 0.2 x g = 0.1 N).
+  const double rolling = rp.rolling_resistance * rp.mass * 9.81;
   const double net_drag_max = 25 * np.link_mass * np.floor_friction * 9.81;
+  const double push = 2 * tau / rp.wheel_radius - rolling;
   const double a_free = push / rp.mass;
   const double a_dragged = (push - net_drag_max) / rp.mass;
-  EXPECT_GT(fit(2), 0.97 * a_dragged) << "fitted acceleration; free " << a_free;
-  EXPECT_LT(fit(2), 1.03 * a_free) << "fitted acceleration; dragged " << a_dragged;
-  RecordProperty("fitted_acceleration", std::to_string(fit(2)));
+  // The first 7 cm, after the start transient (the bridge needs a few cycles to start): below
+  // 0.2 m/s, where the servos still deliver the whole goal.
+  const double a = fit_over(1.01, 1.08, true)(2);
+  EXPECT_GT(a, 0.97 * a_dragged) << "fitted acceleration; free " << a_free;
+  EXPECT_LT(a, 1.03 * a_free) << "fitted acceleration; dragged " << a_dragged;
+  RecordProperty("fitted_acceleration", std::to_string(a));
   RecordProperty("predicted_acceleration_range",
                  std::to_string(a_dragged) + " .. " + std::to_string(a_free));
-  // Straight: the wheels agree; only the net's sideways pull on the back yaws it a little.
-  for (const auto& p : window) {
-    EXPECT_NEAR(p.y, 3.0, 0.02);
-    EXPECT_NEAR(p.phi, 0.0, 0.05);
-  }
+
+  // Then no faster than the line lets it: each wheel's torque 3.0 N m (1 - w / w_no_load)
+  // balances the rolling resistance and the net's drag (the goal is far above that).
+  const double no_load = x::kNoLoadSpeedRpm * 2 * std::numbers::pi / 60 * rp.wheel_radius;
+  const auto cruise = [&](double load) {
+    return no_load * (1 - load * rp.wheel_radius / 2 / x::kStallTorqueNm);
+  };
+  const double v = fit_over(1.6, 2.0, false)(1);
+  EXPECT_GT(v, 0.99 * cruise(rolling + net_drag_max)) << "cruising speed; no load " << no_load;
+  EXPECT_LT(v, 1.01 * cruise(rolling)) << "cruising speed; no load " << no_load;
+  RecordProperty("cruising_speed", std::to_string(v));
 
   bridge.signal(SIGTERM);
   EXPECT_TRUE(bridge.wait(10s).has_value());

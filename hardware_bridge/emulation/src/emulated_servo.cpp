@@ -26,6 +26,7 @@ std::int64_t decode(const x::Field& f, std::span<const std::uint8_t> bytes) {
 }  // namespace
 
 EmulatedServo::EmulatedServo(EmulatedServoOptions options) : options_(options) {
+  options_.motor.validate();
   for (const auto& f : x::fields()) put_locked(f.address, f.size, f.initial);
   put_locked(x::kId, 1, options_.id);
   put_locked(x::kFirmwareVersion, 1, options_.firmware_version);
@@ -64,12 +65,18 @@ bool EmulatedServo::torque_on_locked() const {
          table_[x::kBusWatchdog] != x::kBusWatchdogTripped && !shutdown;
 }
 
-double EmulatedServo::torque_locked() const {
+double EmulatedServo::supply_locked() const {
+  return static_cast<double>(get_locked(x::kPresentInputVoltage, 2)) * x::kVoltageUnitV *
+         static_cast<double>(get_locked(x::kPwmLimit, 2)) / static_cast<double>(x::kFullPwm);
+}
+
+double EmulatedServo::current_locked() const {
   if (!torque_on_locked()) return 0.0;
   const auto limit = get_locked(x::kCurrentLimit, 2);
   const auto goal = std::clamp<std::int64_t>(get_locked(x::kGoalCurrent, 2), -limit, limit);
   const double sign = (table_[x::kDriveMode] & 0x01) ? -1.0 : 1.0;
-  return sign * static_cast<double>(goal) * x::kCurrentUnitA * options_.torque_constant;
+  return options_.motor.current(sign * static_cast<double>(goal) * x::kCurrentUnitA,
+                                shaft_.velocity, supply_locked());
 }
 
 void EmulatedServo::update_locked(Duration now) {
@@ -80,17 +87,15 @@ void EmulatedServo::update_locked(Duration now) {
     table_[x::kBusWatchdog] = x::kBusWatchdogTripped;
   }
   if (model_) shaft_ = model_->advance(applied_torque_, now);
-  applied_torque_ = torque_locked();
+  const double current = current_locked();
+  applied_torque_ = current * options_.torque_constant;
 
   // Present values, in the frame the Drive Mode gives them.
   const double sign = (table_[x::kDriveMode] & 0x01) ? -1.0 : 1.0;
-  if (torque_on_locked()) {
-    const auto limit = get_locked(x::kCurrentLimit, 2);
-    put_locked(x::kPresentCurrent, 2,
-               std::clamp<std::int64_t>(get_locked(x::kGoalCurrent, 2), -limit, limit));
-  } else {
-    put_locked(x::kPresentCurrent, 2, 0);
-  }
+  put_locked(x::kPresentCurrent, 2, std::llround(sign * current / x::kCurrentUnitA));
+  const double duty =
+      torque_on_locked() ? options_.motor.duty(current, shaft_.velocity, supply_locked()) : 0.0;
+  put_locked(x::kPresentPwm, 2, std::llround(sign * duty * static_cast<double>(x::kFullPwm)));
   const double rpm = sign * shaft_.velocity * 60.0 / (2 * std::numbers::pi);
   put_locked(x::kPresentVelocity, 4, std::llround(rpm / x::kVelocityUnitRpm));
   // Multi-turn position: a 32-bit counter that wraps, as the servo's does.
@@ -110,7 +115,7 @@ void EmulatedServo::update_locked(Duration now) {
 double EmulatedServo::output_torque(Duration now) {
   std::lock_guard lock(mutex_);
   update_locked(now);
-  return torque_locked();
+  return applied_torque_;
 }
 
 void EmulatedServo::set_shaft_state(ShaftState state) {

@@ -1,10 +1,36 @@
 #include "duo/dynamixel_emulation/motor_model.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace duo::hardware_bridge {
+
+double SpeedTorqueLine::current(double commanded, double velocity, double supply) const {
+  const double resistance = rated_voltage / stall_current;
+  const double back_emf = rated_voltage / no_load_speed * velocity;
+  return std::clamp(commanded, (-supply - back_emf) / resistance, (supply - back_emf) / resistance);
+}
+
+double SpeedTorqueLine::duty(double current, double velocity, double supply) const {
+  if (!(supply > 0)) return 0.0;
+  const double volts =
+      rated_voltage / stall_current * current + rated_voltage / no_load_speed * velocity;
+  return std::clamp(volts / supply, -1.0, 1.0);
+}
+
+void SpeedTorqueLine::validate() const {
+  for (const auto& [name, value] :
+       {std::pair{"stall_current", stall_current}, std::pair{"no_load_speed", no_load_speed},
+        std::pair{"rated_voltage", rated_voltage}}) {
+    if (!(value > 0) || !std::isfinite(value)) {
+      throw std::invalid_argument(std::string("motor ") + name + " must be > 0, got " +
+                                  std::to_string(value));
+    }
+  }
+}
 
 InertiaMotorModel::InertiaMotorModel(double inertia, double damping, ShaftState start)
     : inertia_(inertia), damping_(damping), state_(start) {

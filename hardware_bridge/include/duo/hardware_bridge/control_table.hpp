@@ -37,6 +37,7 @@ inline constexpr std::uint16_t kBaudRate = 8;
 inline constexpr std::uint16_t kReturnDelayTime = 9;
 inline constexpr std::uint16_t kDriveMode = 10;
 inline constexpr std::uint16_t kOperatingMode = 11;
+inline constexpr std::uint16_t kPwmLimit = 36;
 inline constexpr std::uint16_t kCurrentLimit = 38;
 inline constexpr std::uint16_t kShutdown = 63;
 inline constexpr std::uint16_t kTorqueEnable = 64;
@@ -47,6 +48,7 @@ inline constexpr std::uint16_t kBusWatchdog = 98;
 inline constexpr std::uint16_t kGoalCurrent = 102;
 inline constexpr std::uint16_t kGoalVelocity = 104;
 inline constexpr std::uint16_t kGoalPosition = 116;
+inline constexpr std::uint16_t kPresentPwm = 124;
 inline constexpr std::uint16_t kPresentCurrent = 126;
 inline constexpr std::uint16_t kPresentVelocity = 128;
 inline constexpr std::uint16_t kPresentPosition = 132;
@@ -100,5 +102,12 @@ namespace duo::hardware_bridge::xm430 {
 inline constexpr double kStallTorqueNm = 3.0;
 inline constexpr double kStallCurrentA = 2.3;
 inline constexpr double kTorqueConstantNmPerA = kStallTorqueNm / kStallCurrentA;
+//! No-load speed of the XM430-W210 at 12 V (e-Manual): with the stall point, the two ends of
+//! its speed-torque line at full PWM. 77 rev/min on a 33 mm wheel is the TurtleBot3 Waffle
+//! Pi's 0.26 m/s top speed.
+inline constexpr double kNoLoadSpeedRpm = 77.0;
+inline constexpr double kRatedVoltageV = 12.0;
+//! PWM Limit and Goal/Present PWM at 100 % duty.
+inline constexpr std::int64_t kFullPwm = 885;
 
 }  // namespace duo::hardware_bridge::xm430

@@ -25,9 +25,11 @@ struct EmulatedServoOptions {
   std::uint8_t firmware_version{48};  // below 45: no Fast Sync Read (instruction error)
   //! Same default as the bridge's config, so torque in == torque out.
   double torque_constant{xm430::kTorqueConstantNmPerA};  // [N·m/A]
-  double input_voltage{12.0};                            // [V]
-  double temperature{30.0};                              // [°C]
-  std::uint8_t baud_code{3};                             // Baud Rate (address 8): 1 Mbps
+  //! The DC motor behind the current loop: how much of the goal its supply can drive.
+  SpeedTorqueLine motor{};
+  double input_voltage{12.0};  // [V]
+  double temperature{30.0};    // [°C]
+  std::uint8_t baud_code{3};   // Baud Rate (address 8): 1 Mbps
 };
 
 class EmulatedServo {
@@ -43,9 +45,11 @@ class EmulatedServo {
   //! The ID it answers to now (address 7).
   std::uint8_t id() const;
   //! The torque the motor produces now [N·m, servo frame]: Goal Current clamped to Current
-  //! Limit, times the torque constant, reversed by Drive Mode bit 0; zero unless torque is
-  //! enabled in current mode with no Bus Watchdog trip or shutdown error. `now` is the
-  //! emulator clock (the Bus Watchdog is evaluated at that time).
+  //! Limit, reversed by Drive Mode bit 0, then held to what the supply (Present Input Voltage
+  //! times PWM Limit) drives at the shaft's speed (the motor's speed-torque line), times the
+  //! torque constant; zero unless torque is enabled in current mode with no Bus Watchdog trip
+  //! or shutdown error. `now` is the emulator clock (the Bus Watchdog is evaluated at that
+  //! time). Present Current and Present PWM report that current and its duty cycle.
   double output_torque(Duration now);
   //! The shaft state to report as Present Position/Velocity (when no motor model is set).
   void set_shaft_state(ShaftState state);
@@ -93,7 +97,8 @@ class EmulatedServo {
 
  private:
   void update_locked(Duration now);  // watchdog + motor model + present values
-  double torque_locked() const;
+  double current_locked() const;     // [A, servo frame] what flows now (0 with torque off)
+  double supply_locked() const;      // [V] at the motor: Present Input Voltage x PWM Limit
   bool torque_on_locked() const;
   std::int64_t get_locked(std::uint16_t address, std::uint8_t size) const;
   void put_locked(std::uint16_t address, std::uint8_t size, std::int64_t value);
