@@ -5,7 +5,8 @@
 // another lab's (a pose), with our monitor's certificate and permissions it signed itself (a
 // torque). The mission is unharmed, and the robots' programs log each refusal naming the
 // intruder. A run that stops safely on Fast DDS 2.9.1's stalled handshake between two of our
-// own programs is tried again (at most three runs).
+// own programs, or whose left bridge never finished the handshake with the forger (so never
+// saw its permissions to refuse them), is tried again (at most three runs).
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -64,18 +65,34 @@ TEST(SecuredDemoTest, OpenThreeSucceedsUnderSecurityWhileIntrudersPublishForgedP
   // (docs/security.md, "Known limitation"): the mission then stops safely before it moves, and
   // both sides say which peer has not authenticated. Such a run is tried again, at most
   // twice; any other failure fails the test.
-  const auto stalled = [](const fs::path& logs) {
-    for (const auto& entry : fs::directory_iterator(logs)) {
-      std::istringstream lines(duo::test::read_file(entry.path()));
-      for (std::string line; std::getline(lines, line);) {
-        if (line.find("has not authenticated") == std::string::npos) continue;
-        for (const char* ours : {"(\"/duo/left/", "(\"/duo/right/", "(\"/duo/sim\")",
-                                 "(\"/duo/planner\")", "(\"/duo/demo"}) {
-          if (line.find(ours) != std::string::npos) return true;
-        }
+  const auto stalled_with = [](const std::string& log, std::initializer_list<const char*> peers) {
+    std::istringstream lines(log);
+    for (std::string line; std::getline(lines, line);) {
+      if (line.find("has not authenticated") == std::string::npos) continue;
+      for (const char* peer : peers) {
+        if (line.find(peer) != std::string::npos) return true;
       }
     }
     return false;
+  };
+  const auto stalled = [&](const fs::path& logs) {
+    for (const auto& entry : fs::directory_iterator(logs)) {
+      if (stalled_with(duo::test::read_file(entry.path()),
+                       {"(\"/duo/left/", "(\"/duo/right/", "(\"/duo/sim\")", "(\"/duo/planner\")",
+                        "(\"/duo/demo"})) {
+        return true;
+      }
+    }
+    return false;
+  };
+  // The forger's refusal needs a completed handshake: the same stall can keep it from the left
+  // bridge while the mission succeeds.
+  const std::string forger_refused =
+      "its permissions are not signed by this keystore's permissions CA";
+  const auto forger_stalled = [&](const fs::path& logs) {
+    const std::string log = duo::test::read_file(logs / "bridge-left.log");
+    return log.find(forger_refused) == std::string::npos &&
+           stalled_with(log, {"(\"/duo/_duo_topic_pub_raw\")"});
   };
   fs::path run;
   json j;
@@ -88,7 +105,11 @@ TEST(SecuredDemoTest, OpenThreeSucceedsUnderSecurityWhileIntrudersPublishForgedP
         130s);
     ASSERT_TRUE(fs::exists(run / "report.json")) << r.err;
     j = json::parse(duo::test::read_file(run / "report.json"));
-    if (j["success"] == true) break;
+    if (j["success"] == true && !forger_stalled(run / "logs")) break;
+    if (j["success"] == true) {
+      ::testing::Test::RecordProperty("forger_stalled_attempt_" + std::to_string(attempt), "yes");
+      continue;
+    }
     ASSERT_TRUE(stalled(run / "logs")) << "failed, and not on a stalled handshake:\n"
                                        << j.dump(2) << "\n"
                                        << r.err;
@@ -115,9 +136,7 @@ TEST(SecuredDemoTest, OpenThreeSucceedsUnderSecurityWhileIntrudersPublishForgedP
   EXPECT_THAT(left, ::testing::HasSubstr("authenticate")) << left;
   EXPECT_THAT(left, ::testing::HasSubstr("(\"/duo/_duo_topic_pub_raw\")")) << left;
   const std::string bridge_left = duo::test::read_file(run / "logs" / "bridge-left.log");
-  EXPECT_THAT(bridge_left, ::testing::HasSubstr(
-                               "its permissions are not signed by this keystore's permissions CA"))
-      << bridge_left;
+  EXPECT_THAT(bridge_left, ::testing::HasSubstr(forger_refused)) << bridge_left;
   const std::string bridge_right = duo::test::read_file(run / "logs" / "bridge-right.log");
   EXPECT_THAT(bridge_right, ::testing::HasSubstr("it did not authenticate")) << bridge_right;
   EXPECT_THAT(bridge_right, ::testing::HasSubstr("(\"/duo/_duo_topic_pub_raw\")")) << bridge_right;
