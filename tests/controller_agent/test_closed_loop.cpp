@@ -58,6 +58,24 @@ TEST(ControllerClosedLoop, BothTrackAFigureEightDrivenBackwards) {
   EXPECT_LT(ra.rms, 0.005);
 }
 
+// Plans point a robot up to 0.35 rad away from its motion (plan.md, check 8); the lab-8 plans
+// do by 0.3 rad for metres. Tracking the plan's own headings settles 0.1 m to the side; the
+// reference follows the motion instead (headings_along_motion).
+TEST(ControllerClosedLoop, BothTrackAFigureEightWhosePlanPointsThirtyDegreesOff) {
+  auto points = testing::figure_eight({});
+  for (auto& p : points) p.phi = wrap_angle(p.phi + 0.3);
+  const Reference ref(points);
+  ModelBasedController m(model_config());
+  MracController a(mrac_config());
+  const auto rm = run_closed_loop(m, ref, RobotParams::table_one(), {});
+  const auto ra = run_closed_loop(a, ref, RobotParams::table_one(), {});
+  std::printf("plan headings 0.3 rad off: model rms %.2f mm, mrac rms %.2f mm (max %.2f mm)\n",
+              rm.rms * 1e3, ra.rms * 1e3, ra.max * 1e3);
+  EXPECT_LT(rm.rms, 0.005);
+  EXPECT_LT(ra.rms, 0.005);
+  EXPECT_LT(ra.max, 0.010);
+}
+
 TEST(ControllerClosedLoop, MracBeatsModelBasedUnderPayloadAndDrag) {
   const Reference ref(testing::figure_eight({}));
   ModelBasedController m(model_config());

@@ -100,6 +100,66 @@ TEST(ControllerReference, FigureEightIsDifferentialDriveConsistent) {
   EXPECT_LT(worst, 0.01);  // interpolation leaves under 1 cm/s sideways
 }
 
+// A plan that moves along x while pointing 0.3 rad away (check 8 allows 0.35), every 0.2 s.
+std::vector<PlanPoint> crabbing(double speed, double heading, int n = 20) {
+  std::vector<PlanPoint> p;
+  for (int i = 0; i < n; ++i) p.push_back({0.2 * i, 1.0 + speed * 0.2 * i, 2.0, heading});
+  return p;
+}
+
+TEST(ControllerReference, HeadingsTurnAlongTheMotionAndTheEndsHoldThePlansPoses) {
+  const auto along = headings_along_motion(crabbing(0.2, 0.3));
+  for (std::size_t i = 0; i < along.size(); ++i) EXPECT_NEAR(along[i].phi, 0.0, 1e-12) << i;
+  const Reference ref(crabbing(0.2, 0.3));
+  for (double t = 0.0; t <= ref.end_time(); t += 0.1) {
+    EXPECT_LT(ref.at(t).lateral_speed, 1e-9) << t;
+    EXPECT_NEAR(ref.at(t).q.z(), 0.0, 1e-9) << t;
+  }
+  EXPECT_NEAR(ref.at(2.0).v.x(), 0.2, 0.01);
+  // Waiting for the start and holding after the end: the plan's own poses, at rest.
+  for (const double t : {-1.0, ref.end_time() + 1.0}) {
+    const ReferenceSample r = ref.at(t);
+    EXPECT_DOUBLE_EQ(r.q.z(), 0.3) << t;
+    EXPECT_EQ(r.v, Vec2::Zero()) << t;
+    EXPECT_EQ(r.v_dot, Vec2::Zero()) << t;
+  }
+  EXPECT_DOUBLE_EQ(ref.at(ref.end_time() + 1.0).q.x(), 1.0 + 0.2 * 0.2 * 19);
+  EXPECT_TRUE(ref.at(-1.0).before_start);
+  EXPECT_TRUE(ref.at(ref.end_time() + 1.0).after_end);
+}
+
+TEST(ControllerReference, APlanThatBacksUpKeepsFacingAwayFromItsMotion) {
+  const auto along = headings_along_motion(crabbing(-0.2, 0.2));
+  for (std::size_t i = 0; i < along.size(); ++i) EXPECT_NEAR(along[i].phi, 0.0, 1e-12) << i;
+  EXPECT_NEAR(Reference(crabbing(-0.2, 0.2)).at(2.0).v.x(), -0.2, 0.01);
+}
+
+TEST(ControllerReference, TurningInPlaceKeepsThePlansHeadingsAndSlowMotionBlends) {
+  std::vector<PlanPoint> turn;
+  for (int i = 0; i < 10; ++i) turn.push_back({0.2 * i, 1.0 + 0.0005 * i, 2.0, 0.1 * i});
+  const auto kept = headings_along_motion(turn);  // 4.5 mm in all: turning in place
+  for (std::size_t i = 0; i < turn.size(); ++i) EXPECT_DOUBLE_EQ(kept[i].phi, turn[i].phi) << i;
+  // Three points 1 cm apart: 2 cm of steps in all, halfway between kTurnInPlaceChord and
+  // kAlongMotionChord: every point turns half the offset.
+  for (const PlanPoint& p : headings_along_motion(crabbing(0.05, 0.3, 3))) {
+    EXPECT_NEAR(p.phi, 0.15, 1e-9);
+  }
+}
+
+TEST(ControllerReference, APlanCreepingSidewaysTurnsAlongItsMotionOverAWiderWindow) {
+  // 2 cm/s (4 mm a step) with the heading 0.25 rad off: the steps in and out are only 8 mm,
+  // the window widens until it has 3 cm of them.
+  const auto along = headings_along_motion(crabbing(0.02, 0.25, 40));
+  for (std::size_t i = 0; i < along.size(); ++i) EXPECT_NEAR(along[i].phi, 0.0, 1e-12) << i;
+}
+
+TEST(ControllerReference, AStepBackAtACuspKeepsTheHeading) {
+  // Forward 5 cm, back 5 cm, heading 0.2 all along: the steps agree once the backward one is
+  // reversed, so the cusp keeps its direction of travel instead of turning across.
+  const std::vector<PlanPoint> cusp{{0, 0, 0, 0.2}, {0.2, 0.05, 0, 0.2}, {0.4, 0, 0, 0.2}};
+  for (const PlanPoint& p : headings_along_motion(cusp)) EXPECT_NEAR(p.phi, 0.0, 1e-12);
+}
+
 TEST(ControllerReference, RejectsBadTrajectories) {
   EXPECT_THROW(Reference({{0, 0, 0, 0}}), std::invalid_argument);
   EXPECT_THROW(Reference({{0, 0, 0, 0}, {0, 1, 0, 0}}), std::invalid_argument);

@@ -25,10 +25,10 @@ struct ReferenceSample {
   bool after_end{false};
 };
 
-//! Cubic (C2, clamped) interpolation of x, y and unwrapped phi. The differential-drive model
-//! moves only along the heading, so nu^r is the projection of the path velocity onto the
-//! heading (negative when the plan backs up), omega^r = phi^r', and the sideways remainder is
-//! reported as lateral_speed (the plan's own inconsistency; the feedback absorbs it).
+//! Cubic (C2, clamped) interpolation of x, y and unwrapped phi, the headings first turned
+//! along the motion (headings_along_motion). The differential-drive model moves only along the
+//! heading, so nu^r is the projection of the path velocity onto the heading (negative when the
+//! plan backs up), omega^r = phi^r', and the sideways remainder is reported as lateral_speed.
 class Reference {
  public:
   //! Throws std::invalid_argument naming the bad point (fewer than 2 points, time not
@@ -36,14 +36,32 @@ class Reference {
   explicit Reference(const std::vector<PlanPoint>& points);
 
   //! The reference at plan time t [s] (t = 0 is point 0's instant when the plan's t starts at
-  //! 0). Before the first point it holds the first pose, after the last the last, at rest.
+  //! 0). Before the first point it holds the plan's first pose, after the last its last (with
+  //! the plan's own headings there: holding turns the robot to its goal heading), at rest.
   ReferenceSample at(double t) const;
   double start_time() const { return x_.front_time(); }
   double end_time() const { return x_.back_time(); }
 
  private:
   CubicSpline x_, y_, phi_;
+  double start_heading_{0}, end_heading_{0};  // the plan's, unwrapped beside phi_'s ends
 };
+
+//! The headings a differential-drive robot can follow through `points` (times and positions
+//! unchanged). A plan may point a robot up to 0.35 rad away from where it moves (plan.md,
+//! check 8), but the robot moves only along its heading, and Eq. 19 settles such a reference
+//! with a lateral error of k3 sin(e_phi) / (k2 nu^r): 0.11 m at 0.3 rad and 0.23 m/s with the
+//! default gains. So where the plan moves, point i's heading becomes the direction of its
+//! steps in and out (their mean, weighted by length; a step more than 90 degrees from the
+//! plan's heading counts reversed, as the plan backs up along it), and of further steps on
+//! both sides while they add up to less than kAlongMotionChord, up to kMotionWindow each side
+//! (a plan creeping at 2 cm/s: its errors grow fastest, as k2 nu^r is smallest). Where the
+//! plan turns in place or stands (less than kTurnInPlaceChord of steps in that window), the
+//! plan's heading stays; up to kAlongMotionChord the two blend, so the heading never jumps.
+std::vector<PlanPoint> headings_along_motion(std::vector<PlanPoint> points);
+inline constexpr double kTurnInPlaceChord = 0.01;  // [m] (two steps of check 8's 0.01 m floor)
+inline constexpr double kAlongMotionChord = 0.03;  // [m]
+inline constexpr std::size_t kMotionWindow = 10;   // steps on each side (2 s at 0.2 s a step)
 
 //! Unwraps headings so consecutive values differ by at most pi.
 std::vector<double> unwrap_headings(const std::vector<double>& phi);
