@@ -48,6 +48,11 @@ std::string report_to_json(const MissionReport& r) {
   }
   j["plan_id"] = r.plan_id;
   j["failures"] = r.failures;
+  if (r.pacing) {
+    j["pacing"] = {{"planned_s", r.pacing->planned_s},
+                   {"paced_s", r.pacing->paced_s},
+                   {"slowed_steps", r.pacing->slowed_steps}};
+  }
   if (r.localisation) {
     const auto accuracy = [](const LocalisationAccuracy& a) {
       return nlohmann::ordered_json{

@@ -1,5 +1,5 @@
 // `duo demo` as a real process: the whole job on open-3 (planner, simulator, two bridges, two
-// controllers), a refused scenario, and an interrupt mid-mission.
+// controllers) and on lab-8, a refused scenario, and an interrupt mid-mission.
 #include <gtest/gtest.h>
 
 #include <csignal>
@@ -149,6 +149,32 @@ TEST(DemoProgramTest, OpenThreeRunsToSuccessAndWritesReportPlotsAndLogs) {
   EXPECT_TRUE(leftovers(domain.id()).empty());
   expect_stopped_in_order(out, r.err);
   fs::remove_all(out);
+}
+
+// lab-8, the default and the main job, end to end (issue 20's bars: every object, no contact
+// with an obstacle, tracking RMS at most 3 cm and max at most 8 cm; measured 4 mm and 2 cm).
+TEST(DemoProgramTest, LabEightGathersAllEightObjectsWithinTheTrackingBars) {
+  test::DomainLease domain;
+  const fs::path out = temp_dir("lab8");
+  const auto r = test::run({test::bin("duo"), "demo", (kSource / "scenarios/lab-8.yaml").string(),
+                            "--out", out.string(), "--domain", std::to_string(domain.id())},
+                           140s);
+  ASSERT_TRUE(fs::exists(out / "report.json")) << r.err;
+  const auto j = read_json(out / "report.json");
+  EXPECT_EQ(r.exit_code, 0) << j.dump(2) << "\n" << r.err;
+  EXPECT_EQ(j["success"], true) << j.dump(2);
+  EXPECT_EQ(j["objects"]["delivered"], 8) << j.dump(2);
+  EXPECT_EQ(j["collisions"]["robot_obstacle"], 0) << j.dump(2);
+  EXPECT_EQ(j["collisions"]["robot_robot"], 0) << j.dump(2);
+  for (const char* robot : {"left", "right"}) {
+    EXPECT_LE(j["tracking"][robot]["rms_m"].get<double>(), 0.03) << robot << j.dump(2);
+    EXPECT_LE(j["tracking"][robot]["max_m"].get<double>(), 0.08) << robot << j.dump(2);
+  }
+  // Driven slower than planned where the wheels could not keep the plan's clock.
+  EXPECT_GT(j["pacing"]["paced_s"].get<double>(), j["pacing"]["planned_s"].get<double>());
+  EXPECT_GT(j["pacing"]["slowed_steps"].get<int>(), 0);
+  EXPECT_TRUE(leftovers(domain.id()).empty());
+  if (!::testing::Test::HasFailure()) fs::remove_all(out);  // else its logs say why
 }
 
 TEST(DemoProgramTest, BadScenarioExits2WithTheReadersLineAndStartsNothing) {

@@ -147,6 +147,9 @@ TEST(MissionRulesTest, EachFieldHasItsUnitAndRule) {
             "error: demo.yaml: ack_margin: must be shorter than start_delay (3 s)");
   EXPECT_EQ(refused("plan_resend: 0.001"),
             "error: demo.yaml: plan_resend: must be in [0.05, 5] s, got 0.001");
+  EXPECT_EQ(refused("pacing: {wheel_speed: 0}"),
+            "error: demo.yaml: pacing.wheel_speed: must be in (0, 10] m/s, got 0");
+  EXPECT_EQ(refused("pacing: {wheel_speed: 0.15, wheel_acceleration: 0.5}"), "accepted");
   EXPECT_EQ(refused("bridge_grace: 1.5\nstop_timeout: 2"), "accepted");
 }
 

@@ -320,6 +320,7 @@ int run_demo(const DemoOptions& options) {
   report.duration_s = result.report.duration_s;
   report.left = result.report.left;
   report.right = result.report.right;
+  report.pacing = result.report.pacing;
   for (const auto& f : result.report.failures) {
     if (f.find("objects delivered") == std::string::npos) report.failures.push_back(f);
   }
@@ -333,7 +334,7 @@ int run_demo(const DemoOptions& options) {
 
   // 4. What really happened, from the simulator's own record.
   if (result.start_time > 0) {
-    analyse_trace(stack, monitor, options, scenario, plan, result.start_time, out, report);
+    analyse_trace(stack, monitor, options, scenario, result.sent, result.start_time, out, report);
   }
   judge(report);
   return finish(stack, report, out);

@@ -13,6 +13,7 @@
 #include "duo/core/plot.hpp"
 #include "duo/mission/error_plot.hpp"
 #include "duo/mission/fault_watch.hpp"
+#include "duo/mission/pacing.hpp"
 #include "duo/mission/tracking.hpp"
 #include "duo/services/time.hpp"
 #include "record/topic_recorder.hpp"
@@ -139,6 +140,14 @@ MissionResult MissionRunner::run(const core::Plan& plan,
     log->error("preflight failed: nothing was published");
     return result;
   }
+  // The plan's points at the times the wheels can drive them (mission/pacing.hpp): what the
+  // agents get, what the progress counts and what the tracking error is measured against.
+  const duo::mission::PacedPlan paced = duo::mission::pace(plan, options_.rules.pacing);
+  result.sent = paced.plan;
+  result.report.pacing = MissionReport::Pacing{paced.planned_s, paced.paced_s, paced.slowed_steps};
+  log->info("the plan's {:.1f} s driven in {:.1f} s: {} of {} steps slowed to the wheels",
+            paced.planned_s, paced.paced_s, paced.slowed_steps,
+            plan.left.empty() ? 0 : plan.left.size() - 1);
   const MonitorSnapshot before = monitor_.snapshot();
   result.report.controller = before.left.controller_law;
   // A recording of every topic heard, from here to the report.
@@ -164,9 +173,9 @@ MissionResult MissionRunner::run(const core::Plan& plan,
   // One watch from the first publication to the end: a bridge's dropout keeps its grace across
   // the plan's start.
   duo::mission::FaultWatch faults(options_.rules);
-  std::string why = start(plan, plan_id, start_time, faults);
+  std::string why = start(paced.plan, plan_id, start_time, faults);
   // 3. Follow it to its end, or the first fault.
-  if (why.empty()) why = follow(plan, plan_id, start_time, faults, result);
+  if (why.empty()) why = follow(paced.plan, plan_id, start_time, faults, result);
   const double end_time = services::wall_seconds();
   result.interrupted = app::shutdown_requested();
   const auto stop = monitor_.stop_heard_since(follow_since_);
@@ -198,7 +207,7 @@ MissionResult MissionRunner::run(const core::Plan& plan,
       log->error("{}", e.what());
     }
   }
-  report(plan, scenario, result, end_time, why.empty());
+  report(paced.plan, scenario, result, end_time, why.empty());
   result.end = result.report.success ? MissionEnd::kSucceeded : MissionEnd::kFailed;
   if (why.empty()) {
     heartbeat_.finish(result.report.success ? MissionPhase::kDone : MissionPhase::kFailed,

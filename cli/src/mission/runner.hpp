@@ -40,6 +40,7 @@ struct MissionResult {
   std::vector<duo::mission::CheckLine> preflight;
   MissionReport report;
   double start_time{0};  // the plan's wall-clock start [s since the epoch]; 0: never sent
+  core::Plan sent;       // the plan as sent: its points at the times they are driven (pacing)
   bool interrupted{false};
 };
 

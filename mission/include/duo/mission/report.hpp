@@ -59,6 +59,13 @@ struct MissionReport {
   // Extensions (cli.md's fields come first and keep their meaning).
   unsigned plan_id{0};
   std::vector<std::string> failures;  // why it is not a success
+  //! The plan's duration against the one its points were driven in (pacing.hpp); null when no
+  //! plan was sent.
+  struct Pacing {
+    double planned_s{0}, paced_s{0};
+    int slowed_steps{0};
+  };
+  std::optional<Pacing> pacing;
   //! Per robot, where the poses came from a localiser and a simulator knows the truth.
   std::optional<std::pair<LocalisationAccuracy, LocalisationAccuracy>> localisation;
 };

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "duo/common/config/fields.hpp"
+#include "duo/mission/pacing.hpp"
 #include "duo/mission/robot_view.hpp"
 
 namespace duo::mission {
@@ -29,6 +30,7 @@ struct MissionRules {
   double start_heading{0.10};     // and this of its start heading
   double clock_tolerance{0.020};  // each agent's clock within this of ours
   double net_tolerance{0.005};    // the plan's net and the robots' configured net agree within
+  PacingLimits pacing;            // when the plan's points are driven (pacing.hpp)
 
   template <typename Archive>
   void describe(Archive& a) {
@@ -61,6 +63,8 @@ struct MissionRules {
             "preflight: each agent's clock offset from this machine's");
     a.field("net_tolerance", net_tolerance, "m", Rule::above_up_to(0, 1),
             "preflight: the plan's net length against the robots' (a warning)");
+    a.section("pacing", pacing,
+              "each step driven no faster than the wheels can (docs/operations.md)");
     a.check(ack_margin < start_delay, "ack_margin",
             "must be shorter than start_delay (" + config::format_number(start_delay) + " s)");
   }
