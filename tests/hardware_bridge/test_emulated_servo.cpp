@@ -77,7 +77,7 @@ TEST_F(EmulatedServoTest, TorqueFollowsGoalCurrentThroughTheTorqueConstant) {
 
 // The DC motor behind the current loop (SpeedTorqueLine): the datasheet's line from 3.0 N m at
 // stall to none at 77 rev/min, both at 12 V.
-const double kNoLoad = x::kNoLoadSpeedRpm * 2 * std::numbers::pi / 60;  // [rad/s]
+constexpr double kNoLoad = x::kNoLoadSpeedRadPerS;
 const std::int32_t kStallUnits = std::lround(x::kStallCurrentA / x::kCurrentUnitA);
 
 TEST_F(EmulatedServoTest, AtSpeedTheSupplyHoldsTheCurrentToTheSpeedTorqueLine) {
@@ -104,14 +104,15 @@ TEST_F(EmulatedServoTest, PastTheNoLoadSpeedAForwardGoalBrakes) {
   EXPECT_NEAR(servo.output_torque(t), -0.2 * x::kStallTorqueNm, 0.01);
 }
 
-//! The shaft speed a servo reaches from rest on a bare 0.01 kg m^2 inertia after `seconds` (in
-//! 1 ms steps, each far below the motor's 27 ms time constant there).
-double speed_after(EmulatedServo& servo, std::int32_t goal, double seconds) {
+//! The shaft speed a servo reaches from rest on a 0.01 kg m^2 inertia with `damping`
+//! [N m s/rad] after `seconds` (in 1 ms steps, each far below the motor's 27 ms time constant
+//! there); never past the no-load speed on the way.
+double speed_after(EmulatedServo& servo, std::int32_t goal, double seconds, double damping = 0.0) {
   nanoseconds now{milliseconds(1000)};
   EXPECT_EQ(servo.write(x::kOperatingMode, le(0, 1), now), ErrorCode::kNone);
   EXPECT_EQ(servo.write(x::kTorqueEnable, le(1, 1), now), ErrorCode::kNone);
   EXPECT_EQ(servo.write(x::kGoalCurrent, le(goal, 2), now), ErrorCode::kNone);
-  servo.set_motor_model(std::make_unique<InertiaMotorModel>(0.01, 0.0));
+  servo.set_motor_model(std::make_unique<InertiaMotorModel>(0.01, damping));
   double fastest = 0;
   for (int ms = 0; ms < seconds * 1000; ++ms) {
     now += milliseconds(1);
@@ -132,13 +133,7 @@ TEST(EmulatedServoMotor, AgainstADampingLoadTheShaftSettlesOnTheLine) {
   // A damping that takes half the stall torque at half the no-load speed: the line and the
   // load cross there.
   EmulatedServo servo{EmulatedServoOptions{.id = 1}};
-  nanoseconds now{milliseconds(1000)};
-  ASSERT_EQ(servo.write(x::kOperatingMode, le(0, 1), now), ErrorCode::kNone);
-  ASSERT_EQ(servo.write(x::kTorqueEnable, le(1, 1), now), ErrorCode::kNone);
-  ASSERT_EQ(servo.write(x::kGoalCurrent, le(kStallUnits, 2), now), ErrorCode::kNone);
-  servo.set_motor_model(std::make_unique<InertiaMotorModel>(0.01, x::kStallTorqueNm / kNoLoad));
-  for (int ms = 0; ms < 2000; ++ms) (void)servo.output_torque(now += milliseconds(1));
-  EXPECT_NEAR(servo.shaft_state().velocity, kNoLoad / 2, 0.01);
+  EXPECT_NEAR(speed_after(servo, kStallUnits, 2.0, x::kStallTorqueNm / kNoLoad), kNoLoad / 2, 0.01);
 }
 
 TEST(EmulatedServoMotor, ALowerSupplyOrPwmLimitLowersTheTopSpeed) {

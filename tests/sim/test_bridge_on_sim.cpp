@@ -10,7 +10,6 @@
 #include <filesystem>
 #include <fstream>
 #include <mutex>
-#include <numbers>
 #include <vector>
 
 #include "duo/hardware_bridge/control_table.hpp"
@@ -151,7 +150,7 @@ TEST(BridgeOnSimTest, AFixedTorqueMovesTheRobotAsTheDynamicsPredict) {
 
   // Then no faster than the line lets it: each wheel's torque 3.0 N m (1 - w / w_no_load)
   // balances the rolling resistance and the net's drag (the goal is far above that).
-  const double no_load = x::kNoLoadSpeedRpm * 2 * std::numbers::pi / 60 * rp.wheel_radius;
+  const double no_load = x::kNoLoadSpeedRadPerS * rp.wheel_radius;
   const auto cruise = [&](double load) {
     return no_load * (1 - load * rp.wheel_radius / 2 / x::kStallTorqueNm);
   };

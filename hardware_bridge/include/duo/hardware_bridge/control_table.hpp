@@ -4,6 +4,7 @@
 // The driver uses the addresses; the emulator enforces the sizes, access and limits.
 
 #include <cstdint>
+#include <numbers>
 #include <optional>
 #include <span>
 #include <string>
@@ -106,6 +107,7 @@ inline constexpr double kTorqueConstantNmPerA = kStallTorqueNm / kStallCurrentA;
 //! its speed-torque line at full PWM. 77 rev/min on a 33 mm wheel is the TurtleBot3 Waffle
 //! Pi's 0.26 m/s top speed.
 inline constexpr double kNoLoadSpeedRpm = 77.0;
+inline constexpr double kNoLoadSpeedRadPerS = kNoLoadSpeedRpm * 2 * std::numbers::pi / 60;
 inline constexpr double kRatedVoltageV = 12.0;
 //! PWM Limit and Goal/Present PWM at 100 % duty.
 inline constexpr std::int64_t kFullPwm = 885;

@@ -3,7 +3,6 @@
 // inertia; the simulator leaves the model out and sets the shaft state from its physics.
 
 #include <chrono>
-#include <numbers>
 
 #include "duo/hardware_bridge/control_table.hpp"
 
@@ -24,9 +23,9 @@ struct ShaftState {
 //! [(-V - k_e w) / R, (V - k_e w) / R]: the current loop gets the goal only while the voltage
 //! suffices, and a shaft driven past the no-load speed brakes.
 struct SpeedTorqueLine {
-  double stall_current{xm430::kStallCurrentA};                               // [A]
-  double no_load_speed{xm430::kNoLoadSpeedRpm * 2 * std::numbers::pi / 60};  // [rad/s]
-  double rated_voltage{xm430::kRatedVoltageV};                               // [V]
+  double stall_current{xm430::kStallCurrentA};       // [A]
+  double no_load_speed{xm430::kNoLoadSpeedRadPerS};  // [rad/s]
+  double rated_voltage{xm430::kRatedVoltageV};       // [V]
 
   //! The current that flows for `commanded` [A, servo frame] at shaft speed `velocity`
   //! [rad/s, servo frame] with `supply` [V] at the motor (input voltage times PWM Limit).
