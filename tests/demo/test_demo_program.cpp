@@ -89,12 +89,18 @@ void expect_stopped_in_order(const fs::path& out, const std::string& demo_err) {
   }
 }
 
+// `duo demo scenarios/<scenario>.yaml --out out --domain domain`, to its end.
+test::RunResult run_demo(const std::string& scenario, const fs::path& out, int domain) {
+  return test::run(
+      {test::bin("duo"), "demo", (kSource / "scenarios" / (scenario + ".yaml")).string(), "--out",
+       out.string(), "--domain", std::to_string(domain)},
+      140s);
+}
+
 TEST(DemoProgramTest, OpenThreeRunsToSuccessAndWritesReportPlotsAndLogs) {
   test::DomainLease domain;
   const fs::path out = temp_dir("open3");
-  const auto r = test::run({test::bin("duo"), "demo", (kSource / "scenarios/open-3.yaml").string(),
-                            "--out", out.string(), "--domain", std::to_string(domain.id())},
-                           140s);
+  const auto r = run_demo("open-3", out, domain.id());
   ASSERT_TRUE(fs::exists(out / "report.json")) << r.err;
   const auto j = read_json(out / "report.json");
   EXPECT_EQ(r.exit_code, 0) << j.dump(2) << "\n" << r.err;
@@ -156,9 +162,7 @@ TEST(DemoProgramTest, OpenThreeRunsToSuccessAndWritesReportPlotsAndLogs) {
 TEST(DemoProgramTest, LabEightGathersAllEightObjectsWithinTheTrackingBars) {
   test::DomainLease domain;
   const fs::path out = temp_dir("lab8");
-  const auto r = test::run({test::bin("duo"), "demo", (kSource / "scenarios/lab-8.yaml").string(),
-                            "--out", out.string(), "--domain", std::to_string(domain.id())},
-                           140s);
+  const auto r = run_demo("lab-8", out, domain.id());
   ASSERT_TRUE(fs::exists(out / "report.json")) << r.err;
   const auto j = read_json(out / "report.json");
   EXPECT_EQ(r.exit_code, 0) << j.dump(2) << "\n" << r.err;
