@@ -231,8 +231,20 @@ LocalTerm HalfStepProblem::evaluate(const Row& r) const {
   return {};
 }
 
+double HalfStepProblem::value(const Row& r) const {
+  switch (r.kind) {
+    case Kind::kClearance:
+      return s_.field->distance(path_[r.i].head<2>());
+    case Kind::kChord:
+      return s_.field->distance((1.0 - r.tau) * path_[r.i].head<2>() +
+                                r.tau * other_[r.i].head<2>());
+    default:
+      return evaluate(r).value;
+  }
+}
+
 void HalfStepProblem::constraint_values(double* g) const {
-  for (std::size_t r = 0; r < rows_.size(); ++r) g[r] = evaluate(rows_[r]).value;
+  for (std::size_t r = 0; r < rows_.size(); ++r) g[r] = value(rows_[r]);
 }
 
 void HalfStepProblem::constraint_bounds(double* lo, double* hi) const {
@@ -343,7 +355,7 @@ std::pair<int, double> HalfStepProblem::worst_row() const {
   int which = -1;
   for (std::size_t k = 0; k < rows_.size(); ++k) {
     const Row& r = rows_[k];
-    const double v = evaluate(r).value;
+    const double v = value(r);
     const double viol = std::max(r.lo - v, v - r.hi);
     if (viol > worst) {
       worst = viol;

@@ -104,6 +104,9 @@ class HalfStepProblem {
 
  private:
   LocalTerm evaluate(const Row& r) const;
+  // The row's value alone: line searches ask for values at most trial points, and the rows
+  // that read the distance field then skip its gradient and finite-difference Hessian.
+  double value(const Row& r) const;
   template <typename F>
   void for_each_cost_term(F&& f) const;
   void add_active_rows(bool only_violated, int* added);

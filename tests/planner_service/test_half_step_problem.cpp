@@ -7,6 +7,7 @@
 
 #include "duo/core/distance_field.hpp"
 #include "duo/core/scenario.hpp"
+#include "duo/planner/constraints.hpp"
 #include "duo/planner/trajectory_optimizer.hpp"
 #include "half_step_problem.hpp"
 
@@ -71,6 +72,31 @@ TEST_F(Fixture, ObjectiveGradientMatchesFiniteDifferences) {
     const double fd = (fp - fm) / (2 * h);
     EXPECT_NEAR(g[k], fd, 1e-3 * std::max(1.0, std::abs(fd)) + 10 * roundoff) << "variable " << k;
   }
+}
+
+// Constraint values are computed alone (a line search's trial points need no derivatives):
+// the rows that read the distance field must give the very numbers of their full terms.
+TEST_F(Fixture, ValuesAloneAreTheValuesOfTheFullTerms) {
+  const DuoPath p = through_doorway(30);
+  const HalfStepSettings s = settings();
+  HalfStepProblem problem(p.left, p.right, true, s,
+                          assign_coverage(p.left, p.right, scenario.circles, 1.5));
+  std::vector<double> g(problem.num_constraints());
+  problem.constraint_values(g.data());
+  int clearance = 0, chord = 0;
+  for (std::size_t r = 0; r < problem.rows().size(); ++r) {
+    const HalfStepProblem::Row& row = problem.rows()[r];
+    if (row.kind == HalfStepProblem::Kind::kClearance) {
+      EXPECT_EQ(g[r], clearance_term(p.left, row.i, field).value) << "row " << r;
+      ++clearance;
+    } else if (row.kind == HalfStepProblem::Kind::kChord) {
+      EXPECT_EQ(g[r], chord_clearance_term(p.left, p.right, row.i, row.tau, field).value)
+          << "row " << r;
+      ++chord;
+    }
+  }
+  EXPECT_GT(clearance, 0);
+  EXPECT_GT(chord, 0);
 }
 
 TEST_F(Fixture, JacobianAndHessianMatchFiniteDifferences) {
