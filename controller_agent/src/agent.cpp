@@ -198,6 +198,14 @@ std::optional<std::string> Agent::partner_not_ready(Clock::time_point now) const
          " on plan " + std::to_string(p.plan_id) + (p.reason.empty() ? "" : ": " + p.reason) + ")";
 }
 
+bool Agent::partner_declined_resume(Clock::time_point now) const {
+  if (!partner_ || !plan_ || age(armed_at_, now) > config_.safety.partner_timeout) return false;
+  const PartnerReport& p = *partner_;
+  return p.state == AgentState::kIdle && p.plan_id == plan_->plan_id &&
+         p.reason.rfind("stop cleared; plan " + std::to_string(plan_->plan_id) + " not resumed",
+                        0) == 0;
+}
+
 std::optional<std::string> Agent::partner_fault(Clock::time_point now, double plan_time) const {
   if (auto silent = partner_silence(now)) return silent;
   const PartnerReport& p = *partner_;
@@ -286,7 +294,15 @@ AgentOutput Agent::step(Clock::time_point now, double wall_now) {
       }
     }
     if (status_.state == AgentState::kTracking || status_.state == AgentState::kHolding) {
-      if (const auto fault = safety_fault(now, plan_time)) stop(*fault);
+      if (partner_declined_resume(now)) {
+        // Idle, not stopped: stopped would refuse the next mission's preflight until another
+        // release, for a plan neither robot drives any more.
+        enter(AgentState::kIdle, "stop cleared; plan " + std::to_string(plan_->plan_id) +
+                                     " not resumed: partner " + config_.partner_name() +
+                                     " did not resume it");
+      } else if (const auto fault = safety_fault(now, plan_time)) {
+        stop(*fault);
+      }
     } else if (status_.state == AgentState::kWaiting && stop_engaged_) {
       stop(stop_reason_);
     }

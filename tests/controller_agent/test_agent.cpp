@@ -182,6 +182,41 @@ TEST_F(ControllerAgentTest, StopMessageHoldsUntilClearedEvenAcrossANewPlan) {
   EXPECT_EQ(a.status().plan_id, 8u);
 }
 
+// A clear re-arms both agents, each deciding alone whether its robot is still on the plan.
+// When ours resumes and the partner's declines, ours goes idle too: the duo cannot drive half
+// a plan, and stopping would refuse the next mission until another release.
+TEST_F(ControllerAgentTest, AReleaseThePartnerDidNotResumeLeavesUsIdleNotStopped) {
+  for (const bool declined : {true, false}) {
+    Agent a(config());
+    ASSERT_TRUE(a.offer_plan(straight_plan(0.01), kWall0, at(0)).accepted);
+    feed(a, 0.02);
+    step(a, 0.02);
+    ASSERT_EQ(a.status().state, AgentState::kTracking) << a.status().reason;
+    a.on_stop(true, "operator", "check the net", at(0.05));
+    feed(a, 0.05, Vec3::Zero(), Vec2::Zero(), AgentState::kStopped);
+    step(a, 0.05);
+    a.on_stop(false, "operator", "carry on", at(0.06));
+    feed(a, 0.06);
+    partner(a, 0.06, AgentState::kStopped, "stop from operator: check the net");  // an echo
+    step(a, 0.06);  // the robot is still on the plan: resumed
+    ASSERT_EQ(a.status().state, AgentState::kTracking) << a.status().reason;
+    partner(
+        a, 0.07, AgentState::kIdle,
+        declined ? "stop cleared; plan 7 not resumed: its reference is 0.233 m away" : "no plan");
+    const AgentOutput out = step(a, 0.07);
+    EXPECT_EQ(out.torque.left, 0.0);
+    EXPECT_EQ(out.torque.right, 0.0);
+    if (declined) {
+      EXPECT_EQ(a.status().state, AgentState::kIdle) << a.status().reason;
+      EXPECT_NE(a.status().reason.find("plan 7 not resumed: partner right did not resume it"),
+                std::string::npos)
+          << a.status().reason;
+    } else {  // any other idle partner is not beside us: stopped, as before
+      EXPECT_EQ(a.status().state, AgentState::kStopped) << a.status().reason;
+    }
+  }
+}
+
 // A latched stop may last minutes. Its release resumes a plan only where the robot still is
 // on it; else the agent is idle (not stopped on a tracking error, which a mission's preflight
 // would refuse), and the next plan runs.

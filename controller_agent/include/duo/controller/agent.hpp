@@ -105,6 +105,9 @@ class Agent {
   std::optional<std::string> partner_not_ready(Clock::time_point now) const;
   //! The partner's silence, if it has been silent too long (or never heard).
   std::optional<std::string> partner_silence(Clock::time_point now) const;
+  // Right after a clear re-armed us, the partner's own re-arm declined to resume our plan (its
+  // robot is off it): the duo cannot drive half a plan, so we do not resume it either.
+  bool partner_declined_resume(Clock::time_point now) const;
   void rearm(Clock::time_point now, double wall_now);
   double age(std::optional<Clock::time_point> t, Clock::time_point now) const;
 
