@@ -28,7 +28,7 @@ duo_dds_free(duo_core)
 # tetherduo::core_io: plan files (JSON) and plots (cairo): what the desktop tools read and
 # write, apart so that the robots' programs build without nlohmann-json and cairo.
 if(NOT DUO_ROBOT_ONLY)
-  add_library(duo_core_io src/plan_json.cpp src/plot.cpp)
+  add_library(duo_core_io src/cairo_file.cpp src/chart.cpp src/plan_json.cpp src/plot.cpp)
   target_link_libraries(duo_core_io PUBLIC duo_core
                                     PRIVATE nlohmann_json::nlohmann_json PNG::PNG PkgConfig::CAIRO)
   add_library(tetherduo::core_io ALIAS duo_core_io)

@@ -23,6 +23,6 @@ target_include_directories(duo_mission PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/includ
 # duo_hardware_bridge and duo_controller for the state enums of bridge_status and
 # controller_status only (bridge_state.hpp, agent_state.hpp).
 target_link_libraries(duo_mission PUBLIC duo_common duo_core duo_hardware_bridge duo_controller
-                                  PRIVATE nlohmann_json::nlohmann_json PkgConfig::CAIRO)
+                                  PRIVATE duo_core_io nlohmann_json::nlohmann_json)
 add_library(tetherduo::mission ALIAS duo_mission)
 duo_dds_free(duo_mission)

@@ -1,7 +1,6 @@
 // Plots with cairo: one drawing routine, two surfaces (SVG or PNG by the file's extension).
 #include "duo/core/plot.hpp"
 
-#include <cairo-svg.h>
 #include <cairo.h>
 
 #include <algorithm>
@@ -9,6 +8,9 @@
 #include <cmath>
 #include <memory>
 #include <sstream>
+
+#include "cairo_file.hpp"
+#include "duo/core/chart.hpp"
 
 namespace duo::core {
 namespace {
@@ -21,8 +23,9 @@ struct Rgb {
   double r, g, b;
 };
 constexpr Rgb kObstacle{0.30, 0.30, 0.32}, kFree{0.97, 0.97, 0.95}, kObject{0.85, 0.45, 0.05},
-    kCircle{0.95, 0.60, 0.20}, kLeft{0.10, 0.35, 0.80}, kRight{0.80, 0.15, 0.25},
-    kChord{0.20, 0.60, 0.35}, kInk{0.10, 0.10, 0.10}, kGrid{0.85, 0.85, 0.85},
+    kCircle{0.95, 0.60, 0.20}, kLeft{kLeftRobotColour.r, kLeftRobotColour.g, kLeftRobotColour.b},
+    kRight{kRightRobotColour.r, kRightRobotColour.g, kRightRobotColour.b}, kChord{0.20, 0.60, 0.35},
+    kInk{0.10, 0.10, 0.10}, kGrid{0.85, 0.85, 0.85}, kNet{0.35, 0.25, 0.55},
     kBad{0.85, 0.00, 0.85};  // failures: magenta, apart from both robots' colours
 
 std::string fmt(double v, int precision) {
@@ -244,9 +247,20 @@ void draw_plan(cairo_t* cr, const Frame& f, const Plan& plan, int every) {
   cairo_stroke(cr);
 }
 
+void draw_net_shapes(cairo_t* cr, const Frame& f, const std::vector<std::vector<Vec2>>& nets) {
+  set(cr, kNet, 0.85);
+  cairo_set_line_width(cr, 1.6);
+  for (const auto& net : nets) {
+    if (net.size() < 2) continue;
+    cairo_move_to(cr, f.x(net.front().x()), f.y(net.front().y()));
+    for (const Vec2& p : net) cairo_line_to(cr, f.x(p.x()), f.y(p.y()));
+  }
+  cairo_stroke(cr);
+}
+
 enum class Swatch { kBox, kSquare, kDashedCircle, kLine, kThinLine, kRing, kDisc, kCross };
 
-void draw_legend(cairo_t* cr, double x0, double y0, bool with_plan) {
+void draw_legend(cairo_t* cr, double x0, double y0, bool with_plan, const char* net_label) {
   struct Entry {
     Swatch swatch;
     Rgb colour;
@@ -264,6 +278,7 @@ void draw_legend(cairo_t* cr, double x0, double y0, bool with_plan) {
     entries.push_back({Swatch::kCross, kInk, "failed check (robot)"});
     entries.push_back({Swatch::kLine, kBad, "failed check (chord)"});
   }
+  if (net_label != nullptr) entries.push_back({Swatch::kLine, kNet, net_label});
   const double row = 20, w = kLegendWidth - 24;
   set(cr, {1, 1, 1});
   cairo_rectangle(cr, x0, y0, w, row * entries.size() + 10);
@@ -355,24 +370,14 @@ void draw(cairo_t* cr, const Frame& f, const Scenario& s, const Plan* plan, cons
     draw_plan(cr, f, *plan, o.chord_every);
     draw_missed_objects(cr, f, s, *plan);
   }
-  draw_legend(cr, width - kLegendWidth + 12, kMarginTop, plan != nullptr);
+  draw_net_shapes(cr, f, o.net_shapes);
+  draw_legend(cr, width - kLegendWidth + 12, kMarginTop, plan != nullptr,
+              o.net_shapes.empty() ? nullptr : o.net_shapes_label.c_str());
   set(cr, kInk);
   cairo_set_font_size(cr, 14);
   cairo_move_to(cr, kMarginLeft, 22);
   const std::string title = o.title.empty() ? default_title(s, plan) : o.title;
   cairo_show_text(cr, title.c_str());
-}
-
-std::string lower_extension(const std::filesystem::path& p) {
-  std::string e = p.extension().string();
-  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return std::tolower(c); });
-  return e;
-}
-
-void check(cairo_status_t status, const std::string& what) {
-  if (status != CAIRO_STATUS_SUCCESS) {
-    throw PlotError(what + ": " + cairo_status_to_string(status));
-  }
 }
 
 }  // namespace
@@ -382,6 +387,11 @@ void PlotOptions::validate() const {
     throw PlotError("chord_every must be at least 1, got " + std::to_string(chord_every));
   if (!(pixels_per_metre > 0) || !std::isfinite(pixels_per_metre) || pixels_per_metre > 2000) {
     throw PlotError("pixels_per_metre must be in (0, 2000], got " + fmt(pixels_per_metre, 3));
+  }
+  for (const auto& net : net_shapes) {
+    for (const Vec2& p : net) {
+      if (!p.allFinite()) throw PlotError("a net shape has a point that is not finite");
+    }
   }
   if (title.size() > kMaxTitle) {
     throw PlotError("the title must be at most " + std::to_string(kMaxTitle) + " bytes, got " +
@@ -393,11 +403,6 @@ void plot_plan(const Scenario& scenario, const Plan* plan, const std::filesystem
                const PlotOptions& options) {
   options.validate();
   if (scenario.grid.width() <= 0) throw PlotError("the scenario has no map");
-  const std::string ext = lower_extension(out);
-  if (ext != ".svg" && ext != ".png") {
-    throw PlotError("cannot tell the format from '" + out.filename().string() +
-                    "': use .svg or .png");
-  }
   const Vec2 size = scenario.grid.size_m();
   const double ppm =
       std::min(options.pixels_per_metre, kMaxSidePixels / std::max(size.x(), size.y()));
@@ -406,24 +411,8 @@ void plot_plan(const Scenario& scenario, const Plan* plan, const std::filesystem
   const double height =
       std::ceil(std::max(kMarginTop + frame.map_height() + kMarginBottom, kMarginTop + 240.0));
 
-  using Surface = std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)>;
-  using Context = std::unique_ptr<cairo_t, decltype(&cairo_destroy)>;
-  Surface surface(ext == ".svg"
-                      ? cairo_svg_surface_create(out.c_str(), width, height)
-                      : cairo_image_surface_create(CAIRO_FORMAT_ARGB32, static_cast<int>(width),
-                                                   static_cast<int>(height)),
-                  &cairo_surface_destroy);
-  check(cairo_surface_status(surface.get()), "cannot create " + out.string());
-  {
-    Context cr(cairo_create(surface.get()), &cairo_destroy);
-    draw(cr.get(), frame, scenario, plan, options, width);
-    check(cairo_status(cr.get()), "drawing failed");
-  }
-  if (ext == ".png") {
-    check(cairo_surface_write_to_png(surface.get(), out.c_str()), "cannot write " + out.string());
-  }
-  cairo_surface_finish(surface.get());
-  check(cairo_surface_status(surface.get()), "cannot write " + out.string());
+  internal::draw_to_file(out, width, height,
+                         [&](cairo_t* cr) { draw(cr, frame, scenario, plan, options, width); });
 }
 
 }  // namespace duo::core

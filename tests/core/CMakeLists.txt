@@ -9,6 +9,7 @@ duo_add_test(NAME core_feasibility_test SOURCES test_feasibility.cpp LIBS duo_co
 duo_add_test(NAME core_geometry_test SOURCES test_geometry.cpp test_raycast.cpp LIBS duo_core
              LABELS core)
 duo_add_test(NAME core_plot_test SOURCES test_plot.cpp LIBS duo_core_io LABELS core)
+duo_add_test(NAME core_chart_test SOURCES test_chart.cpp LIBS duo_core_io LABELS core)
 # The operator's view: runs the real `duo` program.
 duo_add_test(NAME core_cmd_check_test SOURCES test_cmd_check.cpp
              LIBS duo_core_io duo_test_support LABELS core)

@@ -1,6 +1,7 @@
 // Plots: both formats are written and are what their extension says; bad options refused.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -88,6 +89,20 @@ TEST_F(Plot, RefusesUnknownExtensionsBadOptionsAndUnwritableFiles) {
   EXPECT_NO_THROW(bad.validate());
   EXPECT_THROW(plot_plan(lab_, nullptr, "/nonexistent/dir/lab.png"), PlotError);
   EXPECT_THROW(plot_plan(lab_, nullptr, "/nonexistent/dir/lab.svg"), PlotError);
+}
+
+TEST_F(Plot, DrawsTheNetShapesInTheLegendAndRefusesANonFiniteOne) {
+  const fs::path out = file("nets.svg");
+  const Plan plan = plan_for(lab_);
+  PlotOptions o;
+  o.net_shapes = {{Vec2(1, 1), Vec2(1.2, 0.8), Vec2(1.4, 1)}, {Vec2(2, 1), Vec2(2.4, 1)}};
+  o.net_shapes_label = "net every 5 s";
+  plot_plan(lab_, &plan, out, o);
+  const std::string with = read(out);
+  plot_plan(lab_, &plan, out);
+  EXPECT_GT(with.size(), read(out).size());  // the polylines and the legend entry
+  o.net_shapes.push_back({Vec2(0, 0), Vec2(std::nan(""), 1)});
+  EXPECT_THROW(plot_plan(lab_, &plan, file("nets2.png"), o), PlotError);
 }
 
 }  // namespace

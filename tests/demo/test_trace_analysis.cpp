@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "demo/trace_analysis.hpp"
+#include "duo/core/plot.hpp"
 #include "duo/mission/tracking.hpp"
 
 namespace duo::cli::demo {
@@ -54,7 +55,7 @@ TEST(DemoTraceTest, LocalisationErrorComparesEachPoseWithTheTruthAtItsStamp) {
   Trace trace;
   for (int i = 0; i <= 100; ++i) {
     const double t = i * 0.02;
-    trace.samples.push_back({t, {0.5 * t, 1.0, 0.1 * t}, {0.5 * t, 0.0, 0.0}});
+    trace.samples.push_back({t, {0.5 * t, 1.0, 0.1 * t}, {0.5 * t, 0.0, 0.0}, {}, {}, {}});
   }
   std::vector<duo::mission::PoseSample> poses;
   for (int i = 0; i < 30; ++i) {
@@ -72,7 +73,7 @@ TEST(DemoTraceTest, LocalisationErrorComparesEachPoseWithTheTruthAtItsStamp) {
 TEST(DemoTraceTest, ExecutedPlanSamplesTheTraceAtTheStepTime) {
   Trace trace;
   for (int i = 0; i <= 100; ++i)
-    trace.samples.push_back({i * 0.02, {i * 0.01, 1.0, 0.0}, {i * 0.01, 0.0, 0.0}});
+    trace.samples.push_back({i * 0.02, {i * 0.01, 1.0, 0.0}, {i * 0.01, 0.0, 0.0}, {}, {}, {}});
   core::Plan planned;
   planned.step_time = 0.2;
   const auto p =
@@ -81,6 +82,43 @@ TEST(DemoTraceTest, ExecutedPlanSamplesTheTraceAtTheStepTime) {
   EXPECT_NEAR(p.left.front().t, 0.0, 1e-9);
   EXPECT_NEAR(p.left.back().t, 1.0, 1e-9);
   EXPECT_NEAR(p.left[1].x, 0.35, 1e-9);  // trace t = 0.7 s
+}
+
+TEST(DemoTraceTest, NetShapesAreTakenEveryPeriodOfPlanTimeAndAtTheEnd) {
+  Trace trace;
+  for (int i = 0; i <= 100; ++i) {  // trace t 0 .. 2 s; the net's first joint marks the sample
+    TraceSample s;
+    s.t = i * 0.02;
+    s.net = {core::Vec2(i, 0), core::Vec2(i, 1)};
+    trace.samples.push_back(s);
+  }
+  // Plan time = t - 0.5, over [0, 1.3]: samples 25 .. 90, every 0.5 s, then the last one.
+  const auto nets = net_shapes(trace, 0.5, 1.3, 0.5);
+  ASSERT_EQ(nets.size(), 4u);
+  EXPECT_DOUBLE_EQ(nets[0][0].x(), 25);
+  EXPECT_DOUBLE_EQ(nets[1][0].x(), 50);
+  EXPECT_DOUBLE_EQ(nets[2][0].x(), 75);
+  EXPECT_DOUBLE_EQ(nets[3][0].x(), 90);
+  EXPECT_TRUE(net_shapes(trace, 5.0, 1.0, 0.5).empty());  // nothing in the window
+}
+
+TEST(DemoTraceTest, WheelTorquePlotIsWrittenInBothFormats) {
+  Trace trace;
+  for (int i = 0; i <= 50; ++i) {
+    TraceSample s;
+    s.t = i * 0.02;
+    s.left_wheel_torque = {0.1 * i, -0.1 * i};
+    s.right_wheel_torque = {0.05 * i, 0.0};
+    trace.samples.push_back(s);
+  }
+  for (const char* name : {"duo-demo-torques.png", "duo-demo-torques.svg"}) {
+    const fs::path out = fs::temp_directory_path() / name;
+    plot_wheel_torques(trace, 0.0, 1.0, 1.5, "torques", out);
+    EXPECT_GT(fs::file_size(out), 1000u) << name;
+    fs::remove(out);
+  }
+  EXPECT_THROW(plot_wheel_torques(trace, 0.0, 1.0, 1.5, "torques", "/nonexistent/t.png"),
+               core::PlotError);
 }
 
 class DemoTraceFileTest : public ::testing::Test {
@@ -97,7 +135,9 @@ const char* kHeader =
     R"({"type":"header","format":"tetherduo-sim-trace/1","scenario":"x","step":0.001})";
 std::string sample(double t, double x) {
   return R"({"t":)" + std::to_string(t) + R"(,"left":{"x":)" + std::to_string(x) +
-         R"(,"y":1,"phi":0},"right":{"x":0,"y":0,"phi":0.5},"objects":[[1.5,2.5,0,true]],"net":[],"contacts":{}})";
+         R"(,"y":1,"phi":0,"wheel_torque":[0.25,-0.5]},"right":{"x":0,"y":0,"phi":0.5,)"
+         R"("wheel_torque":[0,1.25]},"objects":[[1.5,2.5,0,true]],"net":[[0.1,1],[0.05,0.5],[0,0]],)"
+         R"("contacts":{}})";
 }
 
 TEST_F(DemoTraceFileTest, ReadsSamplesAndTheLastObjectsAndSkipsACutShortLastLine) {
@@ -110,6 +150,10 @@ TEST_F(DemoTraceFileTest, ReadsSamplesAndTheLastObjectsAndSkipsACutShortLastLine
   EXPECT_DOUBLE_EQ(t.samples[1].right.phi, 0.5);
   ASSERT_EQ(t.final_objects.size(), 1u);
   EXPECT_DOUBLE_EQ(t.final_objects[0].y(), 2.5);
+  EXPECT_DOUBLE_EQ(t.samples[1].left_wheel_torque[1], -0.5);
+  EXPECT_DOUBLE_EQ(t.samples[1].right_wheel_torque[1], 1.25);
+  ASSERT_EQ(t.samples[1].net.size(), 3u);
+  EXPECT_DOUBLE_EQ(t.samples[1].net[1].x(), 0.05);
 }
 
 TEST_F(DemoTraceFileTest, RefusesABrokenLineInTheMiddleNamingItsNumber) {

@@ -108,7 +108,8 @@ void expect_success(const test::RunResult& r, const fs::path& out) {
     EXPECT_GT(j["tracking"][robot]["rms_m"].get<double>(), 0.0) << robot;
     EXPECT_LT(j["tracking"][robot]["max_m"].get<double>(), 0.20) << robot;
   }
-  for (const char* f : {"plan.png", "driven.png", "tracking_error.png", "mission.mcap"}) {
+  for (const char* f : {"plan.png", "plan.svg", "driven.png", "driven.svg", "tracking_error.png",
+                        "tracking_error.svg", "mission.mcap"}) {
     EXPECT_TRUE(fs::exists(out / f)) << f;
   }
   for (const char* check :

@@ -12,6 +12,7 @@
 #include "duo/common/app.hpp"
 #include "duo/common/input.hpp"
 #include "duo/common/log.hpp"
+#include "duo/common/robot_description.hpp"
 #include "duo/core/plan_json.hpp"
 #include "duo/core/plot.hpp"
 #include "duo/core/scenario.hpp"
@@ -62,6 +63,9 @@ using mission::MissionEnd;
 using mission::MissionPhase;
 using mission::MissionReport;
 
+// The executed plot draws the net as it lay this often (Figs. 4 and 7b of the paper) [s].
+constexpr double kNetEvery_s = 5.0;
+
 // What only the simulator knows, into the report: the collisions (its summary line), where the
 // objects ended and where the robots really went (its trace: cli.md defines the demo's tracking
 // error on the simulated positions).
@@ -106,10 +110,24 @@ void analyse_trace(const Stack& stack, const mission::MissionMonitor& monitor,
     core::PlotOptions po;
     po.title = fmt::format("{} - executed ({}), net {:.2f} m", scenario.name, report.controller,
                            plan.net_length);
+    po.net_shapes = net_shapes(trace, offset, end, kNetEvery_s);
+    po.net_shapes_label = fmt::format("net every {:g} s", kNetEvery_s);
     const core::Plan executed = executed_plan(trace, plan, offset, end);
-    if (executed.left.size() >= 2) core::plot_plan(scenario, &executed, out / "executed.png", po);
+    for (const char* name : {"executed.png", "executed.svg"}) {
+      if (executed.left.size() >= 2) core::plot_plan(scenario, &executed, out / name, po);
+    }
   } catch (const core::PlotError& e) {
     log->warn("executed plot: {}", e.what());
+  }
+  // The controllers run with the built-in robot description, so its limit is theirs.
+  const std::string title =
+      fmt::format("{} - wheel torques ({})", scenario.name, report.controller);
+  for (const char* name : {"wheel_torques.png", "wheel_torques.svg"}) {
+    try {
+      plot_wheel_torques(trace, offset, end, RobotDescription{}.torque_limit, title, out / name);
+    } catch (const core::PlotError& e) {
+      log->warn("wheel torque plot: {}", e.what());
+    }
   }
 }
 

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "duo/core/chart.hpp"
 #include "duo/mission/tracking.hpp"
 
 namespace duo::cli::demo {
@@ -13,6 +14,18 @@ namespace {
 
 core::Pose2 robot_pose(const nlohmann::json& j) {
   return {j.at("x").get<double>(), j.at("y").get<double>(), j.at("phi").get<double>()};
+}
+
+std::vector<core::Vec2> net_joints(const nlohmann::json& net) {
+  std::vector<core::Vec2> out;
+  out.reserve(net.size());
+  for (const auto& p : net) out.emplace_back(p.at(0).get<double>(), p.at(1).get<double>());
+  return out;
+}
+
+std::array<double, 2> wheel_torques(const nlohmann::json& robot) {
+  const nlohmann::json& w = robot.at("wheel_torque");
+  return {w.at(0).get<double>(), w.at(1).get<double>()};
 }
 
 }  // namespace
@@ -38,8 +51,9 @@ Trace read_trace(const std::filesystem::path& file) {
     }
     if (j.contains("type")) continue;  // the header
     try {
-      trace.samples.push_back(
-          {j.at("t").get<double>(), robot_pose(j.at("left")), robot_pose(j.at("right"))});
+      trace.samples.push_back({j.at("t").get<double>(), robot_pose(j.at("left")),
+                               robot_pose(j.at("right")), wheel_torques(j.at("left")),
+                               wheel_torques(j.at("right")), net_joints(j.at("net"))});
       trace.final_objects.clear();
       for (const auto& o : j.at("objects"))
         trace.final_objects.emplace_back(o.at(0).get<double>(), o.at(1).get<double>());
@@ -98,6 +112,56 @@ LocalisationError localisation_error(const Trace& trace, bool left,
     e.heading_rms_rad = std::sqrt(heading_sq / e.samples);
   }
   return e;
+}
+
+void plot_wheel_torques(const Trace& trace, double plan_offset, double mission_end,
+                        double torque_limit, const std::string& title,
+                        const std::filesystem::path& out) {
+  core::TimeChart chart;
+  chart.title = title;
+  chart.x_label = "plan time [s]";
+  chart.y_label = "wheel torque [N m]";
+  const auto wheel = [](const char* name, core::ChartColour colour, bool dashed) {
+    core::ChartSeries s;
+    s.name = name;
+    s.colour = colour;
+    s.dashed = dashed;
+    return s;
+  };
+  chart.series = {wheel("left robot, left wheel", core::kLeftRobotColour, false),
+                  wheel("left robot, right wheel", core::kLeftRobotColour, true),
+                  wheel("right robot, left wheel", core::kRightRobotColour, false),
+                  wheel("right robot, right wheel", core::kRightRobotColour, true)};
+  for (const TraceSample& s : trace.samples) {
+    const double plan_time = s.t - plan_offset;
+    if (plan_time < 0 || plan_time > mission_end) continue;
+    const double torques[] = {s.left_wheel_torque[0], s.left_wheel_torque[1],
+                              s.right_wheel_torque[0], s.right_wheel_torque[1]};
+    for (int k = 0; k < 4; ++k) {
+      chart.series[k].t.push_back(plan_time);
+      chart.series[k].value.push_back(torques[k]);
+    }
+  }
+  chart.limits = {{"controller saturation (torque_limit)", torque_limit}, {"", -torque_limit}};
+  core::plot_time_chart(chart, out);
+}
+
+std::vector<std::vector<core::Vec2>> net_shapes(const Trace& trace, double plan_offset,
+                                                double mission_end, double every_s) {
+  std::vector<std::vector<core::Vec2>> out;
+  double next = 0;
+  const TraceSample *last = nullptr, *drawn = nullptr;
+  for (const TraceSample& s : trace.samples) {
+    const double plan_time = s.t - plan_offset;
+    if (plan_time < 0 || plan_time > mission_end) continue;
+    last = &s;
+    if (plan_time + 1e-9 < next) continue;
+    out.push_back(s.net);
+    drawn = &s;
+    while (next <= plan_time + 1e-9) next += every_s;
+  }
+  if (last != drawn) out.push_back(last->net);  // the net where the mission ended
+  return out;
 }
 
 core::Plan executed_plan(const Trace& trace, const core::Plan& planned, double plan_offset,

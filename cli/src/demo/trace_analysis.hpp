@@ -3,8 +3,10 @@
 // robots really went, how far that was from the plan's reference at the same instant, and
 // where the objects ended.
 
+#include <array>
 #include <filesystem>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "duo/core/geometry.hpp"
@@ -22,6 +24,9 @@ class TraceError : public std::runtime_error {
 struct TraceSample {
   double t{0};  // simulated time since the simulator's start [s]
   core::Pose2 left, right;
+  // The torque each wheel applied (after the emulated motor's limits) [N m]: left, right.
+  std::array<double, 2> left_wheel_torque{}, right_wheel_torque{};
+  std::vector<core::Vec2> net;  // the net's joints, from the left robot to the right one
 };
 
 struct Trace {
@@ -57,6 +62,17 @@ struct LocalisationError {
 LocalisationError localisation_error(const Trace& trace, bool left,
                                      const std::vector<duo::mission::PoseSample>& poses,
                                      double trace_epoch);
+
+//! Each wheel's applied torque against plan time over [0, mission_end], with the controllers'
+//! saturation limit (+-`torque_limit`) drawn as two lines; PNG or SVG by `out`'s extension.
+//! Throws core::PlotError.
+void plot_wheel_torques(const Trace& trace, double plan_offset, double mission_end,
+                        double torque_limit, const std::string& title,
+                        const std::filesystem::path& out);
+
+//! The net as it lay every `every_s` of plan time over [0, mission_end] (and at the end).
+std::vector<std::vector<core::Vec2>> net_shapes(const Trace& trace, double plan_offset,
+                                                double mission_end, double every_s);
 
 //! The executed trajectories as a plan (for plotting over the map): points every
 //! `step_time` of plan time from 0 to `mission_end`.

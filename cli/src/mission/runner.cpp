@@ -363,18 +363,19 @@ void MissionRunner::report(const core::Plan& plan, const std::optional<core::Sce
   r.success = r.failures.empty();
   if (options_.out.empty()) return;
   try {
-    duo::mission::plot_tracking_error(
-        left, right, options_.out / "tracking_error.png",
-        fmt::format("{} plan {}: tracking error (from the published poses)", plan.scenario,
-                    r.plan_id));
-    if (scenario) {
+    for (const char* ext : {".png", ".svg"}) {  // PNG to look at, SVG to print
+      duo::mission::plot_tracking_error(
+          left, right, options_.out / fmt::format("tracking_error{}", ext),
+          fmt::format("{} plan {}: tracking error (from the published poses)", plan.scenario,
+                      r.plan_id));
+      if (!scenario) continue;
       const core::Plan driven = duo::mission::driven_plan(plan, left, right, plan.step_time);
       core::PlotOptions po;
       po.title = fmt::format("{} plan {} - driven, net {:.2f} m", plan.scenario, r.plan_id,
                              plan.net_length);
       if (driven.left.size() >= 2)
-        core::plot_plan(*scenario, &driven, options_.out / "driven.png", po);
-      core::plot_plan(*scenario, &plan, options_.out / "plan.png");
+        core::plot_plan(*scenario, &driven, options_.out / fmt::format("driven{}", ext), po);
+      core::plot_plan(*scenario, &plan, options_.out / fmt::format("plan{}", ext));
     }
   } catch (const std::exception& e) {
     log->warn("plots: {}", e.what());

@@ -7,7 +7,9 @@
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
+#include "duo/core/geometry.hpp"
 #include "duo/core/plan.hpp"
 #include "duo/core/scenario.hpp"
 
@@ -25,6 +27,10 @@ struct PlotOptions {
   bool show_circles{true};       // the merged object circles (with the safety margin)
   bool show_robots{true};        // robot footprints at start and goal
   std::string title;             // empty: "<scenario> - <status>, net <length> m"
+  // The net as it really lay (the simulator's links), drawn over the plan: one polyline per
+  // instant, from the left robot to the right one. Empty: none (a plan has no net shape).
+  std::vector<std::vector<Vec2>> net_shapes;
+  std::string net_shapes_label{"net"};  // its legend entry, e.g. "net every 5 s"
 
   //! Throws PlotError naming the bad option.
   void validate() const;

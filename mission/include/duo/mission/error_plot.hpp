@@ -1,6 +1,7 @@
 #pragma once
-// The tracking error of both robots against plan time, as a PNG (cairo): what the report's
-// tracking numbers summarise, and where along the plan the error grew.
+// The tracking error of both robots against plan time (core::plot_time_chart, PNG or SVG by
+// the extension): what the report's tracking numbers summarise, and where along the plan the
+// error grew.
 
 #include <filesystem>
 #include <string>

@@ -1,0 +1,51 @@
+#pragma once
+// Line charts against time (a mission's tracking error, its wheel torques): series of
+// (t, value) points, horizontal limit lines, axes with units, a legend and a title. Drawn
+// with cairo like plot.hpp, SVG or PNG by the file's extension.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "duo/core/plot.hpp"
+
+namespace duo::core {
+
+struct ChartColour {
+  double r{0}, g{0}, b{0};  // each in [0, 1]
+};
+
+//! Each robot's colour in every picture: the map plots' trajectories and the charts.
+inline constexpr ChartColour kLeftRobotColour{0.10, 0.35, 0.80};
+inline constexpr ChartColour kRightRobotColour{0.80, 0.15, 0.25};
+
+struct ChartSeries {
+  std::string name;  // the legend's text
+  ChartColour colour;
+  std::vector<double> t, value;  // the same length
+  bool dashed{false};
+};
+
+//! A horizontal line at `value` (a saturation limit, a bound), named in the legend (an empty
+//! name leaves it out: the second line of a +- pair).
+struct ChartLimit {
+  std::string name;
+  double value{0};
+  ChartColour colour{0.45, 0.45, 0.45};
+};
+
+struct TimeChart {
+  std::string title;
+  std::string x_label{"time [s]"};
+  std::string y_label;  // with its unit, "error [m]"
+  std::vector<ChartSeries> series;
+  std::vector<ChartLimit> limits;
+  bool y_from_zero{false};  // the value axis starts at 0 (an error, a distance)
+};
+
+//! Draws the chart to `out` (".svg" or ".png", any case). Throws PlotError naming what is
+//! wrong: an unknown extension, a series whose t and value differ in length, a non-finite
+//! number, an unwritable file.
+void plot_time_chart(const TimeChart& chart, const std::filesystem::path& out);
+
+}  // namespace duo::core

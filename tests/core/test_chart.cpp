@@ -1,0 +1,90 @@
+// Time charts: both formats written, the data and limits drawn, bad series refused by name.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "duo/core/chart.hpp"
+
+namespace duo::core {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+TimeChart sine_chart() {
+  TimeChart c;
+  c.title = "a sine";
+  c.y_label = "torque [N m]";
+  ChartSeries s{"sine", kLeftRobotColour, {}, {}, false};
+  for (int k = 0; k <= 200; ++k) {
+    s.t.push_back(0.05 * k);
+    s.value.push_back(std::sin(0.05 * k));
+  }
+  c.series = {s};
+  c.limits = {{"limit", 1.5}, {"", -1.5}};
+  return c;
+}
+
+class Chart : public ::testing::Test {
+ protected:
+  void TearDown() override {
+    for (const auto& f : files_) fs::remove(f);
+  }
+  fs::path file(const std::string& name) {
+    files_.push_back(fs::temp_directory_path() / ("duo_core_chart_" + name));
+    return files_.back();
+  }
+  std::vector<fs::path> files_;
+};
+
+TEST_F(Chart, WritesAPngAndAnSvg) {
+  const fs::path png = file("sine.png"), svg = file("sine.Svg");
+  plot_time_chart(sine_chart(), png);
+  plot_time_chart(sine_chart(), svg);
+  EXPECT_EQ(read(png).substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+  const std::string text = read(svg);
+  EXPECT_NE(text.find("<svg"), std::string::npos);
+  EXPECT_NE(text.find("</svg>"), std::string::npos);
+}
+
+TEST_F(Chart, DrawsTheSeriesAndTheLimits) {
+  TimeChart empty = sine_chart();
+  empty.series[0].t.clear();
+  empty.series[0].value.clear();
+  empty.limits.clear();
+  const fs::path full = file("full.svg"), bare = file("bare.svg");
+  plot_time_chart(sine_chart(), full);
+  plot_time_chart(empty, bare);  // axes alone: a chart with nothing yet to show is still drawn
+  EXPECT_GT(read(full).size(), read(bare).size() + 1000);
+}
+
+TEST_F(Chart, RefusesMismatchedOrNonFiniteSeriesAndUnknownExtensions) {
+  TimeChart c = sine_chart();
+  c.series[0].value.pop_back();
+  try {
+    plot_time_chart(c, file("bad.png"));
+    FAIL() << "a series with fewer values than times was drawn";
+  } catch (const PlotError& e) {
+    EXPECT_NE(std::string(e.what()).find("'sine'"), std::string::npos) << e.what();
+  }
+  c = sine_chart();
+  c.series[0].value[7] = std::nan("");
+  EXPECT_THROW(plot_time_chart(c, file("nan.png")), PlotError);
+  c = sine_chart();
+  c.limits[0].value = INFINITY;
+  EXPECT_THROW(plot_time_chart(c, file("inf.png")), PlotError);
+  EXPECT_THROW(plot_time_chart(sine_chart(), file("sine.jpg")), PlotError);
+  EXPECT_THROW(plot_time_chart(sine_chart(), "/nonexistent/dir/sine.png"), PlotError);
+}
+
+}  // namespace
+}  // namespace duo::core
