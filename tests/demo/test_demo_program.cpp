@@ -148,9 +148,9 @@ TEST(DemoProgramTest, OpenThreeRunsToSuccessAndWritesReportPlotsAndLogs) {
     EXPECT_EQ(log.find("lost:"), std::string::npos) << log;
     EXPECT_NE(log.find("stopped: "), std::string::npos) << log;  // its scanner's motor off
   }
-  for (const char* f :
-       {"plan.json", "plan.png", "plan.svg", "executed.png", "executed.svg", "wheel_torques.png",
-        "wheel_torques.svg", "tracking_error.svg", "trace.jsonl"}) {
+  for (const char* f : {"plan.json", "plan.png", "plan.svg", "executed.png", "executed.svg",
+                        "wheel_torques.png", "wheel_torques.svg", "tracking_error.svg",
+                        "mrac_payload.png", "mrac_drag.svg", "trace.jsonl"}) {
     EXPECT_TRUE(fs::exists(out / f)) << f;
   }
   EXPECT_NE(r.out.find("report: " + (out / "report.json").string()), std::string::npos) << r.out;

@@ -53,6 +53,7 @@ struct MissionMonitor::Impl {
   std::array<std::deque<double>, 2> pose_times;  // the last second's receptions, per robot
   bool logging_poses{false};
   std::array<std::vector<PoseSample>, 2> poses;
+  std::array<std::vector<duo::mission::EstimateSample>, 2> estimates;
   std::vector<core::Vec2> objects;
   std::vector<HeardStop> stops;
   std::shared_ptr<services::Publisher<duo_msgs::msg::DuoPlan>> plan_pub;
@@ -118,6 +119,10 @@ struct MissionMonitor::Impl {
           RobotView& r = left ? view.left : view.right;
           take_controller_status(m, robot, r, now);
           view.highest_plan_id = std::max(view.highest_plan_id, r.plan_id);
+          if (logging_poses) {
+            estimates[left ? 0 : 1].push_back(
+                {m.plan_id(), m.plan_time(), m.payload_mass_estimate(), m.drag_force_estimate()});
+          }
           changed.notify_all();
         }));
     subscriptions.push_back(node.create_subscription<geometry_msgs::msg::PoseStamped>(
@@ -175,6 +180,12 @@ void MissionMonitor::start_pose_log() {
   std::lock_guard lock(impl_->mutex);
   impl_->logging_poses = true;
   for (auto& p : impl_->poses) p.clear();
+  for (auto& e : impl_->estimates) e.clear();
+}
+
+std::vector<duo::mission::EstimateSample> MissionMonitor::estimate_log(bool left) const {
+  std::lock_guard lock(impl_->mutex);
+  return impl_->estimates[left ? 0 : 1];
 }
 
 std::vector<PoseSample> MissionMonitor::pose_log(bool left) const {

@@ -53,10 +53,13 @@ class MissionMonitor {
   bool wait_until(const std::function<bool(const MonitorSnapshot&)>& ready,
                   std::chrono::steady_clock::time_point deadline) const;
 
-  //! Keeps every pose from now on (for the report), forgetting those before.
+  //! Keeps every pose and every controller's estimates from now on (for the report),
+  //! forgetting those before.
   void start_pose_log();
   //! The poses kept since start_pose_log(), of one robot, in stamp order.
   std::vector<PoseSample> pose_log(bool left) const;
+  //! The controller's estimates kept since start_pose_log(), of one robot, as they came.
+  std::vector<duo::mission::EstimateSample> estimate_log(bool left) const;
   //! The latest /duo/sim/objects positions (empty where no simulator publishes them).
   std::vector<core::Vec2> objects() const;
   //! Stops engaged by anyone but this node since `since` (steady clock [s]).

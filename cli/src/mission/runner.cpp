@@ -12,6 +12,7 @@
 #include "duo/core/feasibility.hpp"
 #include "duo/core/plot.hpp"
 #include "duo/mission/error_plot.hpp"
+#include "duo/mission/estimate_plot.hpp"
 #include "duo/mission/fault_watch.hpp"
 #include "duo/mission/pacing.hpp"
 #include "duo/mission/tracking.hpp"
@@ -368,6 +369,12 @@ void MissionRunner::report(const core::Plan& plan, const std::optional<core::Sce
           left, right, options_.out / fmt::format("tracking_error{}", ext),
           fmt::format("{} plan {}: tracking error (from the published poses)", plan.scenario,
                       r.plan_id));
+      if (r.controller == "mrac") {  // the model-based law estimates nothing
+        duo::mission::plot_estimates(monitor_.estimate_log(true), monitor_.estimate_log(false),
+                                     r.plan_id, fmt::format("{} plan {}", plan.scenario, r.plan_id),
+                                     options_.out / fmt::format("mrac_payload{}", ext),
+                                     options_.out / fmt::format("mrac_drag{}", ext));
+      }
       if (!scenario) continue;
       const core::Plan driven = duo::mission::driven_plan(plan, left, right, plan.step_time);
       core::PlotOptions po;

@@ -21,6 +21,15 @@ struct PoseSample {
   double x{0}, y{0}, phi{0};
 };
 
+//! What one controller agent had learned at one status (duo_msgs/ControllerStatus): MRAC's
+//! estimates of the load, for the report's charts.
+struct EstimateSample {
+  unsigned plan_id{0};
+  double plan_time{0};   // [s] into that plan
+  double payload_kg{0};  // payload_mass_estimate
+  double drag_n{0};      // drag_force_estimate
+};
+
 //! One Dynamixel servo's health, as its bridge last read it (duo_msgs/ServoStatus).
 struct ServoView {
   unsigned id{0};
