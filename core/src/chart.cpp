@@ -63,7 +63,12 @@ Axes axes_of(const TimeChart& c) {
   if (a.v.empty()) a.v = {0, 1};
   if (c.y_from_zero) a.v.lo = std::min(0.0, a.v.lo);
   if (a.t.hi - a.t.lo < 1e-9) a.t.hi = a.t.lo + 1;
-  const double span = std::max(a.v.hi - a.v.lo, 1e-9);
+  if (a.v.hi - a.v.lo < 1e-9) {  // a constant: a unit band round it, not a band of 1e-9
+    const bool from_zero = c.y_from_zero && a.v.lo >= 0;
+    a.v.lo -= from_zero ? 0.0 : 0.5;
+    a.v.hi += from_zero ? 1.0 : 0.5;
+  }
+  const double span = a.v.hi - a.v.lo;
   a.v.hi += 0.06 * span;
   if (!c.y_from_zero || a.v.lo < 0) a.v.lo -= 0.06 * span;
   return a;

@@ -67,6 +67,16 @@ TEST_F(Chart, DrawsTheSeriesAndTheLimits) {
   EXPECT_GT(read(full).size(), read(bare).size() + 1000);
 }
 
+TEST_F(Chart, DrawsAConstantSeries) {
+  TimeChart c = sine_chart();
+  c.limits.clear();
+  for (double& v : c.series[0].value) v = 0.0;  // a robot that never moved
+  c.y_from_zero = true;
+  const fs::path out = file("flat.svg");
+  plot_time_chart(c, out);
+  EXPECT_GT(fs::file_size(out), 1000u);
+}
+
 TEST_F(Chart, RefusesMismatchedOrNonFiniteSeriesAndUnknownExtensions) {
   TimeChart c = sine_chart();
   c.series[0].value.pop_back();
