@@ -10,6 +10,7 @@
 #include <limits>
 
 #include "cairo_file.hpp"
+#include "tick_step.hpp"
 
 namespace duo::core {
 namespace {
@@ -32,16 +33,6 @@ std::string number(double v) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%g", v);
   return buffer;
-}
-
-// A round step for about `ticks` ticks over `span`.
-double tick_step(double span, int ticks) {
-  const double raw = span / ticks;
-  const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
-  for (const double m : {1.0, 2.0, 5.0, 10.0}) {
-    if (m * magnitude >= raw) return m * magnitude;
-  }
-  return 10 * magnitude;
 }
 
 struct Axes {
@@ -80,14 +71,14 @@ void draw_axes(cairo_t* cr, const TimeChart& c, const Axes& a) {
   cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
   cairo_set_line_width(cr, 1);
   cairo_set_font_size(cr, 11);
-  const double ts = tick_step(a.t.hi - a.t.lo, 8);
+  const double ts = internal::nice_step(a.t.hi - a.t.lo, 8);
   for (double t = std::ceil(a.t.lo / ts) * ts; t <= a.t.hi + 1e-9; t += ts) {
     cairo_move_to(cr, a.x(t), a.y(a.v.lo));
     cairo_line_to(cr, a.x(t), a.y(a.v.lo) + 4);
     cairo_move_to(cr, a.x(t) - 8, a.y(a.v.lo) + 16);
     cairo_show_text(cr, number(t).c_str());
   }
-  const double vs = tick_step(a.v.hi - a.v.lo, 6);
+  const double vs = internal::nice_step(a.v.hi - a.v.lo, 6);
   for (double v = std::ceil(a.v.lo / vs) * vs; v <= a.v.hi + 1e-12; v += vs) {
     const double shown = std::abs(v) < 1e-12 ? 0.0 : v;  // no "-0"
     cairo_move_to(cr, kLeft - 4, a.y(v));

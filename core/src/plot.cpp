@@ -11,6 +11,7 @@
 
 #include "cairo_file.hpp"
 #include "duo/core/chart.hpp"
+#include "tick_step.hpp"
 
 namespace duo::core {
 namespace {
@@ -58,16 +59,6 @@ void set(cairo_t* cr, const Rgb& c, double alpha = 1.0) {
   cairo_set_source_rgba(cr, c.r, c.g, c.b, alpha);
 }
 
-// A tick step of 1, 2 or 5 times a power of ten giving about `target` ticks over `span`.
-double nice_step(double span, int target) {
-  const double raw = span / target;
-  const double p = std::pow(10.0, std::floor(std::log10(raw)));
-  for (const double m : {1.0, 2.0, 5.0}) {
-    if (m * p >= raw) return m * p;
-  }
-  return 10 * p;
-}
-
 void draw_free_space(cairo_t* cr, const Frame& f) {
   set(cr, kFree);
   cairo_rectangle(cr, f.x(f.lo().x()), f.y(f.hi().y()), f.map_width(), f.map_height());
@@ -97,7 +88,7 @@ void draw_obstacles(cairo_t* cr, const Frame& f, const OccupancyGrid& g) {
 void draw_axes(cairo_t* cr, const Frame& f) {
   cairo_set_font_size(cr, 11);
   const Vec2 lo = f.lo(), hi = f.hi();
-  const double step = nice_step(std::max(hi.x() - lo.x(), hi.y() - lo.y()), 10);
+  const double step = internal::nice_step(std::max(hi.x() - lo.x(), hi.y() - lo.y()), 10);
   const int decimals = step >= 1 ? 0 : step >= 0.1 ? 1 : 2;
   cairo_set_line_width(cr, 0.5);
   for (int axis = 0; axis < 2; ++axis) {
