@@ -21,6 +21,12 @@ std::string fixed(double value, int digits) {
 }
 std::string ms(double seconds) { return fixed(seconds * 1e3, 0) + " ms"; }
 std::string secs(double seconds) { return fixed(seconds, 3) + " s"; }
+
+// The start of an idle reason after a clear that did not resume plan `id`: written by rearm
+// and read in the partner's reports, so one spelling serves both.
+std::string not_resumed(std::uint32_t id) {
+  return "stop cleared; plan " + std::to_string(id) + " not resumed";
+}
 bool active(AgentState s) {
   return s == AgentState::kWaiting || s == AgentState::kTracking || s == AgentState::kHolding;
 }
@@ -202,8 +208,7 @@ bool Agent::partner_declined_resume(Clock::time_point now) const {
   if (!partner_ || !plan_ || age(armed_at_, now) > config_.safety.partner_timeout) return false;
   const PartnerReport& p = *partner_;
   return p.state == AgentState::kIdle && p.plan_id == plan_->plan_id &&
-         p.reason.rfind("stop cleared; plan " + std::to_string(plan_->plan_id) + " not resumed",
-                        0) == 0;
+         p.reason.rfind(not_resumed(plan_->plan_id), 0) == 0;
 }
 
 std::optional<std::string> Agent::partner_fault(Clock::time_point now, double plan_time) const {
@@ -261,10 +266,9 @@ void Agent::rearm(Clock::time_point now, double wall_now) {
   const Vec3 ref = reference_->at(std::min(t, reference_->end_time())).q;
   const double off = pose_ ? std::hypot(ref.x() - pose_->x(), ref.y() - pose_->y()) : INFINITY;
   if (off > config_.safety.tracking_error_max) {
-    enter(
-        AgentState::kIdle,
-        "stop cleared; plan " + std::to_string(plan_->plan_id) + " not resumed: " +
-            (pose_ ? "its reference is " + fixed(off, 3) + " m away" : std::string("no pose yet")));
+    enter(AgentState::kIdle, not_resumed(plan_->plan_id) + ": " +
+                                 (pose_ ? "its reference is " + fixed(off, 3) + " m away"
+                                        : std::string("no pose yet")));
     return;
   }
   if (t <= reference_->end_time()) {
@@ -297,9 +301,8 @@ AgentOutput Agent::step(Clock::time_point now, double wall_now) {
       if (partner_declined_resume(now)) {
         // Idle, not stopped: stopped would refuse the next mission's preflight until another
         // release, for a plan neither robot drives any more.
-        enter(AgentState::kIdle, "stop cleared; plan " + std::to_string(plan_->plan_id) +
-                                     " not resumed: partner " + config_.partner_name() +
-                                     " did not resume it");
+        enter(AgentState::kIdle, not_resumed(plan_->plan_id) + ": partner " +
+                                     config_.partner_name() + " did not resume it");
       } else if (const auto fault = safety_fault(now, plan_time)) {
         stop(*fault);
       }

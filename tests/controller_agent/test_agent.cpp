@@ -52,6 +52,12 @@ class ControllerAgentTest : public ::testing::Test {
     a.on_partner_status({state, plan.value_or(a.status().plan_id), reason}, at(t));
   }
   AgentOutput step(Agent& a, double t) { return a.step(at(t), kWall0 + t); }
+  //! Plan 7 offered at 0, starting at 0.01 s; inputs fed and one step taken at 0.02 s.
+  void start_plan(Agent& a) {
+    ASSERT_TRUE(a.offer_plan(straight_plan(0.01), kWall0, at(0)).accepted);
+    feed(a, 0.02);
+    step(a, 0.02);
+  }
 
   Clock::time_point t0_{Clock::now()};
 };
@@ -150,9 +156,7 @@ TEST_F(ControllerAgentTest, StalePoseStopsWithZeroTorqueAndSaysWhy) {
 
 TEST_F(ControllerAgentTest, StaleVelocityStops) {
   Agent a(config());
-  ASSERT_TRUE(a.offer_plan(straight_plan(0.01), kWall0, at(0)).accepted);
-  feed(a, 0.02);
-  step(a, 0.02);
+  ASSERT_NO_FATAL_FAILURE(start_plan(a));
   a.on_pose(Vec3::Zero(), kWall0 + 0.2, at(0.2));
   partner(a, 0.2, AgentState::kTracking);
   step(a, 0.2);
@@ -162,9 +166,7 @@ TEST_F(ControllerAgentTest, StaleVelocityStops) {
 
 TEST_F(ControllerAgentTest, StopMessageHoldsUntilClearedEvenAcrossANewPlan) {
   Agent a(config());
-  ASSERT_TRUE(a.offer_plan(straight_plan(0.01), kWall0, at(0)).accepted);
-  feed(a, 0.02);
-  step(a, 0.02);
+  ASSERT_NO_FATAL_FAILURE(start_plan(a));
   a.on_stop(true, "operator", "net snagged", at(0.03));
   feed(a, 0.03);
   const auto out = step(a, 0.03);
@@ -188,9 +190,7 @@ TEST_F(ControllerAgentTest, StopMessageHoldsUntilClearedEvenAcrossANewPlan) {
 TEST_F(ControllerAgentTest, AReleaseThePartnerDidNotResumeLeavesUsIdleNotStopped) {
   for (const bool declined : {true, false}) {
     Agent a(config());
-    ASSERT_TRUE(a.offer_plan(straight_plan(0.01), kWall0, at(0)).accepted);
-    feed(a, 0.02);
-    step(a, 0.02);
+    ASSERT_NO_FATAL_FAILURE(start_plan(a));
     ASSERT_EQ(a.status().state, AgentState::kTracking) << a.status().reason;
     a.on_stop(true, "operator", "check the net", at(0.05));
     feed(a, 0.05, Vec3::Zero(), Vec2::Zero(), AgentState::kStopped);
@@ -222,9 +222,7 @@ TEST_F(ControllerAgentTest, AReleaseThePartnerDidNotResumeLeavesUsIdleNotStopped
 // would refuse), and the next plan runs.
 TEST_F(ControllerAgentTest, AReleaseAfterALongStopLeavesTheAgentIdleAndTheNextPlanRuns) {
   Agent a(config());
-  ASSERT_TRUE(a.offer_plan(straight_plan(0.01), kWall0, at(0)).accepted);
-  feed(a, 0.02);
-  step(a, 0.02);
+  ASSERT_NO_FATAL_FAILURE(start_plan(a));
   ASSERT_EQ(a.status().state, AgentState::kTracking) << a.status().reason;
   a.on_stop(true, "operator", "check the net", at(0.05));
   for (double t = 0.05; t < 1.9; t += 0.05) {
@@ -254,9 +252,7 @@ TEST_F(ControllerAgentTest, AReleaseAfterALongStopLeavesTheAgentIdleAndTheNextPl
 
 TEST_F(ControllerAgentTest, PartnerSilenceStops) {
   Agent a(config());
-  ASSERT_TRUE(a.offer_plan(straight_plan(0.01), kWall0, at(0)).accepted);
-  feed(a, 0.02);
-  step(a, 0.02);
+  ASSERT_NO_FATAL_FAILURE(start_plan(a));
   for (double t = 0.03; t < 0.31; t += 0.01) {
     a.on_pose(Vec3::Zero(), kWall0 + t, at(t));
     a.on_velocity(Vec2::Zero(), at(t));
@@ -293,9 +289,7 @@ TEST_F(ControllerAgentTest, RunsAloneWhenThePartnerIsNotRequired) {
 
 TEST_F(ControllerAgentTest, APartnersOwnFaultStopsUsButEchoesDoNot) {
   Agent a(config());
-  ASSERT_TRUE(a.offer_plan(straight_plan(0.01), kWall0, at(0)).accepted);
-  feed(a, 0.02);
-  step(a, 0.02);
+  ASSERT_NO_FATAL_FAILURE(start_plan(a));
   ASSERT_EQ(a.status().state, AgentState::kTracking) << a.status().reason;
   feed(a, 0.03, Vec3::Zero(), Vec2::Zero(), AgentState::kStopped);
   partner(a, 0.03, AgentState::kStopped, "partner left silent for 310 ms");
@@ -341,9 +335,7 @@ TEST_F(ControllerAgentTest, TrackingErrorPastTheBoundStops) {
 
 TEST_F(ControllerAgentTest, AWallClockJumpIsAStalePlan) {
   Agent a(config());
-  ASSERT_TRUE(a.offer_plan(straight_plan(0.01), kWall0, at(0)).accepted);
-  feed(a, 0.02);
-  step(a, 0.02);
+  ASSERT_NO_FATAL_FAILURE(start_plan(a));
   feed(a, 0.03);
   a.step(at(0.03), kWall0 + 0.53);  // wall clock stepped half a second
   EXPECT_EQ(a.status().state, AgentState::kStopped);
