@@ -113,8 +113,9 @@ void analyse_trace(const Stack& stack, const mission::MissionMonitor& monitor,
     po.net_shapes = net_shapes(trace, offset, end, kNetEvery_s);
     po.net_shapes_label = fmt::format("net every {:g} s", kNetEvery_s);
     const core::Plan executed = executed_plan(trace, plan, offset, end);
-    for (const char* name : {"executed.png", "executed.svg"}) {
-      if (executed.left.size() >= 2) core::plot_plan(scenario, &executed, out / name, po);
+    if (executed.left.size() >= 2) {
+      for (const char* name : {"executed.png", "executed.svg"})
+        core::plot_plan(scenario, &executed, out / name, po);
     }
   } catch (const core::PlotError& e) {
     log->warn("executed plot: {}", e.what());

@@ -364,22 +364,25 @@ void MissionRunner::report(const core::Plan& plan, const std::optional<core::Sce
   r.success = r.failures.empty();
   if (options_.out.empty()) return;
   try {
+    const std::string tracking_title = fmt::format(
+        "{} plan {}: tracking error (from the published poses)", plan.scenario, r.plan_id);
+    const bool mrac = r.controller == "mrac";  // the model-based law estimates nothing
+    const auto left_estimates = monitor_.estimate_log(true);
+    const auto right_estimates = monitor_.estimate_log(false);
+    const core::Plan driven = duo::mission::driven_plan(plan, left, right, plan.step_time);
+    core::PlotOptions po;
+    po.title =
+        fmt::format("{} plan {} - driven, net {:.2f} m", plan.scenario, r.plan_id, plan.net_length);
     for (const char* ext : {".png", ".svg"}) {  // PNG to look at, SVG to print
       duo::mission::plot_tracking_error(
-          left, right, options_.out / fmt::format("tracking_error{}", ext),
-          fmt::format("{} plan {}: tracking error (from the published poses)", plan.scenario,
-                      r.plan_id));
-      if (r.controller == "mrac") {  // the model-based law estimates nothing
-        duo::mission::plot_estimates(monitor_.estimate_log(true), monitor_.estimate_log(false),
-                                     r.plan_id, fmt::format("{} plan {}", plan.scenario, r.plan_id),
+          left, right, options_.out / fmt::format("tracking_error{}", ext), tracking_title);
+      if (mrac) {
+        duo::mission::plot_estimates(left_estimates, right_estimates, r.plan_id,
+                                     fmt::format("{} plan {}", plan.scenario, r.plan_id),
                                      options_.out / fmt::format("mrac_payload{}", ext),
                                      options_.out / fmt::format("mrac_drag{}", ext));
       }
       if (!scenario) continue;
-      const core::Plan driven = duo::mission::driven_plan(plan, left, right, plan.step_time);
-      core::PlotOptions po;
-      po.title = fmt::format("{} plan {} - driven, net {:.2f} m", plan.scenario, r.plan_id,
-                             plan.net_length);
       if (driven.left.size() >= 2)
         core::plot_plan(*scenario, &driven, options_.out / fmt::format("driven{}", ext), po);
       core::plot_plan(*scenario, &plan, options_.out / fmt::format("plan{}", ext));
