@@ -116,6 +116,20 @@ void draw_data(cairo_t* cr, const TimeChart& c, const Axes& a) {
     cairo_line_to(cr, kRight, a.y(l.value));
     cairo_stroke(cr);
   }
+  for (const ChartMarker& m : c.markers) {
+    if (m.t < a.t.lo || m.t > a.t.hi) continue;
+    set(cr, m.colour);
+    cairo_set_line_width(cr, 1);
+    const double dash[] = {2, 3};
+    cairo_set_dash(cr, dash, 2, 0);
+    cairo_move_to(cr, a.x(m.t), kTop);
+    cairo_line_to(cr, a.x(m.t), kHeight - kBottom);
+    cairo_stroke(cr);
+    cairo_set_dash(cr, nullptr, 0, 0);
+    cairo_set_font_size(cr, 10);
+    cairo_move_to(cr, a.x(m.t) + 3, kTop + 11);
+    cairo_show_text(cr, m.label.c_str());
+  }
   for (const ChartSeries& s : c.series) {
     if (s.t.empty()) continue;
     set(cr, s.colour);
@@ -150,6 +164,9 @@ void draw_legend(cairo_t* cr, const TimeChart& c) {
   for (const ChartLimit& l : c.limits) {
     if (!l.name.empty()) entry(l.name, l.colour, true);
   }
+  if (!c.markers.empty() && !c.markers_name.empty()) {
+    entry(c.markers_name, c.markers.front().colour, true);
+  }
 }
 
 void validate(const TimeChart& c) {
@@ -166,6 +183,9 @@ void validate(const TimeChart& c) {
   }
   for (const ChartLimit& l : c.limits) {
     if (!std::isfinite(l.value)) throw PlotError("chart limit '" + l.name + "' is not finite");
+  }
+  for (const ChartMarker& m : c.markers) {
+    if (!std::isfinite(m.t)) throw PlotError("chart marker '" + m.label + "' is not finite");
   }
 }
 

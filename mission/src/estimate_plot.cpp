@@ -29,6 +29,8 @@ void draw(const std::vector<EstimateSample>& left, const std::vector<EstimateSam
   chart.y_label = payload ? "payload mass estimate [kg]" : "drag force estimate [N]";
   chart.series = {series("left robot", left, plan_id, payload, core::kLeftRobotColour),
                   series("right robot", right, plan_id, payload, core::kRightRobotColour)};
+  chart.markers = objects_in_net_markers(left.empty() ? right : left, plan_id);
+  chart.markers_name = "objects in the net";
   try {
     core::plot_time_chart(chart, out);
   } catch (const core::PlotError& e) {
@@ -38,6 +40,20 @@ void draw(const std::vector<EstimateSample>& left, const std::vector<EstimateSam
 }
 
 }  // namespace
+
+std::vector<core::ChartMarker> objects_in_net_markers(const std::vector<EstimateSample>& samples,
+                                                      unsigned plan_id) {
+  std::vector<core::ChartMarker> out;
+  int last = 0;  // a mission starts with an empty net: no marker until the first object
+  for (const EstimateSample& e : samples) {
+    if (e.plan_id != plan_id || e.plan_time < 0 || e.objects_in_net < 0) continue;
+    if (e.objects_in_net != last) {
+      out.push_back({e.plan_time, std::to_string(e.objects_in_net) + " in net"});
+    }
+    last = e.objects_in_net;
+  }
+  return out;
+}
 
 void plot_estimates(const std::vector<EstimateSample>& left,
                     const std::vector<EstimateSample>& right, unsigned plan_id,

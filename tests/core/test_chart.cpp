@@ -77,6 +77,27 @@ TEST_F(Chart, DrawsAConstantSeries) {
   EXPECT_GT(fs::file_size(out), 1000u);
 }
 
+TEST_F(Chart, DrawsTheMarkersInsideTheTimeRangeOnly) {
+  TimeChart inside = sine_chart(), outside = sine_chart();
+  inside.markers = {{2.5, "1 in net"}, {6.0, "2 in net"}};
+  inside.markers_name = "objects in the net";
+  outside.markers = {{-3.0, "before"}, {42.0, "after"}};  // the series span [0, 10] s
+  // PNGs: the same drawing gives the same bytes (an SVG numbers its surfaces).
+  const fs::path plain = file("plain.png"), with = file("marked.png"), beyond = file("beyond.png");
+  plot_time_chart(sine_chart(), plain);
+  plot_time_chart(inside, with);
+  plot_time_chart(outside, beyond);
+  EXPECT_NE(read(with), read(plain));  // two lines, two labels, a legend entry
+  EXPECT_EQ(read(beyond), read(plain));
+  inside.markers[1].t = std::nan("");
+  try {
+    plot_time_chart(inside, file("nan_marker.png"));
+    FAIL() << "a marker at NaN was drawn";
+  } catch (const PlotError& e) {
+    EXPECT_NE(std::string(e.what()).find("'2 in net'"), std::string::npos) << e.what();
+  }
+}
+
 TEST_F(Chart, RefusesMismatchedOrNonFiniteSeriesAndUnknownExtensions) {
   TimeChart c = sine_chart();
   c.series[0].value.pop_back();

@@ -1,5 +1,6 @@
 // MRAC's estimate charts: both written, only the mission's own plan from its start drawn,
-// and a file that cannot be written named.
+// the objects in the net marked where their number changes, and a file that cannot be
+// written named.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -31,6 +32,23 @@ TEST(EstimatePlot, WritesThePayloadAndTheDragChartsOfThePlanFromItsStart) {
   plot_estimates(left, right, 8, "lab-8 plan 8", payload_other, drag);
   EXPECT_LT(fs::file_size(payload_other) + 2000, fs::file_size(payload));
   for (const auto& f : {payload, drag, payload_other}) fs::remove(f);
+}
+
+TEST(EstimatePlot, MarksEachChangeOfTheObjectsInTheNetOfThePlanFromItsStart) {
+  std::vector<EstimateSample> samples = growing_load(7, -1.0, 10.0);
+  for (EstimateSample& e : samples) {
+    e.objects_in_net = e.plan_time < 2.0 ? 0 : e.plan_time < 6.0 ? 1 : 3;
+  }
+  samples.front().objects_in_net = 5;     // before the start: not this mission's net
+  samples.push_back({8, 11.0, 0, 0, 2});  // another plan's
+  const auto markers = objects_in_net_markers(samples, 7);
+  ASSERT_EQ(markers.size(), 2u);
+  EXPECT_NEAR(markers[0].t, 2.0, 0.11);
+  EXPECT_EQ(markers[0].label, "1 in net");
+  EXPECT_NEAR(markers[1].t, 6.0, 0.11);
+  EXPECT_EQ(markers[1].label, "3 in net");
+  // On the robots no simulator counts the objects: no markers at all.
+  EXPECT_TRUE(objects_in_net_markers(growing_load(7, 0.0, 5.0), 7).empty());
 }
 
 TEST(EstimatePlot, AFileThatCannotBeWrittenIsNamed) {

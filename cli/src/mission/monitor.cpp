@@ -120,8 +120,9 @@ struct MissionMonitor::Impl {
           take_controller_status(m, robot, r, now);
           view.highest_plan_id = std::max(view.highest_plan_id, r.plan_id);
           if (logging_poses) {
-            estimates[left ? 0 : 1].push_back(
-                {m.plan_id(), m.plan_time(), m.payload_mass_estimate(), m.drag_force_estimate()});
+            estimates[left ? 0 : 1].push_back({m.plan_id(), m.plan_time(),
+                                               m.payload_mass_estimate(), m.drag_force_estimate(),
+                                               view.objects_seen ? view.objects_in_net : -1});
           }
           changed.notify_all();
         }));

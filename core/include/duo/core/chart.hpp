@@ -34,18 +34,28 @@ struct ChartLimit {
   ChartColour colour{0.45, 0.45, 0.45};
 };
 
+//! A vertical line at time `t` with a short label at its top (an event: the third object
+//! entering the net). Markers outside the series' time range are not drawn.
+struct ChartMarker {
+  double t{0};
+  std::string label;
+  ChartColour colour{0.85, 0.45, 0.05};
+};
+
 struct TimeChart {
   std::string title;
   std::string x_label{"time [s]"};
   std::string y_label;  // with its unit, "error [m]"
   std::vector<ChartSeries> series;
   std::vector<ChartLimit> limits;
-  bool y_from_zero{false};  // the value axis starts at 0 (an error, a distance)
+  std::vector<ChartMarker> markers;
+  std::string markers_name;  // the markers' legend entry; empty: none
+  bool y_from_zero{false};   // the value axis starts at 0 (an error, a distance)
 };
 
 //! Draws the chart to `out` (".svg" or ".png", any case). Throws PlotError naming what is
 //! wrong: an unknown extension, a series whose t and value differ in length, a non-finite
-//! number, an unwritable file.
+//! number (a marker's time too), an unwritable file.
 void plot_time_chart(const TimeChart& chart, const std::filesystem::path& out);
 
 }  // namespace duo::core

@@ -28,6 +28,8 @@ struct EstimateSample {
   double plan_time{0};   // [s] into that plan
   double payload_kg{0};  // payload_mass_estimate
   double drag_n{0};      // drag_force_estimate
+  // Objects in the net when the status arrived (/duo/sim/objects); -1: unknown (no simulator).
+  int objects_in_net{-1};
 };
 
 //! One Dynamixel servo's health, as its bridge last read it (duo_msgs/ServoStatus).
