@@ -31,6 +31,7 @@ mrac:                     # Eqs. 21-26; [nu channel, omega channel]
 
 model:
   velocity_feedback: [0.0, 0.0]   # 0 = the paper's Eq. 18 exactly
+  rolling_resistance: 0.03        # C_rr per wheel fed forward (the simulator's); 0 = none
 
 safety:
   pose_timeout: 0.1       # [s]

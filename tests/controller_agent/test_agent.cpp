@@ -6,6 +6,7 @@
 
 #include "duo/controller/agent.hpp"
 #include "duo/controller/plant.hpp"
+#include "support/closed_loop.hpp"
 #include "support/figure_eight.hpp"
 
 namespace duo::controller {
@@ -371,7 +372,8 @@ TEST_F(ControllerAgentTest, ExecutesAPlanHoldsThenGoesToZeroTorque) {
         held = held || a.status().state == AgentState::kHolding;
         ASSERT_NE(a.status().state, AgentState::kStopped) << kind << " " << a.status().reason;
       }
-      plant.step(tau, 1e-3);
+      // The wheels roll against the resistance the agent's default model-based law knows.
+      plant.step(testing::after_rolling_resistance(tau, plant, 0.03), 1e-3);
     }
     EXPECT_TRUE(held) << kind;
     EXPECT_EQ(a.status().state, AgentState::kDone) << kind;

@@ -14,7 +14,13 @@ namespace {
 using testing::Disturbance;
 using testing::run_closed_loop;
 
-ModelBasedConfig model_config() { return {}; }
+// The plants below roll without resistance unless a test gives them some: a model that knows
+// that feeds none forward.
+ModelBasedConfig model_config(double rolling_resistance = 0.0) {
+  ModelBasedConfig c;
+  c.rolling_resistance = rolling_resistance;
+  return c;
+}
 MracConfig mrac_config() { return {}; }
 
 // The net of a duo: the payload grows to +0.3 kg (13 cubes of 25 g and the net's share), the
@@ -35,6 +41,26 @@ TEST(ControllerClosedLoop, ModelBasedTracksWithTrueParameters) {
   std::printf("model, true parameters: rms %.2f mm, max %.2f mm\n", r.rms * 1e3, r.max * 1e3);
   EXPECT_LT(r.rms, 0.005);
   EXPECT_LT(r.max, 0.010);
+}
+
+// Eq. 18 is feedforward: a force its model lacks is never made up. The simulated robot's
+// wheels roll against C_rr = 0.03 (0.42 N on the 1.43 kg robot): the printed frictionless
+// model leaves it about 0.1 m/s short, as `duo demo --controller model` was before the
+// nominal model knew it (docs/control.md).
+TEST(ControllerClosedLoop, ModelBasedTracksOnlyWhenItKnowsTheRollingResistance) {
+  const Reference ref(testing::figure_eight({}));
+  testing::Disturbance rolling;
+  rolling.rolling_resistance = 0.03;
+  ModelBasedController knows(model_config(0.03)), lacks(model_config(0.0));
+  const auto rk = run_closed_loop(knows, ref, RobotParams::table_one(), rolling);
+  const auto rl = run_closed_loop(lacks, ref, RobotParams::table_one(), rolling);
+  std::printf(
+      "rolling resistance 0.03: model knowing it rms %.2f mm (max %.2f), "
+      "frictionless model rms %.1f mm (max %.1f)\n",
+      rk.rms * 1e3, rk.max * 1e3, rl.rms * 1e3, rl.max * 1e3);
+  EXPECT_LT(rk.rms, 0.005);
+  EXPECT_LT(rk.max, 0.010);
+  EXPECT_GT(rl.rms, 10 * rk.rms);
 }
 
 TEST(ControllerClosedLoop, MracTracksWithTrueParameters) {

@@ -95,14 +95,40 @@ ControlInput straight_line_input(double v_actual, double accel_ref) {
   return in;
 }
 
+ModelBasedConfig frictionless() {
+  ModelBasedConfig c;
+  c.rolling_resistance = 0;
+  return c;
+}
+
 TEST(ControllerModelBased, IsTheInverseDynamicsOfTheReferenceWhenOnTrack) {
-  ModelBasedController c({});
+  ModelBasedController c(frictionless());
   const auto out = c.compute(straight_line_input(0.2, 0.1));
   // m nu' = (tau_r + tau_l) / r, equal wheels when going straight.
   const double expected = 1.43 * 0.1 * 0.033 / 2.0;
   EXPECT_NEAR(out.torque.left, expected, 1e-12);
   EXPECT_NEAR(out.torque.right, expected, 1e-12);
   EXPECT_FALSE(out.saturated);
+}
+
+TEST(ControllerModelBased, FeedsTheRollingResistanceForwardAgainstEachWheelsDesiredSpeed) {
+  ModelBasedConfig cfg;
+  cfg.rolling_resistance = 0.03;
+  ModelBasedController with(cfg), without(frictionless());
+  const double per_wheel = 0.033 * 0.03 * 1.43 * 9.81 / 2.0;  // r C_rr m g / 2
+  const auto in = straight_line_input(0.2, 0.1);
+  const auto a = with.compute(in), b = without.compute(in);
+  EXPECT_NEAR(a.torque.left - b.torque.left, per_wheel, 1e-9);
+  EXPECT_NEAR(a.torque.right - b.torque.right, per_wheel, 1e-9);
+  // Backwards it pushes backwards; turning in place, each wheel against its own direction.
+  const Vec2 back = rolling_resistance_torque(cfg.model, 0.03, Vec2(-0.2, 0.0));
+  EXPECT_NEAR(back.x(), -per_wheel, 1e-9);
+  EXPECT_NEAR(back.y(), -per_wheel, 1e-9);
+  const Vec2 spin = rolling_resistance_torque(cfg.model, 0.03, Vec2(0.0, 1.0));
+  EXPECT_NEAR(spin.x(), per_wheel, 1e-6);   // right wheel forward
+  EXPECT_NEAR(spin.y(), -per_wheel, 1e-6);  // left wheel backward
+  // To stand is to need none: no torque that would creep the robot off its rest.
+  EXPECT_EQ(rolling_resistance_torque(cfg.model, 0.03, Vec2::Zero()), Vec2::Zero());
 }
 
 TEST(ControllerModelBased, SaturatesAtTheConfiguredLimit) {
@@ -116,7 +142,7 @@ TEST(ControllerModelBased, SaturatesAtTheConfiguredLimit) {
 
 TEST(ControllerMrac, EqualsTheModelBasedCommandWithZeroEstimatesAndNoError) {
   MracController a({});
-  ModelBasedController m({});
+  ModelBasedController m(frictionless());  // MRAC's nominal model has none: it learns it
   const auto in = straight_line_input(0.2, 0.1);
   const auto oa = a.compute(in), om = m.compute(in);
   EXPECT_NEAR(oa.torque.left, om.torque.left, 1e-12);

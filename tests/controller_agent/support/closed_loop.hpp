@@ -14,15 +14,27 @@
 namespace duo::controller::testing {
 
 struct Disturbance {
-  double payload_max{0};        // [kg] gathered linearly along the plan
-  double drag_backward{0};      // [N] at full payload (the net), robot frame -x
-  double drag_sideways{0};      // [N] at full payload, robot frame +y
-  double drag_base{0};          // [N] backward drag of the empty net
-  Vec2 drag_point{-0.12, 0.0};  // where the net pulls [m], robot frame
-  double pose_noise{0};         // [m] standard deviation on x and y
-  double heading_noise{0};      // [rad]
-  double speed_noise{0};        // [m/s] per wheel: nu gets it / sqrt 2, omega / (sqrt 2 R)
+  double payload_max{0};         // [kg] gathered linearly along the plan
+  double drag_backward{0};       // [N] at full payload (the net), robot frame -x
+  double drag_sideways{0};       // [N] at full payload, robot frame +y
+  double drag_base{0};           // [N] backward drag of the empty net
+  Vec2 drag_point{-0.12, 0.0};   // where the net pulls [m], robot frame
+  double pose_noise{0};          // [m] standard deviation on x and y
+  double heading_noise{0};       // [rad]
+  double speed_noise{0};         // [m/s] per wheel: nu gets it / sqrt 2, omega / (sqrt 2 R)
+  double rolling_resistance{0};  // C_rr: each wheel loses r C_rr m g / 2 against its rolling
 };
+
+// The torques (tau_right, tau_left) that reach the floor: each wheel's rolling resistance
+// taken off, Coulomb with its sign smoothed over 1 mm/s (the simulator's, world.cpp).
+inline Vec2 after_rolling_resistance(const Vec2& tau, const Plant& plant, double c_rr) {
+  if (c_rr <= 0) return tau;
+  const RobotParams& p = plant.params();
+  const Vec2 v = plant.v();
+  const double loss = p.wheel_radius * c_rr * p.mass * 9.81 / 2.0;
+  return tau - loss * Vec2(std::tanh((v.x() + p.half_track * v.y()) / 1e-3),
+                           std::tanh((v.x() - p.half_track * v.y()) / 1e-3));
+}
 
 struct LoopResult {
   double rms{0}, max{0};
@@ -85,7 +97,7 @@ inline LoopResult run_closed_loop(TrackingController& controller, const Referenc
         r.max_abs_delta_b = std::max(r.max_abs_delta_b, st->delta_b.cwiseAbs().maxCoeff());
       }
     }
-    plant.step(tau, 1e-3);
+    plant.step(after_rolling_resistance(tau, plant, dist.rolling_resistance), 1e-3);
   }
   r.rms = samples > 0 ? std::sqrt(sum_sq / samples) : 0;
   r.final_state = controller.adaptive_state();
