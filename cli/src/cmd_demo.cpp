@@ -1,6 +1,6 @@
-// duo demo [SCENARIO] [--controller mrac|model] [--pose lidar|truth] [--out DIR] [--speed X]: the
-// main job of
-// ../shared/spec/cli.md. The work is in demo/ (docs/demo.md); this file is its command line.
+// duo demo [SCENARIO] [--controller mrac|model] [--pose lidar|truth] [--out DIR] [--compare]
+// [--runs K] [--speed X]: the main job of ../shared/spec/cli.md. The work is in demo/
+// (docs/demo.md); this file is its command line.
 #include <memory>
 
 #include "command.hpp"
@@ -16,7 +16,16 @@ Command add_demo_command(CLI::App& duo, const app::CommonOptions& common) {
       "controllers, write report.json, plots and logs (exit 0 success, 1 failed, 2 bad input)");
   app->add_option("SCENARIO", options->scenario,
                   "The scenario file (default scenarios/lab-8.yaml)");
-  app->add_option("--controller", options->controller, "The controllers' law: mrac | model");
+  CLI::Option* controller =
+      app->add_option("--controller", options->controller, "The controllers' law: mrac | model");
+  app->add_flag("--compare", options->compare,
+                "Run the plan with mrac, then with model, each on a fresh simulator; write "
+                "summary.json, a table and overlay.png")
+      ->excludes(controller);
+  app->add_option("--runs", options->runs,
+                  "Run the plan K times (1 to 20), each on a fresh simulator; with K > 1 (or "
+                  "--compare) each run goes to DIR/<controller>-<k>/ and summary.json, a table "
+                  "and overlay.png are written");
   app->add_option("--pose", options->pose,
                   "Where the poses come from: lidar (a duo-localizer per robot on the "
                   "simulator's scanners, the default) | truth (the simulator's ground truth)");

@@ -249,9 +249,23 @@ void draw_net_shapes(cairo_t* cr, const Frame& f, const std::vector<std::vector<
   cairo_stroke(cr);
 }
 
+void draw_overlays(cairo_t* cr, const Frame& f, const std::vector<PathOverlay>& overlays) {
+  cairo_set_line_width(cr, 1.2);
+  for (const PathOverlay& o : overlays) {
+    set(cr, {o.colour.r, o.colour.g, o.colour.b}, 0.7);
+    for (const auto& path : o.paths) {
+      if (path.size() < 2) continue;
+      cairo_move_to(cr, f.x(path.front().x()), f.y(path.front().y()));
+      for (const Vec2& p : path) cairo_line_to(cr, f.x(p.x()), f.y(p.y()));
+    }
+    cairo_stroke(cr);
+  }
+}
+
 enum class Swatch { kBox, kSquare, kDashedCircle, kLine, kThinLine, kRing, kDisc, kCross };
 
-void draw_legend(cairo_t* cr, double x0, double y0, bool with_plan, const char* net_label) {
+void draw_legend(cairo_t* cr, double x0, double y0, bool with_plan, const char* net_label,
+                 const std::vector<PathOverlay>& overlays) {
   struct Entry {
     Swatch swatch;
     Rgb colour;
@@ -270,6 +284,9 @@ void draw_legend(cairo_t* cr, double x0, double y0, bool with_plan, const char* 
     entries.push_back({Swatch::kLine, kBad, "failed check (chord)"});
   }
   if (net_label != nullptr) entries.push_back({Swatch::kLine, kNet, net_label});
+  for (const PathOverlay& o : overlays) {
+    entries.push_back({Swatch::kLine, {o.colour.r, o.colour.g, o.colour.b}, o.label.c_str()});
+  }
   const double row = 20, w = kLegendWidth - 24;
   set(cr, {1, 1, 1});
   cairo_rectangle(cr, x0, y0, w, row * entries.size() + 10);
@@ -362,8 +379,9 @@ void draw(cairo_t* cr, const Frame& f, const Scenario& s, const Plan* plan, cons
     draw_missed_objects(cr, f, s, *plan);
   }
   draw_net_shapes(cr, f, o.net_shapes);
+  draw_overlays(cr, f, o.overlays);
   draw_legend(cr, width - kLegendWidth + 12, kMarginTop, plan != nullptr,
-              o.net_shapes.empty() ? nullptr : o.net_shapes_label.c_str());
+              o.net_shapes.empty() ? nullptr : o.net_shapes_label.c_str(), o.overlays);
   set(cr, kInk);
   cairo_set_font_size(cr, 14);
   cairo_move_to(cr, kMarginLeft, 22);
@@ -384,6 +402,14 @@ void PlotOptions::validate() const {
       if (!p.allFinite()) throw PlotError("a net shape has a point that is not finite");
     }
   }
+  for (const PathOverlay& o : overlays) {
+    for (const auto& path : o.paths) {
+      for (const Vec2& p : path) {
+        if (!p.allFinite())
+          throw PlotError("overlay '" + o.label + "' has a point that is not finite");
+      }
+    }
+  }
   if (title.size() > kMaxTitle) {
     throw PlotError("the title must be at most " + std::to_string(kMaxTitle) + " bytes, got " +
                     std::to_string(title.size()));
@@ -400,7 +426,7 @@ void plot_plan(const Scenario& scenario, const Plan* plan, const std::filesystem
   const Frame frame(scenario.grid, ppm);
   const double width = std::ceil(kMarginLeft + frame.map_width() + 16 + kLegendWidth);
   const double height =
-      std::ceil(std::max(kMarginTop + frame.map_height() + kMarginBottom, kMarginTop + 240.0));
+      std::ceil(std::max(kMarginTop + frame.map_height() + kMarginBottom, kMarginTop + 300.0));
 
   internal::draw_to_file(out, width, height,
                          [&](cairo_t* cr) { draw(cr, frame, scenario, plan, options, width); });

@@ -105,5 +105,24 @@ TEST_F(Plot, DrawsTheNetShapesInTheLegendAndRefusesANonFiniteOne) {
   EXPECT_THROW(plot_plan(lab_, &plan, file("nets2.png"), o), PlotError);
 }
 
+TEST_F(Plot, DrawsOverlaysInTheLegendAndRefusesANonFiniteOne) {
+  const fs::path out = file("overlays.png");
+  const Plan plan = plan_for(lab_);
+  PlotOptions o;
+  o.overlays = {{"mrac, 2 runs", {0.0, 0.6, 0.5}, {{Vec2(1, 1), Vec2(2, 1.2)}, {Vec2(1, 1.1)}}},
+                {"model, 1 run", {0.6, 0.3, 0.7}, {{Vec2(1, 2), Vec2(2, 2.2), Vec2(3, 2)}}}};
+  plot_plan(lab_, &plan, out, o);
+  const std::string with = read(out);
+  plot_plan(lab_, &plan, out);
+  EXPECT_NE(with, read(out));  // the paths and two legend entries
+  o.overlays[1].paths[0][1] = Vec2(INFINITY, 0);
+  try {
+    plot_plan(lab_, &plan, file("overlays2.png"), o);
+    FAIL() << "an overlay through infinity was drawn";
+  } catch (const PlotError& e) {
+    EXPECT_NE(std::string(e.what()).find("'model, 1 run'"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace duo::core

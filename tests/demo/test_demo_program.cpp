@@ -1,5 +1,6 @@
 // `duo demo` as a real process: the whole job on open-3 (planner, simulator, two bridges, two
-// controllers) and on lab-8, a refused scenario, and an interrupt mid-mission.
+// controllers) and on lab-8, both controllers compared on open-3, a refused scenario, and an
+// interrupt mid-mission.
 #include <gtest/gtest.h>
 
 #include <csignal>
@@ -89,12 +90,18 @@ void expect_stopped_in_order(const fs::path& out, const std::string& demo_err) {
   }
 }
 
-// `duo demo scenarios/<scenario>.yaml --out out --domain domain`, to its end.
-test::RunResult run_demo(const std::string& scenario, const fs::path& out, int domain) {
-  return test::run(
-      {test::bin("duo"), "demo", (kSource / "scenarios" / (scenario + ".yaml")).string(), "--out",
-       out.string(), "--domain", std::to_string(domain)},
-      140s);
+// `duo demo scenarios/<scenario>.yaml --out out --domain domain [extra...]`, to its end.
+test::RunResult run_demo(const std::string& scenario, const fs::path& out, int domain,
+                         const std::vector<std::string>& extra = {}) {
+  std::vector<std::string> args = {test::bin("duo"),
+                                   "demo",
+                                   (kSource / "scenarios" / (scenario + ".yaml")).string(),
+                                   "--out",
+                                   out.string(),
+                                   "--domain",
+                                   std::to_string(domain)};
+  args.insert(args.end(), extra.begin(), extra.end());
+  return test::run(args, 140s);
 }
 
 TEST(DemoProgramTest, OpenThreeRunsToSuccessAndWritesReportPlotsAndLogs) {
@@ -183,6 +190,44 @@ TEST(DemoProgramTest, LabEightGathersAllEightObjectsWithinTheTrackingBars) {
   if (!::testing::Test::HasFailure()) fs::remove_all(out);  // else its logs say why
 }
 
+// --compare: one plan, a run with each controller on a fresh stack in its own directory, then
+// the summary, its table and the overlay. MRAC delivers everything; the model-based law (Eq. 18,
+// feedforward only) stops on its tracking bound on the way, so the exit code is 1.
+TEST(DemoProgramTest, CompareRunsOnePlanWithEachControllerAndSummarisesThem) {
+  test::DomainLease domain;
+  const fs::path out = temp_dir("compare");
+  const auto r = run_demo("open-3", out, domain.id(), {"--compare", "--pose", "truth"});
+  ASSERT_TRUE(fs::exists(out / "summary.json")) << r.err;
+  const auto j = read_json(out / "summary.json");
+  ASSERT_EQ(j["runs"].size(), 2u) << j.dump(2);
+  EXPECT_EQ(j["runs"][0]["controller"], "mrac");
+  EXPECT_EQ(j["runs"][1]["controller"], "model");
+  bool all = true;
+  for (const auto& run : j["runs"]) {
+    const fs::path dir = out / run["dir"].get<std::string>();
+    ASSERT_TRUE(fs::exists(dir / "report.json")) << dir;
+    const auto report = read_json(dir / "report.json");
+    EXPECT_EQ(report["controller"], run["controller"]);
+    EXPECT_EQ(report["success"], run["success"]);
+    EXPECT_EQ(report["processes"].size(), 5u) << report.dump(2);  // its own stack, no planner
+    for (const char* f : {"trace.jsonl", "executed.png", "logs/sim.log", "logs/bridge-left.log"})
+      EXPECT_TRUE(fs::exists(dir / f)) << dir / f;
+    all = all && run["success"].get<bool>();
+  }
+  EXPECT_EQ(j["runs"][0]["success"], true) << j.dump(2);
+  EXPECT_EQ(j["controllers"][0]["succeeded"], 1) << j.dump(2);
+  EXPECT_EQ(j["controllers"][1]["controller"], "model");
+  EXPECT_EQ(r.exit_code, all ? 0 : 1) << r.err;
+  EXPECT_TRUE(fs::exists(out / "plan.json"));
+  EXPECT_TRUE(fs::exists(out / "logs" / "planner.log"));  // one planner for both runs
+  EXPECT_TRUE(fs::exists(out / "overlay.png"));
+  EXPECT_TRUE(fs::exists(out / "overlay.svg"));
+  EXPECT_NE(r.out.find("time to failure"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("summary: " + (out / "summary.json").string()), std::string::npos) << r.out;
+  EXPECT_TRUE(leftovers(domain.id()).empty());
+  if (!::testing::Test::HasFailure()) fs::remove_all(out);
+}
+
 TEST(DemoProgramTest, BadScenarioExits2WithTheReadersLineAndStartsNothing) {
   const fs::path out = temp_dir("bad");
   const auto r = test::run(
@@ -197,6 +242,11 @@ TEST(DemoProgramTest, BadScenarioExits2WithTheReadersLineAndStartsNothing) {
       test::run({test::bin("duo"), "demo", "--speed", "10", "--out", out.string()}, 30s);
   EXPECT_EQ(speed.exit_code, 2);
   EXPECT_NE(speed.err.find("--speed: only 1 (real time)"), std::string::npos) << speed.err;
+  const auto runs =
+      test::run({test::bin("duo"), "demo", "--runs", "0", "--out", out.string()}, 30s);
+  EXPECT_EQ(runs.exit_code, 2);
+  EXPECT_NE(runs.err.find("--runs: expected 1 to 20, got 0"), std::string::npos) << runs.err;
+  EXPECT_FALSE(fs::exists(out));
 }
 
 // Issue 13: `duo demo DIR` said "not found" where `duo plan DIR` says "is a directory": now

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <functional>
@@ -21,6 +22,7 @@
 #include "environment.hpp"
 #include "mission/monitor.hpp"
 #include "mission/runner.hpp"
+#include "run_summary.hpp"
 #include "stack.hpp"
 #include "trace_analysis.hpp"
 
@@ -53,7 +55,15 @@ void DemoOptions::validate() const {
   if (fs::exists(out, ec) && !fs::is_directory(out, ec)) {
     throw std::invalid_argument("--out " + input::path_message(out, "is a file, not a directory"));
   }
+  if (runs < 1 || runs > kMaxRuns) {
+    throw std::invalid_argument(fmt::format("--runs: expected 1 to {}, got {}", kMaxRuns, runs));
+  }
   config::validate(rules, "duo demo", "mission");
+}
+
+std::vector<std::string> DemoOptions::controllers() const {
+  if (compare) return {"mrac", "model"};
+  return {controller};
 }
 
 namespace {
@@ -69,10 +79,11 @@ constexpr double kNetEvery_s = 5.0;
 // What only the simulator knows, into the report: the collisions (its summary line), where the
 // objects ended and where the robots really went (its trace: cli.md defines the demo's tracking
 // error on the simulated positions).
-void analyse_trace(const Stack& stack, const mission::MissionMonitor& monitor,
-                   const DemoOptions& options, const core::Scenario& scenario,
-                   const core::Plan& plan, double start_time, const fs::path& out,
-                   MissionReport& report) {
+// Returns the paths the simulator saw driven (empty when its trace cannot be read).
+core::Plan analyse_trace(const Stack& stack, const mission::MissionMonitor& monitor,
+                         const DemoOptions& options, const core::Scenario& scenario,
+                         const core::Plan& plan, double start_time, const fs::path& out,
+                         MissionReport& report) {
   auto log = log::get("demo");
   const auto sim = stack.sim_output().state();
   if (sim.summary) {
@@ -86,7 +97,7 @@ void analyse_trace(const Stack& stack, const mission::MissionMonitor& monitor,
     trace = read_trace(stack.trace_file());
   } catch (const TraceError& e) {
     report.failures.push_back(e.what());
-    return;
+    return {};
   }
   // Trace time t is wall time ready_wall + t; plan time is wall time - start_time.
   const double offset = start_time - sim.ready_wall;
@@ -106,13 +117,13 @@ void analyse_trace(const Stack& stack, const mission::MissionMonitor& monitor,
       static_cast<int>(scenario.objects.size()),
       duo::mission::delivered_objects(trace.final_objects, scenario.goal_left.position(),
                                       scenario.goal_right.position(), plan.net_length)};
+  const core::Plan executed = executed_plan(trace, plan, offset, end);
   try {
     core::PlotOptions po;
     po.title = fmt::format("{} - executed ({}), net {:.2f} m", scenario.name, report.controller,
                            plan.net_length);
     po.net_shapes = net_shapes(trace, offset, end, kNetEvery_s);
     po.net_shapes_label = fmt::format("net every {:g} s", kNetEvery_s);
-    const core::Plan executed = executed_plan(trace, plan, offset, end);
     if (executed.left.size() >= 2) {
       for (const char* name : {"executed.png", "executed.svg"})
         core::plot_plan(scenario, &executed, out / name, po);
@@ -130,6 +141,7 @@ void analyse_trace(const Stack& stack, const mission::MissionMonitor& monitor,
       log->warn("wheel torque plot: {}", e.what());
     }
   }
+  return executed;
 }
 
 // cli.md's success: every object delivered, no collision, both robots within 0.10 m of their
@@ -146,19 +158,6 @@ void judge(MissionReport& report) {
                                           report.collisions->robot_obstacle));
   }
   report.success = report.failures.empty();
-}
-
-int finish(Stack& stack, MissionReport& report, const fs::path& out) {
-  report.processes = stack.records();
-  save_report(report, out / "report.json");
-  auto log = log::get("demo");
-  if (!report.failures.empty()) log->error("not a success: {}", fmt::join(report.failures, "; "));
-  const auto objects = report.objects.value_or(duo::mission::ObjectCount{});
-  std::cout << fmt::format("{}: {}, {}/{} objects delivered, tracking rms {:.3f}/{:.3f} m\n",
-                           report.scenario, report.success ? "success" : "failed",
-                           objects.delivered, objects.total, report.left.rms_m, report.right.rms_m);
-  std::cout << "report: " << (out / "report.json").string() << "\n";
-  return report.success ? app::kExitOk : app::kExitFailed;
 }
 
 // 1. Plan on the planning service, as an operator's laptop would.
@@ -225,7 +224,7 @@ std::string wait_for(Stack& stack, const mission::MissionMonitor& monitor,
 // bridge runs and every controller and pose is heard.
 std::string start_stack(Stack& stack, const mission::MissionMonitor& monitor,
                         const fs::path& scenario_file, const core::Plan& plan,
-                        const DemoOptions& options) {
+                        const DemoOptions& options, const std::string& controller) {
   try {
     stack.start_sim(scenario_file, plan.net_length, options.pose == "truth");
   } catch (const std::runtime_error& e) {
@@ -244,7 +243,7 @@ std::string start_stack(Stack& stack, const mission::MissionMonitor& monitor,
   }
   try {
     for (const char* robot : {"left", "right"}) {
-      stack.start_robot(robot, sim.ports.at(robot), options.controller, plan.net_length);
+      stack.start_robot(robot, sim.ports.at(robot), controller, plan.net_length);
       if (options.pose == "lidar") stack.start_localizer(robot, scenario_file);
     }
   } catch (const std::runtime_error& e) {
@@ -260,16 +259,190 @@ std::string start_stack(Stack& stack, const mission::MissionMonitor& monitor,
   return wait_for(stack, monitor, stack_up, 30, "bridges running, controllers and poses heard");
 }
 
+// What every run of one demo shares: the task, its plan, the domain.
+struct DemoTask {
+  const DemoOptions& options;
+  core::Scenario scenario;
+  fs::path scenario_file;
+  int domain{0};
+  core::Plan plan;
+};
+
+// The report's fields that come from the plan, before anything has moved.
+MissionReport report_of_plan(const DemoTask& task, const std::string& controller) {
+  MissionReport report;
+  report.scenario = task.scenario.name;
+  report.controller = controller;
+  report.plan_status = task.plan.status;
+  report.plan_N = static_cast<int>(task.plan.left.size());
+  report.plan_cost_total = task.plan.cost.total;
+  report.planning_s = task.plan.timing.total;
+  report.net_length = task.plan.net_length;
+  report.objects = duo::mission::ObjectCount{static_cast<int>(task.scenario.objects.size()), 0};
+  return report;
+}
+
+struct RunOutcome {
+  MissionReport report;  // its processes: the run's own (not the planner)
+  core::Plan executed;   // the driven paths from the simulator's trace; empty: none
+};
+
+// Steps 3 to 7 for one controller, everything in `out`: a fresh simulator (the objects back
+// where the scenario puts them), bridges and controllers, the mission, the stop, the trace.
+// Each run has its own monitor, so no latched plan of an earlier run reaches its agents.
+RunOutcome run_once(const DemoTask& task, const std::string& controller, const fs::path& out) {
+  auto log = log::get("demo");
+  RunOutcome outcome{report_of_plan(task, controller), {}};
+  MissionReport& report = outcome.report;
+  std::error_code ec;
+  fs::create_directories(out / "logs", ec);
+  if (ec) {
+    report.failures.push_back(
+        input::path_message(out / "logs", "cannot be created: " + ec.message()));
+    return outcome;
+  }
+  Stack stack(program_dir(), out, task.domain);
+  mission::MissionMonitor monitor(task.domain, "demo");
+  mission::MissionHeartbeat heartbeat(monitor);
+  heartbeat.set_scenario(task.scenario.name);
+  mission::MissionOptions mission_options;
+  mission_options.rules = task.options.rules;
+  mission_options.out = out;
+  mission::MissionRunner runner(monitor, heartbeat, mission_options);
+
+  heartbeat.announce(MissionPhase::kStarting, "starting the simulator, bridges and controllers");
+  if (auto why =
+          start_stack(stack, monitor, task.scenario_file, task.plan, task.options, controller);
+      !why.empty()) {
+    report.failures.push_back(why);
+    heartbeat.finish(app::shutdown_requested() ? MissionPhase::kAborted : MissionPhase::kFailed,
+                     why);
+    log->error("{}", why);
+    stack.stop(std::chrono::seconds(5));
+    report.processes = stack.records();
+    return outcome;
+  }
+
+  // The same mission `duo mission run` runs: preflight, start, follow, report.
+  mission::MissionResult result = runner.run(task.plan, task.scenario);
+  if (result.end == MissionEnd::kRefused) {
+    heartbeat.finish(MissionPhase::kFailed, "refused by its preflight");
+  }
+  report.plan_id = result.report.plan_id;
+  report.duration_s = result.report.duration_s;
+  report.left = result.report.left;
+  report.right = result.report.right;
+  report.pacing = result.report.pacing;
+  for (const auto& f : result.report.failures) {
+    if (f.find("objects delivered") == std::string::npos) report.failures.push_back(f);
+  }
+  // The run ends here: the wheels first (/duo/stop, both bridges at zero torque written), then
+  // the processes one by one (docs/demo.md, "Stop").
+  monitor.publish_stop(result.end == MissionEnd::kSucceeded ? "demo done" : "demo ending");
+  if (auto not_stopped = runner.wait_wheels_stopped(); !not_stopped.empty()) {
+    report.failures.push_back(not_stopped);
+  }
+  stack.stop(std::chrono::seconds(5));  // each, in order
+
+  // What really happened, from the simulator's own record.
+  if (result.start_time > 0) {
+    outcome.executed = analyse_trace(stack, monitor, task.options, task.scenario, result.sent,
+                                     result.start_time, out, report);
+  }
+  judge(report);
+  report.processes = stack.records();
+  return outcome;
+}
+
+// report.json, the reasons it is not a success, and the one line a run ends with.
+void save_and_print(const MissionReport& report, const fs::path& out, const std::string& label) {
+  auto log = log::get("demo");
+  save_report(report, out / "report.json");
+  if (!report.failures.empty()) log->error("not a success: {}", fmt::join(report.failures, "; "));
+  const auto objects = report.objects.value_or(duo::mission::ObjectCount{});
+  std::cout << fmt::format("{}{}: {}, {}/{} objects delivered, tracking rms {:.3f}/{:.3f} m\n",
+                           label, report.scenario, report.success ? "success" : "failed",
+                           objects.delivered, objects.total, report.left.rms_m, report.right.rms_m);
+  std::cout << "report: " << (out / "report.json").string() << "\n";
+}
+
+// One colour per controller on the overlay, apart from the plan's blue and red.
+core::ChartColour overlay_colour(const std::string& controller) {
+  return controller == "model" ? core::ChartColour{0.60, 0.30, 0.70}
+                               : core::ChartColour{0.00, 0.60, 0.50};
+}
+
+// overlay.png/.svg: the plan and every run's driven paths over it (Figs. 5 and 8), one colour
+// per controller.
+void plot_overlay(const DemoTask& task, const std::vector<RunRecord>& runs,
+                  const std::vector<core::Plan>& executed, const fs::path& out) {
+  core::PlotOptions po;
+  std::vector<std::string> controllers;  // of each overlay, in order
+  for (const ControllerSummary& s : summarise(runs)) {
+    po.overlays.push_back(
+        {fmt::format("{}, {} run{} driven", s.controller, s.runs, s.runs == 1 ? "" : "s"),
+         overlay_colour(s.controller),
+         {}});
+    controllers.push_back(s.controller);
+  }
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    const auto at = std::find(controllers.begin(), controllers.end(), runs[k].controller);
+    auto& paths = po.overlays[static_cast<std::size_t>(at - controllers.begin())].paths;
+    for (const core::Trajectory* t : {&executed[k].left, &executed[k].right}) {
+      std::vector<core::Vec2> path;
+      for (const auto& p : *t) path.emplace_back(p.x, p.y);
+      paths.push_back(std::move(path));
+    }
+  }
+  po.title = fmt::format("{} - the plan and {} driven run{}, net {:.2f} m", task.scenario.name,
+                         runs.size(), runs.size() == 1 ? "" : "s", task.plan.net_length);
+  for (const char* name : {"overlay.png", "overlay.svg"}) {
+    try {
+      core::plot_plan(task.scenario, &task.plan, out / name, po);
+    } catch (const core::PlotError& e) {
+      log::get("demo")->warn("overlay plot: {}", e.what());
+    }
+  }
+}
+
+// --compare and --runs K: each run in <out>/<controller>-<k>/, the controllers taking turns
+// (so a machine that slows down over the runs slows both alike), then summary.json, the
+// table and the overlay. Exit 0 only when every run succeeded.
+int run_several(const DemoTask& task, const fs::path& out) {
+  std::vector<RunRecord> runs;
+  std::vector<core::Plan> executed;
+  for (int k = 1; k <= task.options.runs; ++k) {
+    for (const std::string& controller : task.options.controllers()) {
+      if (app::shutdown_requested()) break;
+      const std::string dir = fmt::format("{}-{}", controller, k);
+      log::get("demo")->info("run {} ({} of {})", dir, runs.size() + 1,
+                             task.options.runs * task.options.controllers().size());
+      RunOutcome outcome = run_once(task, controller, out / dir);
+      save_and_print(outcome.report, out / dir, dir + " ");
+      runs.push_back({controller, k, dir, std::move(outcome.report)});
+      executed.push_back(std::move(outcome.executed));
+    }
+  }
+  const auto summaries = summarise(runs);
+  save_summary(runs, summaries, out / "summary.json");
+  plot_overlay(task, runs, executed, out);
+  std::cout << summary_table(summaries);
+  std::cout << "summary: " << (out / "summary.json").string() << "\n";
+  const bool all =
+      !runs.empty() && !app::shutdown_requested() &&
+      std::all_of(runs.begin(), runs.end(), [](const RunRecord& r) { return r.report.success; });
+  return all ? app::kExitOk : app::kExitFailed;
+}
+
 }  // namespace
 
 int run_demo(const DemoOptions& options) {
   auto log = log::get("demo");
   options.validate();  // std::invalid_argument -> exit 2 with its line
-  core::Scenario scenario;
-  fs::path scenario_file;
+  DemoTask task{options, {}, {}, 0, {}};
   try {
-    scenario_file = find_scenario(options.scenario);
-    scenario = core::load_scenario(scenario_file);
+    task.scenario_file = find_scenario(options.scenario);
+    task.scenario = core::load_scenario(task.scenario_file);
   } catch (const core::ScenarioError& e) {
     std::cerr << app::error_line(e.what()) << "\n";
     return app::kExitBadInput;
@@ -287,76 +460,47 @@ int run_demo(const DemoOptions& options) {
 
   std::optional<DomainClaim> claim;
   if (!options.domain) claim.emplace();
-  const int domain = options.domain ? app::resolve_domain(options.domain) : claim->id();
-  log->info("{}: DDS domain {}, output in {}", scenario.name, domain, out.string());
+  task.domain = options.domain ? app::resolve_domain(options.domain) : claim->id();
+  log->info("{}: DDS domain {}, output in {}", task.scenario.name, task.domain, out.string());
 
-  Stack stack(program_dir(), out, domain);
-  mission::MissionMonitor monitor(domain, "demo");
-  mission::MissionHeartbeat heartbeat(monitor);
-  heartbeat.set_scenario(scenario.name);
-  mission::MissionOptions mission_options;
-  mission_options.rules = options.rules;
-  mission_options.out = out;
-  mission::MissionRunner runner(monitor, heartbeat, mission_options);
-
-  heartbeat.announce(MissionPhase::kPlanning, "planning on the service");
-  const core::Plan plan = plan_on_service(stack, scenario, domain, options.planning_timeout_s);
-  MissionReport report;
-  report.scenario = scenario.name;
-  report.controller = options.controller;
-  report.plan_status = plan.status;
-  report.plan_N = static_cast<int>(plan.left.size());
-  report.plan_cost_total = plan.cost.total;
-  report.planning_s = plan.timing.total;
-  report.net_length = plan.net_length;
-  report.objects = duo::mission::ObjectCount{static_cast<int>(scenario.objects.size()), 0};
-  if (!plan.left.empty()) core::save_plan(plan, out / "plan.json");
-  if (plan.status != core::PlanStatus::kOk) {
-    report.failures.push_back(fmt::format("plan {}{}", core::to_string(report.plan_status),
-                                          plan.message.empty() ? "" : ": " + plan.message));
-    heartbeat.finish(MissionPhase::kFailed, report.failures.back());
-    stack.stop(std::chrono::seconds(5));  // each, in order
-    return finish(stack, report, out);
+  // 1. The plan, once, on the planning service; it runs until every run is done, and is
+  // stopped last.
+  Stack planning(program_dir(), out, task.domain);
+  {
+    mission::MissionMonitor monitor(task.domain, "demo");
+    mission::MissionHeartbeat heartbeat(monitor);
+    heartbeat.set_scenario(task.scenario.name);
+    heartbeat.announce(MissionPhase::kPlanning, "planning on the service");
+    task.plan = plan_on_service(planning, task.scenario, task.domain, options.planning_timeout_s);
+    if (task.plan.status != core::PlanStatus::kOk) {
+      heartbeat.finish(
+          MissionPhase::kFailed,
+          fmt::format("plan {}: {}", core::to_string(task.plan.status), task.plan.message));
+    }
+  }
+  if (!task.plan.left.empty()) core::save_plan(task.plan, out / "plan.json");
+  if (task.plan.status != core::PlanStatus::kOk) {
+    MissionReport report = report_of_plan(task, options.controller);
+    report.failures.push_back(
+        fmt::format("plan {}{}", core::to_string(report.plan_status),
+                    task.plan.message.empty() ? "" : ": " + task.plan.message));
+    planning.stop(std::chrono::seconds(5));
+    report.processes = planning.records();
+    save_and_print(report, out, "");
+    return app::kExitFailed;
   }
 
-  // 2. The simulated stack, as the Pis run it.
-  heartbeat.announce(MissionPhase::kStarting, "starting the simulator, bridges and controllers");
-  if (auto why = start_stack(stack, monitor, scenario_file, plan, options); !why.empty()) {
-    report.failures.push_back(why);
-    heartbeat.finish(app::shutdown_requested() ? MissionPhase::kAborted : MissionPhase::kFailed,
-                     why);
-    log->error("{}", why);
-    stack.stop(std::chrono::seconds(5));
-    return finish(stack, report, out);
+  if (options.several_runs()) {
+    const int code = run_several(task, out);
+    planning.stop(std::chrono::seconds(5));
+    return code;
   }
-
-  // 3. The same mission `duo mission run` runs: preflight, start, follow, report.
-  mission::MissionResult result = runner.run(plan, scenario);
-  if (result.end == MissionEnd::kRefused) {
-    heartbeat.finish(MissionPhase::kFailed, "refused by its preflight");
-  }
-  report.plan_id = result.report.plan_id;
-  report.duration_s = result.report.duration_s;
-  report.left = result.report.left;
-  report.right = result.report.right;
-  report.pacing = result.report.pacing;
-  for (const auto& f : result.report.failures) {
-    if (f.find("objects delivered") == std::string::npos) report.failures.push_back(f);
-  }
-  // The demo ends here: the wheels first (/duo/stop, both bridges at zero torque written), then
-  // the processes one by one (docs/demo.md, "Stop").
-  monitor.publish_stop(result.end == MissionEnd::kSucceeded ? "demo done" : "demo ending");
-  if (auto not_stopped = runner.wait_wheels_stopped(); !not_stopped.empty()) {
-    report.failures.push_back(not_stopped);
-  }
-  stack.stop(std::chrono::seconds(5));  // each, in order
-
-  // 4. What really happened, from the simulator's own record.
-  if (result.start_time > 0) {
-    analyse_trace(stack, monitor, options, scenario, result.sent, result.start_time, out, report);
-  }
-  judge(report);
-  return finish(stack, report, out);
+  RunOutcome outcome = run_once(task, options.controller, out);
+  planning.stop(std::chrono::seconds(5));
+  auto planner = planning.records();
+  outcome.report.processes.insert(outcome.report.processes.begin(), planner.begin(), planner.end());
+  save_and_print(outcome.report, out, "");
+  return outcome.report.success ? app::kExitOk : app::kExitFailed;
 }
 
 }  // namespace duo::cli::demo

@@ -7,17 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "duo/core/plot.hpp"
+#include "duo/core/plot.hpp"  // PlotError, ChartColour and the robots' colours
 
 namespace duo::core {
-
-struct ChartColour {
-  double r{0}, g{0}, b{0};  // each in [0, 1]
-};
-
-//! Each robot's colour in every picture: the map plots' trajectories and the charts.
-inline constexpr ChartColour kLeftRobotColour{0.10, 0.35, 0.80};
-inline constexpr ChartColour kRightRobotColour{0.80, 0.15, 0.25};
 
 struct ChartSeries {
   std::string name;  // the legend's text

@@ -21,6 +21,22 @@ class PlotError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+struct ChartColour {
+  double r{0}, g{0}, b{0};  // each in [0, 1]
+};
+
+//! Each robot's colour in every picture: the map plots' trajectories and the charts.
+inline constexpr ChartColour kLeftRobotColour{0.10, 0.35, 0.80};
+inline constexpr ChartColour kRightRobotColour{0.80, 0.15, 0.25};
+
+//! Paths drawn over the map in one colour, under one legend entry: the driven paths of
+//! several runs over the plan they followed (`duo demo --compare`, `--runs K`).
+struct PathOverlay {
+  std::string label;
+  ChartColour colour;
+  std::vector<std::vector<Vec2>> paths;
+};
+
 struct PlotOptions {
   int chord_every{10};           // draw the net chord left_i -- right_i every k points
   double pixels_per_metre{120};  // scale of the map area [px/m] (SVG: points per metre)
@@ -31,6 +47,7 @@ struct PlotOptions {
   // instant, from the left robot to the right one. Empty: none (a plan has no net shape).
   std::vector<std::vector<Vec2>> net_shapes;
   std::string net_shapes_label{"net"};  // its legend entry, e.g. "net every 5 s"
+  std::vector<PathOverlay> overlays;    // drawn thin over the plan, each in the legend
 
   //! Throws PlotError naming the bad option.
   void validate() const;
