@@ -41,9 +41,10 @@ target_link_libraries(duo_mission_client PUBLIC duo_mission duo_record duo_commo
 file(GLOB duo_demo_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/demo/*.cpp)
 add_library(duo_demo STATIC ${duo_demo_sources})
 target_include_directories(duo_demo PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+# duo_planner for Eq. 10 on the driven paths (evaluate_plan_costs);
 # duo_hardware_bridge and duo_controller for the state enums of bridge_status and
 # controller_status only (bridge_state.hpp, agent_state.hpp): the demo parses them as they come.
-target_link_libraries(duo_demo PUBLIC duo_mission_client duo_common duo_core duo_core_io duo_services duo_planner_service
+target_link_libraries(duo_demo PUBLIC duo_mission_client duo_common duo_core duo_core_io duo_services duo_planner duo_planner_service
                                duo_hardware_bridge duo_controller
                                PRIVATE nlohmann_json::nlohmann_json Threads::Threads)
 

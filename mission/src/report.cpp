@@ -53,6 +53,17 @@ std::string report_to_json(const MissionReport& r) {
                    {"paced_s", r.pacing->paced_s},
                    {"slowed_steps", r.pacing->slowed_steps}};
   }
+  if (r.planned_cost || r.executed_cost) {
+    const auto terms = [](const std::optional<core::CostTerms>& c) {
+      if (!c) return nlohmann::ordered_json(nullptr);
+      return nlohmann::ordered_json{{"total", c->total},
+                                    {"smooth", c->smooth},
+                                    {"dist", c->dist},
+                                    {"obs", c->obs},
+                                    {"expansion", c->expansion}};
+    };
+    j["costs"] = {{"planned", terms(r.planned_cost)}, {"executed", terms(r.executed_cost)}};
+  }
   if (r.localisation) {
     const auto accuracy = [](const LocalisationAccuracy& a) {
       return nlohmann::ordered_json{

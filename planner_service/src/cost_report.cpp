@@ -2,10 +2,13 @@
 
 #include <algorithm>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 #include "duo/planner/costs/distance.hpp"
 #include "duo/planner/costs/obstacle.hpp"
 #include "duo/planner/costs/smoothness.hpp"
+#include "duo/planner/trajectory_optimizer.hpp"
 
 namespace duo::planner {
 
@@ -25,6 +28,27 @@ core::CostTerms evaluate_costs(const DuoPath& path, const core::Scenario& scenar
   }
   c.total = c.smooth + c.dist + c.obs + c.expansion;
   return c;
+}
+
+core::CostTerms evaluate_plan_costs(const core::Plan& plan, const core::Scenario& scenario) {
+  if (plan.left.size() != plan.right.size() || plan.left.size() < 2) {
+    throw std::invalid_argument(
+        "costs of a plan: the trajectories have " + std::to_string(plan.left.size()) + " and " +
+        std::to_string(plan.right.size()) + " points (two or more each, as many as each other)");
+  }
+  const auto path_of = [](const core::Trajectory& t) {
+    RobotPath p;
+    p.reserve(t.size());
+    for (const auto& s : t) {
+      const double phi = p.empty() ? s.phi : p.back()[2] + core::wrap_angle(s.phi - p.back()[2]);
+      p.emplace_back(s.x, s.y, phi);
+    }
+    return p;
+  };
+  const DuoPath path{path_of(plan.left), path_of(plan.right)};
+  const core::DistanceField field(scenario.grid);
+  const ExpansionCostFunction expansion(expansion_params(scenario, plan.net_length));
+  return evaluate_costs(path, scenario, field, expansion);
 }
 
 SeparationRange separation_range(const DuoPath& path) {

@@ -84,6 +84,25 @@ TEST(DemoTraceTest, ExecutedPlanSamplesTheTraceAtTheStepTime) {
   EXPECT_NEAR(p.left[1].x, 0.35, 1e-9);  // trace t = 0.7 s
 }
 
+TEST(DemoTraceTest, DrivenAtPlanPointsInterpolatesEachPointsTimeAndStopsAtTheTracesEnd) {
+  Trace trace;  // both robots at 0.5 m/s along x from trace time 0 to 2 s
+  for (int i = 0; i <= 100; ++i)
+    trace.samples.push_back({i * 0.02, {i * 0.01, 1.0, 0.0}, {i * 0.01, 0.0, 0.0}, {}, {}, {}});
+  core::Plan sent;
+  sent.net_length = 1.2;
+  sent.left = line_x(0.0, 3.0, 1.0, 3.0, 11);  // points every 0.3 s of plan time
+  sent.right = line_x(0.0, 3.0, 0.0, 3.0, 11);
+  const auto p = driven_at_plan_points(trace, sent, 0.5);  // plan time 0 is trace time 0.5 s
+  ASSERT_EQ(p.left.size(), 6u);                            // plan times 0 .. 1.5 s; 1.8 s is past
+  EXPECT_EQ(p.right.size(), 6u);
+  EXPECT_DOUBLE_EQ(p.net_length, 1.2);
+  EXPECT_NEAR(p.left[0].x, 0.25, 1e-9);
+  EXPECT_NEAR(p.left[1].t, 0.3, 1e-12);
+  EXPECT_NEAR(p.left[1].x, 0.40, 1e-9);  // trace t = 0.8 s, between samples 40 and 41
+  EXPECT_NEAR(p.right[5].x, 1.0, 1e-9);
+  EXPECT_NEAR(p.right[5].y, 0.0, 1e-12);
+}
+
 TEST(DemoTraceTest, NetShapesAreTakenEveryPeriodOfPlanTimeAndAtTheEnd) {
   Trace trace;
   for (int i = 0; i <= 100; ++i) {  // trace t 0 .. 2 s; the net's first joint marks the sample

@@ -81,5 +81,18 @@ TEST(MissionReportTest, LocalisationAccuracyPerRobotWhenMeasured) {
   EXPECT_DOUBLE_EQ(j["localisation"]["right"]["heading_rms_rad"].get<double>(), 0.005);
 }
 
+TEST(MissionReportTest, PlannedAndExecutedCostsWhenKnown) {
+  MissionReport r;
+  EXPECT_FALSE(nlohmann::json::parse(report_to_json(r)).contains("costs"));
+  r.planned_cost = core::CostTerms{10.0, 1.0, 8.0, 0.0, 1.0};
+  auto j = nlohmann::json::parse(report_to_json(r));
+  EXPECT_DOUBLE_EQ(j["costs"]["planned"]["dist"].get<double>(), 8.0);
+  EXPECT_TRUE(j["costs"]["executed"].is_null());  // the mission did not drive every point
+  r.executed_cost = core::CostTerms{12.5, 1.5, 9.0, 0.5, 1.5};
+  j = nlohmann::json::parse(report_to_json(r));
+  EXPECT_DOUBLE_EQ(j["costs"]["executed"]["total"].get<double>(), 12.5);
+  EXPECT_DOUBLE_EQ(j["costs"]["executed"]["obs"].get<double>(), 0.5);
+}
+
 }  // namespace
 }  // namespace duo::mission

@@ -6,6 +6,7 @@
 
 #include "duo/core/feasibility.hpp"
 #include "duo/core/scenario.hpp"
+#include "duo/planner/cost_report.hpp"
 #include "duo/planner/planner.hpp"
 
 namespace duo::planner {
@@ -33,6 +34,17 @@ TEST(Planner, OpenThreePlansOkAndPassesEveryCheck) {
   EXPECT_LT(p.cost.obs, 1e-3);
   EXPECT_GT(p.timing.total, 0.0);
   EXPECT_DOUBLE_EQ(p.left[1].t, s.planner.step_time);
+  // The terms of any plan's paths (a mission's driven ones) are the plan's own for its own.
+  const core::CostTerms again = evaluate_plan_costs(p, s);
+  EXPECT_NEAR(again.total, p.cost.total, 1e-9 * p.cost.total);
+  EXPECT_NEAR(again.smooth, p.cost.smooth, 1e-9);
+  EXPECT_NEAR(again.dist, p.cost.dist, 1e-9 * p.cost.dist);
+  EXPECT_NEAR(again.expansion, p.cost.expansion, 1e-9 * (1 + p.cost.expansion));
+  core::Plan shifted = p;  // a robot that drove 5 cm wide of a point costs more distance
+  shifted.left[5].y += 0.05;
+  EXPECT_GT(evaluate_plan_costs(shifted, s).total, p.cost.total);
+  shifted.left.pop_back();
+  EXPECT_THROW(evaluate_plan_costs(shifted, s), std::invalid_argument);
 }
 
 TEST(Planner, LabEightPlansOkWithItsTwoHundredPointsAndCoversThePinchedObject) {

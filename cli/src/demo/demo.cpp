@@ -17,6 +17,7 @@
 #include "duo/core/plan_json.hpp"
 #include "duo/core/plot.hpp"
 #include "duo/core/scenario.hpp"
+#include "duo/planner/cost_report.hpp"
 #include "duo/planner_service/remote_client.hpp"
 #include "duo/services/time.hpp"
 #include "environment.hpp"
@@ -118,6 +119,15 @@ core::Plan analyse_trace(const Stack& stack, const mission::MissionMonitor& moni
       duo::mission::delivered_objects(trace.final_objects, scenario.goal_left.position(),
                                       scenario.goal_right.position(), plan.net_length)};
   const core::Plan executed = executed_plan(trace, plan, offset, end);
+  // Eq. 10 on the driven paths, point for point with the plan (Fig. 5f's executed costs).
+  const core::Plan driven = driven_at_plan_points(trace, plan, offset);
+  if (driven.left.size() == plan.left.size() && driven.left.size() >= 2) {
+    try {
+      report.executed_cost = planner::evaluate_plan_costs(driven, scenario);
+    } catch (const std::invalid_argument& e) {
+      log->warn("executed costs: {}", e.what());
+    }
+  }
   try {
     core::PlotOptions po;
     po.title = fmt::format("{} - executed ({}), net {:.2f} m", scenario.name, report.controller,
@@ -276,6 +286,7 @@ MissionReport report_of_plan(const DemoTask& task, const std::string& controller
   report.plan_status = task.plan.status;
   report.plan_N = static_cast<int>(task.plan.left.size());
   report.plan_cost_total = task.plan.cost.total;
+  report.planned_cost = task.plan.cost;
   report.planning_s = task.plan.timing.total;
   report.net_length = task.plan.net_length;
   report.objects = duo::mission::ObjectCount{static_cast<int>(task.scenario.objects.size()), 0};

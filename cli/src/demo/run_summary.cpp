@@ -101,6 +101,8 @@ std::string summary_to_json(const std::vector<RunRecord>& runs,
     e["delivered"] = r.objects ? nlohmann::ordered_json(r.objects->delivered) : nullptr;
     e["tracking_rms_m"] = worse_rms(r);
     e["tracking_max_m"] = std::max(r.left.max_m, r.right.max_m);
+    e["executed_cost_total"] = r.executed_cost ? nlohmann::ordered_json(r.executed_cost->total)
+                                               : nlohmann::ordered_json(nullptr);
     e["failure"] = r.failures.empty() ? nlohmann::ordered_json(nullptr)
                                       : nlohmann::ordered_json(r.failures.front());
     j["runs"].push_back(e);

@@ -41,8 +41,8 @@ std::vector<ControllerSummary> summarise(const std::vector<RunRecord>& runs);
 //! collisions, tracking RMS and max, time to failure).
 std::string summary_table(const std::vector<ControllerSummary>& summaries);
 
-//! summary.json: the scenario and plan, every run (its directory, success, the first failure)
-//! and the summaries.
+//! summary.json: the scenario and plan, every run (its directory, success, its executed cost,
+//! the first failure) and the summaries.
 std::string summary_to_json(const std::vector<RunRecord>& runs,
                             const std::vector<ControllerSummary>& summaries);
 

@@ -186,4 +186,27 @@ core::Plan executed_plan(const Trace& trace, const core::Plan& planned, double p
   return p;
 }
 
+core::Plan driven_at_plan_points(const Trace& trace, const core::Plan& sent, double plan_offset) {
+  core::Plan p = sent;
+  p.left.clear();
+  p.right.clear();
+  p.violations.clear();
+  const auto& s = trace.samples;
+  std::size_t k = 0;  // the points come in time order: the trace is walked once
+  const std::size_t n = std::min(sent.left.size(), sent.right.size());
+  for (std::size_t i = 0; i < n && s.size() >= 2; ++i) {
+    const double t = sent.left[i].t + plan_offset;
+    if (t < s.front().t) continue;
+    if (t > s.back().t) break;
+    while (k + 2 < s.size() && s[k + 1].t < t) ++k;
+    const double span = s[k + 1].t - s[k].t;
+    const double u = span > 0 ? std::clamp((t - s[k].t) / span, 0.0, 1.0) : 0.0;
+    const core::Pose2 l = core::interpolate(s[k].left, s[k + 1].left, u);
+    const core::Pose2 r = core::interpolate(s[k].right, s[k + 1].right, u);
+    p.left.push_back({sent.left[i].t, l.x, l.y, l.phi});
+    p.right.push_back({sent.right[i].t, r.x, r.y, r.phi});
+  }
+  return p;
+}
+
 }  // namespace duo::cli::demo

@@ -79,4 +79,10 @@ std::vector<std::vector<core::Vec2>> net_shapes(const Trace& trace, double plan_
 core::Plan executed_plan(const Trace& trace, const core::Plan& planned, double plan_offset,
                          double mission_end);
 
+//! The driven trajectories at the points of `sent` (the plan as driven, its points at their
+//! paced times): each robot's simulated pose at each point's time, interpolated between the
+//! trace's samples, so the paths compare point for point with the plan (its costs, Fig. 5f).
+//! Points after the trace's end are left out: a mission that ended early drove fewer.
+core::Plan driven_at_plan_points(const Trace& trace, const core::Plan& sent, double plan_offset);
+
 }  // namespace duo::cli::demo

@@ -66,6 +66,9 @@ struct MissionReport {
     int slowed_steps{0};
   };
   std::optional<Pacing> pacing;
+  //! Eq. 10's terms (plan.md's `cost`) of the plan, and of the paths the robots drove at the
+  //! plan's points: the latter where a simulator knows the truth and every point was driven.
+  std::optional<core::CostTerms> planned_cost, executed_cost;
   //! Per robot, where the poses came from a localiser and a simulator knows the truth.
   std::optional<std::pair<LocalisationAccuracy, LocalisationAccuracy>> localisation;
 };

@@ -17,6 +17,12 @@ core::CostTerms evaluate_costs(const DuoPath& path, const core::Scenario& scenar
                                const core::DistanceField& field,
                                const ExpansionCostFunction& expansion);
 
+//! The same terms for the trajectories of any plan of `scenario` (the paths a mission drove,
+//! sampled at the plan's points): on the scenario's map, at the plan's net length. Headings
+//! are unwrapped along each path first. Throws std::invalid_argument when the two
+//! trajectories differ in length or have fewer than two points.
+core::CostTerms evaluate_plan_costs(const core::Plan& plan, const core::Scenario& scenario);
+
 //! Separation |left_i - right_i| over the plan: minimum and maximum [m].
 struct SeparationRange {
   double min{0.0};
