@@ -262,10 +262,38 @@ void draw_overlays(cairo_t* cr, const Frame& f, const std::vector<PathOverlay>& 
   }
 }
 
+// Each ribbon as one filled polygon: out along one side of the path, back along the other,
+// offset along the normal of the path's direction at each point (central differences).
+void draw_bands(cairo_t* cr, const Frame& f, const std::vector<PathBand>& bands) {
+  for (const PathBand& b : bands) {
+    const std::size_t n = b.centre.size();
+    if (n < 2) continue;
+    std::vector<Vec2> normal(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec2 d = b.centre[std::min(i + 1, n - 1)] - b.centre[i == 0 ? 0 : i - 1];
+      normal[i] = d.norm() > 1e-12 ? Vec2(Vec2(-d.y(), d.x()) / d.norm()) : Vec2(Vec2::Zero());
+    }
+    set(cr, {b.colour.r, b.colour.g, b.colour.b}, 0.35);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec2 p = b.centre[i] + b.half_width[i] * normal[i];
+      if (i == 0)
+        cairo_move_to(cr, f.x(p.x()), f.y(p.y()));
+      else
+        cairo_line_to(cr, f.x(p.x()), f.y(p.y()));
+    }
+    for (std::size_t i = n; i-- > 0;) {
+      const Vec2 p = b.centre[i] - b.half_width[i] * normal[i];
+      cairo_line_to(cr, f.x(p.x()), f.y(p.y()));
+    }
+    cairo_close_path(cr);
+    cairo_fill(cr);
+  }
+}
+
 enum class Swatch { kBox, kSquare, kDashedCircle, kLine, kThinLine, kRing, kDisc, kCross };
 
 void draw_legend(cairo_t* cr, double x0, double y0, bool with_plan, const char* net_label,
-                 const std::vector<PathOverlay>& overlays) {
+                 const std::vector<PathOverlay>& overlays, const std::vector<PathBand>& bands) {
   struct Entry {
     Swatch swatch;
     Rgb colour;
@@ -286,6 +314,10 @@ void draw_legend(cairo_t* cr, double x0, double y0, bool with_plan, const char* 
   if (net_label != nullptr) entries.push_back({Swatch::kLine, kNet, net_label});
   for (const PathOverlay& o : overlays) {
     entries.push_back({Swatch::kLine, {o.colour.r, o.colour.g, o.colour.b}, o.label.c_str()});
+  }
+  for (const PathBand& b : bands) {
+    if (!b.label.empty())
+      entries.push_back({Swatch::kBox, {b.colour.r, b.colour.g, b.colour.b}, b.label.c_str()});
   }
   const double row = 20, w = kLegendWidth - 24;
   set(cr, {1, 1, 1});
@@ -379,9 +411,10 @@ void draw(cairo_t* cr, const Frame& f, const Scenario& s, const Plan* plan, cons
     draw_missed_objects(cr, f, s, *plan);
   }
   draw_net_shapes(cr, f, o.net_shapes);
+  draw_bands(cr, f, o.bands);
   draw_overlays(cr, f, o.overlays);
   draw_legend(cr, width - kLegendWidth + 12, kMarginTop, plan != nullptr,
-              o.net_shapes.empty() ? nullptr : o.net_shapes_label.c_str(), o.overlays);
+              o.net_shapes.empty() ? nullptr : o.net_shapes_label.c_str(), o.overlays, o.bands);
   set(cr, kInk);
   cairo_set_font_size(cr, 14);
   cairo_move_to(cr, kMarginLeft, 22);
@@ -408,6 +441,17 @@ void PlotOptions::validate() const {
         if (!p.allFinite())
           throw PlotError("overlay '" + o.label + "' has a point that is not finite");
       }
+    }
+  }
+  for (const PathBand& b : bands) {
+    if (b.centre.size() != b.half_width.size()) {
+      throw PlotError("band '" + b.label + "': " + std::to_string(b.centre.size()) +
+                      " points but " + std::to_string(b.half_width.size()) + " widths");
+    }
+    for (std::size_t i = 0; i < b.centre.size(); ++i) {
+      if (!b.centre[i].allFinite() || !std::isfinite(b.half_width[i]) || b.half_width[i] < 0)
+        throw PlotError("band '" + b.label + "': point " + std::to_string(i) +
+                        " is not finite or its width is negative");
     }
   }
   if (title.size() > kMaxTitle) {

@@ -124,5 +124,29 @@ TEST_F(Plot, DrawsOverlaysInTheLegendAndRefusesANonFiniteOne) {
   }
 }
 
+TEST_F(Plot, DrawsBandsInTheLegendAndRefusesMismatchedOrNegativeWidths) {
+  const fs::path out = file("bands.png");
+  const Plan plan = plan_for(lab_);
+  PlotOptions o;
+  o.bands = {{"mrac, spread of 5 runs",
+              {0.0, 0.6, 0.5},
+              {Vec2(1, 1), Vec2(2, 1.2), Vec2(3, 1)},
+              {0.05, 0.1, 0.05}},
+             {"", {0.0, 0.6, 0.5}, {Vec2(1, 2), Vec2(2, 2)}, {0.0, 0.02}}};
+  plot_plan(lab_, &plan, out, o);
+  const std::string with = read(out);
+  plot_plan(lab_, &plan, out);
+  EXPECT_NE(with, read(out));
+  o.bands[0].half_width.pop_back();
+  EXPECT_THROW(plot_plan(lab_, &plan, file("bands2.png"), o), PlotError);
+  o.bands[0].half_width = {0.05, -0.01, 0.05};
+  try {
+    plot_plan(lab_, &plan, file("bands3.png"), o);
+    FAIL() << "a band of negative width was drawn";
+  } catch (const PlotError& e) {
+    EXPECT_NE(std::string(e.what()).find("point 1"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace duo::core

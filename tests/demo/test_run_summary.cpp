@@ -81,6 +81,21 @@ TEST(RunSummaryTest, TheJsonNamesEveryRunItsDirectoryAndFirstFailure) {
   EXPECT_EQ(j["controllers"][1]["collisions"]["robot_obstacle"], 2);
 }
 
+TEST(RunSummaryTest, TheSpreadOfRunsIsTheirMeanAndLargestDistanceFromItPointForPoint) {
+  const auto path = [](double dy, int points) {
+    core::Trajectory t;
+    for (int i = 0; i < points; ++i) t.push_back({0.2 * i, 0.1 * i, 1.0 + dy, 0.0});
+    return t;
+  };
+  const RunSpread s = run_spread({path(0.0, 5), path(0.02, 5), path(-0.01, 4)});
+  ASSERT_EQ(s.mean.size(), 4u);  // the shortest run sets how many points
+  EXPECT_NEAR(s.mean[2].x(), 0.2, 1e-12);
+  EXPECT_NEAR(s.mean[2].y(), 1.0 + 0.01 / 3, 1e-12);
+  EXPECT_NEAR(s.radius[2], 0.02 - 0.01 / 3, 1e-12);  // the +2 cm run, from the mean
+  EXPECT_TRUE(run_spread({}).mean.empty());
+  EXPECT_EQ(run_spread({path(0.0, 3)}).radius, (std::vector<double>{0, 0, 0}));
+}
+
 TEST(RunSummaryTest, AFileThatCannotBeWrittenIsNamed) {
   try {
     save_summary({}, {}, "/no/such/dir/summary.json");

@@ -4,6 +4,7 @@
 #include <fmt/ranges.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <functional>
@@ -80,11 +81,17 @@ constexpr double kNetEvery_s = 5.0;
 // What only the simulator knows, into the report: the collisions (its summary line), where the
 // objects ended and where the robots really went (its trace: cli.md defines the demo's tracking
 // error on the simulated positions).
-// Returns the paths the simulator saw driven (empty when its trace cannot be read).
-core::Plan analyse_trace(const Stack& stack, const mission::MissionMonitor& monitor,
-                         const DemoOptions& options, const core::Scenario& scenario,
-                         const core::Plan& plan, double start_time, const fs::path& out,
-                         MissionReport& report) {
+// The paths the simulator saw driven: every step, and at the plan's points (both empty when
+// its trace cannot be read).
+struct DrivenPaths {
+  core::Plan every_step;  // for the executed figure
+  core::Plan at_points;   // point for point with the plan: its costs, the runs' spread
+};
+
+DrivenPaths analyse_trace(const Stack& stack, const mission::MissionMonitor& monitor,
+                          const DemoOptions& options, const core::Scenario& scenario,
+                          const core::Plan& plan, double start_time, const fs::path& out,
+                          MissionReport& report) {
   auto log = log::get("demo");
   const auto sim = stack.sim_output().state();
   if (sim.summary) {
@@ -120,7 +127,7 @@ core::Plan analyse_trace(const Stack& stack, const mission::MissionMonitor& moni
                                       scenario.goal_right.position(), plan.net_length)};
   const core::Plan executed = executed_plan(trace, plan, offset, end);
   // Eq. 10 on the driven paths, point for point with the plan (Fig. 5f's executed costs).
-  const core::Plan driven = driven_at_plan_points(trace, plan, offset);
+  core::Plan driven = driven_at_plan_points(trace, plan, offset);
   if (driven.left.size() == plan.left.size() && driven.left.size() >= 2) {
     try {
       report.executed_cost = planner::evaluate_plan_costs(driven, scenario);
@@ -151,7 +158,7 @@ core::Plan analyse_trace(const Stack& stack, const mission::MissionMonitor& moni
       log->warn("wheel torque plot: {}", e.what());
     }
   }
-  return executed;
+  return {executed, std::move(driven)};
 }
 
 // cli.md's success: every object delivered, no collision, both robots within 0.10 m of their
@@ -295,7 +302,7 @@ MissionReport report_of_plan(const DemoTask& task, const std::string& controller
 
 struct RunOutcome {
   MissionReport report;  // its processes: the run's own (not the planner)
-  core::Plan executed;   // the driven paths from the simulator's trace; empty: none
+  DrivenPaths driven;    // from the simulator's trace; empty: none
 };
 
 // Steps 3 to 7 for one controller, everything in `out`: a fresh simulator (the objects back
@@ -357,8 +364,8 @@ RunOutcome run_once(const DemoTask& task, const std::string& controller, const f
 
   // What really happened, from the simulator's own record.
   if (result.start_time > 0) {
-    outcome.executed = analyse_trace(stack, monitor, task.options, task.scenario, result.sent,
-                                     result.start_time, out, report);
+    outcome.driven = analyse_trace(stack, monitor, task.options, task.scenario, result.sent,
+                                   result.start_time, out, report);
   }
   judge(report);
   report.processes = stack.records();
@@ -386,7 +393,7 @@ core::ChartColour overlay_colour(const std::string& controller) {
 // overlay.png/.svg: the plan and every run's driven paths over it (Figs. 5 and 8), one colour
 // per controller.
 void plot_overlay(const DemoTask& task, const std::vector<RunRecord>& runs,
-                  const std::vector<core::Plan>& executed, const fs::path& out) {
+                  const std::vector<DrivenPaths>& driven, const fs::path& out) {
   core::PlotOptions po;
   std::vector<std::string> controllers;  // of each overlay, in order
   for (const ControllerSummary& s : summarise(runs)) {
@@ -399,10 +406,29 @@ void plot_overlay(const DemoTask& task, const std::vector<RunRecord>& runs,
   for (std::size_t k = 0; k < runs.size(); ++k) {
     const auto at = std::find(controllers.begin(), controllers.end(), runs[k].controller);
     auto& paths = po.overlays[static_cast<std::size_t>(at - controllers.begin())].paths;
-    for (const core::Trajectory* t : {&executed[k].left, &executed[k].right}) {
+    for (const core::Trajectory* t : {&driven[k].every_step.left, &driven[k].every_step.right}) {
       std::vector<core::Vec2> path;
       for (const auto& p : *t) path.emplace_back(p.x, p.y);
       paths.push_back(std::move(path));
+    }
+  }
+  // Where a controller completed two runs or more: the spread of its runs about their mean
+  // path, point for point, for each robot (Fig. 8's ribbon).
+  for (const std::string& controller : controllers) {
+    std::array<std::vector<core::Trajectory>, 2> complete;
+    for (std::size_t k = 0; k < runs.size(); ++k) {
+      const core::Plan& p = driven[k].at_points;
+      if (runs[k].controller != controller || p.left.size() != task.plan.left.size()) continue;
+      complete[0].push_back(p.left);
+      complete[1].push_back(p.right);
+    }
+    if (complete[0].size() < 2) continue;
+    for (int robot = 0; robot < 2; ++robot) {
+      const RunSpread spread = run_spread(complete[robot]);
+      po.bands.push_back({robot == 0
+                              ? fmt::format("{}, spread of {} runs", controller, complete[0].size())
+                              : std::string(),
+                          overlay_colour(controller), spread.mean, spread.radius});
     }
   }
   po.title = fmt::format("{} - the plan and {} driven run{}, net {:.2f} m", task.scenario.name,
@@ -421,7 +447,7 @@ void plot_overlay(const DemoTask& task, const std::vector<RunRecord>& runs,
 // table and the overlay. Exit 0 only when every run succeeded.
 int run_several(const DemoTask& task, const fs::path& out) {
   std::vector<RunRecord> runs;
-  std::vector<core::Plan> executed;
+  std::vector<DrivenPaths> driven;
   for (int k = 1; k <= task.options.runs; ++k) {
     for (const std::string& controller : task.options.controllers()) {
       if (app::shutdown_requested()) break;
@@ -431,12 +457,12 @@ int run_several(const DemoTask& task, const fs::path& out) {
       RunOutcome outcome = run_once(task, controller, out / dir);
       save_and_print(outcome.report, out / dir, dir + " ");
       runs.push_back({controller, k, dir, std::move(outcome.report)});
-      executed.push_back(std::move(outcome.executed));
+      driven.push_back(std::move(outcome.driven));
     }
   }
   const auto summaries = summarise(runs);
   save_summary(runs, summaries, out / "summary.json");
-  plot_overlay(task, runs, executed, out);
+  plot_overlay(task, runs, driven, out);
   std::cout << summary_table(summaries);
   std::cout << "summary: " << (out / "summary.json").string() << "\n";
   const bool all =

@@ -23,6 +23,24 @@ std::string seconds_list(const std::vector<double>& v) {
 
 }  // namespace
 
+RunSpread run_spread(const std::vector<core::Trajectory>& runs) {
+  RunSpread s;
+  if (runs.empty()) return s;
+  std::size_t n = runs.front().size();
+  for (const auto& r : runs) n = std::min(n, r.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    core::Vec2 mean = core::Vec2::Zero();
+    for (const auto& r : runs) mean += core::Vec2(r[i].x, r[i].y);
+    mean /= static_cast<double>(runs.size());
+    double radius = 0;
+    for (const auto& r : runs)
+      radius = std::max(radius, (core::Vec2(r[i].x, r[i].y) - mean).norm());
+    s.mean.push_back(mean);
+    s.radius.push_back(radius);
+  }
+  return s;
+}
+
 std::vector<ControllerSummary> summarise(const std::vector<RunRecord>& runs) {
   std::vector<ControllerSummary> out;
   for (const RunRecord& run : runs) {

@@ -34,6 +34,17 @@ struct ControllerSummary {
   std::vector<double> time_to_failure_s;
 };
 
+//! Where several runs of one robot were, point for point: the mean position of each point
+//! and the largest distance of any run from it (Fig. 8's ribbon).
+struct RunSpread {
+  std::vector<core::Vec2> mean;
+  std::vector<double> radius;  // [m]
+};
+
+//! The spread of `runs`, each the same robot's driven trajectory at the same plan's points
+//! (as many points each; the shortest sets how many are taken). Empty for no runs.
+RunSpread run_spread(const std::vector<core::Trajectory>& runs);
+
 //! One summary per controller, in the order each first appears in `runs`.
 std::vector<ControllerSummary> summarise(const std::vector<RunRecord>& runs);
 

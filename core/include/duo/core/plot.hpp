@@ -37,6 +37,16 @@ struct PathOverlay {
   std::vector<std::vector<Vec2>> paths;
 };
 
+//! A ribbon along a path: at each point, `half_width` to either side of it across the path's
+//! direction, filled (the spread of repeated runs, Fig. 8). An empty label leaves it out of
+//! the legend (the second robot's ribbon of one entry).
+struct PathBand {
+  std::string label;
+  ChartColour colour;
+  std::vector<Vec2> centre;
+  std::vector<double> half_width;  // [m], one per centre point, >= 0
+};
+
 struct PlotOptions {
   int chord_every{10};           // draw the net chord left_i -- right_i every k points
   double pixels_per_metre{120};  // scale of the map area [px/m] (SVG: points per metre)
@@ -48,6 +58,7 @@ struct PlotOptions {
   std::vector<std::vector<Vec2>> net_shapes;
   std::string net_shapes_label{"net"};  // its legend entry, e.g. "net every 5 s"
   std::vector<PathOverlay> overlays;    // drawn thin over the plan, each in the legend
+  std::vector<PathBand> bands;          // drawn under the overlays
 
   //! Throws PlotError naming the bad option.
   void validate() const;
