@@ -226,6 +226,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& display
 
   RobotSpec robot;
   robot.radius = described.radius;  // a file without robot.radius means the robot it runs on
+  s.net_anchor_back = described.footprint_back;
   config::read_into(top.self().child("robot"), robot);
   s.robot_radius = robot.radius;
 

@@ -21,14 +21,18 @@ void NetSearchOptions::validate() const {
 int best_trial(const std::vector<NetTrial>& trials) {
   int best = -1;
   for (std::size_t k = 0; k < trials.size(); ++k) {
-    if (trials[k].feasible && (best < 0 || trials[k].total < trials[best].total))
+    const NetTrial& t = trials[k];
+    if (t.feasible && (best < 0 || t.lost < trials[best].lost ||
+                       (t.lost == trials[best].lost && t.total < trials[best].total)))
       best = static_cast<int>(k);
   }
   if (best >= 0) return best;
   for (std::size_t k = 0; k < trials.size(); ++k) {
     const NetTrial& t = trials[k];
-    if (best < 0 || t.infeasibility < trials[best].infeasibility ||
-        (t.infeasibility == trials[best].infeasibility && t.total < trials[best].total)) {
+    const NetTrial& b = trials[best < 0 ? k : static_cast<std::size_t>(best)];
+    if (best < 0 || t.infeasibility < b.infeasibility ||
+        (t.infeasibility == b.infeasibility &&
+         (t.lost < b.lost || (t.lost == b.lost && t.total < b.total)))) {
       best = static_cast<int>(k);
     }
   }

@@ -13,6 +13,7 @@
 #include "duo/common/log.hpp"
 #include "duo/core/distance_field.hpp"
 #include "duo/planner/net_length.hpp"
+#include "duo/planner/sweep.hpp"
 #include "duo/planner/trajectory_optimizer.hpp"
 #include "length_context.hpp"
 #include "stages.hpp"
@@ -88,6 +89,7 @@ class PlanRun {
   internal::StageInputs inputs() const { return {scenario_, field_}; }
   core::Plan plan_for_length(double net_length, StageTimes* times) const;
   core::Plan search_net(StageTimes* total) const;
+  void warn_of_lost_objects(const core::Plan& plan) const;
   std::vector<NetTrial> evaluate_batch(const std::vector<double>& lengths, NetSearchLog* log) const;
   double shortest_net() const;
   core::Plan error_plan(const std::string& message) const;
@@ -159,6 +161,7 @@ PlanOutcome PlanRun::run() {
     best.timing.baseline = total.baseline;
     best.timing.optimize = total.optimize;
     best.timing.total = seconds_since(started_);
+    warn_of_lost_objects(best);
     report(Stage::kCheck, best.optimizer.iterations(), best.cost.total, best.net_length,
            {static_cast<int>(best.optimizer.half_steps.size()), best.optimizer.converged()});
     return {best, PlanFailure::kNone};
@@ -174,6 +177,20 @@ PlanOutcome PlanRun::run() {
     return {error_plan(e.what()), e.failure()};
   } catch (const std::exception& e) {
     return {error_plan(e.what()), PlanFailure::kInternal};
+  }
+}
+
+// plan.md's checks pass a plan whose robots' chord touches an object and backs off; the net,
+// hanging behind the robots, would leave it there (sweep.hpp). Said once, of the plan returned.
+void PlanRun::warn_of_lost_objects(const core::Plan& plan) const {
+  for (const LostObject& lost : objects_not_gathered(scenario_, plan)) {
+    const core::Vec2 o = scenario_.objects[lost.object].position;
+    duo::log::get("planner")->warn(
+        "the net would not bring objects[{}] at ({:.2f}, {:.2f}) to the goal: {}", lost.object,
+        o.x(), o.y(),
+        lost.caught < 0
+            ? std::string("its opening never passes over it moving forwards")
+            : fmt::format("caught at point {}, let out at point {}", lost.caught, lost.escape));
   }
 }
 
@@ -272,14 +289,17 @@ std::vector<NetTrial> PlanRun::evaluate_batch(const std::vector<double>& lengths
   std::lock_guard lock(log->mutex);
   for (std::size_t k = 0; k < lengths.size(); ++k) {
     const bool planned = got[k].status == core::PlanStatus::kOk || !got[k].left.empty();
+    const int lost = planned ? static_cast<int>(objects_not_gathered(scenario_, got[k]).size()) : 0;
     trials.push_back({lengths[k],
                       planned ? got[k].cost.total : std::numeric_limits<double>::infinity(),
                       got[k].status == core::PlanStatus::kOk,
                       planned ? internal::infeasibility(got[k].violations)
-                              : std::numeric_limits<double>::infinity()});
+                              : std::numeric_limits<double>::infinity(),
+                      lost});
     report(Stage::kNetSearch, static_cast<int>(log->plans.size()), trials.back().total, lengths[k]);
-    duo::log::get("planner")->info("net length {:.3f} m: {} (total cost {:.1f})", lengths[k],
-                                   core::to_string(got[k].status), got[k].cost.total);
+    duo::log::get("planner")->info(
+        "net length {:.3f} m: {} (total cost {:.1f}, objects its net would lose {})", lengths[k],
+        core::to_string(got[k].status), got[k].cost.total, lost);
     log->plans.push_back(std::move(got[k]));
     log->times.push_back(ts[k]);
   }

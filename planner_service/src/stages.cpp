@@ -12,6 +12,7 @@
 #include "duo/planner/cover_detour.hpp"
 #include "duo/planner/offset_profile.hpp"
 #include "duo/planner/planner.hpp"
+#include "duo/planner/sweep.hpp"
 #include "retime.hpp"
 
 namespace duo::planner::internal {
@@ -174,8 +175,9 @@ core::Plan check_stage(const StageInputs& in, const LengthContext& c, const DuoP
   return plan;
 }
 
-double path_infeasibility(const StageInputs& in, const LengthContext& c, const DuoPath& path) {
-  return infeasibility(core::check_plan(in.scenario, plan_of(in, c, path)).violations);
+PathScore path_infeasibility(const StageInputs& in, const LengthContext& c, const DuoPath& path) {
+  return {infeasibility(core::check_plan(in.scenario, plan_of(in, c, path)).violations),
+          static_cast<int>(objects_not_gathered(in.scenario, path, c.net_length).size())};
 }
 
 // Ipopt repairs a step or a clearance locally but never brings back a chord it moved off an

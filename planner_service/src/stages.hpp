@@ -78,9 +78,11 @@ OptimizerResult optimize_stage(const StageInputs& in, const LengthContext& c,
 core::Plan check_stage(const StageInputs& in, const LengthContext& c, const DuoPath& path,
                        const core::OptimizerSummary& optimizer, const std::string& first_note);
 
-//! How far a path is from feasible at this length, by plan.md's checks: the failed checks,
-//! an object left behind (check 6) weighing as much as a hundred others.
-double path_infeasibility(const StageInputs& in, const LengthContext& c, const DuoPath& path);
+//! How far a path is from feasible at this length: plan.md's failed checks, an object left
+//! behind (check 6) weighing as much as a hundred others; then the objects its net would not
+//! bring to the goal (sweep.hpp: check 6 passes a chord that touches a centre and backs off;
+//! the net, hanging behind the robots, gathers nothing there).
+PathScore path_infeasibility(const StageInputs& in, const LengthContext& c, const DuoPath& path);
 double infeasibility(const std::vector<core::Violation>& violations);
 
 //! A robot path as plan.md's trajectory: times i * step_time, headings wrapped.

@@ -59,12 +59,12 @@ class BestPath {
   BestPath(const DuoPath& baseline, const RunControl& control)
       : control_(control),
         best_(baseline),
-        score_(control.infeasibility ? control.infeasibility(baseline) : 0.0) {}
+        score_(control.infeasibility ? control.infeasibility(baseline) : PathScore{}) {}
 
   // Offers the run's current path, the result of half-step `step` at `cost`.
   void consider(OptimizerResult& result, int step, double cost) {
     if (!control_.infeasibility) return;
-    const double score = control_.infeasibility(result.path);
+    const PathScore score = control_.infeasibility(result.path);
     if (score < score_ || (score == score_ && cost < cost_)) {
       best_ = result.path;
       score_ = score;
@@ -77,7 +77,7 @@ class BestPath {
  private:
   const RunControl& control_;
   DuoPath best_;
-  double score_;
+  PathScore score_;
   double cost_{std::numeric_limits<double>::infinity()};
 };
 

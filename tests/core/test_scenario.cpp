@@ -120,6 +120,14 @@ TEST(ScenarioReader, DefaultsTheRadiusToTheRobotDescription) {
   EXPECT_EQ(s.planner.safety_margin, s.robot_radius) << "gamma defaults to robot.radius";
 }
 
+TEST(ScenarioReader, HangsTheNetWhereTheRobotDescriptionSaysItsBackEdgeIs) {
+  EXPECT_EQ(parse_scenario(kBase, "t.yaml").net_anchor_back,
+            duo::RobotDescription{}.footprint_back);
+  duo::RobotDescription longer;
+  longer.footprint_back = -0.3;
+  EXPECT_EQ(parse_scenario(kBase, "t.yaml", {}, longer).net_anchor_back, -0.3);
+}
+
 TEST(ScenarioReader, KeepsTheDefaultSearchAboveALargeRobot) {
   // 2 r = 0.8 m > 0.6 m: the range starts at 2 r + 0.05 and ends at least twice that.
   const Scenario s =

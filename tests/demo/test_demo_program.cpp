@@ -168,7 +168,10 @@ TEST(DemoProgramTest, OpenThreeRunsToSuccessAndWritesReportPlotsAndLogs) {
 
 // lab-8, the default and the main job, end to end (issue 20's bars: every object, no contact
 // with an obstacle, tracking RMS at most 3 cm and max at most 8 cm; measured 4 mm and 2 cm).
-TEST(DemoProgramTest, LabEightGathersAllEightObjectsWithinTheTrackingBars) {
+// Delivered by cli.md's rule (within the net length of the goals' midpoint): lab-8's net
+// holds 7 of the 8 at the goal, objects[3] counts from where it lies (docs/planner.md,
+// "Gathering as the net does it").
+TEST(DemoProgramTest, LabEightDeliversAllEightObjectsWithinTheTrackingBars) {
   test::DomainLease domain;
   const fs::path out = temp_dir("lab8");
   const auto r = run_demo("lab-8", out, domain.id());

@@ -9,6 +9,7 @@ duo_add_test(NAME planner_baseline_test SOURCES test_baseline.cpp LIBS duo_plann
 duo_add_test(NAME planner_offset_profile_test SOURCES test_offset_profile.cpp LIBS duo_planner)
 duo_add_test(NAME planner_cover_detour_test SOURCES test_cover_detour.cpp LIBS duo_planner)
 duo_add_test(NAME planner_net_length_test SOURCES test_net_length.cpp LIBS duo_planner)
+duo_add_test(NAME planner_sweep_test SOURCES test_sweep.cpp LIBS duo_planner)
 duo_add_test(NAME planner_test SOURCES test_planner.cpp LIBS duo_planner TIMEOUT 300)
 duo_add_test(NAME planner_cmd_plan_test SOURCES test_cmd_plan.cpp LIBS duo_core_io duo_test_support)
 add_dependencies(planner_cmd_plan_test duo duo-sim)

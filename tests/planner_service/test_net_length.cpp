@@ -38,6 +38,18 @@ TEST(NetLengthSearch, PrefersFeasibleLengths) {
   EXPECT_GT(trials[b].net_length, 2.0);
 }
 
+TEST(NetLengthSearch, AmongFeasibleLengthsPrefersTheOneWhoseNetLosesFewestObjects) {
+  std::vector<NetTrial> trials = {{1.0, 100.0, true, 0.0, 2},
+                                  {1.5, 300.0, true, 0.0, 0},
+                                  {2.0, 200.0, true, 0.0, 0},
+                                  {2.5, 50.0, false, 1.0, 0}};
+  EXPECT_EQ(best_trial(trials), 2);  // no object lost, and cheaper than 1.5 m
+  trials[2].lost = 1;
+  EXPECT_EQ(best_trial(trials), 1);
+  trials[1].feasible = trials[2].feasible = false;
+  EXPECT_EQ(best_trial(trials), 0);  // a feasible plan, whatever its net loses, beats none
+}
+
 TEST(NetLengthSearch, RefusesABadRange) {
   auto eval = [](const std::vector<double>& l) { return std::vector<NetTrial>(l.size()); };
   EXPECT_THROW(search_net_length(2.0, 1.0, NetSearchOptions{}, eval), std::invalid_argument);

@@ -12,6 +12,7 @@
 #include "duo/core/feasibility.hpp"
 #include "duo/core/scenario.hpp"
 #include "duo/planner/planner.hpp"
+#include "duo/planner/sweep.hpp"
 
 namespace duo::planner {
 namespace {
@@ -71,7 +72,9 @@ TEST(PlannerEndToEnd, AutoNetLengthOnOpenThreeReturnsTheFeasibleLengthOfLeastTot
   }
   EXPECT_DOUBLE_EQ(p.net_search.back().net_length, s.net.search_max);
 
-  // Stage 4's rule: the feasible length of least total cost.
+  // Stage 4's rule: the feasible length whose net loses the fewest objects, then of least total
+  // cost. On open-3 no length's net loses one, so it is the feasible length of least total.
+  EXPECT_TRUE(objects_not_gathered(s, p).empty());
   const core::NetSearchEntry* best = nullptr;
   for (const core::NetSearchEntry& e : p.net_search) {
     if (e.feasible && (best == nullptr || e.total < best->total)) best = &e;

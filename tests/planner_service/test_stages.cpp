@@ -106,7 +106,30 @@ TEST_F(Stages, NoHalfStepsReturnsTheBaselineAndTheCheckJudgesIt) {
   EXPECT_EQ(plan.status, plan.feasible ? core::PlanStatus::kOk : core::PlanStatus::kInfeasible);
   EXPECT_NEAR(plan.cost.total,
               plan.cost.smooth + plan.cost.dist + plan.cost.obs + plan.cost.expansion, 1e-9);
-  EXPECT_EQ(path_infeasibility(in, context, r.path), infeasibility(plan.violations));
+  EXPECT_EQ(path_infeasibility(in, context, r.path).checks, infeasibility(plan.violations));
+}
+
+TEST_F(Stages, AnObjectTheNetWouldLoseCountsAfterTheChecks) {
+  const DuoPath b =
+      baseline_stage(in, place_stage(in, context, centerline_stage(in, context), 2000));
+  // An object 0.1 m behind the goal's chord: the robots' chord passes over it on the way in
+  // (check 6), the net's opening, 0.205 m behind the robots, never does.
+  core::Scenario extra = scenario;
+  const core::Pose2& g = scenario.goal_left;
+  core::ObjectSpec o;
+  o.position = midpoint(scenario.goal_left, scenario.goal_right) -
+               0.1 * core::Vec2(std::cos(g.phi), std::sin(g.phi));
+  extra.objects.push_back(o);
+  const StageInputs with_it{extra, field};
+  const core::Plan plan = check_stage(with_it, context, b, {}, "");
+  for (const core::Violation& v : plan.violations)
+    EXPECT_NE(v.check, core::FeasibilityCheck::kGathering) << v.detail;
+  const PathScore score = path_infeasibility(with_it, context, b);
+  EXPECT_EQ(score.checks, infeasibility(plan.violations));
+  EXPECT_EQ(score.lost, path_infeasibility(in, context, b).lost + 1);
+  // A failed check outweighs any number of lost objects; with the checks equal, fewer lost wins.
+  EXPECT_LT((PathScore{0.0, 5}), (PathScore{1.0, 0}));
+  EXPECT_LT((PathScore{1.0, 0}), (PathScore{1.0, 1}));
 }
 
 TEST_F(Stages, AnInfeasiblePlansMessageNamesItsFirstFailedCheckAndTheNote) {

@@ -157,6 +157,10 @@ struct Scenario {
   double robot_radius{RobotSpec{}.radius};
   NetSpec net;
   PlannerOptions planner;
+  // Where the net hangs from each robot, along its heading from the pose point [m]: not a
+  // key of the file but the robot description's footprint_back (the middle of the back
+  // edge, as the simulator ties it), like robot.radius when the file has none.
+  double net_anchor_back{RobotDescription{}.footprint_back};
 };
 
 //! A refused scenario: what() is the one line of scenario.md,

@@ -21,6 +21,7 @@ struct NetTrial {
   double total{0.0};  // total cost of its plan
   bool feasible{false};
   double infeasibility{0.0};  // how far from feasible its plan is (0 when feasible; planner.cpp)
+  int lost{0};                // objects its net would not bring to the goal (sweep.hpp)
 };
 
 //! Evaluates lengths in [lo, hi]. `evaluate_batch` plans a batch of lengths (possibly in
@@ -29,9 +30,10 @@ std::vector<NetTrial> search_net_length(
     double lo, double hi, const NetSearchOptions& options,
     const std::function<std::vector<NetTrial>(const std::vector<double>&)>& evaluate_batch);
 
-//! The chosen trial: least total among feasible ones, else the least infeasible (then least
-//! total) overall (index). The refinement steps go round this one too, so a range in which
-//! the sweep found nothing feasible is searched near its most nearly feasible length.
+//! The chosen trial: among feasible ones the one whose net loses the fewest objects, then of
+//! least total; else the least infeasible (then fewest lost, then least total) overall. The
+//! refinement steps go round this one too, so a range in which the sweep found nothing
+//! feasible is searched near its most nearly feasible length.
 int best_trial(const std::vector<NetTrial>& trials);
 
 }  // namespace duo::planner

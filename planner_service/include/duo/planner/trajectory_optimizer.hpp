@@ -57,16 +57,25 @@ struct OptimizerResult {
   int best_half_step{0};           // which half-step's path was returned (0 = the baseline)
 };
 
+//! How far a path is from what the caller wants, compared in order: plan.md's failed checks
+//! (0: feasible), then the objects its net would not bring to the goal (sweep.hpp).
+struct PathScore {
+  double checks{0.0};
+  int lost{0};
+  auto operator<=>(const PathScore&) const = default;
+};
+
 //! Polled and called from inside the solver loop.
 struct RunControl {
   std::function<bool()> should_stop;
   std::function<void(int ipopt_iteration, double cost)> on_iteration;
   //! After each half-step, with its outcome (the last entry of the result's summary).
   std::function<void(const core::HalfStepSummary&)> on_half_step;
-  //! How far a path is from feasible (e.g. plan.md's failed checks; 0 = feasible). When set,
-  //! run() returns the best path it saw, the baseline included, by this score and then by
-  //! cost: a half-step that trades one violation for several never makes the plan worse.
-  std::function<double(const DuoPath&)> infeasibility;
+  //! How far a path is from feasible (plan.md's failed checks, then the objects its net
+  //! loses). When set, run() returns the best path it saw, the baseline included, by this
+  //! score and then by cost: a half-step that trades one violation for several, or keeps
+  //! every check and loses an object, never makes the plan worse.
+  std::function<PathScore(const DuoPath&)> infeasibility;
 };
 
 class TrajectoryOptimizer {
