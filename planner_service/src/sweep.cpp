@@ -20,7 +20,7 @@ constexpr double kMinDepth = 0.02;  // [m]
 // A held object stays within the opening's span, this far in from either anchor (a share of
 // the span): the chain hangs from the anchors and draws it in as it tightens. Without it the
 // model let paper-sim's objects out in turns where they rode beside an anchor and the
-// simulated chain kept all 13 (7 of 13 final states wrong, against 13 of 13 right with it).
+// simulated chain kept all 13 (6 of 13 final states wrong, against 13 of 13 right with it).
 constexpr double kSpanMargin = 0.1;
 
 core::Vec2 anchor(const State& s, double back) {
@@ -100,7 +100,8 @@ std::vector<LostObject> objects_not_gathered(const core::Scenario& scenario,
   DuoPath path;
   for (const core::TrajectoryPoint& p : plan.left) path.left.emplace_back(p.x, p.y, p.phi);
   for (const core::TrajectoryPoint& p : plan.right) path.right.emplace_back(p.x, p.y, p.phi);
-  if (path.left.size() != path.right.size()) return {};
+  // An error plan has no trajectories, so nothing to judge.
+  if (path.left.size() < 2 || path.left.size() != path.right.size()) return {};
   return objects_not_gathered(scenario, path, plan.net_length);
 }
 

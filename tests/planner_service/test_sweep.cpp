@@ -118,6 +118,7 @@ TEST(ObjectsNotGathered, NamesTheObjectsAPlansNetLeavesBehind) {
   EXPECT_EQ(lost[0].caught, -1);
   EXPECT_EQ(lost[1].object, 2u);
   EXPECT_EQ(objects_not_gathered(s, path, kNet.length).size(), 2u);
+  EXPECT_TRUE(objects_not_gathered(s, core::Plan{}).empty()) << "an error plan has no path";
 }
 
 }  // namespace

@@ -61,7 +61,8 @@ struct LostObject {
 //! scenario's robot description says) would not bring to the goal, in order.
 std::vector<LostObject> objects_not_gathered(const core::Scenario& scenario, const DuoPath& path,
                                              double net_length);
-//! The same for a plan's trajectories.
+//! The same for a plan's trajectories (none for a plan without two of them each, or with two
+//! of different lengths: an error plan).
 std::vector<LostObject> objects_not_gathered(const core::Scenario& scenario,
                                              const core::Plan& plan);
 
