@@ -8,6 +8,7 @@
 #include "duo/planner/costs/distance.hpp"
 #include "duo/planner/costs/obstacle.hpp"
 #include "duo/planner/costs/smoothness.hpp"
+#include "duo/planner/plan_path.hpp"
 #include "duo/planner/trajectory_optimizer.hpp"
 
 namespace duo::planner {
@@ -36,16 +37,7 @@ core::CostTerms evaluate_plan_costs(const core::Plan& plan, const core::Scenario
         "costs of a plan: the trajectories have " + std::to_string(plan.left.size()) + " and " +
         std::to_string(plan.right.size()) + " points (two or more each, as many as each other)");
   }
-  const auto path_of = [](const core::Trajectory& t) {
-    RobotPath p;
-    p.reserve(t.size());
-    for (const auto& s : t) {
-      const double phi = p.empty() ? s.phi : p.back()[2] + core::wrap_angle(s.phi - p.back()[2]);
-      p.emplace_back(s.x, s.y, phi);
-    }
-    return p;
-  };
-  const DuoPath path{path_of(plan.left), path_of(plan.right)};
+  const DuoPath path = path_of(plan);
   const core::DistanceField field(scenario.grid);
   const ExpansionCostFunction expansion(expansion_params(scenario, plan.net_length));
   return evaluate_costs(path, scenario, field, expansion);

@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 
 namespace duo::planner {
 namespace {
@@ -19,22 +20,14 @@ void NetSearchOptions::validate() const {
 }
 
 int best_trial(const std::vector<NetTrial>& trials) {
+  // Feasible trials first, then by how far from feasible, objects lost and total cost.
+  const auto key = [](const NetTrial& t) {
+    return std::tuple(!t.feasible, t.feasible ? 0.0 : t.infeasibility, t.lost, t.total);
+  };
   int best = -1;
   for (std::size_t k = 0; k < trials.size(); ++k) {
-    const NetTrial& t = trials[k];
-    if (t.feasible && (best < 0 || t.lost < trials[best].lost ||
-                       (t.lost == trials[best].lost && t.total < trials[best].total)))
+    if (best < 0 || key(trials[k]) < key(trials[static_cast<std::size_t>(best)]))
       best = static_cast<int>(k);
-  }
-  if (best >= 0) return best;
-  for (std::size_t k = 0; k < trials.size(); ++k) {
-    const NetTrial& t = trials[k];
-    const NetTrial& b = trials[best < 0 ? k : static_cast<std::size_t>(best)];
-    if (best < 0 || t.infeasibility < b.infeasibility ||
-        (t.infeasibility == b.infeasibility &&
-         (t.lost < b.lost || (t.lost == b.lost && t.total < b.total)))) {
-      best = static_cast<int>(k);
-    }
   }
   return best;
 }

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "duo/core/feasibility.hpp"
+#include "duo/planner/plan_path.hpp"
 
 namespace duo::planner {
 namespace {
@@ -45,13 +46,9 @@ CarriedObject carry_object(const DuoPath& path, const core::Vec2& centre, const 
   };
 
   CarriedObject out;
-  out.at.assign(static_cast<std::size_t>(n), centre);
-  out.held.assign(static_cast<std::size_t>(n), false);
   core::Vec2 p = centre;
   bool held = false;
   for (int k = 0; k < n; ++k) {
-    out.at[static_cast<std::size_t>(k)] = p;
-    out.held[static_cast<std::size_t>(k)] = held;
     const auto& [L, R] = opening[static_cast<std::size_t>(k)];
     const core::Vec2 chord = R - L;
     const double d = chord.norm();
@@ -81,6 +78,7 @@ CarriedObject carry_object(const DuoPath& path, const core::Vec2& centre, const 
     p += (std::clamp(along, kSpanMargin, 1.0 - kSpanMargin) - along) * chord;
   }
   out.gathered = held;
+  out.position = p;
   return out;
 }
 
@@ -97,12 +95,9 @@ std::vector<LostObject> objects_not_gathered(const core::Scenario& scenario, con
 
 std::vector<LostObject> objects_not_gathered(const core::Scenario& scenario,
                                              const core::Plan& plan) {
-  DuoPath path;
-  for (const core::TrajectoryPoint& p : plan.left) path.left.emplace_back(p.x, p.y, p.phi);
-  for (const core::TrajectoryPoint& p : plan.right) path.right.emplace_back(p.x, p.y, p.phi);
   // An error plan has no trajectories, so nothing to judge.
-  if (path.left.size() < 2 || path.left.size() != path.right.size()) return {};
-  return objects_not_gathered(scenario, path, plan.net_length);
+  if (plan.left.size() < 2 || plan.left.size() != plan.right.size()) return {};
+  return objects_not_gathered(scenario, path_of(plan), plan.net_length);
 }
 
 }  // namespace duo::planner

@@ -49,8 +49,8 @@ TEST(CarriedObject, SweptForwardsItIsCaughtWhereTheOpeningPassesAndBroughtToTheG
   EXPECT_EQ(c.escape, -1);
   // The belly hangs sqrt(0.725^2 - 0.5^2) = 0.525 m deep; the object rides at 0.8 of it.
   const double depth = 0.8 * std::sqrt(0.725 * 0.725 - 0.25);
-  EXPECT_NEAR(c.at.back().x(), 2.45 - 0.205 - depth, 1e-9);
-  EXPECT_NEAR(c.at.back().y(), 0.0, 1e-12);
+  EXPECT_NEAR(c.position.x(), 2.5 - 0.205 - depth, 1e-9);  // at the goal
+  EXPECT_NEAR(c.position.y(), 0.0, 1e-12);
 }
 
 TEST(CarriedObject, ARobotsChordThatTouchesItAndBacksOffGathersNothing) {
@@ -80,14 +80,14 @@ TEST(CarriedObject, LosesItToALongerReversalAndLeavesItWhereItWas) {
   EXPECT_FALSE(c.gathered);
   EXPECT_EQ(c.caught, 25);
   EXPECT_EQ(c.escape, 40);  // the robots at 1.2 m, the anchors at 0.995 m: in front of it
-  EXPECT_EQ(c.at.back(), kObject);
+  EXPECT_EQ(c.position, kObject);
 }
 
 TEST(CarriedObject, OncePulledItRidesTheBellyBackwardsNoFartherThanItsDepth) {
   // Pulled along to x = 2.5, then the duo backs up 0.5 m: more than its 0.42 m in the belly.
   const CarriedObject lost = carry_object(drive({0.0, 2.5, 2.0}), kObject, kNet);
   EXPECT_FALSE(lost.gathered);
-  EXPECT_GT(lost.at.back().x(), 1.8);  // it was carried 0.8 m before it was let out
+  EXPECT_GT(lost.position.x(), 1.8);  // it was carried 0.8 m before it was let out
   EXPECT_TRUE(carry_object(drive({0.0, 2.5, 2.2, 3.0}), kObject, kNet).gathered);
 }
 

@@ -32,11 +32,10 @@ std::pair<core::Vec2, core::Vec2> net_opening(const DuoPath& path, int k, const 
 
 //! One object's ride along a duo path.
 struct CarriedObject {
-  std::vector<core::Vec2> at;  // [k]: where it is when point k comes (as point k - 1 left it)
-  std::vector<bool> held;      // [k]: in the net when point k comes
-  bool gathered{false};        // held after the last point
-  int caught{-1};              // the point that last caught it (-1: never)
-  int escape{-1};              // the point that last let it out (-1: none did)
+  core::Vec2 position{core::Vec2::Zero()};  // where it is after the last point
+  bool gathered{false};                     // held after the last point
+  int caught{-1};                           // the point that last caught it (-1: never)
+  int escape{-1};                           // the point that last let it out (-1: none did)
 };
 
 //! Carries the object starting at `centre` along `path` (N >= 2 points each). The front of
